@@ -1,0 +1,85 @@
+// The one seam through which the core does arithmetic on its Scalar type.
+// Every function in core/ that needs sin, sqrt, atan2, ... calls ztrack::m::NAME,
+// which forwards to ScalarTraits<S>. double and float are provided; a fixed-point
+// type plugs in by specialising ScalarTraits (and Eigen::NumTraits) and nothing else.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace ztrack {
+
+/// Math primitives for one scalar type; the generic version covers IEEE float types.
+template <class S, class Enable = void>
+struct ScalarTraits;
+
+template <class S>
+struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value>> {
+  static S sin(S x) { return std::sin(x); }
+  static S cos(S x) { return std::cos(x); }
+  static S tan(S x) { return std::tan(x); }
+  static S atan(S x) { return std::atan(x); }
+  static S atan2(S y, S x) { return std::atan2(y, x); }
+  static S sqrt(S x) { return std::sqrt(x); }
+  static S abs(S x) { return std::fabs(x); }
+  static S floor(S x) { return std::floor(x); }
+  static S hypot(S x, S y) { return std::hypot(x, y); }
+  static S exp(S x) { return std::exp(x); }
+  static S log(S x) { return std::log(x); }
+  static S acos(S x) { return std::acos(x); }
+  static S asin(S x) { return std::asin(x); }
+  static S fmod(S x, S y) { return std::fmod(x, y); }
+  static bool isfinite(S x) { return std::isfinite(x); }
+  static constexpr S pi() { return static_cast<S>(3.14159265358979323846264338327950288L); }
+  static constexpr S epsilon() { return std::numeric_limits<S>::epsilon(); }
+  static constexpr S max() { return std::numeric_limits<S>::max(); }
+};
+
+/// A compile-time constant of type S written as a decimal literal: ztrack::c<S>(0.5).
+template <class S>
+constexpr S c(long double v) {
+  return static_cast<S>(v);
+}
+
+/// Short, Scalar-generic names for the traits (ztrack::m::sin(x) etc.).
+namespace m {
+template <class S> S sin(S x) { return ScalarTraits<S>::sin(x); }
+template <class S> S cos(S x) { return ScalarTraits<S>::cos(x); }
+template <class S> S tan(S x) { return ScalarTraits<S>::tan(x); }
+template <class S> S atan(S x) { return ScalarTraits<S>::atan(x); }
+template <class S> S atan2(S y, S x) { return ScalarTraits<S>::atan2(y, x); }
+template <class S> S sqrt(S x) { return ScalarTraits<S>::sqrt(x); }
+template <class S> S abs(S x) { return ScalarTraits<S>::abs(x); }
+template <class S> S floor(S x) { return ScalarTraits<S>::floor(x); }
+template <class S> S hypot(S x, S y) { return ScalarTraits<S>::hypot(x, y); }
+template <class S> S exp(S x) { return ScalarTraits<S>::exp(x); }
+template <class S> S log(S x) { return ScalarTraits<S>::log(x); }
+template <class S> S acos(S x) { return ScalarTraits<S>::acos(x); }
+template <class S> S asin(S x) { return ScalarTraits<S>::asin(x); }
+template <class S> S fmod(S x, S y) { return ScalarTraits<S>::fmod(x, y); }
+template <class S> bool isfinite(S x) { return ScalarTraits<S>::isfinite(x); }
+template <class S> constexpr S pi() { return ScalarTraits<S>::pi(); }
+template <class S> constexpr S two_pi() { return c<S>(2) * ScalarTraits<S>::pi(); }
+template <class S> constexpr S epsilon() { return ScalarTraits<S>::epsilon(); }
+template <class S> constexpr S min(S a, S b) { return b < a ? b : a; }
+template <class S> constexpr S max(S a, S b) { return a < b ? b : a; }
+/// x limited to [lo, hi].
+template <class S> constexpr S clamp(S x, S lo, S hi) { return x < lo ? lo : (hi < x ? hi : x); }
+/// Angle wrapped to [-pi, pi).
+template <class S> S wrap_pi(S a) {
+  const S tp = two_pi<S>();
+  S r = fmod(a + pi<S>(), tp);
+  if (r < S(0)) r += tp;
+  return r - pi<S>();
+}
+/// Angle wrapped to [0, 2 pi).
+template <class S> S wrap_2pi(S a) {
+  const S tp = two_pi<S>();
+  S r = fmod(a, tp);
+  if (r < S(0)) r += tp;
+  return r;
+}
+}  // namespace m
+
+}  // namespace ztrack

@@ -1,0 +1,26 @@
+// The reference interface the tracker consumes.
+//
+// A Reference is any type R with
+//     ztrack::Status R::evaluate(S t_s, ztrack::ReferenceDerivatives<S>& out) const;
+// that fills the reference position x_r(t) and its first three time
+// derivatives (needed by eq:reference_trajectory_flat_states; alpha_r uses the
+// third, see NOTES.md erratum 6). Derivatives are right-continuous at joints.
+// Analytic references (line, circle, cosine, lemniscate) and the CC
+// trajectory both satisfy it, so the tracker takes either without adapters.
+#pragma once
+
+#include "ztrack/math/vec.hpp"
+#include "ztrack/status.hpp"
+
+namespace ztrack {
+
+/// x_r(t) and its first three time derivatives, metres and seconds.
+template <class S>
+struct ReferenceDerivatives {
+  Vec2<S> p_m{Vec2<S>::Zero()};        ///< x_r
+  Vec2<S> v_m_s{Vec2<S>::Zero()};      ///< dx_r/dt
+  Vec2<S> a_m_s2{Vec2<S>::Zero()};     ///< d2x_r/dt2
+  Vec2<S> j_m_s3{Vec2<S>::Zero()};     ///< d3x_r/dt3
+};
+
+}  // namespace ztrack

@@ -1,0 +1,1 @@
+# Linux platform: SocketCAN backend, fixed-rate loop, ztrack-ecu.

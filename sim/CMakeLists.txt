@@ -1,0 +1,1 @@
+# Host simulator and host command-line tools.

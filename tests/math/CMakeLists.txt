@@ -1,0 +1,1 @@
+ztrack_add_cpputest(test_math SOURCES test_scalar.cpp LIBS ztrack_core)
