@@ -1,1 +1,11 @@
 # Linux platform: SocketCAN backend, fixed-rate loop, ztrack-ecu.
+add_library(ztrack_platform_linux STATIC
+  src/error_frame.cpp
+  src/socket_can_bus.cpp
+  src/linux_clock.cpp
+  src/latency_histogram.cpp
+  src/fixed_rate_loop.cpp)
+add_library(ztrack::platform_linux ALIAS ztrack_platform_linux)
+target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)
+ztrack_warnings(ztrack_platform_linux)

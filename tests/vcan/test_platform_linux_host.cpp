@@ -1,0 +1,221 @@
+// Host-side unit tests of the Linux platform pieces that need no CAN kernel support:
+// jitter histogram, error-frame -> bus-state mapping, the fixed-rate loop, and the
+// SocketCAN backend's behaviour when SocketCAN is unavailable.
+#include <linux/can.h>
+#include <linux/can/error.h>
+#include <time.h>
+
+#include <cstdint>
+
+#include "CppUTest/TestHarness.h"
+#include "ztrack/platform/linux/error_frame.hpp"
+#include "ztrack/platform/linux/fixed_rate_loop.hpp"
+#include "ztrack/platform/linux/latency_histogram.hpp"
+#include "ztrack/platform/linux/linux_clock.hpp"
+#include "ztrack/platform/linux/socket_can_bus.hpp"
+
+using ztrack::Status;
+using ztrack::hal::BusState;
+using namespace ztrack::platform;
+
+TEST_GROUP(LatencyHistogram){};
+
+TEST(LatencyHistogram, PercentilesOfOneToHundred) {
+  LatencyHistogram h(1000);
+  for (int i = 1; i <= 100; ++i) {
+    h.add(i);
+  }
+  CHECK_EQUAL(100U, h.count());
+  CHECK_EQUAL(50, h.percentile_us(0.5));
+  CHECK_EQUAL(99, h.percentile_us(0.99));
+  CHECK_EQUAL(100, h.percentile_us(1.0));
+  CHECK_EQUAL(100, h.max_us());
+  DOUBLES_EQUAL(50.5, h.mean_us(), 1e-9);
+}
+
+TEST(LatencyHistogram, OverflowAndNegativeSamples) {
+  LatencyHistogram h(10);
+  h.add(-3);        // recorded as 3
+  h.add(5000);      // overflow bin, exact max kept
+  CHECK_EQUAL(3, h.percentile_us(0.5));
+  CHECK_EQUAL(5000, h.percentile_us(1.0));
+  CHECK_EQUAL(5000, h.max_us());
+  h.clear();
+  CHECK_EQUAL(0U, h.count());
+  CHECK_EQUAL(0, h.percentile_us(0.99));
+}
+
+TEST_GROUP(ErrorFrame){};
+
+TEST(ErrorFrame, ControllerPassiveThenActive) {
+  std::uint8_t d[8] = {0, CAN_ERR_CRTL_RX_PASSIVE, 0, 0, 0, 0, 0, 0};
+  const std::uint32_t id = CAN_ERR_FLAG | CAN_ERR_CRTL;
+  CHECK(BusState::ErrorPassive == bus_state_after_error_frame(id, d, 8, BusState::Ok));
+  d[1] = CAN_ERR_CRTL_TX_PASSIVE;
+  CHECK(BusState::ErrorPassive == bus_state_after_error_frame(id, d, 8, BusState::Ok));
+  d[1] = CAN_ERR_CRTL_ACTIVE;
+  CHECK(BusState::Ok == bus_state_after_error_frame(id, d, 8, BusState::ErrorPassive));
+  d[1] = CAN_ERR_CRTL_RX_WARNING;  // warning level: still error active, state unchanged
+  CHECK(BusState::ErrorPassive == bus_state_after_error_frame(id, d, 8, BusState::ErrorPassive));
+}
+
+TEST(ErrorFrame, BusOffAndRestart) {
+  std::uint8_t d[8] = {};
+  CHECK(BusState::BusOff == bus_state_after_error_frame(CAN_ERR_FLAG | CAN_ERR_BUSOFF, d, 8, BusState::Ok));
+  CHECK(BusState::Ok == bus_state_after_error_frame(CAN_ERR_FLAG | CAN_ERR_RESTARTED, d, 8, BusState::BusOff));
+  // bus-off wins over a restart flag in the same frame
+  CHECK(BusState::BusOff ==
+        bus_state_after_error_frame(CAN_ERR_FLAG | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED, d, 8, BusState::Ok));
+  // a data frame id without CAN_ERR_FLAG changes nothing
+  CHECK(BusState::ErrorPassive == bus_state_after_error_frame(CAN_ERR_BUSOFF, d, 8, BusState::ErrorPassive));
+  // short frame: no controller byte, no crash, state kept
+  CHECK(BusState::Ok == bus_state_after_error_frame(CAN_ERR_FLAG | CAN_ERR_CRTL, nullptr, 0, BusState::Ok));
+}
+
+TEST(ErrorFrame, SubscribedMaskCoversStateClassesOnly) {
+  const std::uint32_t m = subscribed_error_mask();
+  CHECK((m & CAN_ERR_BUSOFF) != 0U);
+  CHECK((m & CAN_ERR_CRTL) != 0U);
+  CHECK((m & CAN_ERR_RESTARTED) != 0U);
+  CHECK((m & CAN_ERR_BUSERROR) == 0U);
+  STRCMP_EQUAL("bus_off", to_string(BusState::BusOff));
+  STRCMP_EQUAL("down", to_string(BusState::Down));
+}
+
+namespace {
+
+class CountingTask : public PeriodicTask {
+ public:
+  CountingTask(std::int64_t period, std::int64_t busy_us, int stop_after)
+      : period_(period), busy_us_(busy_us), stop_after_(stop_after) {}
+  const char* name() const override { return "test-task"; }
+  std::int64_t period_us() const override { return period_; }
+  bool step(std::int64_t now_us) override {
+    if (count_ == 0) {
+      first_us_ = now_us;
+    }
+    last_us_ = now_us;
+    ++count_;
+    if (busy_us_ > 0) {
+      const std::int64_t until = monotonic_now_us() + busy_us_;
+      while (monotonic_now_us() < until) {
+      }
+    }
+    return count_ < stop_after_;
+  }
+  std::int64_t period_;
+  std::int64_t busy_us_;
+  int stop_after_;
+  int count_{0};
+  std::int64_t first_us_{0};
+  std::int64_t last_us_{0};
+};
+
+LoopOptions quiet_options() {
+  LoopOptions o;
+  o.realtime = false;
+  o.lock_memory = false;
+  o.log = nullptr;
+  return o;
+}
+
+}  // namespace
+
+TEST_GROUP(FixedRateLoop){};
+
+TEST(FixedRateLoop, RunsAtItsDeclaredPeriod) {
+  CountingTask task(2000, 0, 50);
+  FixedRateLoop loop(task, quiet_options());
+  CHECK_EQUAL(50U, loop.run());
+  CHECK_EQUAL(50, task.count_);
+  // 49 periods of 2 ms between first and last activation: 98 ms, allow scheduling noise
+  const std::int64_t span = task.last_us_ - task.first_us_;
+  CHECK_TEXT(span >= 98000 - 500, "loop ran faster than its period");
+  // upper bound generous: this is a shared, loaded build machine without SCHED_FIFO
+  CHECK_TEXT(span <= 98000 + 60000, "loop lost more than 60 ms over 49 periods");
+  CHECK_EQUAL(0U, loop.stats().overruns);
+  CHECK_EQUAL(50U, loop.stats().wake_latency.count());
+  CHECK_EQUAL(49U, loop.stats().period_error.count());
+}
+
+TEST(FixedRateLoop, CountsOverrunsAndSkipsMissedDeadlines) {
+  // 1 ms period, 2.5 ms of work: every activation overruns, and the loop must not
+  // burst to catch up (at most one activation per started period).
+  CountingTask task(1000, 2500, 10);
+  FixedRateLoop loop(task, quiet_options());
+  const std::int64_t t0 = monotonic_now_us();
+  CHECK_EQUAL(10U, loop.run());
+  const std::int64_t elapsed = monotonic_now_us() - t0;
+  CHECK_EQUAL(10U, loop.stats().overruns);
+  CHECK(loop.stats().missed_periods >= 20U);
+  CHECK_TEXT(elapsed >= 10 * 2500, "activations overlapped");
+  // 2.5 ms busy wait, measured in whole microseconds: at least 2499 us
+  CHECK(loop.stats().exec_time.percentile_us(0.5) >= 2499);
+}
+
+TEST(FixedRateLoop, StopsOnFlagAndOnMaxActivations) {
+  CountingTask task(1000, 0, 1000000);
+  LoopOptions o = quiet_options();
+  o.max_activations = 7;
+  FixedRateLoop loop(task, o);
+  CHECK_EQUAL(7U, loop.run());
+  volatile std::sig_atomic_t stop = 1;
+  FixedRateLoop loop2(task, quiet_options());
+  CHECK_EQUAL(0U, loop2.run(&stop));
+}
+
+TEST(FixedRateLoop, RejectsNonPositivePeriod) {
+  CountingTask task(0, 0, 5);
+  FixedRateLoop loop(task, quiet_options());
+  CHECK_EQUAL(0U, loop.run());
+  CHECK_EQUAL(0, task.count_);
+}
+
+TEST_GROUP(SocketCanBusHost){};
+
+TEST(SocketCanBusHost, UnknownInterfaceIsInvalidArgument) {
+  SocketCanBus bus;
+  CHECK(Status::InvalidArgument == bus.open("nosuchcan9"));
+  CHECK(BusState::Down == bus.state());
+  CHECK(Status::InvalidArgument == bus.open(""));
+  CHECK(Status::InvalidArgument == bus.open("an-interface-name-far-too-long"));
+  ztrack::can::Frame f;
+  CHECK_FALSE(bus.poll(f));
+  CHECK(Status::NotReady == bus.send(f));
+}
+
+TEST(SocketCanBusHost, BadFramesAndFiltersAreRejected) {
+  SocketCanBus bus;
+  ztrack::can::Frame f;
+  f.id = 0x800;  // > 11 bits in a standard frame
+  CHECK(Status::InvalidArgument == bus.send(f));
+  f.id = 0x100;
+  f.len = 9;
+  CHECK(Status::InvalidArgument == bus.send(f));
+  ztrack::hal::CanFilter many[ztrack::hal::CanBus::kMaxFilters + 1];
+  CHECK(Status::InvalidArgument == bus.set_filters(many, ztrack::hal::CanBus::kMaxFilters + 1));
+  CHECK(Status::InvalidArgument == bus.set_filters(nullptr, 1));
+  CHECK(Status::Ok == bus.set_filters(many, 2));  // stored, applied when a socket opens
+}
+
+TEST(SocketCanBusHost, InterfaceWithoutCanIsNotReadyAndDown) {
+  // "lo" exists everywhere but is no CAN interface: either PF_CAN is missing (this
+  // host) or bind fails; both must end Down with a reason, never Ok.
+  SocketCanBus bus;
+  CHECK(Status::NotReady == bus.open("lo"));
+  CHECK(BusState::Down == bus.state());
+  CHECK(bus.last_error()[0] != '\0');
+  CHECK(bus.fd() < 0);
+}
+
+TEST_GROUP(LinuxClock){};
+
+TEST(LinuxClock, MonotonicMicroseconds) {
+  LinuxClock clk;
+  const std::int64_t a = clk.now_us();
+  timespec ts{0, 5000000};
+  nanosleep(&ts, nullptr);
+  const std::int64_t b = clk.now_us();
+  CHECK(b - a >= 5000);
+  CHECK(b - a < 1000000);
+}
