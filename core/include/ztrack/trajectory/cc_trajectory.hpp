@@ -1,0 +1,220 @@
+// Time-indexed continuous-curvature trajectory (sec:CCPath-Tracking).
+//
+// A CC path (lines, arcs, clothoids, parametrised by arc length s) is driven at a
+// constant speed v > 0, so s = v t (eq:trajectory_spacing). Along a segment the
+// extended Dubins states (eq:extended_dubins) are closed form:
+//     psi(s)   = psi_0 + kappa_0 s + sigma_s s^2 / 2,    kappa(s) = kappa_0 + sigma_s s
+// with sigma_s the sharpness per arc length (NOTES erratum 3; the time rate is
+// sigma_t = v sigma_s) and the time derivatives of the position are
+//     dp   = v [cos psi, sin psi]
+//     ddp  = v^2 kappa [-sin psi, cos psi]
+//     dddp = v^3 sigma_s [-sin psi, cos psi] - v^3 kappa^2 [cos psi, sin psi]
+// (so the angular acceleration on a clothoid is v^2 sigma_s, NOTES erratum 4).
+//
+// Time indexing: segment i starts at t_i = s_i / v (s_i the cumulative length).
+// Lookup is a binary search over t_i; at a joint the segment that starts there is
+// used, so every derivative is right-continuous (NOTES erratum 6).
+// Outside [0, duration): for t < 0 the reference is the straight line through the
+// start pose, run backwards at speed v; for t >= duration it runs out on the straight
+// line along the final heading at speed v. Both have kappa = sigma = 0, so ddp and
+// dddp are zero there and v_r = v never drops (NOTES erratum 7).
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "ztrack/math/pose.hpp"
+#include "ztrack/math/scalar.hpp"
+#include "ztrack/math/vec.hpp"
+#include "ztrack/planner/segment.hpp"
+#include "ztrack/planner/segment_eval.hpp"
+#include "ztrack/reference/reference.hpp"
+#include "ztrack/status.hpp"
+#include "ztrack/trajectory/trajectory_sample.hpp"
+
+namespace ztrack {
+namespace trajectory {
+
+/// A CC path of at most N segments indexed by time at constant speed (sec:CCPath-Tracking).
+template <class S, std::size_t N>
+class CcTrajectory {
+ public:
+  static constexpr std::size_t capacity = N;
+
+  /// Copies `path`, checks it and precomputes start times t_i = s_i / v (eq:trajectory_spacing).
+  /// InvalidArgument (trajectory left unbuilt) for v <= 0 or not finite, an empty path,
+  /// a segment with a non-finite field or negative length, or consecutive segments whose
+  /// end and start poses disagree by more than a position/heading tolerance.
+  Status build(const planner::CcPath<S, N>& path, S speed_m_s) {
+    ready_ = false;
+    if (!m::isfinite(speed_m_s) || !(speed_m_s > S(0))) return Status::InvalidArgument;
+    if (path.empty()) return Status::InvalidArgument;
+    S total_m = S(0);
+    S scale_m = S(1);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const planner::Segment<S>& seg = path[i];
+      if (!segment_finite(seg) || seg.length_m < S(0)) return Status::InvalidArgument;
+      total_m += seg.length_m;
+      scale_m = m::max(scale_m, m::max(m::abs(seg.start.x_m), m::abs(seg.start.y_m)));
+    }
+    scale_m = m::max(scale_m, total_m);
+    if (!m::isfinite(total_m) || !m::isfinite(total_m / speed_m_s)) return Status::InvalidArgument;
+    // Joints must meet: tolerance sqrt(eps) relative to the path's size.
+    const S tol_m = m::sqrt(m::epsilon<S>()) * scale_m;
+    const S tol_rad = m::sqrt(m::epsilon<S>()) * m::max(S(1), total_m * max_abs_kappa(path));
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      const Pose2<S> e = planner::end_pose(path[i]);
+      const Pose2<S>& b = path[i + 1].start;
+      if (m::hypot(e.x_m - b.x_m, e.y_m - b.y_m) > tol_m) return Status::InvalidArgument;
+      if (m::abs(m::wrap_pi(e.psi_rad - b.psi_rad)) > tol_rad) return Status::InvalidArgument;
+    }
+    path_ = path;
+    speed_m_s_ = speed_m_s;
+    S s_m = S(0);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      t_start_s_[i] = s_m / speed_m_s;
+      s_start_m_[i] = s_m;
+      s_m += path[i].length_m;
+    }
+    length_m_ = s_m;
+    duration_s_ = s_m / speed_m_s;
+    end_pose_ = planner::end_pose(path[path.size() - 1]);
+    ready_ = true;
+    return Status::Ok;
+  }
+
+  /// x_r(t) and its first three time derivatives at t_s (eq:extended_dubins with s = v t);
+  /// the Reference interface. NotReady before a successful build, NotFinite for a
+  /// non-finite t_s; on error `out` holds the start point with zero derivatives.
+  Status evaluate(S t_s, ReferenceDerivatives<S>& out) const {
+    TrajectorySample<S> smp;
+    const Status st = sample(t_s, smp);
+    out = smp.d;
+    return st;
+  }
+
+  /// Reference derivatives plus psi, kappa, sigma_s, s and the segment at t_s
+  /// (eq:extended_dubins, eq:straight_cctraj for the run-out lines); errors as evaluate().
+  Status sample(S t_s, TrajectorySample<S>& out) const {
+    out = TrajectorySample<S>{};
+    if (!ready_) return Status::NotReady;
+    if (!m::isfinite(t_s)) {
+      out.d.p_m = Vec2<S>(path_[0].start.x_m, path_[0].start.y_m);
+      out.psi_rad = path_[0].start.psi_rad;
+      return Status::NotFinite;
+    }
+    const S v = speed_m_s_;
+    if (t_s < S(0)) {
+      const Pose2<S>& p0 = path_[0].start;
+      fill_line(p0, v * t_s, out);
+      out.s_m = v * t_s;
+      out.segment_index = 0;
+      out.phase = TrajectoryPhase::BeforeStart;
+      return Status::Ok;
+    }
+    if (!(t_s < duration_s_)) {
+      fill_line(end_pose_, v * (t_s - duration_s_), out);
+      out.s_m = length_m_ + v * (t_s - duration_s_);
+      out.segment_index = path_.size();
+      out.phase = TrajectoryPhase::RunOut;
+      return Status::Ok;
+    }
+    const std::size_t i = find_segment(t_s);
+    const planner::Segment<S>& seg = path_[i];
+    const S s_loc = m::clamp(v * (t_s - t_start_s_[i]), S(0), seg.length_m);
+    const Pose2<S> pose = planner::pose_at(seg, s_loc);
+    const S kappa = seg.kappa_start_per_m + seg.sigma_per_m2 * s_loc;
+    fill_derivatives(pose, kappa, seg.sigma_per_m2, out);
+    out.s_m = s_start_m_[i] + s_loc;
+    out.segment_index = i;
+    out.phase = TrajectoryPhase::OnPath;
+    return Status::Ok;
+  }
+
+  /// Total time T = L / v of the planned part, seconds (eq:trajectory_spacing).
+  S duration_s() const { return ready_ ? duration_s_ : S(0); }
+  /// Total arc length L of the planned part, metres.
+  S length_m() const { return ready_ ? length_m_ : S(0); }
+  /// Constant speed v, m/s.
+  S speed_m_s() const { return ready_ ? speed_m_s_ : S(0); }
+  /// Number of segments.
+  std::size_t size() const { return ready_ ? path_.size() : 0; }
+  /// True after a successful build().
+  bool ready() const { return ready_; }
+  /// Start time t_i = s_i / v of segment i (i < size()), seconds.
+  S segment_start_s(std::size_t i) const { return (ready_ && i < path_.size()) ? t_start_s_[i] : S(0); }
+  /// The underlying path.
+  const planner::CcPath<S, N>& path() const { return path_; }
+
+ private:
+  static bool segment_finite(const planner::Segment<S>& seg) {
+    return m::isfinite(seg.start.x_m) && m::isfinite(seg.start.y_m) && m::isfinite(seg.start.psi_rad) &&
+           m::isfinite(seg.length_m) && m::isfinite(seg.kappa_start_per_m) && m::isfinite(seg.sigma_per_m2);
+  }
+
+  static S max_abs_kappa(const planner::CcPath<S, N>& path) {
+    S k = S(0);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const planner::Segment<S>& seg = path[i];
+      k = m::max(k, m::abs(seg.kappa_start_per_m));
+      k = m::max(k, m::abs(seg.kappa_start_per_m + seg.sigma_per_m2 * seg.length_m));
+    }
+    return k;
+  }
+
+  /// Last segment i with t_i <= t (0 <= t < duration): right-continuous at joints.
+  std::size_t find_segment(S t_s) const {
+    std::size_t lo = 0;              // invariant: t_start_s_[lo] <= t_s
+    std::size_t hi = path_.size();   // invariant: hi == size() or t_start_s_[hi] > t_s
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (t_start_s_[mid] <= t_s) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  }
+
+  /// Straight line through `p` with heading p.psi, at signed distance ds_m (eq:straight_cctraj).
+  void fill_line(const Pose2<S>& p, S ds_m, TrajectorySample<S>& out) const {
+    const S c = m::cos(p.psi_rad);
+    const S sn = m::sin(p.psi_rad);
+    Pose2<S> q = p;
+    q.x_m = p.x_m + ds_m * c;
+    q.y_m = p.y_m + ds_m * sn;
+    fill_derivatives(q, S(0), S(0), out);
+  }
+
+  /// Closed-form time derivatives of the position for (psi, kappa, sigma_s) at speed v
+  /// (eq:extended_dubins differentiated with s = v t).
+  void fill_derivatives(const Pose2<S>& pose, S kappa, S sigma, TrajectorySample<S>& out) const {
+    const S v = speed_m_s_;
+    const S c = m::cos(pose.psi_rad);
+    const S sn = m::sin(pose.psi_rad);
+    const Vec2<S> t_hat(c, sn);
+    const Vec2<S> n_hat(-sn, c);
+    const S v2 = v * v;
+    const S v3 = v2 * v;
+    out.d.p_m = Vec2<S>(pose.x_m, pose.y_m);
+    out.d.v_m_s = v * t_hat;
+    out.d.a_m_s2 = (v2 * kappa) * n_hat;
+    out.d.j_m_s3 = (v3 * sigma) * n_hat - (v3 * kappa * kappa) * t_hat;
+    out.psi_rad = pose.psi_rad;
+    out.kappa_per_m = kappa;
+    out.sigma_per_m2 = sigma;
+  }
+
+  planner::CcPath<S, N> path_{};
+  std::array<S, N> t_start_s_{};
+  std::array<S, N> s_start_m_{};
+  Pose2<S> end_pose_{};
+  S speed_m_s_{S(0)};
+  S length_m_{S(0)};
+  S duration_s_{S(0)};
+  bool ready_{false};
+};
+
+}  // namespace trajectory
+}  // namespace ztrack
