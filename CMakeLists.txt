@@ -31,6 +31,7 @@ if(ZTRACK_BUILD_HOST_TOOLS)
   add_subdirectory(sim)
 endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  enable_testing()  # the firmware's own tests (run in QEMU), no CppUTest there
   add_subdirectory(platform/cortex-m)
 endif()
 
