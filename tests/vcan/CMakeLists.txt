@@ -2,3 +2,9 @@
 # binary and the VM suite (vcan.suite, label vcan) only with ZTRACK_VCAN_TESTS.
 ztrack_add_cpputest(test_platform_linux SOURCES test_platform_linux_host.cpp
   LIBS ztrack_platform_linux LABELS platform TIMEOUT 60)
+
+# Runs inside the VM only (needs vcan0): built always so it cannot rot, never
+# registered for the host.
+add_executable(test_socketcan_vm test_socketcan_vm.cpp)
+target_link_libraries(test_socketcan_vm PRIVATE ztrack_platform_linux ztrack_test_main CppUTest::CppUTest)
+ztrack_warnings(test_socketcan_vm)

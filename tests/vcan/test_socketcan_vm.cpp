@@ -1,0 +1,229 @@
+// SocketCAN backend against a real kernel's vcan0. Runs INSIDE the QEMU VM only
+// (tests/vcan/run_vcan_tests.sh); it needs root, vcan0 up, and `ip` (busybox).
+#include <linux/can.h>
+#include <linux/can/error.h>
+#include <sys/socket.h>
+#include <net/if.h>
+#include <unistd.h>
+#include <time.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "CppUTest/TestHarness.h"
+#include "ztrack/platform/linux/linux_clock.hpp"
+#include "ztrack/platform/linux/socket_can_bus.hpp"
+
+using ztrack::Status;
+using ztrack::can::Frame;
+using ztrack::hal::BusState;
+using ztrack::hal::CanFilter;
+using ztrack::platform::monotonic_now_us;
+using ztrack::platform::SocketCanBus;
+
+namespace {
+
+const char* const kIf = "vcan0";
+
+Frame make(std::uint32_t id, std::uint8_t len, std::uint8_t seed, bool ext = false) {
+  Frame f;
+  f.id = id;
+  f.len = len;
+  f.extended = ext;
+  for (std::uint8_t i = 0; i < len; ++i) {
+    f.data[i] = static_cast<std::uint8_t>(seed + i);
+  }
+  return f;
+}
+
+// Polls until a frame arrives or timeout_ms passes (vcan delivers synchronously, so
+// a few ms suffice even under TCG).
+bool poll_for(SocketCanBus& bus, Frame& out, int timeout_ms) {
+  const std::int64_t until = monotonic_now_us() + timeout_ms * 1000;
+  while (monotonic_now_us() < until) {
+    if (bus.poll(out)) {
+      return true;
+    }
+    timespec ts{0, 200000};
+    nanosleep(&ts, nullptr);
+  }
+  return false;
+}
+
+void sleep_ms(int ms) {
+  timespec ts{ms / 1000, (ms % 1000) * 1000000L};
+  nanosleep(&ts, nullptr);
+}
+
+int sh(const char* cmd) { return std::system(cmd); }
+
+}  // namespace
+
+TEST_GROUP(SocketCanVm) {
+  SocketCanBus a;
+  SocketCanBus b;
+  void setup() override {
+    CHECK(Status::Ok == a.open(kIf));
+    CHECK(Status::Ok == b.open(kIf));
+  }
+};
+
+TEST(SocketCanVm, SendReceiveStandardAndExtended) {
+  const Frame f = make(0x123, 8, 0x10);
+  CHECK(Status::Ok == a.send(f));
+  Frame r;
+  CHECK(poll_for(b, r, 100));
+  CHECK_EQUAL(0x123U, r.id);
+  CHECK_EQUAL(8U, r.len);
+  CHECK_FALSE(r.extended);
+  MEMCMP_EQUAL(f.data.data(), r.data.data(), 8);
+  const Frame e = make(0x1ABCDE0, 3, 0xA0, true);
+  CHECK(Status::Ok == a.send(e));
+  CHECK(poll_for(b, r, 100));
+  CHECK(r.extended);
+  CHECK_EQUAL(0x1ABCDE0U, r.id);
+  CHECK_EQUAL(3U, r.len);
+  CHECK_EQUAL(0xA2U, r.data[2]);
+  // the sender does not hear itself (CAN_RAW_RECV_OWN_MSGS off)
+  CHECK_FALSE(a.poll(r));
+  CHECK_EQUAL(2U, a.counters().tx_frames);
+  CHECK_EQUAL(2U, b.counters().rx_frames);
+}
+
+TEST(SocketCanVm, KernelFiltersPassOnlyConsumedIds) {
+  const CanFilter filters[2] = {{0x100, 0x7FF}, {0x210, 0x7F0}};  // 0x100 and 0x210..0x21F
+  CHECK(Status::Ok == b.set_filters(filters, 2));
+  const std::uint32_t ids[6] = {0x101, 0x100, 0x220, 0x215, 0x300, 0x21F};
+  for (std::uint32_t id : ids) {
+    CHECK(Status::Ok == a.send(make(id, 1, 0)));
+  }
+  Frame r;
+  std::uint32_t got[6] = {};
+  int n = 0;
+  while (n < 6 && poll_for(b, r, 50)) {
+    got[n++] = r.id;
+  }
+  CHECK_EQUAL(3, n);
+  CHECK_EQUAL(0x100U, got[0]);
+  CHECK_EQUAL(0x215U, got[1]);
+  CHECK_EQUAL(0x21FU, got[2]);
+  // n == 0: receive nothing at all
+  CHECK(Status::Ok == b.set_filters(nullptr, 0));
+  CHECK(Status::Ok == a.send(make(0x100, 1, 0)));
+  CHECK_FALSE(poll_for(b, r, 30));
+}
+
+TEST(SocketCanVm, PollNeverBlocks) {
+  Frame r;
+  const std::int64_t t0 = monotonic_now_us();
+  for (int i = 0; i < 100; ++i) {
+    CHECK_FALSE(b.poll(r));
+  }
+  const std::int64_t dt = monotonic_now_us() - t0;
+  // 100 empty polls under TCG emulation: far below one 10 ms control period
+  CHECK_TEXT(dt < 10000, "100 empty polls took 10 ms or more");
+}
+
+TEST(SocketCanVm, ErrorFramesDriveBusState) {
+  // vcan has no controller; inject error frames with a raw socket (vcan echoes them
+  // to every socket whose CAN_RAW_ERR_FILTER matches).
+  const int s = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
+  CHECK(s >= 0);
+  sockaddr_can addr{};
+  addr.can_family = AF_CAN;
+  addr.can_ifindex = static_cast<int>(if_nametoindex(kIf));
+  CHECK(::bind(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  auto inject = [s](std::uint32_t cls, std::uint8_t d1) {
+    can_frame f{};
+    f.can_id = CAN_ERR_FLAG | cls;
+    f.can_dlc = CAN_ERR_DLC;
+    f.data[1] = d1;
+    return ::write(s, &f, sizeof f) == static_cast<ssize_t>(sizeof f);
+  };
+  Frame r;
+  CHECK(inject(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE));
+  CHECK_FALSE(poll_for(b, r, 30));  // consumed as state, not handed out as data
+  CHECK(BusState::ErrorPassive == b.state());
+  CHECK(inject(CAN_ERR_BUSOFF, 0));
+  CHECK_FALSE(poll_for(b, r, 30));
+  CHECK(BusState::BusOff == b.state());
+  CHECK(inject(CAN_ERR_RESTARTED, 0));
+  CHECK_FALSE(poll_for(b, r, 30));
+  CHECK(BusState::Ok == b.state());
+  CHECK_EQUAL(3U, b.counters().rx_error_frames);
+  ::close(s);
+}
+
+TEST(SocketCanVm, InterfaceDownThenUpRecovers) {
+  CHECK_EQUAL(0, sh("ip link set vcan0 down"));
+  Frame r;
+  CHECK(Status::NotReady == a.send(make(0x55, 1, 1)));   // ENETDOWN on write
+  CHECK(BusState::Down == a.state());
+  CHECK_FALSE(b.poll(r));                                 // ENETDOWN on read
+  CHECK(BusState::Down == b.state());
+  STRCMP_CONTAINS("down", b.last_error());
+  sleep_ms(150);
+  CHECK_FALSE(b.poll(r));  // re-open attempt while still down: stays Down
+  CHECK(BusState::Down == b.state());
+  CHECK_EQUAL(0U, b.counters().reopens);
+  CHECK_EQUAL(0, sh("ip link set vcan0 up"));
+  sleep_ms(150);  // > reopen_interval_us (100 ms)
+  a.service(monotonic_now_us());
+  CHECK_FALSE(b.poll(r));
+  CHECK(BusState::Ok == a.state());
+  CHECK(BusState::Ok == b.state());
+  CHECK(Status::Ok == a.send(make(0x56, 2, 7)));
+  CHECK(poll_for(b, r, 100));
+  CHECK_EQUAL(0x56U, r.id);
+  CHECK_EQUAL(1U, a.counters().down_events);
+  CHECK_EQUAL(1U, b.counters().reopens);
+}
+
+TEST(SocketCanVm, InterfaceDeletedAndRecreatedRecovers) {
+  const CanFilter only = {0x77, 0x7FF};
+  CHECK(Status::Ok == b.set_filters(&only, 1));
+  CHECK_EQUAL(0, sh("ip link del vcan0"));
+  Frame r;
+  CHECK(Status::NotReady == a.send(make(0x75, 1, 0)));  // socket unbound by the kernel
+  CHECK(BusState::Down == a.state());
+  CHECK_FALSE(b.poll(r));                               // ENODEV on read
+  CHECK(BusState::Down == b.state());
+  CHECK_EQUAL(0, sh("ip link add dev vcan0 type vcan && ip link set vcan0 up"));
+  sleep_ms(150);
+  a.service(monotonic_now_us());
+  b.service(monotonic_now_us());
+  CHECK(BusState::Ok == a.state());
+  CHECK(BusState::Ok == b.state());
+  CHECK(Status::Ok == a.send(make(0x76, 1, 0)));  // filtered out: filters re-applied
+  CHECK(Status::Ok == a.send(make(0x77, 1, 0)));
+  CHECK(poll_for(b, r, 100));
+  CHECK_EQUAL(0x77U, r.id);
+  CHECK_FALSE(poll_for(b, r, 30));
+}
+
+TEST(SocketCanVm, OverflowIsCountedNotSilent) {
+  // 3000 frames into a receiver that does not read: the socket buffer overflows and
+  // the kernel's drop counter (SO_RXQ_OVFL) must account for every frame.
+  const int n_sent = 3000;
+  int sent = 0;
+  for (int i = 0; i < n_sent; ++i) {
+    if (a.send(make(0x300, 8, static_cast<std::uint8_t>(i))) == Status::Ok) {
+      ++sent;
+    }
+  }
+  CHECK_EQUAL(n_sent, sent);
+  Frame r;
+  std::uint64_t got = 0;
+  while (b.poll(r)) {
+    ++got;
+  }
+  CHECK(got > 0U);
+  CHECK(got < static_cast<std::uint64_t>(n_sent));
+  // the last frame read carries the drop count so far; frames dropped after it are
+  // reported with the next one
+  CHECK(Status::Ok == a.send(make(0x301, 1, 0)));
+  CHECK(poll_for(b, r, 100));
+  CHECK_EQUAL(0x301U, r.id);
+  CHECK_EQUAL(static_cast<std::uint64_t>(n_sent), got + b.counters().rx_kernel_drops);
+}
