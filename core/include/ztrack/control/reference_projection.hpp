@@ -76,7 +76,7 @@ Status nearest_on_reference(const Ref& ref, const Vec2<S>& query, S t_lo_s, S t_
   }
   const S h = (t_hi_s - t_lo_s) / S(kProjectionSamples - 1);
   S best_t = t_lo_s;
-  S best_d = m::max<S>();
+  S best_d = ScalarTraits<S>::max();
   bool any = false;
   for (std::size_t i = 0; i < kProjectionSamples; ++i) {
     const S t = t_lo_s + h * S(i);

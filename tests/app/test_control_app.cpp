@@ -1,0 +1,214 @@
+// Pins the application step: configuration checks, saturation of every command,
+// the safe command on bad input, and feed-forward on a reference the vehicle already
+// follows exactly; every controller, double and float.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "analytic_refs.hpp"
+#include "ztrack/app/control_app.hpp"
+
+#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+
+using namespace ztrack;
+using zt_test::CircleRef;
+using zt_test::LineRef;
+
+namespace {
+
+const app::ControllerType kAll[] = {app::ControllerType::ZeroErrorEps, app::ControllerType::PlainEps,
+                                    app::ControllerType::PurePursuit, app::ControllerType::Stanley};
+
+template <class S>
+app::ControlAppParams<S> params(app::ControllerType t) {
+  app::ControlAppParams<S> p;
+  p.controller = t;
+  p.period_us = 10000;
+  p.vehicle.wheelbase_m = S(2.5);
+  p.vehicle.max_steer_rad = S(0.6);
+  p.vehicle.max_steer_rate_rad_s = S(2.0);
+  p.vehicle.max_accel_m_s2 = S(4.0);
+  p.vehicle.brake_accel_m_s2 = S(2.0);
+  return p;
+}
+
+template <class S>
+void check_within_limits(const app::AppOutput<S>& o, const app::ControlAppParams<S>& p) {
+  CHECK(m::isfinite(o.cmd.steer_rad) && m::isfinite(o.cmd.steer_rate_rad_s) && m::isfinite(o.cmd.accel_m_s2));
+  CHECK(m::abs(o.cmd.steer_rad) <= p.vehicle.max_steer_rad);
+  CHECK(m::abs(o.cmd.steer_rate_rad_s) <= p.vehicle.max_steer_rate_rad_s);
+  CHECK(m::abs(o.cmd.accel_m_s2) <= p.vehicle.max_accel_m_s2);
+}
+
+}  // namespace
+
+TEST_GROUP(ControlApp){};
+
+TEST(ControlApp, NamesRoundTrip) {
+  for (app::ControllerType t : kAll) {
+    app::ControllerType back = app::ControllerType::Stanley;
+    CHECK(app::parse_controller_type(app::to_string(t), back));
+    CHECK_EQUAL(int(t), int(back));
+  }
+  app::ControllerType u = app::ControllerType::PlainEps;
+  CHECK_FALSE(app::parse_controller_type("lqr", u));
+  CHECK_EQUAL(int(app::ControllerType::PlainEps), int(u));
+  app::Discretisation d = app::Discretisation::Zoh;
+  CHECK(app::parse_discretisation("midpoint", d));
+  CHECK_EQUAL(int(app::Discretisation::Midpoint), int(d));
+  CHECK_FALSE(app::parse_discretisation("euler", d));
+}
+
+TEST(ControlApp, RejectsBadConfiguration) {
+  app::ControlApp<double, LineRef<double>> a;
+  app::ControlAppParams<double> p = params<double>(app::ControllerType::ZeroErrorEps);
+  p.period_us = 0;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(a.configure(p)));
+  p = params<double>(app::ControllerType::ZeroErrorEps);
+  p.eps.eps_m = 0.0;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(a.configure(p)));
+  p = params<double>(app::ControllerType::ZeroErrorEps);
+  p.vehicle.max_steer_rad = 2.0;  // beyond pi/2
+  CHECK_EQUAL(int(Status::InvalidArgument), int(a.configure(p)));
+  p = params<double>(app::ControllerType::ZeroErrorEps);
+  p.vehicle.wheelbase_m = std::numeric_limits<double>::quiet_NaN();
+  CHECK_EQUAL(int(Status::InvalidArgument), int(a.configure(p)));
+  CHECK_FALSE(a.configured());
+  // Unconfigured: start refused, step gives the safe command.
+  LineRef<double> ref;
+  CHECK_EQUAL(int(Status::NotReady), int(a.start(ref, 0)));
+  const app::AppOutput<double> o = a.step(0, app::Measurement<double>{0, 0, 0, 5, 0.1});
+  CHECK_EQUAL(int(Status::NotReady), int(o.status));
+  DOUBLES_EQUAL(0.0, o.cmd.steer_rate_rad_s, 0.0);
+  CHECK(o.cmd.accel_m_s2 < 0.0);
+  DOUBLES_EQUAL(0.1, o.cmd.steer_rad, 0.0);
+}
+
+template <class S>
+static void nan_input_is_safe() {
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S inf = std::numeric_limits<S>::infinity();
+  for (app::ControllerType t : kAll) {
+    LineRef<S> ref;
+    app::ControlApp<S, LineRef<S>> a;
+    const app::ControlAppParams<S> p = params<S>(t);
+    CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
+    CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 1000000)));
+    CHECK_EQUAL(std::int64_t(10000), a.period_us());
+    const app::Measurement<S> bad[] = {{nan, S(0), S(0), S(5), S(0)},
+                                       {S(0), inf, S(0), S(5), S(0)},
+                                       {S(0), S(0), nan, S(5), S(0)},
+                                       {S(0), S(0), S(0), -inf, S(0)},
+                                       {S(0), S(0), S(0), S(5), nan}};
+    for (const app::Measurement<S>& mm : bad) {
+      const app::AppOutput<S> o = a.step(1000000, mm);
+      CHECK_EQUAL(int(Status::NotFinite), int(o.status));
+      check_within_limits(o, p);
+      DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), 0.0);
+      DOUBLES_EQUAL(-2.0, double(o.cmd.accel_m_s2), 0.0);
+    }
+    // Before t0: refused, safe.
+    const app::AppOutput<S> early = a.step(0, app::Measurement<S>{S(0), S(0), S(0), S(5), S(0.2)});
+    CHECK_EQUAL(int(Status::OutOfRange), int(early.status));
+    DOUBLES_EQUAL(0.2, double(early.cmd.steer_rad), 1e-7);
+    DOUBLES_EQUAL(0.0, double(early.cmd.steer_rate_rad_s), 0.0);
+  }
+}
+TEST(ControlApp, NonFiniteInputGivesSafeCommandDouble) { nan_input_is_safe<double>(); }
+TEST(ControlApp, NonFiniteInputGivesSafeCommandFloat) { nan_input_is_safe<float>(); }
+
+// Far off the reference, every controller saturates and stays within every limit,
+// and the steering angle is never driven past max_steer within the period.
+template <class S>
+static void saturation() {
+  for (app::ControllerType t : kAll) {
+    for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
+      LineRef<S> ref;
+      app::ControlApp<S, LineRef<S>> a;
+      app::ControlAppParams<S> p = params<S>(t);
+      p.discretisation = d;
+      CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
+      CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
+      const app::Measurement<S> cases[] = {{S(-5), S(-40), S(0.3), S(1), S(0)},
+                                           {S(10), S(30), S(-1.0), S(8), S(0.6)},
+                                           {S(10), S(30), S(-1.0), S(8), S(-0.6)},
+                                           {S(0), S(0), S(3.0), S(0), S(0)},
+                                           {S(80), S(0), S(0), S(20), S(0.59)}};
+      bool any_steer_sat = false, any_accel_sat = false;
+      for (const app::Measurement<S>& mm : cases) {
+        const app::AppOutput<S> o = a.step(500000, mm);
+        check_within_limits(o, p);
+        any_steer_sat = any_steer_sat || o.diag.steer_saturated;
+        any_accel_sat = any_accel_sat || o.diag.accel_saturated;
+        // End-of-period angle consistent with the rate.
+        const double end = double(mm.steer_rad) + double(o.cmd.steer_rate_rad_s) * 0.01;
+        CHECK(std::fabs(end) <= 0.6 + 1e-6);
+      }
+      CHECK(any_steer_sat);
+      CHECK(any_accel_sat);
+    }
+  }
+}
+TEST(ControlApp, CommandsAreSaturatedDouble) { saturation<double>(); }
+TEST(ControlApp, CommandsAreSaturatedFloat) { saturation<float>(); }
+
+// On a circle of radius 10 at 5 m/s with the exact steady steering angle, the
+// zero-error tracker needs no correction: a = 0, xi = 0 and error 0, for both
+// discretisations (the reference is stationary in the turning frame).
+template <class S>
+static void feed_forward_on_circle(double tol) {
+  for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
+    CircleRef<S> ref;
+    app::ControlApp<S, CircleRef<S>> a;
+    app::ControlAppParams<S> p = params<S>(app::ControllerType::ZeroErrorEps);
+    p.discretisation = d;
+    CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
+    CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
+    const double t = 2.0, w = 0.5;
+    const app::Measurement<S> mm{S(10 * std::cos(w * t)), S(10 * std::sin(w * t)),
+                                 S(w * t + M_PI / 2), S(5), S(std::atan(0.25))};
+    const app::AppOutput<S> o = a.step(2000000, mm);
+    CHECK_EQUAL(int(Status::Ok), int(o.status));
+    CHECK(o.diag.in_proven_region);
+    DOUBLES_EQUAL(0.0, double(o.diag.error_m), 1e2 * tol);
+    DOUBLES_EQUAL(0.0, double(o.cmd.accel_m_s2), tol);
+    DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), tol);
+    DOUBLES_EQUAL(std::atan(0.25), double(o.cmd.steer_rad), tol);
+    // The eps-trajectory point is eps ahead of x_r along its heading.
+    DOUBLES_EQUAL(5.0, double((o.diag.q_eps_r_m - o.diag.x_r_m).norm()), 1e2 * tol);
+  }
+}
+TEST(ControlApp, FeedForwardOnCircleDouble) { feed_forward_on_circle<double>(1e-9); }
+TEST(ControlApp, FeedForwardOnCircleFloat) { feed_forward_on_circle<float>(2e-4); }
+
+// Plain eps-tracking on the same circle: the eps-point is the one put on x_r, so the
+// rear axle on the circle is eps away from where plain eps wants it -> it commands.
+TEST(ControlApp, PlainEpsTargetsTheReferenceItself) {
+  CircleRef<double> ref;
+  app::ControlApp<double, CircleRef<double>> a;
+  CHECK_EQUAL(int(Status::Ok), int(a.configure(params<double>(app::ControllerType::PlainEps))));
+  CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
+  const app::AppOutput<double> o = a.step(0, app::Measurement<double>{10, 0, M_PI / 2, 5, std::atan(0.25)});
+  DOUBLES_EQUAL(0.0, (o.diag.q_eps_r_m - o.diag.x_r_m).norm(), 1e-12);
+  CHECK((o.diag.q_eps_m - o.diag.q_eps_r_m).norm() > 4.0);
+}
+
+// Geometric trackers on the line with the vehicle on it at speed: steering zero,
+// speed loop zero, error zero; behind by 1 m along track: accelerates by k_v k_s.
+TEST(ControlApp, GeometricSpeedLoop) {
+  for (app::ControllerType t : {app::ControllerType::PurePursuit, app::ControllerType::Stanley}) {
+    LineRef<double> ref;
+    app::ControlApp<double, LineRef<double>> a;
+    const app::ControlAppParams<double> p = params<double>(t);
+    CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
+    CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
+    app::AppOutput<double> o = a.step(1000000, app::Measurement<double>{5, 0, 0, 5, 0});
+    CHECK_EQUAL(int(Status::Ok), int(o.status));
+    DOUBLES_EQUAL(0.0, o.cmd.steer_rad, 1e-9);
+    DOUBLES_EQUAL(0.0, o.cmd.accel_m_s2, 1e-9);
+    DOUBLES_EQUAL(0.0, o.diag.error_m, 1e-12);
+    o = a.step(1010000, app::Measurement<double>{4.05, 0, 0, 5, 0});
+    DOUBLES_EQUAL(p.speed.k_v_per_s * p.speed.k_s_per_s * 1.0, o.cmd.accel_m_s2, 1e-9);
+    DOUBLES_EQUAL(1.0, o.diag.error_m, 1e-9);
+  }
+}

@@ -1,0 +1,106 @@
+// Pins pure pursuit and Stanley against closed-form cases, for double and float.
+#include "analytic_refs.hpp"
+#include "ztrack/control/pure_pursuit.hpp"
+#include "ztrack/control/reference_projection.hpp"
+#include "ztrack/control/stanley.hpp"
+
+#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+
+using namespace ztrack;
+using zt_test::CircleRef;
+using zt_test::LineRef;
+
+TEST_GROUP(Geometric){};
+
+// On a circle of radius R, with the rear axle on it and heading tangent, the goal point at
+// chord l has bearing alpha with sin(alpha) = l / (2R), so delta = atan(L / R).
+template <class S>
+static void pp_on_circle(double tol) {
+  CircleRef<S> ref;
+  ref.r = S(10);
+  control::PurePursuit<S> pp;
+  control::PurePursuitParams<S> p;
+  CHECK_EQUAL(int(Status::Ok), int(pp.configure(p, S(2.5), S(0.6))));
+  const S t = S(1.3);
+  ReferenceDerivatives<S> d;
+  ref.evaluate(t, d);
+  const S psi = m::atan2(d.v_m_s.y(), d.v_m_s.x());
+  const control::GeometricSteer<S> g = pp.step(ref, t, S(0), d.p_m, psi, S(5));
+  CHECK_EQUAL(int(Status::Ok), int(g.status));
+  DOUBLES_EQUAL(std::atan(2.5 / 10.0), double(g.steer_rad), tol);
+  DOUBLES_EQUAL(double(p.k_lookahead_s) * 5.0 + double(p.l_min_m), double(g.lookahead_m), 1e3 * tol);
+  DOUBLES_EQUAL(double(t), double(g.nearest.t_s), 1e3 * tol);
+}
+TEST(Geometric, PurePursuitOnCircleIsAtanLOverRDouble) { pp_on_circle<double>(1e-7); }
+TEST(Geometric, PurePursuitOnCircleIsAtanLOverRFloat) { pp_on_circle<float>(2e-4); }
+
+// Straight line along +x; vehicle parallel, front axle 1 m to the right of it:
+// psi_e = 0, e = +1 (path to the left), delta = atan(k e / (k_soft + v)).
+template <class S>
+static void stanley_offset(double tol) {
+  LineRef<S> ref;
+  control::Stanley<S> st;
+  control::StanleyParams<S> p;
+  p.k_gain = S(2);
+  p.k_soft_m_s = S(1);
+  CHECK_EQUAL(int(Status::Ok), int(st.configure(p, S(2.5), S(0.6))));
+  const control::GeometricSteer<S> g = st.step(ref, S(2), S(0), Vec2<S>(S(7.5), S(-1)), S(0), S(5));
+  CHECK_EQUAL(int(Status::Ok), int(g.status));
+  DOUBLES_EQUAL(1.0, double(g.cross_track_m), tol);
+  DOUBLES_EQUAL(0.0, double(g.heading_error_rad), tol);
+  DOUBLES_EQUAL(std::atan(2.0 * 1.0 / 6.0), double(g.steer_rad), tol);
+  DOUBLES_EQUAL(10.0, double(g.nearest.p_m.x()), 1e2 * tol);  // front axle at x = 10
+  // Mirror: to the left of the path, steer right.
+  const control::GeometricSteer<S> h = st.step(ref, S(2), S(0), Vec2<S>(S(7.5), S(1)), S(0), S(5));
+  DOUBLES_EQUAL(-std::atan(2.0 / 6.0), double(h.steer_rad), tol);
+}
+TEST(Geometric, StanleyCrossTrackDouble) { stanley_offset<double>(1e-7); }
+TEST(Geometric, StanleyCrossTrackFloat) { stanley_offset<float>(2e-4); }
+
+// Heading error alone: on the path, turned 0.2 rad left of it -> delta = -0.2.
+TEST(Geometric, StanleyHeadingError) {
+  LineRef<double> ref;
+  control::Stanley<double> st;
+  CHECK_EQUAL(int(Status::Ok), int(st.configure(control::StanleyParams<double>{}, 2.5, 0.6)));
+  const Vec2<double> rear = Vec2<double>(10, 0) - 2.5 * Vec2<double>(std::cos(0.2), std::sin(0.2));
+  const control::GeometricSteer<double> g = st.step(ref, 2.0, 0.0, rear, 0.2, 5.0);
+  DOUBLES_EQUAL(-0.2, g.steer_rad, 1e-7);
+  DOUBLES_EQUAL(0.0, g.cross_track_m, 1e-7);
+}
+
+TEST(Geometric, SteeringIsClampedAndFlagged) {
+  LineRef<double> ref;
+  control::PurePursuit<double> pp;
+  CHECK_EQUAL(int(Status::Ok), int(pp.configure(control::PurePursuitParams<double>{}, 2.5, 0.5)));
+  const control::GeometricSteer<double> g = pp.step(ref, 0.0, 0.0, Vec2<double>(0, -2), 0.0, 1.0);
+  CHECK_EQUAL(int(Status::Ok), int(g.status));
+  DOUBLES_EQUAL(0.5, g.steer_rad, 1e-12);
+  CHECK(g.saturated);
+}
+
+TEST(Geometric, BadInputIsRefused) {
+  LineRef<double> ref;
+  control::PurePursuit<double> pp;
+  control::PurePursuitParams<double> bad;
+  bad.l_min_m = 0.0;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(pp.configure(bad, 2.5, 0.5)));
+  CHECK_EQUAL(int(Status::NotReady), int(pp.step(ref, 0.0, 0.0, Vec2<double>(0, 0), 0.0, 1.0).status));
+  CHECK_EQUAL(int(Status::Ok), int(pp.configure(control::PurePursuitParams<double>{}, 2.5, 0.5)));
+  const double nan = std::nan("");
+  CHECK_EQUAL(int(Status::NotFinite), int(pp.step(ref, 0.0, 0.0, Vec2<double>(nan, 0), 0.0, 1.0).status));
+  control::Stanley<double> st;
+  control::StanleyParams<double> sb;
+  sb.k_soft_m_s = -1.0;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(st.configure(sb, 2.5, 0.5)));
+}
+
+// Nearest point on a circle from a point at radius 13 is the radial projection.
+TEST(Geometric, NearestOnCircle) {
+  CircleRef<double> ref;
+  control::PathPoint<double> pp;
+  const double ang = 0.7;
+  const Vec2<double> q(13 * std::cos(ang), 13 * std::sin(ang));
+  CHECK_EQUAL(int(Status::Ok), int(control::nearest_on_reference(ref, q, 0.0, 3.0, pp)));
+  DOUBLES_EQUAL(3.0, pp.dist_m, 1e-9);
+  DOUBLES_EQUAL(ang / 0.5, pp.t_s, 1e-6);
+}
