@@ -1,0 +1,2 @@
+# Planner unit tests: Fresnel integrals, segment evaluation, CC circle, CC turns, CC-Dubins.
+ztrack_add_cpputest(test_planner_fresnel SOURCES test_fresnel.cpp LIBS ztrack_core LABELS planner)
