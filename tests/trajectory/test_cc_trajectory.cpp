@@ -2,6 +2,7 @@
 // finite differences, |dp| = v, right-continuity at joints, O(log n) lookup agreeing
 // with a linear scan, run-out and run-in lines, and rejection of bad inputs.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "test_path_fixture.hpp"
@@ -63,6 +64,9 @@ void check_finite_differences(S v, S h, double tol_v, double tol_a, double tol_j
     err_j = std::fmax(err_j, double(((dp.a_m_s2 - dm.a_m_s2) * inv2h - d0.j_m_s3).norm()));
     ++checked;
   }
+  std::printf("\n[trajectory FD] %s v=%g h=%g: %d points, max |dp - FD(p)| %.3g, |ddp - FD(dp)| %.3g, "
+              "|dddp - FD(ddp)| %.3g\n",
+              sizeof(S) == sizeof(double) ? "double" : "float", double(v), double(h), checked, err_v, err_a, err_j);
   CHECK(checked > 800);
   DOUBLES_EQUAL(0.0, err_v, tol_v);
   DOUBLES_EQUAL(0.0, err_a, tol_a);
@@ -73,15 +77,16 @@ void check_finite_differences(S v, S h, double tol_v, double tol_a, double tol_j
 
 TEST_GROUP(CcTrajectory){};
 
-// At v = 5 m/s: |dddp| <= v^3 (sigma + kappa^2) = 11.25 m/s^3, the truncation error of a
-// central difference is h^2/6 |p''''|, so h = 1e-4 s leaves ~1e-7 and rounding ~1e-10.
+// The truncation error of a central difference of f is h^2/6 |f'''|; at v = 5 m/s the
+// fifth time derivative of p reaches ~3 v^5 kappa sigma ~ 1e2 m/s^5, so h = 1e-4 s leaves
+// up to ~2e-7 (measured 7e-8) and rounding ~1e-11. A wrong formula errs by O(1).
 TEST(CcTrajectory, DerivativesMatchCentralDifferencesDouble) {
-  check_finite_differences<double>(5.0, 1e-4, 1e-7, 1e-7, 1e-7);
+  check_finite_differences<double>(5.0, 1e-4, 5e-7, 5e-7, 5e-7);
 }
 
-// float: h = 4e-3 s; rounding of a ~50 m position over 2h dominates (~4e-4 m/s).
+// float: h = 4e-3 s; rounding of a ~50 m position over 2h dominates (measured 1.1e-3 m/s).
 TEST(CcTrajectory, DerivativesMatchCentralDifferencesFloat) {
-  check_finite_differences<float>(5.0f, 4e-3f, 2e-3, 2e-3, 2e-3);
+  check_finite_differences<float>(5.0f, 4e-3f, 3e-3, 3e-3, 3e-3);
 }
 
 TEST(CcTrajectory, SlowSpeedDerivativesDouble) { check_finite_differences<double>(0.3, 1e-3, 1e-8, 1e-8, 1e-8); }

@@ -53,7 +53,7 @@ class CcTrajectory {
     S scale_m = S(1);
     for (std::size_t i = 0; i < path.size(); ++i) {
       const planner::Segment<S>& seg = path[i];
-      if (!segment_finite(seg) || seg.length_m < S(0)) return Status::InvalidArgument;
+      if (planner::segment_status(seg) != Status::Ok) return Status::InvalidArgument;
       total_m += seg.length_m;
       scale_m = m::max(scale_m, m::max(m::abs(seg.start.x_m), m::abs(seg.start.y_m)));
     }
@@ -123,8 +123,11 @@ class CcTrajectory {
     const planner::Segment<S>& seg = path_[i];
     const S s_loc = m::clamp(v * (t_s - t_start_s_[i]), S(0), seg.length_m);
     const Pose2<S> pose = planner::pose_at(seg, s_loc);
-    const S kappa = seg.kappa_start_per_m + seg.sigma_per_m2 * s_loc;
-    fill_derivatives(pose, kappa, seg.sigma_per_m2, out);
+    // The segment type decides which fields count (segment_eval.hpp): lines have
+    // kappa = sigma = 0, arcs sigma = 0.
+    const S kappa = planner::kappa_at(seg, s_loc);
+    const S sigma = seg.type == planner::SegmentType::Clothoid ? seg.sigma_per_m2 : S(0);
+    fill_derivatives(pose, kappa, sigma, out);
     out.s_m = s_start_m_[i] + s_loc;
     out.segment_index = i;
     out.phase = TrajectoryPhase::OnPath;
@@ -147,17 +150,13 @@ class CcTrajectory {
   const planner::CcPath<S, N>& path() const { return path_; }
 
  private:
-  static bool segment_finite(const planner::Segment<S>& seg) {
-    return m::isfinite(seg.start.x_m) && m::isfinite(seg.start.y_m) && m::isfinite(seg.start.psi_rad) &&
-           m::isfinite(seg.length_m) && m::isfinite(seg.kappa_start_per_m) && m::isfinite(seg.sigma_per_m2);
-  }
 
   static S max_abs_kappa(const planner::CcPath<S, N>& path) {
     S k = S(0);
     for (std::size_t i = 0; i < path.size(); ++i) {
       const planner::Segment<S>& seg = path[i];
-      k = m::max(k, m::abs(seg.kappa_start_per_m));
-      k = m::max(k, m::abs(seg.kappa_start_per_m + seg.sigma_per_m2 * seg.length_m));
+      k = m::max(k, m::abs(planner::kappa_at(seg, S(0))));
+      k = m::max(k, m::abs(planner::kappa_at(seg, seg.length_m)));
     }
     return k;
   }

@@ -1,0 +1,1 @@
+ztrack_add_cpputest(test_trajectory SOURCES test_cc_trajectory.cpp LIBS ztrack_core LABELS trajectory)
