@@ -78,7 +78,8 @@ void fresnel_aux_cf(S x, S& g_re, S& g_im) {
     const S nf_im = f_re * del_im + f_im * del_re;
     f_re = nf_re;
     f_im = nf_im;
-    if (m::abs(del_re - S(1)) + m::abs(del_im) < eps) break;
+    // A few ulps: C D of nearly reciprocal values need not round to exactly 1.
+    if (m::abs(del_re - S(1)) + m::abs(del_im) <= c<S>(4) * eps) break;
   }
   // g = x / f
   const S fn = f_re * f_re + f_im * f_im;
