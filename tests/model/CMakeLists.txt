@@ -1,0 +1,1 @@
+ztrack_add_cpputest(test_model SOURCES test_models.cpp test_rk4.cpp LIBS ztrack_core)

@@ -1,0 +1,1 @@
+ztrack_add_cpputest(test_reference SOURCES test_analytic.cpp LIBS ztrack_core)
