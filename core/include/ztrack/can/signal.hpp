@@ -1,0 +1,136 @@
+// Table-driven CAN signal codec: Intel (little-endian) byte order, signed or
+// unsigned raw integers, physical = raw * factor + offset (DBC semantics).
+// Encoding saturates to the signal's valid range and never writes an undefined
+// value: a NaN/inf input writes the signal's defined safe raw value.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "ztrack/math/scalar.hpp"
+#include "ztrack/status.hpp"
+
+namespace ztrack {
+namespace can {
+
+/// One DBC signal, little-endian (@1): bits start_bit .. start_bit + length - 1 of the
+/// 64-bit little-endian payload word. raw_min/raw_max: raw values of the DBC [min|max].
+template <class S>
+struct SignalSpec {
+  const char* name;
+  std::uint8_t start_bit;
+  std::uint8_t length;       ///< 1..63 bits
+  bool is_signed;            ///< two's complement raw value
+  S factor;                  ///< physical per raw count (> 0)
+  S offset;                  ///< physical at raw 0
+  S min;                     ///< smallest valid physical value (DBC min)
+  S max;                     ///< largest valid physical value (DBC max)
+  std::int64_t raw_min;      ///< raw value of min (exact, from the generator)
+  std::int64_t raw_max;      ///< raw value of max (exact, from the generator)
+  std::int64_t safe_raw;     ///< raw value written for a non-finite input (DBC GenSigStartValue)
+};
+
+/// Frame payload as one 64-bit little-endian word (byte 0 in bits 0..7).
+constexpr std::uint64_t payload_word(const std::array<std::uint8_t, 8>& data) {
+  std::uint64_t w = 0;
+  for (std::size_t i = 0; i < 8; ++i) w |= static_cast<std::uint64_t>(data[i]) << (8U * i);
+  return w;
+}
+
+/// Writes a 64-bit little-endian word back into 8 payload bytes.
+constexpr void store_payload_word(std::uint64_t w, std::array<std::uint8_t, 8>& data) {
+  for (std::size_t i = 0; i < 8; ++i) data[i] = static_cast<std::uint8_t>((w >> (8U * i)) & 0xFFU);
+}
+
+/// True if the spec describes a representable little-endian signal inside 8 bytes.
+template <class S>
+constexpr bool spec_valid(const SignalSpec<S>& s) {
+  return s.length >= 1 && s.length <= 63 && (s.start_bit + s.length) <= 64 && s.raw_min <= s.raw_max &&
+         s.safe_raw >= s.raw_min && s.safe_raw <= s.raw_max && s.factor > S(0);
+}
+
+/// Bit mask of `length` ones.
+constexpr std::uint64_t bit_mask(std::uint8_t length) {
+  return length >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << length) - 1U);
+}
+
+/// Raw integer of a signal: extracted bits, sign-extended if the signal is signed.
+template <class S>
+constexpr std::int64_t get_raw(const SignalSpec<S>& s, const std::array<std::uint8_t, 8>& data) {
+  const std::uint64_t bits = (payload_word(data) >> s.start_bit) & bit_mask(s.length);
+  if (s.is_signed && ((bits >> (s.length - 1U)) & 1U) != 0U) {
+    return static_cast<std::int64_t>(bits | ~bit_mask(s.length));
+  }
+  return static_cast<std::int64_t>(bits);
+}
+
+/// Writes the low `length` bits of raw into the signal's position (other bits untouched).
+template <class S>
+constexpr void put_raw(const SignalSpec<S>& s, std::int64_t raw, std::array<std::uint8_t, 8>& data) {
+  const std::uint64_t m = bit_mask(s.length) << s.start_bit;
+  const std::uint64_t v = (static_cast<std::uint64_t>(raw) << s.start_bit) & m;
+  store_payload_word((payload_word(data) & ~m) | v, data);
+}
+
+/// Encodes an integer (enum, flag, counter) raw value, saturated to [raw_min, raw_max];
+/// OutOfRange if it had to saturate, InvalidArgument (safe raw written) if the spec is invalid.
+template <class S>
+constexpr Status encode_raw(const SignalSpec<S>& s, std::int64_t raw, std::array<std::uint8_t, 8>& data) {
+  if (!spec_valid(s)) return Status::InvalidArgument;
+  Status st = Status::Ok;
+  if (raw < s.raw_min) { raw = s.raw_min; st = Status::OutOfRange; }
+  if (raw > s.raw_max) { raw = s.raw_max; st = Status::OutOfRange; }
+  put_raw(s, raw, data);
+  return st;
+}
+
+/// Physical -> raw, round((phys - offset) / factor) (DBC scaling), saturating at the raw counts
+/// of [min, max]. NotFinite: the safe raw value was written. OutOfRange: the value lay more than
+/// half a count outside [min, max] and was saturated.
+template <class S>
+Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data) {
+  if (!spec_valid(s)) return Status::InvalidArgument;
+  if (!m::isfinite(phys)) {
+    put_raw(s, s.safe_raw, data);
+    return Status::NotFinite;
+  }
+  const S x = (phys - s.offset) / s.factor;
+  const S half = c<S>(0.5);
+  std::int64_t raw = 0;
+  Status st = Status::Ok;
+  if (!m::isfinite(x) || x < static_cast<S>(s.raw_min) - half) {
+    raw = (m::isfinite(x) || x < S(0)) ? s.raw_min : s.raw_max;
+    st = Status::OutOfRange;
+  } else if (x > static_cast<S>(s.raw_max) + half) {
+    raw = s.raw_max;
+    st = Status::OutOfRange;
+  } else {
+    raw = static_cast<std::int64_t>(m::floor(x + half));
+    if (raw < s.raw_min) raw = s.raw_min;
+    if (raw > s.raw_max) raw = s.raw_max;
+  }
+  put_raw(s, raw, data);
+  return st;
+}
+
+/// Raw -> physical, raw * factor + offset (DBC scaling); OutOfRange if the raw value lies
+/// outside [raw_min, raw_max] (value still returned, unclamped).
+template <class S>
+Result<S> decode(const SignalSpec<S>& s, const std::array<std::uint8_t, 8>& data) {
+  if (!spec_valid(s)) return {S(0), Status::InvalidArgument};
+  const std::int64_t raw = get_raw(s, data);
+  const S phys = static_cast<S>(raw) * s.factor + s.offset;
+  const bool in_range = raw >= s.raw_min && raw <= s.raw_max;
+  return {phys, in_range ? Status::Ok : Status::OutOfRange};
+}
+
+/// Raw integer value of an enum/flag/counter signal; OutOfRange outside [raw_min, raw_max].
+template <class S>
+constexpr Result<std::int64_t> decode_raw(const SignalSpec<S>& s, const std::array<std::uint8_t, 8>& data) {
+  if (!spec_valid(s)) return {0, Status::InvalidArgument};
+  const std::int64_t raw = get_raw(s, data);
+  return {raw, (raw >= s.raw_min && raw <= s.raw_max) ? Status::Ok : Status::OutOfRange};
+}
+
+}  // namespace can
+}  // namespace ztrack

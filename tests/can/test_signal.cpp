@@ -1,0 +1,163 @@
+// Pins the table-driven signal codec: little-endian bit placement, sign extension,
+// round trips over the whole raw range, saturation, NaN -> safe raw value, for double
+// and float, on the generated DBC tables and on hand-written specs.
+#include "CppUTest/TestHarness.h"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "ztrack/can/messages.hpp"
+#include "ztrack/can/signal.hpp"
+
+namespace zc = ztrack::can;
+using ztrack::Status;
+
+TEST_GROUP(Signal){};
+
+TEST(Signal, LittleEndianPlacementAcrossBytes) {
+  // 18-bit signed at bit 12 (VEHICLE_SPEED): raw -1 sets bits 12..29 only.
+  const auto& s = zc::gen::VehicleState<double>::kVehicleSpeed;
+  std::array<std::uint8_t, 8> d{};
+  zc::put_raw(s, -1, d);
+  CHECK_EQUAL(0x00, d[0]);
+  CHECK_EQUAL(0xF0, d[1]);
+  CHECK_EQUAL(0xFF, d[2]);
+  CHECK_EQUAL(0x3F, d[3]);
+  CHECK_EQUAL(0x00, d[4]);
+  LONGS_EQUAL(-1, zc::get_raw(s, d));
+  // raw 0x12345 -> bits 12.. : 0x12345 << 12 = 0x12345000
+  std::array<std::uint8_t, 8> e{};
+  e[1] = 0x0A;  // neighbouring bits (counter nibble) are preserved
+  zc::put_raw(s, 0x12345, e);
+  CHECK_EQUAL(0x0A, e[1] & 0x0F);
+  CHECK_EQUAL(0x5A, e[1]);
+  CHECK_EQUAL(0x34, e[2]);
+  CHECK_EQUAL(0x12, e[3]);
+  LONGS_EQUAL(0x12345, zc::get_raw(s, e));
+}
+
+template <class S>
+static void round_trip_all_tables(double rel) {
+  for (const auto& msg : zc::gen::all_messages<S>()) {
+    for (std::size_t i = 0; i < msg.n_signals; ++i) {
+      const zc::SignalSpec<S>& s = msg.signals[i];
+      CHECK_TRUE(zc::spec_valid(s));
+      const std::int64_t span = s.raw_max - s.raw_min;
+      const std::int64_t step = span > 4000 ? span / 4000 : 1;
+      for (std::int64_t r = s.raw_min; r <= s.raw_max; r += step) {
+        const S phys = static_cast<S>(r) * s.factor + s.offset;
+        std::array<std::uint8_t, 8> d{};
+        d.fill(0xA5);
+        LONGS_EQUAL(static_cast<long>(Status::Ok), static_cast<long>(zc::encode(s, phys, d)));
+        // Exact, unless the Scalar's own spacing at phys exceeds a quarter count (float beyond
+        // ~4 km at 1 mm): then one count of rounding is the representation limit, not the codec.
+        const S ulp = std::nextafter(phys, std::numeric_limits<S>::infinity()) - phys;
+        const std::int64_t allowed = (ulp > s.factor * static_cast<S>(0.25)) ? 1 : 0;
+        const std::int64_t got = zc::get_raw(s, d);
+        CHECK((got - r) <= allowed && (r - got) <= allowed);
+        const auto back = zc::decode(s, d);
+        CHECK_TRUE(back.ok());
+        DOUBLES_EQUAL(static_cast<double>(phys), static_cast<double>(back.value),
+                      rel * std::fabs(static_cast<double>(phys)) + static_cast<double>(allowed) * static_cast<double>(s.factor) + 1e-12);
+      }
+    }
+  }
+}
+
+TEST(Signal, RoundTripEveryGeneratedSignalDouble) { round_trip_all_tables<double>(1e-15); }
+TEST(Signal, RoundTripEveryGeneratedSignalFloat) { round_trip_all_tables<float>(2e-7); }
+
+template <class S>
+static void limits_and_saturation() {
+  const auto& x = zc::gen::PoseXy<S>::kPoseX;  // 24-bit signed, 1 mm
+  std::array<std::uint8_t, 8> d{};
+  CHECK(zc::encode(x, S(-8388.608), d) == Status::Ok);
+  LONGS_EQUAL(-8388608, zc::get_raw(x, d));
+  CHECK(zc::encode(x, S(8388.607), d) == Status::Ok);
+  LONGS_EQUAL(8388607, zc::get_raw(x, d));
+  CHECK(zc::encode(x, S(9000), d) == Status::OutOfRange);
+  LONGS_EQUAL(8388607, zc::get_raw(x, d));
+  CHECK(zc::encode(x, S(-1e30), d) == Status::OutOfRange);
+  LONGS_EQUAL(-8388608, zc::get_raw(x, d));
+  CHECK(zc::encode(x, std::numeric_limits<S>::infinity(), d) == Status::NotFinite);
+  LONGS_EQUAL(0, zc::get_raw(x, d));
+  // Negative values and rounding to the nearest count (1 mm): -1234.5674 -> -1234567.
+  CHECK(zc::encode(x, S(-1234.5674), d) == Status::Ok);
+  LONGS_EQUAL(-1234567, zc::get_raw(x, d));
+  DOUBLES_EQUAL(-1234.567, static_cast<double>(zc::decode(x, d).value), 1e-4);
+  // Heading limited to [-3.1416, 3.1416]; pi encodes inside the range.
+  const auto& h = zc::gen::PoseHeading<S>::kPoseHeading;
+  CHECK(zc::encode(h, ztrack::m::pi<S>(), d) == Status::Ok);
+  LONGS_EQUAL(31416, zc::get_raw(h, d));
+  CHECK(zc::encode(h, S(4), d) == Status::OutOfRange);
+  LONGS_EQUAL(31416, zc::get_raw(h, d));
+  // Asymmetric range of ACCEL_REQ: [-10, 5].
+  const auto& a = zc::gen::AccelCmd<S>::kAccelReq;
+  CHECK(zc::encode(a, S(7), d) == Status::OutOfRange);
+  DOUBLES_EQUAL(5.0, static_cast<double>(zc::decode(a, d).value), 1e-6);
+  CHECK(zc::encode(a, S(-12), d) == Status::OutOfRange);
+  DOUBLES_EQUAL(-10.0, static_cast<double>(zc::decode(a, d).value), 1e-6);
+}
+
+TEST(Signal, LimitsSaturationNegativeDouble) { limits_and_saturation<double>(); }
+TEST(Signal, LimitsSaturationNegativeFloat) { limits_and_saturation<float>(); }
+
+template <class S>
+static void nan_writes_safe_value() {
+  std::array<std::uint8_t, 8> d{};
+  d.fill(0xFF);
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const auto& st = zc::gen::SteeringCmd<S>::kSteerAngleCmd;
+  CHECK(zc::encode(st, nan, d) == Status::NotFinite);
+  LONGS_EQUAL(0, zc::get_raw(st, d));
+  DOUBLES_EQUAL(0.0, static_cast<double>(zc::decode(st, d).value), 0.0);
+  // GenSigStartValue is the safe value: SUPERVISOR_STATE -> FAULT (4), STANDSTILL_REQ -> HOLD (1).
+  const auto& sv = zc::gen::ControllerStatus<S>::kSupervisorState;
+  CHECK(zc::encode(sv, nan, d) == Status::NotFinite);
+  LONGS_EQUAL(4, zc::get_raw(sv, d));
+  const auto& ss = zc::gen::AccelCmd<S>::kStandstillReq;
+  CHECK(zc::encode(ss, nan, d) == Status::NotFinite);
+  LONGS_EQUAL(1, zc::get_raw(ss, d));
+}
+
+TEST(Signal, NanWritesSafeRawDouble) { nan_writes_safe_value<double>(); }
+TEST(Signal, NanWritesSafeRawFloat) { nan_writes_safe_value<float>(); }
+
+TEST(Signal, DecodeFlagsRawOutsideDbcRange) {
+  const auto& h = zc::gen::PoseHeading<double>::kPoseHeading;  // raw range +-31416 of int16
+  std::array<std::uint8_t, 8> d{};
+  zc::put_raw(h, 32000, d);
+  const auto r = zc::decode(h, d);
+  CHECK(r.status == Status::OutOfRange);
+  DOUBLES_EQUAL(3.2, r.value, 1e-12);
+  const auto& sv = zc::gen::ControllerStatus<double>::kSupervisorState;  // 3 bits, max 4
+  zc::put_raw(sv, 7, d);
+  CHECK(zc::decode_raw(sv, d).status == Status::OutOfRange);
+  CHECK(zc::encode_raw(sv, 9, d) == Status::OutOfRange);
+  LONGS_EQUAL(4, zc::get_raw(sv, d));
+}
+
+TEST(Signal, InvalidSpecIsRefusedWithoutWriting) {
+  const zc::SignalSpec<double> bad{"BAD", 60, 8, false, 1.0, 0.0, 0.0, 255.0, 0, 255, 0};  // past bit 63
+  std::array<std::uint8_t, 8> d{};
+  d.fill(0x5A);
+  CHECK(zc::encode(bad, 3.0, d) == Status::InvalidArgument);
+  CHECK(zc::encode_raw(bad, 3, d) == Status::InvalidArgument);
+  for (std::uint8_t b : d) CHECK_EQUAL(0x5A, b);
+  CHECK(zc::decode(bad, d).status == Status::InvalidArgument);
+  const zc::SignalSpec<double> zero_factor{"Z", 0, 8, false, 0.0, 0.0, 0.0, 255.0, 0, 255, 0};
+  CHECK_FALSE(zc::spec_valid(zero_factor));
+}
+
+TEST(Signal, OffsetScalingLikeADbc) {
+  // A temperature-style signal: 8 bit unsigned, factor 0.5, offset -40, [-40, 87.5].
+  const zc::SignalSpec<double> t{"T", 20, 8, false, 0.5, -40.0, -40.0, 87.5, 0, 255, 80};
+  std::array<std::uint8_t, 8> d{};
+  CHECK(zc::encode(t, 21.3, d) == Status::Ok);
+  LONGS_EQUAL(123, zc::get_raw(t, d));  // (21.3 + 40) / 0.5 = 122.6 -> 123
+  DOUBLES_EQUAL(21.5, zc::decode(t, d).value, 1e-12);
+  CHECK(zc::encode(t, std::nan(""), d) == Status::NotFinite);
+  LONGS_EQUAL(80, zc::get_raw(t, d));
+  DOUBLES_EQUAL(0.0, zc::decode(t, d).value, 1e-12);
+}
