@@ -1,0 +1,59 @@
+// Pins the command limiter: saturation, steering slew and jerk limits, NaN handling.
+#include "CppUTest/TestHarness.h"
+
+#include <cmath>
+#include <limits>
+
+#include "ztrack/ecu/actuator_limiter.hpp"
+
+using namespace ztrack::ecu;
+
+TEST_GROUP(ActuatorLimiter){};
+
+template <class S>
+static void limits_hold(double tol) {
+  ActuatorLimiter<S> lim;
+  ActuatorLimits<S> l;  // 0.6 rad, 1 rad/s, [-6, 2] m/s^2, 10 m/s^3
+  CHECK_TRUE(validate(l));
+  lim.configure(l);
+  lim.reset(S(0), S(0));
+  const S dt = S(0.01);
+  // Step request of 0.5 rad: slews at 1 rad/s -> 0.01 rad per 10 ms.
+  LimitedCommand<S> o = lim.apply(S(0.5), S(5), S(3), dt);
+  DOUBLES_EQUAL(0.01, double(o.steer_rad), tol);
+  DOUBLES_EQUAL(1.0, double(o.steer_rate_rad_s), tol);  // rate saturated
+  DOUBLES_EQUAL(0.1, double(o.accel_m_s2), tol);        // jerk 10 m/s^3 * 10 ms
+  CHECK_TRUE(o.limited);
+  for (int i = 0; i < 200; ++i) o = lim.apply(S(0.9), S(0), S(3), dt);
+  DOUBLES_EQUAL(0.6, double(o.steer_rad), tol);  // angle saturated
+  DOUBLES_EQUAL(2.0, double(o.accel_m_s2), tol);  // accel saturated
+  for (int i = 0; i < 200; ++i) o = lim.apply(S(-0.9), S(-9), S(-9), dt);
+  DOUBLES_EQUAL(-0.6, double(o.steer_rad), tol);
+  DOUBLES_EQUAL(-1.0, double(o.steer_rate_rad_s), tol);
+  DOUBLES_EQUAL(-6.0, double(o.accel_m_s2), tol);
+  // NaN: the held values are kept, rate zero, flagged.
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  o = lim.apply(nan, nan, nan, dt);
+  CHECK_TRUE(o.not_finite);
+  DOUBLES_EQUAL(-0.6, double(o.steer_rad), tol);
+  DOUBLES_EQUAL(0.0, double(o.steer_rate_rad_s), 0.0);
+  DOUBLES_EQUAL(-6.0, double(o.accel_m_s2), tol);
+  // A NaN period freezes the output instead of jumping.
+  o = lim.apply(S(0.6), S(0), S(2), nan);
+  DOUBLES_EQUAL(-0.6, double(o.steer_rad), tol);
+}
+
+TEST(ActuatorLimiter, SaturationSlewJerkNanDouble) { limits_hold<double>(1e-12); }
+TEST(ActuatorLimiter, SaturationSlewJerkNanFloat) { limits_hold<float>(1e-5); }
+
+TEST(ActuatorLimiter, LimitsOutsideTheDbcRangeAreInvalid) {
+  ActuatorLimits<double> l;
+  l.max_steer_rad = 1.2;  // STEER_ANGLE_CMD is [-1, 1] rad
+  CHECK_FALSE(validate(l));
+  l = ActuatorLimits<double>{};
+  l.min_accel_m_s2 = -12.0;  // ACCEL_REQ is [-10, 5]
+  CHECK_FALSE(validate(l));
+  l = ActuatorLimits<double>{};
+  l.max_jerk_m_s3 = std::nan("");
+  CHECK_FALSE(validate(l));
+}

@@ -1,0 +1,501 @@
+// The ECU application over the loopback CAN bus with a fake controller and a fake
+// vehicle/localisation node: engage -> TRACKING -> commands flow; stale vehicle state
+// -> SAFE_STOP within 3 periods of the timeout, visible in the status frames; a
+// bad-CRC frame is ignored; NaN from the controller never reaches a frame.
+#include "CppUTest/TestHarness.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#include "ztrack/can/messages.hpp"
+#include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/hal/loopback_bus.hpp"
+
+namespace zc = ztrack::can;
+namespace g = ztrack::can::gen;
+using ztrack::Status;
+using namespace ztrack::ecu;
+
+namespace {
+
+constexpr std::int64_t kT = 10000;  // control period, 10 ms
+
+struct Ref {};  // the fake controller ignores the reference
+
+template <class S>
+struct Meas {
+  S x_m{}, y_m{}, psi_rad{}, v_m_s{}, steer_rad{};
+};
+
+template <class S>
+struct FakeOut {
+  struct {
+    S steer_rad{}, steer_rate_rad_s{}, accel_m_s2{};
+  } cmd;
+  Status status{Status::Ok};
+  struct {
+    S error_m{};
+  } diag;
+};
+
+/// Commands a fixed steering angle/rate and acceleration; injectable faults.
+template <class S>
+struct FakeController {
+  S steer{S(0.1)}, rate{S(0.2)}, accel{S(1.0)}, error{S(0.05)};
+  Status status{Status::Ok};
+  Status start_status{Status::Ok};
+  int starts{0};
+  int steps{0};
+  std::int64_t t0{-1};
+  Meas<S> last{};
+  Status start(const Ref&, std::int64_t t0_us) {
+    ++starts;
+    t0 = t0_us;
+    return start_status;
+  }
+  FakeOut<S> step(std::int64_t, const Meas<S>& m) {
+    ++steps;
+    last = m;
+    FakeOut<S> o;
+    o.cmd.steer_rad = steer;
+    o.cmd.steer_rate_rad_s = rate;
+    o.cmd.accel_m_s2 = accel;
+    o.status = status;
+    o.diag.error_m = error;
+    return o;
+  }
+};
+
+/// Status frame contents as seen by the vehicle.
+struct StatusSeen {
+  int state{-1};
+  int reason{-1};
+  bool pose_ok{false}, vs_ok{false}, en_ok{false};
+  double tracking_error_m{0};
+};
+
+/// Vehicle + localisation node on the other end of the bus: integrates the commands
+/// (unicycle with speed/steer from the frames), sends state, pose and engage frames,
+/// and checks every frame the ECU sends.
+template <class S>
+struct FakeVehicle {
+  explicit FakeVehicle(ztrack::hal::CanBus& bus) : bus_(bus) {}
+  bool send_vehicle_state{true};
+  bool send_pose{true};
+  bool corrupt_next_vehicle_state{false};
+  bool mismatch_epochs{false};
+  g::EngageReqValue engage{g::EngageReqValue::kNone};
+  double v{0}, steer{0}, x{0}, y{0}, psi{0};
+  std::uint8_t c_vs{0}, c_xy{0}, c_hd{0}, c_en{0}, epoch{0};
+  StatusSeen status{};
+  int frames_seen{0};
+  int bad_frames{0};       // CRC/counter/range/finiteness violations in ECU frames
+  int n_status{0};
+  bool steer_active{false}, accel_active{false}, standstill_req{false};
+  double steer_cmd{0}, rate_cmd{0}, accel_cmd{0};
+  int last_ctr[3] = {-1, -1, -1};
+
+  void send_inputs(std::int64_t t_us) {
+    using VS = g::VehicleState<double>;
+    using PX = g::PoseXy<double>;
+    using PH = g::PoseHeading<double>;
+    using EN = g::EngageRequest<double>;
+    if (send_vehicle_state) {
+      zc::Frame f = zc::blank_frame(VS::kMsg);
+      zc::encode(VS::kVehicleSpeed, v, f.data);
+      zc::encode(VS::kSteerAngle, steer, f.data);
+      zc::seal(f, c_vs);
+      c_vs = zc::next_counter(c_vs);
+      if (corrupt_next_vehicle_state) {
+        zc::encode(VS::kVehicleSpeed, 55.0, f.data);  // payload changed after sealing
+        corrupt_next_vehicle_state = false;
+      }
+      bus_.send(f);
+    }
+    if (send_pose) {
+      zc::Frame f = zc::blank_frame(PX::kMsg);
+      zc::encode_raw(PX::kPoseEpoch, epoch, f.data);
+      zc::encode(PX::kPoseX, x, f.data);
+      zc::encode(PX::kPoseY, y, f.data);
+      zc::seal(f, c_xy);
+      c_xy = zc::next_counter(c_xy);
+      bus_.send(f);
+      zc::Frame h = zc::blank_frame(PH::kMsg);
+      zc::encode_raw(PH::kPoseEpoch, mismatch_epochs ? (epoch + 1) % 16 : epoch, h.data);
+      zc::encode(PH::kPoseHeading, psi, h.data);
+      zc::encode_raw(PH::kPoseValid, 1, h.data);
+      zc::seal(h, c_hd);
+      c_hd = zc::next_counter(c_hd);
+      bus_.send(h);
+      epoch = static_cast<std::uint8_t>((epoch + 1) % 16);
+    }
+    if (t_us % (2 * kT) == 0) {
+      zc::Frame f = zc::blank_frame(EN::kMsg);
+      zc::encode_raw(EN::kEngageReq, static_cast<std::int64_t>(engage), f.data);
+      zc::seal(f, c_en);
+      c_en = zc::next_counter(c_en);
+      bus_.send(f);
+    }
+  }
+
+  void check_counter(int idx, const zc::Frame& f) {
+    const int c = zc::alive_counter(f);
+    if (last_ctr[idx] >= 0 && c != (last_ctr[idx] + 1) % 16) ++bad_frames;
+    last_ctr[idx] = c;
+  }
+
+  template <class Spec>
+  double phys(const Spec& s, const zc::Frame& f) {
+    const auto r = zc::decode(s, f.data);
+    if (!r.ok() || !std::isfinite(r.value)) ++bad_frames;
+    return r.value;
+  }
+
+  void receive() {
+    using ST = g::SteeringCmd<double>;
+    using AC = g::AccelCmd<double>;
+    using CS = g::ControllerStatus<double>;
+    zc::Frame f{};
+    while (bus_.poll(f)) {
+      ++frames_seen;
+      if (!zc::crc_ok(f) || f.len != 8) ++bad_frames;
+      if (f.id == ST::kMsg.id) {
+        check_counter(0, f);
+        steer_active = zc::decode_raw(ST::kSteerReqActive, f.data).value == 1;
+        steer_cmd = phys(ST::kSteerAngleCmd, f);
+        rate_cmd = phys(ST::kSteerRateCmd, f);
+      } else if (f.id == AC::kMsg.id) {
+        check_counter(1, f);
+        accel_active = zc::decode_raw(AC::kAccelReqActive, f.data).value == 1;
+        standstill_req = zc::decode_raw(AC::kStandstillReq, f.data).value == 1;
+        accel_cmd = phys(AC::kAccelReq, f);
+      } else if (f.id == CS::kMsg.id) {
+        check_counter(2, f);
+        ++n_status;
+        status.state = static_cast<int>(zc::decode_raw(CS::kSupervisorState, f.data).value);
+        status.reason = static_cast<int>(zc::decode_raw(CS::kFaultCode, f.data).value);
+        status.pose_ok = zc::decode_raw(CS::kPoseOk, f.data).value == 1;
+        status.vs_ok = zc::decode_raw(CS::kVehicleStateOk, f.data).value == 1;
+        status.en_ok = zc::decode_raw(CS::kEngageRequestOk, f.data).value == 1;
+        status.tracking_error_m = phys(CS::kTrackingError, f);
+      } else {
+        ++bad_frames;
+      }
+    }
+  }
+
+  /// Plant: the steering follows the command, speed integrates the accel (no reversing).
+  void move(double dt) {
+    if (accel_active) v = std::max(0.0, v + accel_cmd * dt);
+    if (steer_active) steer = steer_cmd;
+    x += v * std::cos(psi) * dt;
+    y += v * std::sin(psi) * dt;
+    psi += v * std::tan(steer) / 2.5 * dt;
+  }
+
+  ztrack::hal::CanBus& bus_;
+};
+
+template <class S>
+struct Rig {
+  ztrack::hal::LoopbackLink<64> link;
+  FakeController<S> ctl;
+  EcuApp<S, FakeController<S>, Ref, Meas<S>> app{ctl};
+  FakeVehicle<S> veh{link.b()};
+  Ref ref;
+  std::int64_t t{0};
+  std::size_t tx_capacity{8};
+  std::size_t last_n_tx{0};
+
+  explicit Rig(bool configure = true) {
+    if (configure) {
+      EcuConfig<S> cfg;
+      CHECK(app.configure(cfg) == Status::Ok);
+      CHECK(app.load_trajectory(ref, 0) == Status::Ok);
+    }
+  }
+  /// One period: vehicle sends, ECU steps on what it received, vehicle reads and moves.
+  void period() {
+    t += kT;
+    veh.send_inputs(t);
+    zc::Frame rx[64];
+    std::size_t n = 0;
+    while (n < 64 && link.a().poll(rx[n])) ++n;
+    zc::Frame tx[8];
+    last_n_tx = app.step(t, rx, n, tx, tx_capacity);
+    for (std::size_t i = 0; i < last_n_tx; ++i) link.a().send(tx[i]);
+    veh.receive();
+    veh.move(1e-6 * static_cast<double>(kT));
+  }
+  void run(int n) {
+    for (int i = 0; i < n; ++i) period();
+  }
+  void engage() {
+    run(10);
+    CHECK(app.state() == SupervisorState::Ready);
+    veh.engage = g::EngageReqValue::kEngage;
+    run(3);
+    CHECK(app.state() == SupervisorState::Tracking);
+  }
+};
+
+}  // namespace
+
+TEST_GROUP(EcuApp){};
+
+template <class S>
+static void engage_and_commands_flow(double tol) {
+  Rig<S> r;
+  r.run(10);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  CHECK_EQUAL(1, r.veh.status.state);  // READY visible on the bus
+  CHECK_FALSE(r.veh.steer_active);
+  CHECK_FALSE(r.veh.accel_active);
+  CHECK_EQUAL(0, r.ctl.steps);  // no controller step before TRACKING
+  r.veh.engage = g::EngageReqValue::kEngage;
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK_EQUAL(1, r.ctl.starts);
+  CHECK_EQUAL(2, r.veh.status.state);
+  // Commands flow, limited: steering slews at 1 rad/s (0.01 rad per period) to 0.1 rad,
+  // rate 0.2 rad/s passes, accel ramps at 10 m/s^3 (0.1 per period) to 1 m/s^2.
+  const int before = r.ctl.steps;
+  r.run(20);
+  CHECK_EQUAL(before + 20, r.ctl.steps);
+  CHECK_TRUE(r.veh.steer_active);
+  CHECK_TRUE(r.veh.accel_active);
+  DOUBLES_EQUAL(0.1, r.veh.steer_cmd, 0.5e-4 + tol);
+  DOUBLES_EQUAL(0.2, r.veh.rate_cmd, 0.5e-4 + tol);
+  DOUBLES_EQUAL(1.0, r.veh.accel_cmd, 0.5e-3 + tol);
+  DOUBLES_EQUAL(0.05, r.veh.status.tracking_error_m, 0.5e-3 + tol);
+  CHECK_TRUE(r.veh.status.pose_ok && r.veh.status.vs_ok && r.veh.status.en_ok);
+  CHECK(r.veh.v > 0.1);
+  // The controller saw the measurement the vehicle sent (1 mm / 1e-4 rad quantisation).
+  DOUBLES_EQUAL(r.veh.v, double(r.ctl.last.v_m_s), 0.02);
+  DOUBLES_EQUAL(0.1, double(r.ctl.last.steer_rad), 0.5e-4 + tol);
+  CHECK(std::fabs(double(r.ctl.last.x_m) - r.veh.x) < 0.05);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+  CHECK_EQUAL(3U, r.last_n_tx);
+  CHECK_EQUAL(0U, r.app.diagnostics().rx_rejected);
+}
+
+TEST(EcuApp, EngageTrackingCommandsFlowDouble) { engage_and_commands_flow<double>(1e-9); }
+TEST(EcuApp, EngageTrackingCommandsFlowFloat) { engage_and_commands_flow<float>(2e-6); }
+
+TEST(EcuApp, StaleVehicleStateSafeStopWithinThreePeriods) {
+  Rig<double> r;
+  r.engage();
+  r.run(50);
+  const double v_before = r.veh.v;
+  CHECK(v_before > 0.3);
+  r.veh.send_vehicle_state = false;
+  const std::int64_t t_last = r.t;  // last VEHICLE_STATE was sent in this period
+  const std::int64_t timeout = g::VehicleState<double>::kMsg.rx_timeout_us;
+  std::int64_t t_seen = -1;
+  for (int i = 0; i < 20 && t_seen < 0; ++i) {
+    r.period();
+    if (r.veh.status.state == 3) t_seen = r.t;
+    // Until the timeout the last measurement is still fresh: tracking continues.
+    if (r.t <= t_last + timeout) CHECK_EQUAL(2, r.veh.status.state);
+  }
+  CHECK(t_seen > 0);
+  CHECK(t_seen - (t_last + timeout) <= 3 * kT);
+  CHECK_EQUAL(3, r.veh.status.reason);  // VEHICLE_STATE_TIMEOUT
+  CHECK_FALSE(r.veh.status.vs_ok);
+  CHECK_TRUE(r.veh.status.pose_ok);
+  // SAFE_STOP: steering held, braking at the configured 2 m/s^2 after the jerk ramp.
+  const double held = r.veh.steer_cmd;
+  r.run(40);
+  DOUBLES_EQUAL(held, r.veh.steer_cmd, 1e-9);
+  DOUBLES_EQUAL(0.0, r.veh.rate_cmd, 1e-9);
+  DOUBLES_EQUAL(-2.0, r.veh.accel_cmd, 0.5e-3);
+  CHECK_TRUE(r.veh.accel_active);
+  CHECK(r.veh.v < v_before);
+  // Speed unknown: FAULT after v0 / decel + 2 s margin, brake held, latched.
+  r.run(400);
+  CHECK_EQUAL(4, r.veh.status.state);
+  CHECK_EQUAL(3, r.veh.status.reason);
+  CHECK_TRUE(r.veh.accel_active);
+  CHECK_TRUE(r.veh.standstill_req);
+  CHECK_FALSE(r.veh.steer_active);
+  r.veh.send_vehicle_state = true;
+  r.run(50);
+  CHECK_EQUAL(4, r.veh.status.state);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+
+TEST(EcuApp, BadCrcFrameIsIgnored) {
+  Rig<double> r;
+  r.engage();
+  r.run(5);
+  const double v_meas = double(r.app.measurement().v_m_s);
+  r.veh.corrupt_next_vehicle_state = true;  // claims 55 m/s with a stale CRC
+  r.period();
+  CHECK_EQUAL(1U, r.app.diagnostics().rx_rejected);
+  LONGS_EQUAL(1, r.app.rx_vehicle_state().crc_errors());
+  CHECK(std::fabs(double(r.app.measurement().v_m_s) - v_meas) < 0.1);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  r.run(5);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK(double(r.ctl.last.v_m_s) < 5.0);
+}
+
+TEST(EcuApp, NanFromTheControllerNeverReachesAFrame) {
+  Rig<double> r;
+  r.engage();
+  r.run(5);
+  const double held = r.veh.steer_cmd;
+  r.ctl.steer = std::numeric_limits<double>::quiet_NaN();
+  r.ctl.accel = std::numeric_limits<double>::infinity();
+  r.period();
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.reason() == Reason::CommandNotFinite);
+  CHECK_EQUAL(3, r.veh.status.state);
+  CHECK_EQUAL(7, r.veh.status.reason);
+  // The frames of that very period already carry the held steering, finite values.
+  DOUBLES_EQUAL(held, r.veh.steer_cmd, 1e-9);
+  CHECK(std::isfinite(r.veh.accel_cmd));
+  CHECK(r.veh.accel_cmd <= 0.6);  // ramping down from the tracking accel
+  r.run(300);
+  CHECK_EQUAL(0, r.veh.bad_frames);  // no NaN / out-of-range / bad CRC in any frame
+  CHECK_EQUAL(4, r.veh.status.state);  // stopped -> FAULT (fault reason)
+  CHECK_EQUAL(0U, r.app.diagnostics().encode_saturations);
+}
+
+TEST(EcuApp, DisengageStopsAndReturnsToReady) {
+  Rig<double> r;
+  r.engage();
+  r.run(100);
+  CHECK(r.veh.v > 0.5);
+  r.veh.engage = g::EngageReqValue::kDisengage;
+  r.run(3);
+  CHECK_EQUAL(3, r.veh.status.state);
+  CHECK_EQUAL(1, r.veh.status.reason);  // DISENGAGE_REQUEST
+  int guard = 0;
+  double prev_accel = r.veh.accel_cmd;
+  while (r.app.state() == SupervisorState::SafeStop && guard++ < 500) {
+    r.period();
+    if (r.app.state() == SupervisorState::SafeStop) {
+      // Braking, ramped by the jerk limit (0.1 m/s^2 per period) down to -2 m/s^2.
+      CHECK_TRUE(r.veh.accel_active);
+      CHECK(r.veh.accel_cmd <= prev_accel + 1e-9);
+      CHECK(r.veh.accel_cmd >= -2.0 - 1e-9);
+      CHECK(prev_accel - r.veh.accel_cmd <= 0.1 + 1e-3);
+      prev_accel = r.veh.accel_cmd;
+    }
+  }
+  CHECK(guard < 500);
+  DOUBLES_EQUAL(-2.0, prev_accel, 0.5e-3);
+  CHECK(r.veh.v <= 0.05);  // standstill threshold
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  CHECK_EQUAL(1, r.veh.status.reason);  // last reason still reported
+  CHECK_FALSE(r.veh.accel_active);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+
+TEST(EcuApp, UnconfiguredReportsFaultInvalidConfigAndNeverCommands) {
+  Rig<double> r(false);
+  r.run(20);
+  CHECK_EQUAL(4, r.veh.status.state);
+  CHECK_EQUAL(10, r.veh.status.reason);
+  CHECK_FALSE(r.veh.steer_active);
+  CHECK_FALSE(r.veh.accel_active);
+  CHECK_EQUAL(0, r.ctl.steps);
+  EcuConfig<double> bad;
+  bad.limits.max_steer_rate_rad_s = 3.0;  // beyond the DBC's +-2 rad/s
+  CHECK(r.app.configure(bad) == Status::InvalidArgument);
+  bad = EcuConfig<double>{};
+  bad.supervisor.safe_stop_decel_m_s2 = 7.0;  // more than the limiter lets through
+  CHECK(r.app.configure(bad) == Status::InvalidArgument);
+}
+
+TEST(EcuApp, BusOffStopsWithReasonBusOff) {
+  Rig<double> r;
+  r.engage();
+  r.run(10);
+  r.app.set_bus_off(true);
+  r.period();
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.reason() == Reason::BusOff);
+}
+
+TEST(EcuApp, TrackerErrorsStopTracking) {
+  {
+    Rig<double> r;
+    r.engage();
+    r.ctl.status = Status::ReferenceSpeedTooLow;
+    r.period();
+    CHECK(r.app.reason() == Reason::TrackerError);
+  }
+  {
+    Rig<double> r;
+    r.engage();
+    r.ctl.error = 2.5;  // beyond the 2 m limit
+    r.period();
+    CHECK(r.app.reason() == Reason::TrackerError);
+  }
+  {
+    Rig<double> r;
+    r.engage();
+    r.ctl.status = Status::OutsideProvenRegion;  // tolerated for 100 steps
+    r.run(100);
+    CHECK(r.app.state() == SupervisorState::Tracking);
+    r.period();
+    CHECK(r.app.reason() == Reason::TrackerError);
+  }
+  {
+    Rig<double> r;
+    r.ctl.start_status = Status::NotReady;  // the controller refuses the trajectory
+    r.run(10);
+    r.veh.engage = g::EngageReqValue::kEngage;
+    r.run(3);
+    CHECK(r.app.reason() == Reason::TrackerError);
+    CHECK(r.app.state() == SupervisorState::Fault);  // at standstill: SAFE_STOP completes at once
+    CHECK_EQUAL(0, r.ctl.steps);
+  }
+}
+
+TEST(EcuApp, PersistentPoseEpochMismatchIsAPoseTimeout) {
+  Rig<double> r;
+  r.engage();
+  r.run(100);  // moving, so the stop is not complete at once
+  r.veh.mismatch_epochs = true;  // XY and heading never describe the same pose
+  r.run(5);
+  CHECK(r.app.state() == SupervisorState::Tracking);  // within the 50 ms timeout
+  r.run(5);
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.reason() == Reason::PoseTimeout);
+}
+
+TEST(EcuApp, SmallTxBufferDropsTheStatusFrameAndCountsIt) {
+  Rig<double> r;
+  r.tx_capacity = 2;
+  r.run(3);
+  CHECK_EQUAL(2U, r.last_n_tx);
+  CHECK_EQUAL(3U, r.app.diagnostics().tx_dropped);
+  CHECK_EQUAL(0, r.veh.n_status);
+  zc::Frame rx{};
+  CHECK_EQUAL(0U, r.app.step(r.t + kT, &rx, 0, nullptr, 0));
+}
+
+TEST(EcuApp, StatusFrameAtItsOwnRate) {
+  ztrack::hal::LoopbackLink<8> link;
+  FakeController<double> ctl;
+  EcuApp<double, FakeController<double>, Ref, Meas<double>> app{ctl};
+  EcuConfig<double> cfg;
+  cfg.status_every_n_steps = 10;  // 100 ms heartbeat
+  CHECK(app.configure(cfg) == Status::Ok);
+  int n_status = 0;
+  for (int i = 1; i <= 100; ++i) {
+    zc::Frame tx[3];
+    const std::size_t n = app.step(i * kT, nullptr, 0, tx, 3);
+    for (std::size_t k = 0; k < n; ++k) {
+      CHECK(zc::crc_ok(tx[k]));
+      if (tx[k].id == g::ControllerStatus<double>::kMsg.id) ++n_status;
+    }
+  }
+  CHECK_EQUAL(10, n_status);
+}

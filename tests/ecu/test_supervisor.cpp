@@ -1,0 +1,254 @@
+// Pins every edge of the supervisor state machine, the engage arming rule, the reason
+// priority, SAFE_STOP completion (standstill, stop-time limit) and the latched FAULT.
+#include "CppUTest/TestHarness.h"
+
+#include <cstdint>
+
+#include "ztrack/ecu/supervisor.hpp"
+
+using namespace ztrack::ecu;
+
+namespace {
+SupervisorInputs<double> good() {
+  SupervisorInputs<double> in;
+  in.trajectory_loaded = true;
+  in.pose_fresh = true;
+  in.vehicle_state_fresh = true;
+  in.engage_fresh = true;
+  in.localisation_valid = true;
+  in.engage_req = EngageRequest::None;
+  in.v_m_s = 0.0;
+  return in;
+}
+constexpr std::int64_t kT = 10000;
+}  // namespace
+
+TEST_GROUP(Supervisor) {
+  Supervisor<double> sup;
+  std::int64_t t = 0;
+  SupervisorState step(const SupervisorInputs<double>& in) {
+    t += kT;
+    return sup.step(t, in);
+  }
+  void to_tracking(double v) {
+    SupervisorInputs<double> in = good();
+    CHECK(step(in) == SupervisorState::Ready);
+    in.engage_req = EngageRequest::Engage;
+    in.v_m_s = v;
+    CHECK(step(in) == SupervisorState::Tracking);
+    CHECK_TRUE(sup.entered_tracking());
+  }
+};
+
+TEST(Supervisor, InitNeedsTrajectoryAndEveryInputFresh) {
+  CHECK(sup.state() == SupervisorState::Init);
+  bool SupervisorInputs<double>::*flags[] = {
+      &SupervisorInputs<double>::trajectory_loaded, &SupervisorInputs<double>::pose_fresh,
+      &SupervisorInputs<double>::vehicle_state_fresh, &SupervisorInputs<double>::engage_fresh,
+      &SupervisorInputs<double>::localisation_valid};
+  for (auto f : flags) {
+    SupervisorInputs<double> in = good();
+    in.*f = false;
+    CHECK(step(in) == SupervisorState::Init);
+  }
+  SupervisorInputs<double> in = good();
+  in.bus_off = true;
+  CHECK(step(in) == SupervisorState::Init);
+  CHECK(step(good()) == SupervisorState::Ready);
+}
+
+TEST(Supervisor, InitAndReadyGoToFaultOnInvalidConfig) {
+  SupervisorInputs<double> in = good();
+  in.config_valid = false;
+  CHECK(step(in) == SupervisorState::Fault);
+  CHECK(sup.reason() == Reason::InvalidConfig);
+  CHECK_FALSE(sup.in_control());  // never had the vehicle: no brake hold
+  Supervisor<double> s2;
+  CHECK(s2.step(0, good()) == SupervisorState::Ready);
+  in = good();
+  in.config_valid = false;
+  CHECK(s2.step(kT, in) == SupervisorState::Fault);
+  // A bad SupervisorConfig is an invalid configuration too.
+  Supervisor<double> s3;
+  SupervisorConfig<double> bad;
+  bad.safe_stop_decel_m_s2 = -1.0;
+  CHECK(s3.configure(bad) == ztrack::Status::InvalidArgument);
+  CHECK(s3.step(0, good()) == SupervisorState::Fault);
+}
+
+TEST(Supervisor, ReadyFallsBackToInitWhenAnInputIsLost) {
+  CHECK(step(good()) == SupervisorState::Ready);
+  SupervisorInputs<double> in = good();
+  in.pose_fresh = false;
+  CHECK(step(in) == SupervisorState::Init);
+  CHECK(sup.reason() == Reason::None);
+}
+
+TEST(Supervisor, EngageNeedsATransitionToEngageWhileReady) {
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Engage;  // held ENGAGE from before READY: not armed
+  CHECK(step(in) == SupervisorState::Ready);
+  CHECK(step(in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::None;  // released ...
+  CHECK(step(in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::Engage;  // ... and pressed: engage
+  CHECK(step(in) == SupervisorState::Tracking);
+  CHECK(sup.reason() == Reason::None);
+}
+
+TEST(Supervisor, EngageChannelLossDisarms) {
+  SupervisorInputs<double> in = good();
+  CHECK(step(in) == SupervisorState::Ready);  // armed by NONE
+  in.engage_fresh = false;
+  CHECK(step(in) == SupervisorState::Init);
+  in = good();
+  in.engage_req = EngageRequest::Engage;  // comes back already at ENGAGE: no engage
+  CHECK(step(in) == SupervisorState::Ready);
+  CHECK(step(in) == SupervisorState::Ready);
+}
+
+TEST(Supervisor, TrackingToSafeStopForEachReason) {
+  struct Case {
+    void (*spoil)(SupervisorInputs<double>&);
+    Reason reason;
+  };
+  const Case cases[] = {
+      {[](SupervisorInputs<double>& i) { i.engage_req = EngageRequest::Disengage; }, Reason::DisengageRequest},
+      {[](SupervisorInputs<double>& i) { i.pose_fresh = false; }, Reason::PoseTimeout},
+      {[](SupervisorInputs<double>& i) { i.vehicle_state_fresh = false; }, Reason::VehicleStateTimeout},
+      {[](SupervisorInputs<double>& i) { i.engage_fresh = false; }, Reason::EngageRequestTimeout},
+      {[](SupervisorInputs<double>& i) { i.localisation_valid = false; }, Reason::LocalisationInvalid},
+      {[](SupervisorInputs<double>& i) { i.engage_req = EngageRequest::Invalid; }, Reason::EngageRequestInvalid},
+      {[](SupervisorInputs<double>& i) { i.bus_off = true; }, Reason::BusOff},
+      {[](SupervisorInputs<double>& i) { i.trajectory_complete = true; }, Reason::TrajectoryComplete},
+      {[](SupervisorInputs<double>& i) { i.config_valid = false; }, Reason::InvalidConfig},
+  };
+  for (const Case& c : cases) {
+    Supervisor<double> s;
+    SupervisorInputs<double> in = good();
+    s.step(0, in);
+    in.engage_req = EngageRequest::Engage;
+    CHECK(s.step(kT, in) == SupervisorState::Tracking);
+    in.v_m_s = 5.0;
+    CHECK(s.step(2 * kT, in) == SupervisorState::Tracking);
+    c.spoil(in);
+    CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+    STRCMP_EQUAL(to_string(c.reason), to_string(s.reason()));
+    CHECK_TRUE(s.in_control());
+  }
+}
+
+TEST(Supervisor, TripFromTrackingIsImmediate) {
+  to_tracking(3.0);
+  sup.trip(t, Reason::TrackerError);
+  CHECK(sup.state() == SupervisorState::SafeStop);
+  CHECK(sup.reason() == Reason::TrackerError);
+}
+
+TEST(Supervisor, PriorityBusOffFirstThenStaleBeforeDisengage) {
+  to_tracking(3.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Disengage;
+  in.pose_fresh = false;
+  in.bus_off = true;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  CHECK(sup.reason() == Reason::BusOff);
+}
+
+TEST(Supervisor, DisengageStopEndsInInitAtStandstill) {
+  to_tracking(2.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Disengage;
+  in.v_m_s = 2.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  in.v_m_s = 0.5;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  CHECK_FALSE(sup.standstill_reached());
+  in.v_m_s = 0.04;  // below 0.05 m/s
+  CHECK(step(in) == SupervisorState::Init);
+  CHECK(sup.reason() == Reason::DisengageRequest);  // kept for the status frame
+  CHECK(step(in) == SupervisorState::Ready);
+  // Re-engaging needs a new ENGAGE edge (DISENGAGE armed it).
+  in.engage_req = EngageRequest::Engage;
+  CHECK(step(in) == SupervisorState::Tracking);
+  CHECK(sup.reason() == Reason::None);
+}
+
+TEST(Supervisor, FaultStopEndsInLatchedFault) {
+  to_tracking(2.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Engage;
+  in.v_m_s = 2.0;
+  in.localisation_valid = false;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  in.v_m_s = 0.0;
+  CHECK(step(in) == SupervisorState::Fault);
+  CHECK(sup.reason() == Reason::LocalisationInvalid);
+  CHECK_TRUE(sup.in_control());
+  // Latched: perfect inputs, engage edges, nothing leaves FAULT.
+  for (int i = 0; i < 50; ++i) {
+    in = good();
+    in.engage_req = (i % 2) != 0 ? EngageRequest::Engage : EngageRequest::None;
+    CHECK(step(in) == SupervisorState::Fault);
+  }
+  sup.reset();
+  CHECK(sup.state() == SupervisorState::Init);
+  CHECK(step(good()) == SupervisorState::Ready);
+}
+
+TEST(Supervisor, AFaultDuringADisengageStopUpgradesTheReason) {
+  to_tracking(2.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Disengage;
+  in.v_m_s = 2.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  sup.trip(t, Reason::CommandNotFinite);
+  CHECK(sup.reason() == Reason::CommandNotFinite);
+  in.v_m_s = 0.0;
+  CHECK(step(in) == SupervisorState::Fault);
+}
+
+TEST(Supervisor, StopTimeLimitWithSpeedKnownGivesSafeStopTimeout) {
+  SupervisorConfig<double> cfg;
+  cfg.safe_stop_decel_m_s2 = 2.0;
+  cfg.safe_stop_margin_us = 500000;
+  CHECK(sup.configure(cfg) == ztrack::Status::Ok);
+  to_tracking(4.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Disengage;
+  in.v_m_s = 4.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  const std::int64_t entry = t;
+  // The vehicle does not slow down: limit = 4 / 2 s + 0.5 s = 2.5 s after entry.
+  while (t - entry < 2500000) {
+    CHECK(step(in) == SupervisorState::SafeStop);
+  }
+  CHECK(step(in) == SupervisorState::Fault);
+  LONGS_EQUAL(2510000, t - entry);
+  CHECK(sup.reason() == Reason::SafeStopTimeout);
+}
+
+TEST(Supervisor, StopWithSpeedUnknownFaultsAfterTheStopTime) {
+  to_tracking(3.0);
+  SupervisorInputs<double> in = good();
+  in.v_m_s = 3.0;
+  CHECK(step(in) == SupervisorState::Tracking);
+  in.vehicle_state_fresh = false;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  const std::int64_t entry = t;
+  // 3 m/s at 2 m/s^2 = 1.5 s, plus the default 2 s margin.
+  while (sup.state() == SupervisorState::SafeStop) step(in);
+  CHECK(sup.state() == SupervisorState::Fault);
+  CHECK(sup.reason() == Reason::VehicleStateTimeout);
+  CHECK(t - entry > 3500000);
+  CHECK(t - entry <= 3500000 + kT);
+  CHECK_TRUE(sup.standstill_reached());
+}
+
+TEST(Supervisor, NamesMatchTheDbcValueTables) {
+  STRCMP_EQUAL("SAFE_STOP", to_string(SupervisorState::SafeStop));
+  STRCMP_EQUAL("VEHICLE_STATE_TIMEOUT", to_string(Reason::VehicleStateTimeout));
+  CHECK_FALSE(is_fault(Reason::DisengageRequest));
+  CHECK_FALSE(is_fault(Reason::TrajectoryComplete));
+  CHECK_TRUE(is_fault(Reason::BusOff));
+}
