@@ -95,7 +95,7 @@ class EcuApp {
   /// Frames step() writes at most per call.
   static constexpr std::size_t kMaxTxPerStep = 3;
 
-  explicit EcuApp(Controller& ctl) : ctl_(ctl) {}
+  explicit EcuApp(Controller& controller) : ctl_(controller) {}
 
   /// Validates and stores the parameters; InvalidArgument leaves the app unconfigured (it reports FAULT INVALID_CONFIG).
   Status configure(const EcuConfig<S>& cfg) {
