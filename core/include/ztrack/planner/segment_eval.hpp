@@ -25,9 +25,20 @@ namespace ztrack {
 namespace planner {
 namespace detail {
 
+/// 1/k for k = 1..82 as a compile-time table (avoids divisions in the series loop).
+template <class S>
+struct Reciprocals {
+  S v[83];
+  constexpr Reciprocals() : v{} {
+    v[0] = S(0);
+    for (int k = 1; k < 83; ++k) v[k] = c<S>(1.0L / static_cast<long double>(k));
+  }
+};
+
 /// Taylor series of J(s) for a short curve, |k0 s| <= 1 and |sigma s^2| <= 1 (eq:fresnel_integrals).
 template <class S>
 void clothoid_integral_series(S k0, S sigma, S s, S& j_re, S& j_im) {
+  static constexpr Reciprocals<S> rc{};
   // d_n = c_n s^n with (n+1) d_{n+1} = i (A d_n + B d_{n-1}), A = k0 s, B = sigma s^2.
   const S A = k0 * s;
   const S B = sigma * s * s;
@@ -37,14 +48,14 @@ void clothoid_integral_series(S k0, S sigma, S s, S& j_re, S& j_im) {
   for (int n = 0; n < 80; ++n) {
     const S t_re = A * d_re + B * dm_re;
     const S t_im = A * d_im + B * dm_im;
-    const S inv = S(1) / static_cast<S>(n + 1);
+    const S inv = rc.v[n + 1];
     const S nd_re = -t_im * inv;  // i * t / (n+1)
     const S nd_im = t_re * inv;
     dm_re = d_re;
     dm_im = d_im;
     d_re = nd_re;
     d_im = nd_im;
-    const S w = S(1) / static_cast<S>(n + 2);
+    const S w = rc.v[n + 2];
     sum_re += d_re * w;
     sum_im += d_im * w;
     const S mag = m::abs(d_re) + m::abs(d_im) + m::abs(dm_re) + m::abs(dm_im);
@@ -155,6 +166,19 @@ S kappa_at(const Segment<S>& seg, S s_m) {
   return seg.kappa_start_per_m + seg.sigma_per_m2 * clamp_arc_length(seg, s_m);
 }
 
+/// Pose reached from `start` along a curve (k0, sigma) of length s whose local displacement J is
+/// given: start + R(psi0) J, psi0 + k0 s + sigma s^2/2 (eq:extended_dubins, eq:fresnel_integrals).
+template <class S>
+Pose2<S> apply_local_displacement(const Pose2<S>& start, S k0, S sigma, S s, S j_re, S j_im) {
+  const S c0 = m::cos(start.psi_rad);
+  const S s0 = m::sin(start.psi_rad);
+  Pose2<S> p;
+  p.x_m = start.x_m + c0 * j_re - s0 * j_im;
+  p.y_m = start.y_m + s0 * j_re + c0 * j_im;
+  p.psi_rad = start.psi_rad + (k0 + sigma * s * c<S>(0.5)) * s;
+  return p;
+}
+
 /// Pose at arc length s: psi = psi0 + k0 s + sigma s^2 / 2 (eq:extended_dubins), position by the
 /// closed-form clothoid integral (eq:fresnel_integrals); heading is not wrapped.
 template <class S>
@@ -170,13 +194,7 @@ Pose2<S> pose_at(const Segment<S>& seg, S s_m) {
   }
   S j_re, j_im;
   clothoid_integral(k0, sg, s, j_re, j_im);
-  const S c0 = m::cos(seg.start.psi_rad);
-  const S s0 = m::sin(seg.start.psi_rad);
-  Pose2<S> p;
-  p.x_m = seg.start.x_m + c0 * j_re - s0 * j_im;
-  p.y_m = seg.start.y_m + s0 * j_re + c0 * j_im;
-  p.psi_rad = seg.start.psi_rad + (k0 + sg * s * c<S>(0.5)) * s;
-  return p;
+  return apply_local_displacement(seg.start, k0, sg, s, j_re, j_im);
 }
 
 /// Pose at the end of the segment, pose_at(seg, length_m) (eq:extended_dubins, eq:fresnel_integrals).
