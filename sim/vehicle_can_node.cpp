@@ -1,0 +1,331 @@
+// The simulated vehicle as a CAN node (see vehicle_can_node.hpp).
+#include "vehicle_can_node.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ztrack/can/messages.hpp"
+#include "ztrack/can/signal.hpp"
+#include "ztrack/math/scalar.hpp"
+
+namespace ztrack {
+namespace sim {
+namespace {
+
+using StCmd = can::gen::SteeringCmd<double>;
+using AcCmd = can::gen::AccelCmd<double>;
+using CtlSt = can::gen::ControllerStatus<double>;
+using PoseXy = can::gen::PoseXy<double>;
+using PoseHd = can::gen::PoseHeading<double>;
+using VehSt = can::gen::VehicleState<double>;
+using Engage = can::gen::EngageRequest<double>;
+
+constexpr int kStateReady = static_cast<int>(can::gen::SupervisorStateValue::kReady);
+constexpr int kStateTracking = static_cast<int>(can::gen::SupervisorStateValue::kTracking);
+constexpr int kStateSafeStop = static_cast<int>(can::gen::SupervisorStateValue::kSafeStop);
+constexpr std::int64_t kMaxPlantStepUs = 1000;  // RK4 step of the real-time plant
+constexpr std::uint32_t kLockedCyclesToEngage = 10;
+
+const char* state_name(int s) {
+  static const char* const names[] = {"INIT", "READY", "TRACKING", "SAFE_STOP", "FAULT"};
+  return (s >= 0 && s <= 4) ? names[s] : "UNKNOWN";
+}
+
+const char* fault_name(int f) {
+  static const char* const names[] = {"NONE", "DISENGAGE_REQUEST", "POSE_TIMEOUT", "VEHICLE_STATE_TIMEOUT",
+                                      "ENGAGE_REQUEST_TIMEOUT", "LOCALISATION_INVALID", "TRACKER_ERROR",
+                                      "COMMAND_NOT_FINITE", "BUS_OFF", "SAFE_STOP_TIMEOUT", "INVALID_CONFIG",
+                                      "TRAJECTORY_COMPLETE", "ENGAGE_REQUEST_INVALID"};
+  return (f >= 0 && f <= 12) ? names[f] : "UNKNOWN";
+}
+
+}  // namespace
+
+const char* to_string(VehiclePhase p) {
+  switch (p) {
+    case VehiclePhase::WaitReady: return "wait_ready";
+    case VehiclePhase::Engaging: return "engaging";
+    case VehiclePhase::Tracking: return "tracking";
+    case VehiclePhase::Settling: return "settling";
+    case VehiclePhase::Done: return "done";
+  }
+  return "unknown";
+}
+
+bool VehicleCanNode::configure(const Scenario& s, const SimTrajectory& ref, const VehicleCanOptions& o,
+                               std::string& error) {
+  if (o.publish_period_us <= 0 || o.ecu_period_us <= 0 || o.lead_us < 0 || o.lead_us >= o.ecu_period_us ||
+      o.cmd_timeout_us <= 0 || !(o.engage_timeout_s > 0) || !(o.settle_s >= 0) || !(o.fallback_brake_m_s2 > 0)) {
+    error = "vehicle: option out of range";
+    return false;
+  }
+  PlantParams pp = s.plant;
+  pp.substeps = 1;  // the node advances in steps of at most kMaxPlantStepUs
+  if (!plant_.configure(pp)) {
+    error = "vehicle: plant parameters out of range";
+    return false;
+  }
+  plant_.reset(s.initial);
+  noise_ = GaussianNoise(s.noise.seed);
+  s_ = &s;
+  ref_ = &ref;
+  o_ = o;
+  phase_ = VehiclePhase::WaitReady;
+  engaged_ = false;
+  started_ = false;
+  rows_.clear();
+  rows_.reserve(static_cast<std::size_t>((s.duration_s + 2.0) * 1e6 / static_cast<double>(o.publish_period_us)) + 16U);
+  end_reason_.clear();
+  counters_ = Counters{};
+  return true;
+}
+
+Status VehicleCanNode::set_filters(hal::CanBus& bus) const {
+  const hal::CanFilter f[3] = {{StCmd::kMsg.id, 0x7FFU}, {AcCmd::kMsg.id, 0x7FFU}, {CtlSt::kMsg.id, 0x7FFU}};
+  return bus.set_filters(f, 3);
+}
+
+void VehicleCanNode::handle(const can::Frame& f, std::int64_t now_us) {
+  ++counters_.rx;
+  if (f.extended || f.len != 8) return;
+  if (f.id != StCmd::kMsg.id && f.id != AcCmd::kMsg.id && f.id != CtlSt::kMsg.id) return;
+  if (!can::crc_ok(f)) {
+    ++counters_.rx_bad_crc;
+    return;
+  }
+  if (f.id == StCmd::kMsg.id) {
+    const auto act = can::decode_raw(StCmd::kSteerReqActive, f.data);
+    const auto ang = can::decode(StCmd::kSteerAngleCmd, f.data);
+    const auto rate = can::decode(StCmd::kSteerRateCmd, f.data);
+    if (!act.ok() || !ang.ok() || !rate.ok()) return;
+    steer_active_ = act.value == 1;
+    steer_cmd_ = ang.value;
+    steer_rate_ = rate.value;
+    steer_rx_us_ = now_us;
+    // Phase lock: the ECU sent this at its activation, between the last tick and now.
+    if (lock_pending_ && started_) {
+      const std::int64_t P = o_.publish_period_us;
+      const std::int64_t arrival = (now_us + last_tick_us_) / 2;
+      const std::int64_t desired = arrival + o_.ecu_period_us - o_.lead_us;
+      std::int64_t delta = ((desired - next_pub_us_) % P + P) % P;
+      if (delta > P / 2) delta -= P;
+      next_pub_us_ += std::clamp<std::int64_t>(delta, -1000, 1000);
+      lock_pending_ = false;
+      locked_cycles_ = (delta >= -500 && delta <= 500) ? locked_cycles_ + 1U : 0U;
+    }
+  } else if (f.id == AcCmd::kMsg.id) {
+    const auto act = can::decode_raw(AcCmd::kAccelReqActive, f.data);
+    const auto hold = can::decode_raw(AcCmd::kStandstillReq, f.data);
+    const auto acc = can::decode(AcCmd::kAccelReq, f.data);
+    if (!act.ok() || !hold.ok() || !acc.ok()) return;
+    accel_active_ = act.value == 1;
+    standstill_ = hold.value == 1;
+    accel_ = acc.value;
+    accel_rx_us_ = now_us;
+  } else {
+    const auto st = can::decode_raw(CtlSt::kSupervisorState, f.data);
+    const auto fc = can::decode_raw(CtlSt::kFaultCode, f.data);
+    if (!st.ok() || !fc.ok()) return;
+    ecu_state_ = static_cast<int>(st.value);
+    ecu_fault_ = static_cast<int>(fc.value);
+    if (ecu_state_ == kStateReady) saw_ready_ = true;
+    if (ecu_state_ == kStateTracking) tracking_seen_now_ = true;
+  }
+}
+
+app::ActuatorCommand<double> VehicleCanNode::effective_command(std::int64_t now_us) {
+  app::ActuatorCommand<double> c;
+  const bool steer_fresh = steer_rx_us_ >= 0 && now_us - steer_rx_us_ <= o_.cmd_timeout_us;
+  const bool accel_fresh = accel_rx_us_ >= 0 && now_us - accel_rx_us_ <= o_.cmd_timeout_us;
+  c.steer_rad = plant_.state().steer_rad;
+  c.steer_rate_rad_s = (steer_fresh && steer_active_) ? steer_rate_ : 0.0;
+  if (accel_fresh && accel_active_) {
+    c.accel_m_s2 = standstill_ && plant_.state().v_m_s <= 0.05 ? -o_.fallback_brake_m_s2 : accel_;
+  } else if (accel_fresh) {
+    c.accel_m_s2 = 0.0;  // no request: coast
+  } else {
+    c.accel_m_s2 = -o_.fallback_brake_m_s2;  // commands lost: the vehicle brakes by itself
+    ++counters_.stale_command_ticks;
+  }
+  return c;
+}
+
+void VehicleCanNode::send(hal::CanBus& bus, can::Frame& f, std::uint8_t& counter) {
+  can::seal(f, counter);
+  counter = can::next_counter(counter);
+  if (bus.send(f) == Status::Ok) {
+    ++counters_.tx;
+  } else {
+    ++counters_.tx_failed;
+  }
+}
+
+void VehicleCanNode::publish(std::int64_t now_us, hal::CanBus& bus) {
+  const app::Measurement<double> meas = measure(plant_.state(), s_->noise, noise_);
+  const double t_track_s = engaged_ ? static_cast<double>(now_us - t0_us_) * 1e-6 : 0.0;
+  if (pub_count_ % 2U == 0U) {  // ENGAGE_REQUEST every 20 ms
+    can::Frame f = can::blank_frame(Engage::kMsg);
+    const bool engage = phase_ == VehiclePhase::Engaging || phase_ == VehiclePhase::Tracking;
+    can::encode_raw(Engage::kEngageReq,
+                    static_cast<std::int64_t>(engage ? can::gen::EngageReqValue::kEngage : can::gen::EngageReqValue::kNone),
+                    f.data);
+    send(bus, f, ctr_engage_);
+  }
+  const bool state_stopped = o_.stop_state_at_s >= 0 && engaged_ && t_track_s >= o_.stop_state_at_s;
+  if (!state_stopped) {
+    can::Frame f = can::blank_frame(VehSt::kMsg);
+    can::encode(VehSt::kVehicleSpeed, meas.v_m_s, f.data);
+    can::encode(VehSt::kSteerAngle, meas.steer_rad, f.data);
+    send(bus, f, ctr_state_);
+  }
+  {
+    can::Frame f = can::blank_frame(PoseXy::kMsg);
+    can::encode_raw(PoseXy::kPoseEpoch, epoch_, f.data);
+    can::encode(PoseXy::kPoseX, meas.x_m, f.data);
+    can::encode(PoseXy::kPoseY, meas.y_m, f.data);
+    send(bus, f, ctr_xy_);
+  }
+  {
+    can::Frame f = can::blank_frame(PoseHd::kMsg);
+    can::encode_raw(PoseHd::kPoseEpoch, epoch_, f.data);
+    can::encode(PoseHd::kPoseHeading, m::wrap_pi(meas.psi_rad), f.data);
+    can::encode_raw(PoseHd::kPoseValid, static_cast<std::int64_t>(can::gen::PoseValidValue::kValid), f.data);
+    send(bus, f, ctr_hd_);
+  }
+  epoch_ = static_cast<std::uint8_t>((epoch_ + 1U) % 16U);
+  ++pub_count_;
+  ++counters_.publications;
+  last_pub_us_ = now_us;
+  if (phase_ == VehiclePhase::Tracking) log_row(now_us);
+  next_pub_us_ += o_.publish_period_us;
+  if (next_pub_us_ <= now_us) next_pub_us_ = now_us + o_.publish_period_us;  // overrun: no burst
+  lock_pending_ = true;
+}
+
+void VehicleCanNode::log_row(std::int64_t pub_us) {
+  const PlantState& ps = plant_.state();
+  LogRow r;
+  r.t_s = static_cast<double>(pub_us - t0_us_) * 1e-6;
+  r.x_m = ps.x_m;
+  r.y_m = ps.y_m;
+  r.psi_rad = ps.psi_rad;
+  r.v_m_s = ps.v_m_s;
+  r.steer_rad = ps.steer_rad;
+  r.steer_rate_rad_s = steer_active_ ? steer_rate_ : 0.0;
+  r.accel_m_s2 = accel_active_ ? accel_ : 0.0;
+  ReferenceDerivatives<double> d;
+  r.status = ref_->evaluate(r.t_s, d);
+  r.x_ref_m = d.p_m.x();
+  r.y_ref_m = d.p_m.y();
+  // eps-point of the vehicle and eps-trajectory of the reference (eq:eps-trajectory)
+  const double eps = s_->app.eps.eps_m;
+  const double psi_r = std::atan2(d.v_m_s.y(), d.v_m_s.x());
+  r.q_eps_x_m = ps.x_m + eps * std::cos(ps.psi_rad);
+  r.q_eps_y_m = ps.y_m + eps * std::sin(ps.psi_rad);
+  r.q_epsr_x_m = d.p_m.x() + eps * std::cos(psi_r);
+  r.q_epsr_y_m = d.p_m.y() + eps * std::sin(psi_r);
+  r.in_proven_region = std::fabs(m::wrap_pi(psi_r - ps.psi_rad)) < 0.5 * m::pi<double>();
+  r.error_m = std::hypot(ps.x_m - d.p_m.x(), ps.y_m - d.p_m.y());
+  rows_.push_back(r);
+}
+
+void VehicleCanNode::finish(const std::string& why) {
+  if (end_reason_.empty()) end_reason_ = why;
+  phase_ = VehiclePhase::Done;
+}
+
+bool VehicleCanNode::tick(std::int64_t now_us, hal::CanBus& bus) {
+  if (phase_ == VehiclePhase::Done || s_ == nullptr) return false;
+  if (!started_) {
+    started_ = true;
+    first_tick_us_ = now_us;
+    last_tick_us_ = now_us;
+    next_pub_us_ = now_us;
+  }
+  tracking_seen_now_ = false;
+  can::Frame f;
+  for (int i = 0; i < 64 && bus.poll(f); ++i) handle(f, now_us);
+
+  // Phase transitions on what the ECU reports.
+  if ((phase_ == VehiclePhase::WaitReady || phase_ == VehiclePhase::Engaging) && tracking_seen_now_) {
+    engaged_ = true;
+    t0_us_ = last_pub_us_;  // the pose the ECU engaged on
+    last_tick_us_ = t0_us_; // the world starts moving there
+    phase_ = VehiclePhase::Tracking;
+  } else if (phase_ == VehiclePhase::WaitReady && saw_ready_ && locked_cycles_ >= kLockedCyclesToEngage) {
+    // engage only once the publications are phase-locked to the ECU: the time mapping
+    // t0 (below) then holds for the whole run
+    phase_ = VehiclePhase::Engaging;
+  }
+  if ((phase_ == VehiclePhase::WaitReady || phase_ == VehiclePhase::Engaging) &&
+      static_cast<double>(now_us - first_tick_us_) * 1e-6 >= o_.engage_timeout_s) {
+    finish("ECU never engaged");
+    return false;
+  }
+
+  // Real-time plant between ticks (frozen until engagement).
+  if (phase_ == VehiclePhase::Tracking || phase_ == VehiclePhase::Settling) {
+    const app::ActuatorCommand<double> c = effective_command(now_us);
+    std::int64_t t = last_tick_us_;
+    while (t < now_us) {
+      const std::int64_t h = std::min(kMaxPlantStepUs, now_us - t);
+      plant_.advance(c, static_cast<double>(h) * 1e-6);
+      t += h;
+    }
+  }
+  last_tick_us_ = now_us;
+
+  if (phase_ == VehiclePhase::Tracking) {
+    const double t_s = static_cast<double>(now_us - t0_us_) * 1e-6;
+    const bool override_duration = o_.duration_s >= 0;
+    const double dur = override_duration ? o_.duration_s : s_->duration_s;
+    if (ecu_state_ != kStateTracking) {
+      end_reason_ = std::string("ECU left TRACKING: ") + state_name(ecu_state_) + " " + fault_name(ecu_fault_);
+      phase_ = VehiclePhase::Settling;
+      settle_start_us_ = now_us;
+    } else if (override_duration && t_s >= dur) {
+      finish("duration reached");
+      return false;
+    } else if (!override_duration && t_s >= dur + 1.0) {
+      end_reason_ = "ECU still TRACKING 1 s after the scenario's duration";
+      phase_ = VehiclePhase::Settling;
+      settle_start_us_ = now_us;
+    }
+  }
+  if (phase_ == VehiclePhase::Settling) {
+    const bool stopped = plant_.state().v_m_s <= 0.05 && ecu_state_ != kStateSafeStop;
+    const bool over = o_.duration_s >= 0 && static_cast<double>(now_us - t0_us_) * 1e-6 >= o_.duration_s;
+    if (stopped || over || static_cast<double>(now_us - settle_start_us_) * 1e-6 >= o_.settle_s) {
+      finish(end_reason_);
+      return false;
+    }
+  }
+  if (now_us >= next_pub_us_) publish(now_us, bus);
+  return true;
+}
+
+Summary VehicleCanNode::summary() const {
+  Summary sum;
+  if (s_ == nullptr) return sum;
+  sum.scenario = s_->name;
+  sum.controller = app::to_string(s_->app.controller);
+  sum.discretisation = app::to_string(s_->app.discretisation);
+  sum.rate_hz = s_->rate_hz;
+  sum.period_us = s_->app.period_us;
+  sum.duration_s = rows_.empty() ? 0.0 : rows_.back().t_s;
+  sum.path_end_s = ref_->duration_s();
+  sum.path_length_m = ref_->length_m();
+  sum.noise = s_->noise.enabled();
+  sum.seed = s_->noise.seed;
+  sum.steps = static_cast<std::int64_t>(rows_.size());
+  for (const LogRow& r : rows_) {
+    sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(r.steer_rate_rad_s));
+    sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(r.accel_m_s2));
+    if (!r.in_proven_region) ++sum.steps_outside_proven_region;
+  }
+  summarise(rows_, sum.path_end_s, sum);
+  return sum;
+}
+
+}  // namespace sim
+}  // namespace ztrack

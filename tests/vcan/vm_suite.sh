@@ -1,0 +1,113 @@
+#!/bin/sh
+# vm_suite.sh - runs INSIDE the QEMU VM (dash + busybox), started by run_vcan_tests.sh.
+# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend; /scenario.json
+# and /scenario_short.json. Everything the host-side checks need is left in /out
+# (copied out by run-in-vm.sh -o). Prints PASS/FAIL lines and "N passed, M failed".
+IF=vcan0
+pass=0 fail=0
+ok()  { echo "PASS: $*"; pass=$((pass + 1)); }
+bad() { echo "FAIL: $*"; fail=$((fail + 1)); }
+now_ms() { awk '{printf "%d\n", $1 * 1000}' /proc/uptime; }
+
+# candump has no ready signal: wait until its receiver shows in rcvlist_all
+nrx() { grep -c "^ *$IF " /proc/net/can/rcvlist_all; }
+wait_rx() {
+  i=0
+  while [ "$(nrx)" -le "$1" ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+}
+start_dump() {  # start_dump FILE: candump -L of everything until 2 s of silence
+  n0=$(nrx)
+  candump -L -T 2000 "$IF" > "$1" 2>/dev/null &
+  dump_pid=$!
+  wait_rx "$n0"
+}
+# wait_gone PID SECS: wait for a background process to end (max SECS); 0 if it did
+wait_gone() {
+  i=0
+  while kill -0 "$1" 2>/dev/null && [ $i -lt $(($2 * 10)) ]; do sleep 0.1; i=$((i + 1)); done
+  ! kill -0 "$1" 2>/dev/null
+}
+
+echo "vm: $(uname -r), $(nproc) cpu, $(grep -c . /proc/net/can/rcvlist_all) rcvlist lines"
+t_start=$(now_ms)
+
+# ---------------------------------------------------------------- a. backend
+t0=$(now_ms)
+if test_socketcan_vm -v > /out/socketcan.txt 2>&1; then
+  ok "a: SocketCAN backend on $IF ($(grep -o 'OK ([0-9]* tests' /out/socketcan.txt))"
+else
+  bad "a: SocketCAN backend on $IF"
+fi
+grep -E "^(TEST|OK|Errors|.*error:)" /out/socketcan.txt | sed 's/^/  /'
+echo "time a: $(( $(now_ms) - t0 )) ms" | tee /out/time_a.txt
+
+# ---------------------------------------------------------------- b/c. closed loop
+t0=$(now_ms)
+start_dump /out/run1.candump
+ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run1_ecu.csv > /out/run1_ecu.txt 2>&1 &
+ecu=$!
+sleep 0.3
+ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run1 > /out/run1_sim.txt 2>&1
+simrc=$?
+kill -TERM $ecu
+wait $ecu; ecurc=$?
+wait $dump_pid
+sed 's/^/  ecu: /' /out/run1_ecu.txt | tail -n 12
+sed 's/^/  sim: /' /out/run1_sim.txt | tail -n 8
+if [ $simrc = 0 ]; then ok "b: ztrack-sim vehicle engaged and completed over $IF"; else bad "b: ztrack-sim vehicle exit $simrc"; fi
+if [ $ecurc = 0 ]; then ok "b: ztrack-ecu ended cleanly on SIGTERM"; else bad "b: ztrack-ecu exit $ecurc"; fi
+echo "time b: $(( $(now_ms) - t0 )) ms" | tee /out/time_b.txt
+
+# ---------------------------------------------------------------- c. bad CRC, stale state
+# The vehicle stops publishing VEHICLE_STATE at 4 s (POSE continues); before that a
+# VEHICLE_STATE frame with a wrong CRC is injected by cansend: the ECU must ignore it.
+t0=$(now_ms)
+start_dump /out/run2.candump
+ztrack-ecu --can "$IF" --scenario /scenario_short.json --log /out/run2_ecu.csv > /out/run2_ecu.txt 2>&1 &
+ecu=$!
+sleep 0.3
+ztrack-sim vehicle --can "$IF" --scenario /scenario_short.json --stop-state-at 4 --duration 6 \
+  --out /out/run2 > /out/run2_sim.txt 2>&1 &
+sim=$!
+sleep 3
+cansend "$IF" 120#00A1B2C3D4E5F607   # CRC byte 0x00 is wrong for this payload
+wait $sim; simrc=$?
+kill -TERM $ecu
+wait $ecu; ecurc=$?
+wait $dump_pid
+sed 's/^/  ecu: /' /out/run2_ecu.txt | tail -n 10
+if grep -q "SAFE_STOP" /out/run2_ecu.txt && grep -q "VEHICLE_STATE_TIMEOUT" /out/run2_ecu.txt; then
+  ok "c: ECU log reports SAFE_STOP with VEHICLE_STATE_TIMEOUT after the state stream stopped"
+else
+  bad "c: ECU log has no SAFE_STOP / VEHICLE_STATE_TIMEOUT line"
+fi
+echo "time c: $(( $(now_ms) - t0 )) ms" | tee /out/time_c.txt
+
+# ---------------------------------------------------------------- d. simulator killed
+t0=$(now_ms)
+start_dump /out/run3.candump
+ztrack-ecu --can "$IF" --scenario /scenario_short.json --log /out/run3_ecu.csv > /out/run3_ecu.txt 2>&1 &
+ecu=$!
+sleep 0.3
+ztrack-sim vehicle --can "$IF" --scenario /scenario_short.json --out /out/run3 > /out/run3_sim.txt 2>&1 &
+sim=$!
+sleep 4
+kill -KILL $sim
+wait $sim 2>/dev/null
+sleep 1.5
+if kill -0 $ecu 2>/dev/null; then ok "d: ECU still alive after the simulator was killed"; else bad "d: ECU died with the simulator"; fi
+kill -TERM $ecu
+if wait_gone $ecu 10; then ok "d: ECU ended within 10 s of SIGTERM"; else bad "d: ECU did not end"; kill -KILL $ecu; fi
+wait $ecu; ecurc=$?
+wait $dump_pid
+sed 's/^/  ecu: /' /out/run3_ecu.txt | tail -n 10
+if grep -q "SAFE_STOP" /out/run3_ecu.txt && grep -Eq "POSE_TIMEOUT|VEHICLE_STATE_TIMEOUT|ENGAGE_REQUEST_TIMEOUT" /out/run3_ecu.txt; then
+  ok "d: ECU log says SAFE_STOP and why ($(grep -Eo 'POSE_TIMEOUT|VEHICLE_STATE_TIMEOUT|ENGAGE_REQUEST_TIMEOUT' /out/run3_ecu.txt | head -n 1))"
+else
+  bad "d: ECU log has no SAFE_STOP line with a timeout reason"
+fi
+echo "time d: $(( $(now_ms) - t0 )) ms" | tee /out/time_d.txt
+
+echo "vm suite time: $(( $(now_ms) - t_start )) ms"
+echo "$pass passed, $fail failed" | tee /out/vm_result.txt
+[ $fail = 0 ]
