@@ -56,3 +56,44 @@ add_test(NAME fw.heap_link_rejected
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ztrack-fw-heap-probe)
 set_tests_properties(fw.heap_link_rejected PROPERTIES LABELS firmware TIMEOUT 120
   PASS_REGULAR_EXPRESSION "heap allocator linked")
+
+# The paper's closed loop in float (ztrack_fw/paper_loop.hpp, shared with tests/firmware).
+ztrack_add_firmware(ztrack-fw-paper SOURCES src/paper_main.cpp LIBS ztrack_core)
+
+# Flash/RAM budget of the firmware with its 64-segment trajectory.
+set(ZTRACK_FW_FLASH_BUDGET 65536 CACHE STRING "ztrack-fw-paper flash budget, bytes")
+set(ZTRACK_FW_RAM_BUDGET 16384 CACHE STRING "ztrack-fw-paper RAM budget (data+bss+stack), bytes")
+add_test(NAME fw.size_budget COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_size.py
+  ${CMAKE_SIZE} $<TARGET_FILE:ztrack-fw-paper> ${ZTRACK_FW_FLASH_BUDGET} ${ZTRACK_FW_RAM_BUDGET})
+set_tests_properties(fw.size_budget PROPERTIES LABELS firmware TIMEOUT 30)
+
+# Host reference: the same loop (tests/firmware/paper_host.cpp) compiled at build time
+# with the build machine's C++ compiler, same core defines, float controller against a
+# double plant like the firmware. Its figures are what the firmware must reproduce.
+find_program(ZTRACK_HOST_CXX NAMES c++ g++ REQUIRED DOC "host C++ compiler for the firmware's reference figures")
+set(host_src ${PROJECT_SOURCE_DIR}/tests/firmware/paper_host.cpp)
+set(host_exe ${CMAKE_CURRENT_BINARY_DIR}/ztrack-fw-paper-host)
+set(host_ref ${CMAKE_CURRENT_BINARY_DIR}/paper_host_reference.txt)
+add_custom_command(OUTPUT ${host_exe}
+  COMMAND ${ZTRACK_HOST_CXX} -std=c++17 -O2 -MD -MF ${host_exe}.d
+    "-D$<JOIN:$<TARGET_PROPERTY:ztrack_core,INTERFACE_COMPILE_DEFINITIONS>,;-D>"
+    -I${PROJECT_SOURCE_DIR}/core/include -I${CMAKE_CURRENT_SOURCE_DIR}/include
+    "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+    ${host_src} -o ${host_exe}
+  DEPENDS ${host_src} DEPFILE ${host_exe}.d
+  COMMENT "Host reference build of the paper loop (${ZTRACK_HOST_CXX})"
+  COMMAND_EXPAND_LISTS VERBATIM)
+add_custom_command(OUTPUT ${host_ref}
+  COMMAND ${host_exe} float-dplant --out ${host_ref}
+  DEPENDS ${host_exe} COMMENT "Host reference figures of the paper loop" VERBATIM)
+add_custom_target(ztrack-fw-paper-host-reference ALL DEPENDS ${host_ref})
+
+add_test(NAME fw.paper_matches_host
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_figures.py ${host_ref}
+    --exact status --exact segments --exact steps --exact first_failure
+    --tol path_length_m=0.0005 --tol trajectory_duration_s=0.0001
+    --tol steps_ok=2 --tol steps_degraded=2 --tol steps_failed=0
+    --tol final_error_m=0.00005 --tol steady_max_error_m=0.00005 --tol max_error_m=0.001
+    --tol final_x_m=0.0005 --tol final_y_m=0.0005 --tol final_psi_rad=0.0001
+    -- ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-paper>)
+set_tests_properties(fw.paper_matches_host PROPERTIES LABELS firmware TIMEOUT 300)

@@ -59,8 +59,9 @@ class TextBuffer {
     }
     return *this;
   }
-  /// Appends v rounded to `decimals` (0..9) places, e.g. -0.001234; "nan"/"inf" if not finite
-  /// and "ovf" if |v| >= 1e18 (no float printf: integer arithmetic on the scaled value).
+  /// Appends v rounded to `decimals` (0..9) places, e.g. -0.001234; "nan", "inf"/"-inf" if
+  /// not finite and "ovf"/"-ovf" if |v| >= 4e9 (no float printf: 32-bit integer arithmetic
+  /// on the integer part and the scaled fraction, so no 64-bit float conversion is linked).
   template <class S>
   TextBuffer& fixed(S v, int decimals) {
     if (v != v) return str("nan");
@@ -68,14 +69,17 @@ class TextBuffer {
     if (decimals > 9) decimals = 9;
     const bool neg = v < S(0);
     S a = neg ? -v : v;
-    if (a > S(1e18)) return str(neg ? "-inf" : "inf");
-    std::uint64_t scale = 1u;
+    if (a >= S(4e9)) {
+      const bool inf = !(a - a == S(0));  // inf - inf is NaN
+      return str(inf ? (neg ? "-inf" : "inf") : (neg ? "-ovf" : "ovf"));
+    }
+    std::uint32_t scale = 1u;
     for (int i = 0; i < decimals; ++i) scale *= 10u;
     // Integer part first, then the fraction scaled and rounded, carrying into the
     // integer part when the fraction rounds up to 1.
-    const std::uint64_t ip = static_cast<std::uint64_t>(a);
+    const std::uint32_t ip = static_cast<std::uint32_t>(a);
     const S frac = a - static_cast<S>(ip);
-    std::uint64_t fp = static_cast<std::uint64_t>(frac * static_cast<S>(scale) + S(0.5));
+    std::uint32_t fp = static_cast<std::uint32_t>(frac * static_cast<S>(scale) + S(0.5));
     std::uint64_t ipr = ip;
     if (fp >= scale) {
       fp -= scale;

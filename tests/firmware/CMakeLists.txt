@@ -1,0 +1,17 @@
+# Host build of the firmware's paper loop (platform/cortex-m/include/ztrack_fw/paper_loop.hpp):
+# unit tests of the figures the Cortex-M4F image must reproduce, and ztrack-fw-paper-host,
+# the program printing them in the firmware's format.
+add_library(ztrack_fw_headers INTERFACE)
+target_include_directories(ztrack_fw_headers INTERFACE ${PROJECT_SOURCE_DIR}/platform/cortex-m/include)
+target_link_libraries(ztrack_fw_headers INTERFACE ztrack_core)
+
+add_executable(ztrack-fw-paper-host paper_host.cpp)
+target_link_libraries(ztrack-fw-paper-host PRIVATE ztrack_fw_headers)
+ztrack_warnings(ztrack-fw-paper-host)
+
+ztrack_add_cpputest(test_firmware SOURCES test_paper_loop.cpp test_fmt.cpp LIBS ztrack_fw_headers
+  LABELS firmware)
+
+add_test(NAME fw_host.paper_program COMMAND ztrack-fw-paper-host float-dplant)
+set_tests_properties(fw_host.paper_program PROPERTIES LABELS "unit;firmware" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "steps_failed=0" FAIL_REGULAR_EXPRESSION "status=[^o]")
