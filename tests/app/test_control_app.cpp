@@ -1,6 +1,7 @@
 // Pins the application step: configuration checks, saturation of every command,
 // the safe command on bad input, and feed-forward on a reference the vehicle already
 // follows exactly; every controller, double and float.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -153,8 +154,10 @@ TEST(ControlApp, CommandsAreSaturatedDouble) { saturation<double>(); }
 TEST(ControlApp, CommandsAreSaturatedFloat) { saturation<float>(); }
 
 // On a circle of radius 10 at 5 m/s with the exact steady steering angle, the
-// zero-error tracker needs no correction: a = 0, xi = 0 and error 0, for both
-// discretisations (the reference is stationary in the turning frame).
+// zero-error tracker needs no correction: a = 0, xi = 0 and error 0 (the reference is
+// stationary in the turning frame). ZOH: exact to rounding. Midpoint: the feed-forward is
+// the mean acceleration over the hold interval, which on the circle differs from the
+// instantaneous one by |qdd| (omega T)^2 / 24 ~ 3e-6 m/s^2, so its tolerance is 1e-5.
 template <class S>
 static void feed_forward_on_circle(double tol) {
   for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
@@ -170,10 +173,11 @@ static void feed_forward_on_circle(double tol) {
     const app::AppOutput<S> o = a.step(2000000, mm);
     CHECK_EQUAL(int(Status::Ok), int(o.status));
     CHECK(o.diag.in_proven_region);
+    const double tc = d == app::Discretisation::Zoh ? tol : std::max(tol, 1e-5);
     DOUBLES_EQUAL(0.0, double(o.diag.error_m), 1e2 * tol);
-    DOUBLES_EQUAL(0.0, double(o.cmd.accel_m_s2), tol);
-    DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), tol);
-    DOUBLES_EQUAL(std::atan(0.25), double(o.cmd.steer_rad), tol);
+    DOUBLES_EQUAL(0.0, double(o.cmd.accel_m_s2), tc);
+    DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), tc);
+    DOUBLES_EQUAL(std::atan(0.25), double(o.cmd.steer_rad), tc);
     // The eps-trajectory point is eps ahead of x_r along its heading.
     DOUBLES_EQUAL(5.0, double((o.diag.q_eps_r_m - o.diag.x_r_m).norm()), 1e2 * tol);
   }

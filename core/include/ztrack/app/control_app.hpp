@@ -8,8 +8,11 @@
 // Eps controllers (ZeroErrorEps, PlainEps): the tracker's unicycle inputs (a, alpha)
 // (eq:a_bar_control_input) are mapped to (a, xi) (eq:bicycle-angular-accel). With
 // Discretisation::Midpoint the law is evaluated once at (t_k, x_k), the bicycle state is
-// predicted to t_k + T/2 under that command (RK4), and the law is evaluated again there; the
-// second command is the one held (docs/discretisation.md: error O(T^2) instead of O(T)).
+// predicted to t_k + T/2 under that command (RK4), and the law is evaluated again there,
+// with its feed-forward replaced by the exact mean over [t_k, t_k + T] of the tracked
+// point's acceleration, (qd(t_k + T) - qd(t_k)) / T (exact also across the jerk jumps at
+// the CC path's joints); that command is held (docs/discretisation.md: error O(T^2)
+// instead of O(T) on smooth references, and no O(T) kick at the joints).
 // Geometric controllers (PurePursuit, Stanley): steering angle from the path geometry,
 // servoed by a rate-limited steering rate; speed by a = a_r + k_v (v_r + k_s e_along - v).
 //
@@ -22,7 +25,10 @@
 
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/control/bicycle_mapping.hpp"
+#include "ztrack/control/eps_point.hpp"
 #include "ztrack/control/eps_tracker.hpp"
+#include "ztrack/control/eps_trajectory.hpp"
+#include "ztrack/control/flat_states.hpp"
 #include "ztrack/control/pure_pursuit.hpp"
 #include "ztrack/control/stanley.hpp"
 #include "ztrack/control/tracker_output.hpp"
@@ -190,6 +196,37 @@ class ControlApp {
                                              y(model::BicycleIndex::v_m_s), phi, L);
   }
 
+  /// Velocity and acceleration of the point the eps-point tracks at t_s: q_eps_r
+  /// (eq:reference_trajectory) for the zero-error tracker, x_r for plain eps-tracking.
+  bool tracked_point_rates(S t_s, Vec2<S>& qd, Vec2<S>& qdd) const {
+    ReferenceDerivatives<S> d;
+    if (ref_->evaluate(t_s, d) != Status::Ok) return false;
+    if (p_.controller == ControllerType::PlainEps) {
+      qd = d.v_m_s;
+      qdd = d.a_m_s2;
+      return true;
+    }
+    control::FlatStates<S> f;
+    if (control::flat_states<S>(d, p_.eps.v_min_ref_m_s, f) != Status::Ok) return false;
+    control::EpsTrajectoryPoint<S> e;
+    if (control::eps_trajectory<S>(d.p_m, f, p_.eps.eps_m, e) != Status::Ok) return false;
+    qd = e.qd_m_s;
+    qdd = e.qdd_m_s2;
+    return true;
+  }
+
+  /// du = (qd(t+T) - qd(t)) / T - qdd(t + T/2): mean minus midpoint value of the tracked
+  /// point's acceleration over the hold interval [t, t+T] (docs/discretisation.md).
+  bool interval_mean_correction(S t_s, S h, Vec2<S>& du) const {
+    Vec2<S> qd0, qdd0, qd1, qdd1, qdm, qddm;
+    if (!tracked_point_rates(t_s, qd0, qdd0) || !tracked_point_rates(t_s + period_s_, qd1, qdd1) ||
+        !tracked_point_rates(t_s + h, qdm, qddm)) {
+      return false;
+    }
+    du = (qd1 - qd0) / period_s_ - qddm;
+    return m::isfinite(du(0)) && m::isfinite(du(1));
+  }
+
   AppOutput<S>& step_eps(S t_s, const control::VehicleState<S>& x, AppOutput<S>& out,
                          const Measurement<S>& meas) {
     control::TrackerOutput<S> to;
@@ -211,6 +248,15 @@ class ControlApp {
       control::TrackerOutput<S> tm;
       control::BicycleCommand<S> bm;
       eps_law(t_s + h, xm, tm, bm);
+      // Feed-forward: the exact mean of the tracked point's acceleration over the hold
+      // interval replaces its midpoint value (they differ where x_r's jerk jumps).
+      Vec2<S> du = Vec2<S>::Zero();
+      if (tm.status == Status::Ok && interval_mean_correction(t_s, h, du)) {
+        const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
+        tm.a_m_s2 += da(0);
+        tm.alpha_rad_s2 += da(1);
+        bm = control::map_to_bicycle<S>(tm, xm, bicycle_);
+      }
       // Keep the sample-time command if the midpoint evaluation is not usable.
       if (tm.status == Status::Ok && usable(bm.status) && m::isfinite(bm.a_m_s2) &&
           m::isfinite(bm.xi_rad_s)) {

@@ -1,0 +1,43 @@
+// Scenario files (JSON): vehicle, trajectory waypoints and limits, controller, initial
+// state, optional noise/lag. docs/scenario-parameters.md lists every field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ztrack/app/control_types.hpp"
+#include "ztrack/math/pose.hpp"
+#include "ztrack/sim/plant.hpp"
+
+namespace ztrack {
+namespace sim {
+
+/// One simulation set-up, everything validated.
+struct Scenario {
+  std::string name;
+  double duration_s{20.0};
+  PlantParams plant{};
+  std::vector<Pose2<double>> waypoints;
+  double speed_m_s{5.0};
+  double kappa_max_per_m{0.2};
+  double sigma_max_per_m2{0.05};
+  double rate_hz{100.0};
+  app::ControlAppParams<double> app{};   ///< controller, gains, vehicle limits, period
+  PlantState initial{};
+  bool start_on_reference{false};   ///< ignore `initial`: start exactly on x_r(0) at v_r, steering atan(L kappa_r)
+  NoiseParams noise{};
+};
+
+/// Parses and validates a scenario from JSON text; on failure returns false and sets
+/// `error` to a message naming the field, e.g. "scenario: trajectory.speed_m_s must be > 0".
+bool parse_scenario(const std::string& json_text, Scenario& out, std::string& error);
+
+/// Reads and parses a scenario file (as parse_scenario; also fails on an unreadable file).
+bool load_scenario(const std::string& path, Scenario& out, std::string& error);
+
+/// Sets the control rate (and period_us = round(1e6 / rate)); false with a message if out of range.
+bool set_rate(Scenario& s, double rate_hz, std::string& error);
+
+}  // namespace sim
+}  // namespace ztrack

@@ -1,0 +1,287 @@
+// ztrack-sim: host simulator. Subcommands:
+//   run SCENARIO.json --out DIR [--controller TYPE] [--rate HZ] [--discretisation zoh|midpoint]
+//                               [--seed N] [--start-on-reference] [--no-plots]
+//   compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D] [--start-on-reference] [--no-plots]
+//   sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]
+//     (sweep starts on the reference and reports the max error over the planned path,
+//      for the ZOH and midpoint discretisations at each rate)
+//   vehicle ...            (CAN vehicle mode, see vehicle_mode.hpp)
+// Exit codes: 0 success, 1 run/I/O failure, 2 bad usage or invalid scenario.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ztrack/app/control_types.hpp"
+#include "ztrack/sim/output.hpp"
+#include "ztrack/sim/run.hpp"
+#include "ztrack/sim/scenario.hpp"
+#include "ztrack/sim/vehicle_mode.hpp"
+
+using namespace ztrack;
+using namespace ztrack::sim;
+
+namespace {
+
+const char* kUsage =
+    "usage: ztrack-sim run SCENARIO.json --out DIR [--controller TYPE] [--rate HZ]\n"
+    "                      [--discretisation zoh|midpoint] [--seed N] [--start-on-reference] [--no-plots]\n"
+    "       ztrack-sim compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D]\n"
+    "                      [--start-on-reference] [--no-plots]\n"
+    "       ztrack-sim sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]\n"
+    "       ztrack-sim vehicle ...\n"
+    "TYPE: zero_error_eps | plain_eps | pure_pursuit | stanley\n";
+
+struct Options {
+  std::string scenario, out, controller, discretisation, rates;
+  double rate_hz{0};
+  bool has_seed{false};
+  unsigned long long seed{0};
+  bool plots{true};
+  bool start_on_reference{false};
+};
+
+int usage(const std::string& msg) {
+  if (!msg.empty()) std::cerr << "ztrack-sim: " << msg << "\n";
+  std::cerr << kUsage;
+  return 2;
+}
+
+bool parse_args(int argc, char** argv, Options& o, std::string& err) {
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string& dst) {
+      if (i + 1 >= argc) {
+        err = a + " needs a value";
+        return false;
+      }
+      dst = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--out") {
+      if (!value(o.out)) return false;
+    } else if (a == "--controller") {
+      if (!value(o.controller)) return false;
+    } else if (a == "--discretisation") {
+      if (!value(o.discretisation)) return false;
+    } else if (a == "--rates") {
+      if (!value(o.rates)) return false;
+    } else if (a == "--rate") {
+      if (!value(v)) return false;
+      char* end = nullptr;
+      o.rate_hz = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0') {
+        err = "--rate must be a number";
+        return false;
+      }
+    } else if (a == "--seed") {
+      if (!value(v)) return false;
+      char* end = nullptr;
+      o.seed = std::strtoull(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0') {
+        err = "--seed must be a non-negative integer";
+        return false;
+      }
+      o.has_seed = true;
+    } else if (a == "--no-plots") {
+      o.plots = false;
+    } else if (a == "--start-on-reference") {
+      o.start_on_reference = true;
+    } else if (!a.empty() && a[0] == '-') {
+      err = "unknown option " + a;
+      return false;
+    } else if (o.scenario.empty()) {
+      o.scenario = a;
+    } else {
+      err = "unexpected argument " + a;
+      return false;
+    }
+  }
+  if (o.scenario.empty()) {
+    err = "missing SCENARIO.json";
+    return false;
+  }
+  if (o.out.empty()) {
+    err = "missing --out DIR";
+    return false;
+  }
+  return true;
+}
+
+/// Loads the scenario and applies the command-line overrides; exit code 0 or 2.
+int load(const Options& o, Scenario& s) {
+  std::string err;
+  if (!load_scenario(o.scenario, s, err)) {
+    std::cerr << err << "\n";
+    return 2;
+  }
+  if (!o.controller.empty() && !app::parse_controller_type(o.controller.c_str(), s.app.controller)) {
+    return usage("--controller must be one of zero_error_eps, plain_eps, pure_pursuit, stanley");
+  }
+  if (!o.discretisation.empty() && !app::parse_discretisation(o.discretisation.c_str(), s.app.discretisation)) {
+    return usage("--discretisation must be zoh or midpoint");
+  }
+  if (o.rate_hz != 0 && !set_rate(s, o.rate_hz, err)) return usage("--rate must be in [1, 10000] Hz");
+  if (o.has_seed) s.noise.seed = o.seed;
+  if (o.start_on_reference) s.start_on_reference = true;
+  return 0;
+}
+
+/// Runs one scenario into dir: log.csv, summary.json, plots. Exit code.
+int run_into(const Scenario& s, const std::string& dir, bool plots, Summary* sum_out) {
+  if (!make_dirs(dir)) {
+    std::cerr << "ztrack-sim: cannot create " << dir << "\n";
+    return 1;
+  }
+  RunResult r;
+  std::string err;
+  if (!run_scenario(s, r, err)) {
+    std::cerr << err << "\n";
+    return 2;
+  }
+  if (!write_log_csv(dir + "/log.csv", r.rows) || !write_summary_json(dir + "/summary.json", r.summary, s)) {
+    std::cerr << "ztrack-sim: cannot write into " << dir << "\n";
+    return 1;
+  }
+  if (plots) run_plot_script("plot_run.py", {dir});
+  if (sum_out != nullptr) *sum_out = r.summary;
+  return 0;
+}
+
+void print_summary(const Summary& s, const std::string& dir) {
+  std::printf("%s/%s @ %.0f Hz (%s): final error %.3e m, max error last 5 s %.3e m, RMS %.3e m, settle %s s\n",
+              s.scenario.c_str(), s.controller.c_str(), s.rate_hz, s.discretisation.c_str(), s.final_error_m,
+              s.max_error_last_5s_m, s.rms_error_m,
+              s.settle_time_s ? std::to_string(*s.settle_time_s).c_str() : "never");
+  std::printf("steps %lld, overruns %lld (max step %.1f us of %lld us), path_end_s %.3f; wrote %s/{log.csv,summary.json}\n",
+              static_cast<long long>(s.steps), static_cast<long long>(s.overruns), s.max_step_us,
+              static_cast<long long>(s.period_us), s.path_end_s, dir.c_str());
+}
+
+int cmd_run(const Options& o) {
+  Scenario s;
+  if (int rc = load(o, s)) return rc;
+  Summary sum;
+  if (int rc = run_into(s, o.out, o.plots, &sum)) return rc;
+  print_summary(sum, o.out);
+  return 0;
+}
+
+int cmd_compare(const Options& o) {
+  Scenario base;
+  if (int rc = load(o, base)) return rc;
+  const app::ControllerType all[] = {app::ControllerType::ZeroErrorEps, app::ControllerType::PlainEps,
+                                     app::ControllerType::PurePursuit, app::ControllerType::Stanley};
+  std::vector<Summary> rows;
+  std::vector<std::string> plot_args{o.out};
+  for (app::ControllerType t : all) {
+    Scenario s = base;
+    s.app.controller = t;
+    const std::string dir = o.out + "/" + app::to_string(t);
+    Summary sum;
+    if (int rc = run_into(s, dir, o.plots, &sum)) return rc;
+    rows.push_back(sum);
+    plot_args.push_back(app::to_string(t));
+  }
+  const std::string table = compare_table_markdown(rows);
+  {
+    std::ofstream f(o.out + "/compare.md", std::ios::binary);
+    f << "# " << base.name << ": controllers compared at " << base.rate_hz << " Hz ("
+      << app::to_string(base.app.discretisation) << ")\n\n"
+      << "Error is the distance of the rear axle to the time-indexed reference x_r(t).\n\n"
+      << table;
+    if (!f) {
+      std::cerr << "ztrack-sim: cannot write " << o.out << "/compare.md\n";
+      return 1;
+    }
+  }
+  if (o.plots) run_plot_script("plot_compare.py", plot_args);
+  std::cout << table;
+  return 0;
+}
+
+int cmd_sweep(const Options& o) {
+  Scenario base;
+  if (int rc = load(o, base)) return rc;
+  std::vector<double> rates{10, 20, 50, 100, 200, 500, 1000};
+  if (!o.rates.empty()) {
+    rates.clear();
+    std::stringstream ss(o.rates);
+    std::string tok;
+    while (std::getline(ss, tok, ',')) {
+      char* end = nullptr;
+      const double r = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0' || r < 1 || r > 10000) return usage("--rates must be numbers in [1, 10000]");
+      rates.push_back(r);
+    }
+  }
+  if (!make_dirs(o.out)) {
+    std::cerr << "ztrack-sim: cannot create " << o.out << "\n";
+    return 1;
+  }
+  std::ostringstream csv, md;
+  csv << "rate_hz,discretisation,max_error_on_path_m,rms_error_m,max_error_last_5s_m,final_error_m\n";
+  md << "| rate (Hz) | ZOH: max error on path (m) | midpoint: max error on path (m) | ZOH / midpoint |\n"
+     << "|---:|---:|---:|---:|\n";
+  for (double rate : rates) {
+    double e[2] = {0, 0};
+    int i = 0;
+    for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
+      Scenario s = base;
+      s.app.discretisation = d;
+      s.start_on_reference = true;
+      std::string err;
+      set_rate(s, rate, err);
+      RunResult r;
+      if (!run_scenario(s, r, err)) {
+        std::cerr << err << "\n";
+        return 2;
+      }
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%g,%s,%.6e,%.6e,%.6e,%.6e\n", rate, app::to_string(d),
+                    r.summary.max_error_on_path_m, r.summary.rms_error_m, r.summary.max_error_last_5s_m,
+                    r.summary.final_error_m);
+      csv << buf;
+      e[i++] = r.summary.max_error_on_path_m;
+    }
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| %g | %.3e | %.3e | %.0f |\n", rate, e[0], e[1], e[1] > 0 ? e[0] / e[1] : 0.0);
+    md << buf;
+  }
+  {
+    std::ofstream f(o.out + "/sweep.csv", std::ios::binary);
+    f << csv.str();
+    std::ofstream g(o.out + "/sweep.md", std::ios::binary);
+    g << md.str();
+    if (!f || !g) {
+      std::cerr << "ztrack-sim: cannot write into " << o.out << "\n";
+      return 1;
+    }
+  }
+  if (o.plots) run_plot_script("plot_sweep.py", {o.out + "/sweep.csv", o.out + "/error_vs_rate.png"});
+  std::cout << md.str();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage("");
+  const std::string cmd = argv[1];
+  if (cmd == "vehicle") return ztrack_sim_vehicle_main(argc - 1, argv + 1);
+  if (cmd == "-h" || cmd == "--help" || cmd == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cmd != "run" && cmd != "compare" && cmd != "sweep") return usage("unknown subcommand " + cmd);
+  Options o;
+  std::string err;
+  if (!parse_args(argc, argv, o, err)) return usage(err);
+  if (cmd == "run") return cmd_run(o);
+  if (cmd == "compare") return cmd_compare(o);
+  return cmd_sweep(o);
+}

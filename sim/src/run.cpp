@@ -1,0 +1,145 @@
+// In-process closed loop: ControlApp at the scenario rate, plant between steps.
+#include "ztrack/sim/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "ztrack/app/control_app.hpp"
+#include "ztrack/sim/plant.hpp"
+#include "ztrack/sim/reference_build.hpp"
+
+namespace ztrack {
+namespace sim {
+
+void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum) {
+  if (rows.empty()) return;
+  const double t_end = rows.back().t_s;
+  double sq = 0.0, last5 = 0.0, on_path5 = 0.0, on_path = 0.0;
+  for (const LogRow& r : rows) {
+    sq += r.error_m * r.error_m;
+    if (r.t_s >= t_end - 5.0 - 1e-9) last5 = std::max(last5, r.error_m);
+    if (r.t_s >= path_end_s - 5.0 && r.t_s < path_end_s) on_path5 = std::max(on_path5, r.error_m);
+    if (r.t_s < path_end_s) on_path = std::max(on_path, r.error_m);
+  }
+  sum.final_error_m = rows.back().error_m;
+  sum.max_error_last_5s_m = last5;
+  sum.max_error_on_path_last_5s_m = on_path5;
+  sum.max_error_on_path_m = on_path;
+  sum.rms_error_m = std::sqrt(sq / static_cast<double>(rows.size()));
+  // Settle time: after the last row at or above 1 cm.
+  sum.settle_time_s.reset();
+  std::size_t i = rows.size();
+  while (i > 0 && rows[i - 1].error_m < 0.01) --i;
+  if (i == 0) {
+    sum.settle_time_s = rows.front().t_s;
+  } else if (i < rows.size()) {
+    sum.settle_time_s = rows[i].t_s;
+  }
+}
+
+bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
+  auto ref = std::make_unique<SimTrajectory>();
+  if (!build_reference(s, *ref, error)) return false;
+  Plant plant;
+  if (!plant.configure(s.plant)) {
+    error = "scenario: plant parameters out of range";
+    return false;
+  }
+  if (s.start_on_reference) {
+    trajectory::TrajectorySample<double> smp;
+    ref->sample(0.0, smp);
+    PlantState init;
+    init.x_m = smp.d.p_m.x();
+    init.y_m = smp.d.p_m.y();
+    init.psi_rad = smp.psi_rad;
+    init.v_m_s = ref->speed_m_s();
+    init.steer_rad = std::atan(s.plant.wheelbase_m * smp.kappa_per_m);
+    plant.reset(init);
+  } else {
+    plant.reset(s.initial);
+  }
+  app::ControlApp<double, SimTrajectory> ctl;
+  Status st = ctl.configure(s.app);
+  if (st != Status::Ok) {
+    error = std::string("scenario: controller parameters rejected (") + to_string(st) + ")";
+    return false;
+  }
+  const std::int64_t t0_us = 0;
+  ctl.start(*ref, t0_us);
+  GaussianNoise noise(s.noise.seed);
+
+  const std::int64_t T_us = ctl.period_us();
+  const double T_s = static_cast<double>(T_us) * 1e-6;
+  const std::int64_t duration_us = static_cast<std::int64_t>(std::llround(s.duration_s * 1e6));
+  const std::int64_t n = duration_us / T_us + 1;
+
+  out.rows.clear();
+  out.rows.reserve(static_cast<std::size_t>(n));
+  Summary& sum = out.summary;
+  sum = Summary{};
+  sum.scenario = s.name;
+  sum.controller = app::to_string(s.app.controller);
+  sum.discretisation = app::to_string(s.app.discretisation);
+  sum.rate_hz = s.rate_hz;
+  sum.period_us = T_us;
+  sum.duration_s = s.duration_s;
+  sum.path_end_s = ref->duration_s();
+  sum.path_length_m = ref->length_m();
+  sum.noise = s.noise.enabled();
+  sum.seed = s.noise.seed;
+  double wall_total_us = 0.0;
+
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::int64_t t_us = t0_us + k * T_us;
+    const PlantState& ps = plant.state();
+    const app::Measurement<double> meas = measure(ps, s.noise, noise);
+    const auto w0 = std::chrono::steady_clock::now();
+    const app::AppOutput<double> o = ctl.step(t_us, meas);
+    const auto w1 = std::chrono::steady_clock::now();
+    const double wall_us = std::chrono::duration<double, std::micro>(w1 - w0).count();
+    wall_total_us += wall_us;
+    sum.max_step_us = std::max(sum.max_step_us, wall_us);
+    if (wall_us > static_cast<double>(T_us)) ++sum.overruns;
+
+    LogRow r;
+    r.t_s = static_cast<double>(t_us - t0_us) * 1e-6;
+    r.x_m = ps.x_m;
+    r.y_m = ps.y_m;
+    r.psi_rad = ps.psi_rad;
+    r.v_m_s = ps.v_m_s;
+    r.steer_rad = ps.steer_rad;
+    r.steer_rate_rad_s = o.cmd.steer_rate_rad_s;
+    r.accel_m_s2 = o.cmd.accel_m_s2;
+    // Reference at t_k (also when the step refused to compute, from the trajectory itself).
+    ReferenceDerivatives<double> d;
+    ref->evaluate(r.t_s, d);
+    r.x_ref_m = d.p_m.x();
+    r.y_ref_m = d.p_m.y();
+    r.q_eps_x_m = o.diag.q_eps_m.x();
+    r.q_eps_y_m = o.diag.q_eps_m.y();
+    r.q_epsr_x_m = o.diag.q_eps_r_m.x();
+    r.q_epsr_y_m = o.diag.q_eps_r_m.y();
+    r.error_m = std::hypot(ps.x_m - d.p_m.x(), ps.y_m - d.p_m.y());
+    r.status = o.status;
+    r.in_proven_region = o.diag.in_proven_region;
+    out.rows.push_back(r);
+
+    if (o.status != Status::Ok) ++sum.steps_not_ok;
+    if (!o.diag.in_proven_region) ++sum.steps_outside_proven_region;
+    if (o.diag.steer_saturated) ++sum.steps_steer_saturated;
+    if (o.diag.accel_saturated) ++sum.steps_accel_saturated;
+    sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(o.cmd.steer_rate_rad_s));
+    sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(o.cmd.accel_m_s2));
+
+    if (k + 1 < n) plant.advance(o.cmd, T_s);
+  }
+  sum.steps = n;
+  sum.mean_step_us = wall_total_us / static_cast<double>(n);
+  summarise(out.rows, sum.path_end_s, sum);
+  return true;
+}
+
+}  // namespace sim
+}  // namespace ztrack

@@ -1,0 +1,17 @@
+# Runs ztrack-sim with ARGS (a ;-list) and checks its exit code and that stderr contains
+# EXPECT (a plain substring), and EXPECT2 too if given. cmake -DEXE=... -DARGS=... -DRC=... -DEXPECT=... -P cli_expect.cmake
+execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL RC)
+  message(FATAL_ERROR "exit code ${rc}, expected ${RC}\nstdout: ${out}\nstderr: ${err}")
+endif()
+string(FIND "${err}" "${EXPECT}" pos)
+if(pos EQUAL -1)
+  message(FATAL_ERROR "stderr does not contain '${EXPECT}'\nstderr: ${err}")
+endif()
+if(DEFINED EXPECT2)
+  string(FIND "${err}" "${EXPECT2}" pos2)
+  if(pos2 EQUAL -1)
+    message(FATAL_ERROR "stderr does not contain '${EXPECT2}'\nstderr: ${err}")
+  endif()
+endif()
+message(STATUS "ok: exit ${rc}, stderr: ${err}")

@@ -1,0 +1,21 @@
+# Runs the same noisy scenario twice with the same seed and requires byte-identical
+# log.csv files, then once with another seed and requires a different one.
+# cmake -DEXE=... -DSCENARIO=... -DWORK=... -P same_seed.cmake
+file(REMOVE_RECURSE ${WORK})
+foreach(run a b)
+  execute_process(COMMAND ${EXE} run ${SCENARIO} --out ${WORK}/${run} --seed 7 --no-plots RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run ${run} failed with ${rc}")
+  endif()
+endforeach()
+execute_process(COMMAND ${EXE} run ${SCENARIO} --out ${WORK}/c --seed 8 --no-plots RESULT_VARIABLE rc)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/a/log.csv ${WORK}/b/log.csv RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "same seed, different log.csv")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/a/log.csv ${WORK}/c/log.csv RESULT_VARIABLE diff)
+if(diff EQUAL 0)
+  message(FATAL_ERROR "different seeds gave the same log.csv: the noise is not applied")
+endif()
+file(SIZE ${WORK}/a/log.csv size)
+message(STATUS "ok: same seed -> identical log.csv (${size} bytes); seed 8 differs")
