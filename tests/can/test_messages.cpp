@@ -28,7 +28,8 @@ TEST(Messages, IdsPeriodsAndTimeouts) {
 TEST(Messages, ResolutionsAsDocumented) {
   DOUBLES_EQUAL(0.001, g::PoseXy<double>::kPoseX.factor, 0.0);
   DOUBLES_EQUAL(0.0001, g::PoseHeading<double>::kPoseHeading.factor, 0.0);
-  DOUBLES_EQUAL(0.0001, g::SteeringCmd<double>::kSteerAngleCmd.factor, 0.0);
+  DOUBLES_EQUAL(0.00001, g::SteeringCmd<double>::kSteerAngleCmd.factor, 0.0);
+  DOUBLES_EQUAL(0.00001, g::VehicleState<double>::kSteerAngle.factor, 0.0);
   DOUBLES_EQUAL(0.001, g::AccelCmd<double>::kAccelReq.factor, 0.0);
   // +-2000 m is inside the POSE_X/Y range with 1 mm counts.
   CHECK(g::PoseXy<double>::kPoseX.raw_max >= 2000000);

@@ -266,7 +266,7 @@ static void engage_and_commands_flow(double tol) {
   CHECK_EQUAL(before + 20, r.ctl.steps);
   CHECK_TRUE(r.veh.steer_active);
   CHECK_TRUE(r.veh.accel_active);
-  DOUBLES_EQUAL(0.1, r.veh.steer_cmd, 0.5e-4 + tol);
+  DOUBLES_EQUAL(0.1, r.veh.steer_cmd, 0.5e-5 + tol);
   DOUBLES_EQUAL(0.2, r.veh.rate_cmd, 0.5e-4 + tol);
   DOUBLES_EQUAL(1.0, r.veh.accel_cmd, 0.5e-3 + tol);
   DOUBLES_EQUAL(0.05, r.veh.status.tracking_error_m, 0.5e-3 + tol);
@@ -274,7 +274,7 @@ static void engage_and_commands_flow(double tol) {
   CHECK(r.veh.v > 0.1);
   // The controller saw the measurement the vehicle sent (1 mm / 1e-4 rad quantisation).
   DOUBLES_EQUAL(r.veh.v, double(r.ctl.last.v_m_s), 0.02);
-  DOUBLES_EQUAL(0.1, double(r.ctl.last.steer_rad), 0.5e-4 + tol);
+  DOUBLES_EQUAL(0.1, double(r.ctl.last.steer_rad), 0.5e-5 + tol);
   CHECK(std::fabs(double(r.ctl.last.x_m) - r.veh.x) < 0.05);
   CHECK_EQUAL(0, r.veh.bad_frames);
   CHECK_EQUAL(3U, r.last_n_tx);

@@ -28,7 +28,7 @@ struct EngageRequest {
   static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kEngageReq}};
 };
 
-/// POSE_XY (0x110): LOCALISATION -> ZTRACK_ECU, period 10 ms, rx timeout 50 ms. Position of the vehicle reference point in the trajectory frame; paired with POSE_HEADING by POSE_EPOCH.
+/// POSE_XY (0x110): LOCALISATION -> ZTRACK_ECU, period 10 ms, rx timeout 50 ms. Position of the rear-axle centre in the trajectory frame; paired with POSE_HEADING by POSE_EPOCH.
 template <class S>
 struct PoseXy {
   static constexpr MessageSpec kMsg{"POSE_XY", 0x110U, 8U, 10000, 50000};
@@ -74,8 +74,8 @@ struct VehicleState {
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// VEHICLE_SPEED: 12|18@1- (0.001,0) [-100|100] "m/s" - Longitudinal speed, negative when reversing, 1 mm/s resolution.
   static constexpr SignalSpec<S> kVehicleSpeed{"VEHICLE_SPEED", 12U, 18U, true, c<S>(0.001L), c<S>(0.0L), c<S>(-100.0L), c<S>(100.0L), -100000, 100000, 0};
-  /// STEER_ANGLE: 32|16@1- (0.0001,0) [-1|1] "rad" - Measured front-wheel steering angle, left positive.
-  static constexpr SignalSpec<S> kSteerAngle{"STEER_ANGLE", 32U, 16U, true, c<S>(0.0001L), c<S>(0.0L), c<S>(-1.0L), c<S>(1.0L), -10000, 10000, 0};
+  /// STEER_ANGLE: 32|20@1- (0.00001,0) [-1|1] "rad" - Measured front-wheel steering angle, left positive, 1e-5 rad resolution.
+  static constexpr SignalSpec<S> kSteerAngle{"STEER_ANGLE", 32U, 20U, true, c<S>(0.00001L), c<S>(0.0L), c<S>(-1.0L), c<S>(1.0L), -100000, 100000, 0};
   static constexpr std::size_t kSignalCount = 4;
   static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kVehicleSpeed, kSteerAngle}};
 };
@@ -90,10 +90,10 @@ struct SteeringCmd {
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// STEER_REQ_ACTIVE: 12|1@1+ (1,0) [0|1] - 1: the EPS shall follow STEER_ANGLE_CMD; 0: no steering request.
   static constexpr SignalSpec<S> kSteerReqActive{"STEER_REQ_ACTIVE", 12U, 1U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(1.0L), 0, 1, 0};
-  /// STEER_ANGLE_CMD: 16|16@1- (0.0001,0) [-1|1] "rad" - Front-wheel steering angle request, left positive.
-  static constexpr SignalSpec<S> kSteerAngleCmd{"STEER_ANGLE_CMD", 16U, 16U, true, c<S>(0.0001L), c<S>(0.0L), c<S>(-1.0L), c<S>(1.0L), -10000, 10000, 0};
-  /// STEER_RATE_CMD: 32|16@1- (0.0001,0) [-2|2] "rad/s" - Feed-forward steering rate request.
-  static constexpr SignalSpec<S> kSteerRateCmd{"STEER_RATE_CMD", 32U, 16U, true, c<S>(0.0001L), c<S>(0.0L), c<S>(-2.0L), c<S>(2.0L), -20000, 20000, 0};
+  /// STEER_ANGLE_CMD: 16|20@1- (0.00001,0) [-1|1] "rad" - Front-wheel steering angle request, left positive, 1e-5 rad resolution (1e-4 rad gave 17 mm tracking error on a 20 m circle).
+  static constexpr SignalSpec<S> kSteerAngleCmd{"STEER_ANGLE_CMD", 16U, 20U, true, c<S>(0.00001L), c<S>(0.0L), c<S>(-1.0L), c<S>(1.0L), -100000, 100000, 0};
+  /// STEER_RATE_CMD: 36|16@1- (0.0001,0) [-2|2] "rad/s" - Feed-forward steering rate request.
+  static constexpr SignalSpec<S> kSteerRateCmd{"STEER_RATE_CMD", 36U, 16U, true, c<S>(0.0001L), c<S>(0.0L), c<S>(-2.0L), c<S>(2.0L), -20000, 20000, 0};
   static constexpr std::size_t kSignalCount = 5;
   static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kSteerReqActive, kSteerAngleCmd, kSteerRateCmd}};
 };

@@ -1,0 +1,169 @@
+// The ECU application with the real ControlApp (zero-error eps tracker, midpoint) in
+// closed loop over the loopback CAN bus with a kinematic bicycle: the vehicle stands at
+// the circle's start reporting the reference speed, the driver engages, the vehicle
+// drives the circle for 30 s, and the tracking error reported in
+// CONTROLLER_STATUS stays at the level the CAN quantisation allows (measured 2.2 mm
+// worst, double and float; it was 17 mm with a 1e-4 rad steering resolution).
+#include <cmath>
+#include <cstdint>
+
+#include "ztrack/app/control_app.hpp"
+#include "ztrack/can/messages.hpp"
+#include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/reference/analytic.hpp"
+
+#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+
+namespace zc = ztrack::can;
+namespace g = ztrack::can::gen;
+using namespace ztrack;
+
+namespace {
+
+constexpr std::int64_t kT = 10000;
+constexpr double kL = 2.5;
+
+/// Kinematic bicycle that obeys STEERING_CMD / ACCEL_CMD and reports its state, pose and the engage switch.
+struct Plant {
+  double x, y, psi, v, phi;
+  std::uint8_t c_vs{0}, c_xy{0}, c_hd{0}, c_en{0}, epoch{0};
+  g::EngageReqValue engage{g::EngageReqValue::kNone};
+  double steer_cmd{0}, accel_cmd{0};
+  bool steer_active{false}, accel_active{false};
+  int status_state{-1};
+  double status_error_m{0};
+
+  void send(hal::CanBus& bus, std::int64_t t_us) {
+    zc::Frame f = zc::blank_frame(g::VehicleState<double>::kMsg);
+    zc::encode(g::VehicleState<double>::kVehicleSpeed, v, f.data);
+    zc::encode(g::VehicleState<double>::kSteerAngle, phi, f.data);
+    zc::seal(f, c_vs);
+    c_vs = zc::next_counter(c_vs);
+    bus.send(f);
+    f = zc::blank_frame(g::PoseXy<double>::kMsg);
+    zc::encode_raw(g::PoseXy<double>::kPoseEpoch, epoch, f.data);
+    zc::encode(g::PoseXy<double>::kPoseX, x, f.data);
+    zc::encode(g::PoseXy<double>::kPoseY, y, f.data);
+    zc::seal(f, c_xy);
+    c_xy = zc::next_counter(c_xy);
+    bus.send(f);
+    f = zc::blank_frame(g::PoseHeading<double>::kMsg);
+    zc::encode_raw(g::PoseHeading<double>::kPoseEpoch, epoch, f.data);
+    zc::encode(g::PoseHeading<double>::kPoseHeading, m::wrap_pi(psi), f.data);
+    zc::encode_raw(g::PoseHeading<double>::kPoseValid, 1, f.data);
+    zc::seal(f, c_hd);
+    c_hd = zc::next_counter(c_hd);
+    bus.send(f);
+    epoch = static_cast<std::uint8_t>((epoch + 1) % 16);
+    if (t_us % (2 * kT) == 0) {
+      f = zc::blank_frame(g::EngageRequest<double>::kMsg);
+      zc::encode_raw(g::EngageRequest<double>::kEngageReq, static_cast<std::int64_t>(engage), f.data);
+      zc::seal(f, c_en);
+      c_en = zc::next_counter(c_en);
+      bus.send(f);
+    }
+  }
+
+  void receive(hal::CanBus& bus) {
+    zc::Frame f{};
+    while (bus.poll(f)) {
+      CHECK(zc::crc_ok(f));
+      if (f.id == g::SteeringCmd<double>::kMsg.id) {
+        steer_active = zc::decode_raw(g::SteeringCmd<double>::kSteerReqActive, f.data).value == 1;
+        steer_cmd = zc::decode(g::SteeringCmd<double>::kSteerAngleCmd, f.data).value;
+      } else if (f.id == g::AccelCmd<double>::kMsg.id) {
+        accel_active = zc::decode_raw(g::AccelCmd<double>::kAccelReqActive, f.data).value == 1;
+        accel_cmd = zc::decode(g::AccelCmd<double>::kAccelReq, f.data).value;
+      } else if (f.id == g::ControllerStatus<double>::kMsg.id) {
+        status_state = static_cast<int>(zc::decode_raw(g::ControllerStatus<double>::kSupervisorState, f.data).value);
+        status_error_m = zc::decode(g::ControllerStatus<double>::kTrackingError, f.data).value;
+      }
+    }
+  }
+
+  /// One period at 1 ms midpoint (RK2) substeps; the steering slews linearly to the commanded angle.
+  void move() {
+    const double phi0 = phi;
+    const double phi1 = steer_active ? steer_cmd : phi;
+    const double a = accel_active ? accel_cmd : 0.0;
+    const double h = 1e-3;
+    for (int k = 0; k < 10; ++k) {
+      const double phim = phi0 + (phi1 - phi0) * ((k + 0.5) / 10.0);
+      const double vm = v + 0.5 * h * a;
+      const double psim = psi + 0.5 * h * v * std::tan(phi) / kL;
+      x += h * vm * std::cos(psim);
+      y += h * vm * std::sin(psim);
+      psi += h * vm * std::tan(phim) / kL;
+      v += h * a;
+      phi = phi0 + (phi1 - phi0) * ((k + 1) / 10.0);
+    }
+  }
+};
+
+template <class S>
+void closed_loop_on_circle(double max_error_m, double* measured_max) {
+  using Ref = reference::CircleReference<S>;
+  const S R = S(20), w = S(0.2);  // 20 m radius at 4 m/s
+  const Ref ref(Vec2<S>(S(0), S(0)), R, w, S(0));
+  app::ControlApp<S, Ref> ctl;
+  app::ControlAppParams<S> p;
+  p.period_us = kT;
+  CHECK(ctl.configure(p) == Status::Ok);
+  ecu::EcuApp<S, app::ControlApp<S, Ref>, Ref, app::Measurement<S>> ecu_app(ctl);
+  ecu::EcuConfig<S> cfg;
+  CHECK(ecu_app.configure(cfg) == Status::Ok);
+  CHECK(ecu_app.load_trajectory(ref, 0) == Status::Ok);
+  hal::LoopbackLink<64> link;
+  // The vehicle is on the circle's start, heading tangent, at speed, steady-state steering.
+  Plant plant{20.0, 0.0, 0.5 * 3.14159265358979, 4.0, std::atan(kL / 20.0)};
+  std::int64_t t = 0;
+  double worst = 0.0;
+  double worst_late = 0.0;  // after 10 s of tracking
+  int tracking_steps = 0;
+  std::int64_t t_engage = -1;
+  for (int i = 0; i < 3000; ++i) {
+    t += kT;
+    if (i == 20) plant.engage = g::EngageReqValue::kEngage;
+    plant.send(link.b(), t);
+    zc::Frame rx[64];
+    std::size_t n = 0;
+    while (n < 64 && link.a().poll(rx[n])) ++n;
+    zc::Frame tx[3];
+    const std::size_t n_tx = ecu_app.step(t, rx, n, tx, 3);
+    for (std::size_t k = 0; k < n_tx; ++k) link.a().send(tx[k]);
+    plant.receive(link.b());
+    if (ecu_app.state() == ecu::SupervisorState::Tracking) {
+      if (t_engage < 0) t_engage = t;
+      ++tracking_steps;
+      const double e = static_cast<double>(ecu_app.diagnostics().tracking_error_m);
+      if (e > worst) worst = e;
+      if (tracking_steps > 1000 && e > worst_late) worst_late = e;
+    }
+    // The reference starts at engagement (phase 0 at t0): until then the vehicle waits at
+    // the start pose with the reference speed reported, then it drives.
+    if (t_engage >= 0) plant.move();
+  }
+  UT_PRINT(StringFromFormat("worst tracking error %.6f m, after 10 s %.6f m, final %.6f m, %d steps", worst,
+                            worst_late, static_cast<double>(ecu_app.diagnostics().tracking_error_m),
+                            tracking_steps).asCharString());
+  CHECK_EQUAL(2, plant.status_state);
+  CHECK(tracking_steps > 2900);
+  CHECK(worst < max_error_m);
+  DOUBLES_EQUAL(static_cast<double>(ecu_app.diagnostics().tracking_error_m), plant.status_error_m, 0.5e-3 + 1e-9);
+  *measured_max = worst;
+}
+
+}  // namespace
+
+TEST_GROUP(EcuClosedLoop){};
+
+TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanDouble) {
+  double worst = 0;
+  closed_loop_on_circle<double>(0.005, &worst);
+}
+
+TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanFloat) {
+  double worst = 0;
+  closed_loop_on_circle<float>(0.005, &worst);
+}
