@@ -1,0 +1,44 @@
+// ztrack-plan: the host command-line front end of the CC-Dubins planner and the
+// time-indexed CC trajectory. Split from main() so the parsing can be reasoned
+// about on its own; every function returns an error message instead of exiting.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ztrack/math/pose.hpp"
+
+namespace ztrack_plan {
+
+/// Segment capacity of the path behind one invocation (CSC / CCC legs use at most 9).
+constexpr std::size_t kPathCapacity = 1024;
+/// Refuse --sample requests that would print more than this many samples.
+constexpr std::size_t kMaxSamples = 2000000;
+
+struct PlanRequest {
+  double kappa_max_per_m{0};
+  double sigma_max_per_m2{0};
+  double speed_m_s{1};
+  std::optional<double> sample_dt_s;
+  std::vector<ztrack::Pose2<double>> waypoints;
+};
+
+/// Parses one strictly numeric, finite field; nullopt if it is not.
+std::optional<double> parse_number(const std::string& text);
+
+/// Parses the command line (without argv[0]) of the planning mode; on error returns
+/// false and fills `error`.
+bool parse_plan_args(const std::vector<std::string>& args, PlanRequest& req, std::string& error);
+
+/// Plans the legs and builds the JSON result; on error returns false and fills `error`.
+bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error);
+
+/// One line of batch input "x0 y0 th0 x1 y1 th1 kappa_max sigma_max" -> one JSON object
+/// (the plan, or {"error": "..."} naming the field or the reason).
+nlohmann::json run_batch_line(const std::string& line);
+
+}  // namespace ztrack_plan

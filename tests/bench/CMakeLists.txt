@@ -1,0 +1,8 @@
+# Benchmarks (Google Benchmark), only with ZTRACK_BUILD_BENCHMARKS (host-release turns it on).
+# Run them with scripts/bench. Not registered with CTest: timings are not pass/fail.
+if(ZTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(ztrack_bench bench_planner.cpp)
+  target_link_libraries(ztrack_bench PRIVATE ztrack_core benchmark::benchmark)
+  ztrack_warnings(ztrack_bench)
+endif()
