@@ -493,13 +493,15 @@ class CcPlanner {
                             m::max(m::abs(goal.x_m), m::abs(goal.y_m)));
     const S scale = S(1) + dist + cc_.r_m + absmax;
     f.tol_p = c<S>(64) * eps * scale;
-    f.tol_a = c<S>(64) * eps * (S(1) + (dist + absmax) / cc_.r_m);
+    // Deflections within tol_a of 0 or 2 pi are roundoff of a zero turn (else: spurious loops).
+    f.tol_a = c<S>(4) * eps * (S(1) + (dist + absmax) / cc_.r_m);
     // Residual accepted at the goal: a few hundred roundings at the problem's scale.
     const S tol_res = c<S>(1024) * eps * scale;
     const S tol_res_a = c<S>(1024) * eps * (S(1) + (dist + absmax) / cc_.r_m);
 
     // First pass prunes candidates that cannot be shortest and keeps only the best; if that one
-    // does not verify, every candidate is ranked and tried in order of length.
+    // does not verify, every candidate is ranked and tried in order of length, then once more
+    // without snapping deflections.
     {
       CcDubinsSolution<S> best[1];
       std::size_t nb = 0;
@@ -509,13 +511,16 @@ class CcPlanner {
         return Status::Ok;
       }
     }
-    CcDubinsSolution<S> all[kMaxCandidates];
-    std::size_t na = 0;
-    candidates(f, false, all, na);
-    for (std::size_t i = 0; i < na; ++i) {
-      if (verify(all[i], start, goal, tmp, tol_res, tol_res_a)) {
-        if (sol != nullptr) *sol = all[i];
-        return Status::Ok;
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) f.tol_a = S(0);
+      CcDubinsSolution<S> all[kMaxCandidates];
+      std::size_t na = 0;
+      candidates(f, false, all, na);
+      for (std::size_t i = 0; i < na; ++i) {
+        if (verify(all[i], start, goal, tmp, tol_res, tol_res_a)) {
+          if (sol != nullptr) *sol = all[i];
+          return Status::Ok;
+        }
       }
     }
     tmp.clear();
