@@ -85,6 +85,7 @@ struct FakeVehicle {
   bool send_vehicle_state{true};
   bool send_pose{true};
   bool corrupt_next_vehicle_state{false};
+  bool steer_out_of_range{false};  // CRC-valid VEHICLE_STATE with STEER_ANGLE beyond its DBC range
   bool mismatch_epochs{false};
   g::EngageReqValue engage{g::EngageReqValue::kNone};
   double v{0}, steer{0}, x{0}, y{0}, psi{0};
@@ -106,6 +107,7 @@ struct FakeVehicle {
       zc::Frame f = zc::blank_frame(VS::kMsg);
       zc::encode(VS::kVehicleSpeed, v, f.data);
       zc::encode(VS::kSteerAngle, steer, f.data);
+      if (steer_out_of_range) zc::put_raw(VS::kSteerAngle, 200000, f.data);  // 2 rad > 1 rad max
       zc::seal(f, c_vs);
       c_vs = zc::next_counter(c_vs);
       if (corrupt_next_vehicle_state) {
@@ -340,6 +342,25 @@ TEST(EcuApp, BadCrcFrameIsIgnored) {
   r.run(5);
   CHECK(r.app.state() == SupervisorState::Tracking);
   CHECK(double(r.ctl.last.v_m_s) < 5.0);
+}
+
+TEST(EcuApp, OutOfRangeSignalIsNotUsedAndDoesNotKeepTheInputFresh) {
+  Rig<double> r;
+  r.engage();
+  r.run(100);
+  const double steer_meas = double(r.app.measurement().steer_rad);
+  r.veh.steer_out_of_range = true;  // frames pass length/CRC/counter but not the range check
+  int steps = 0;
+  while (r.app.state() == SupervisorState::Tracking && steps < 20) {
+    r.period();
+    ++steps;
+    DOUBLES_EQUAL(steer_meas, double(r.app.measurement().steer_rad), 1e-12);
+  }
+  // 50 ms timeout at 10 ms periods: stale at the 6th period without a usable frame.
+  CHECK_EQUAL(6, steps);
+  CHECK(r.app.reason() == Reason::VehicleStateTimeout);
+  CHECK_EQUAL(6U, r.app.diagnostics().rx_decode_errors);
+  CHECK_EQUAL(0U, r.app.diagnostics().rx_rejected);
 }
 
 TEST(EcuApp, NanFromTheControllerNeverReachesAFrame) {

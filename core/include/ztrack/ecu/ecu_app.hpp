@@ -145,8 +145,8 @@ class EcuApp {
     if (rx != nullptr) {
       for (std::size_t i = 0; i < n_rx; ++i) consume(rx[i], now_us);
     }
-    // Pose: a matched XY/heading pair, both accepted and fresh.
-    if (rx_pose_xy_.fresh(now_us) && rx_pose_hd_.fresh(now_us) && xy_epoch_ == hd_epoch_ && have_xy_ && have_hd_) {
+    // Pose: a matched XY/heading pair, both accepted, decoded and fresh.
+    if (good_xy_.fresh(rx_pose_xy_, now_us) && good_hd_.fresh(rx_pose_hd_, now_us) && xy_epoch_ == hd_epoch_) {
       meas_.x_m = xy_x_;
       meas_.y_m = xy_y_;
       meas_.psi_rad = hd_psi_;
@@ -157,8 +157,8 @@ class EcuApp {
     const bool pose_fresh = have_pair_ && now_us >= last_pair_us_ &&
                             (now_us - last_pair_us_) <= PoseXy::kMsg.rx_timeout_us && rx_pose_xy_.stream_valid() &&
                             rx_pose_hd_.stream_valid();
-    const bool vs_fresh = rx_vehicle_.fresh(now_us);
-    const bool en_fresh = rx_engage_.fresh(now_us);
+    const bool vs_fresh = good_vs_.fresh(rx_vehicle_, now_us);
+    const bool en_fresh = good_en_.fresh(rx_engage_, now_us);
     diag_.pose_fresh = pose_fresh;
     diag_.vehicle_state_fresh = vs_fresh;
     diag_.engage_fresh = en_fresh;
@@ -246,6 +246,20 @@ class EcuApp {
   void reset_fault() { sup_.reset(); }
 
  private:
+  /// Time of the last frame of one input that passed the checks AND decoded inside its DBC
+  /// ranges: a checked but undecodable frame must not keep the input fresh.
+  struct GoodData {
+    bool have{false};
+    std::int64_t t_us{0};
+    void mark(std::int64_t now_us) {
+      have = true;
+      t_us = now_us;
+    }
+    bool fresh(const can::RxChecker& chk, std::int64_t now_us) const {
+      return have && chk.stream_valid() && now_us >= t_us && (now_us - t_us) <= chk.config().timeout_us;
+    }
+  };
+
   /// Reason to stop tracking because of this controller output (None: usable).
   Reason judge(Status st, S steer, S rate, S accel, S error_m) {
     if (!(m::isfinite(steer) && m::isfinite(rate) && m::isfinite(accel))) return Reason::CommandNotFinite;
@@ -275,7 +289,7 @@ class EcuApp {
         xy_x_ = x.value;
         xy_y_ = y.value;
         xy_epoch_ = e.value;
-        have_xy_ = true;
+        good_xy_.mark(now_us);
         return;
       }
       case PoseHd::kMsg.id: {
@@ -287,7 +301,7 @@ class EcuApp {
         hd_psi_ = h.value;
         hd_epoch_ = e.value;
         hd_valid_ = v.value == static_cast<std::int64_t>(can::gen::PoseValidValue::kValid);
-        have_hd_ = true;
+        good_hd_.mark(now_us);
         return;
       }
       case VehState::kMsg.id: {
@@ -297,6 +311,7 @@ class EcuApp {
         if (!v.ok() || !d.ok()) { ++diag_.rx_decode_errors; return; }
         meas_.v_m_s = v.value;
         meas_.steer_rad = d.value;
+        good_vs_.mark(now_us);
         return;
       }
       case Engage::kMsg.id: {
@@ -304,6 +319,7 @@ class EcuApp {
         const auto r = can::decode_raw(Engage::kEngageReq, f.data);
         if (!r.ok()) { ++diag_.rx_decode_errors; return; }
         engage_req_ = static_cast<EngageRequest>(r.value);
+        good_en_.mark(now_us);
         return;
       }
       default: ++diag_.rx_unknown; return;
@@ -384,10 +400,12 @@ class EcuApp {
   S xy_x_{};
   S xy_y_{};
   S hd_psi_{};
+  GoodData good_xy_{};
+  GoodData good_hd_{};
+  GoodData good_vs_{};
+  GoodData good_en_{};
   std::int64_t xy_epoch_{-1};
   std::int64_t hd_epoch_{-2};
-  bool have_xy_{false};
-  bool have_hd_{false};
   bool hd_valid_{false};
   bool loc_valid_{false};
   bool have_pair_{false};
