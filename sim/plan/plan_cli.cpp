@@ -28,6 +28,9 @@ std::optional<double> parse_number(const std::string& text) {
 
 namespace {
 
+/// x with -0 turned into +0, so the JSON never shows "-0.0".
+double num(double x) { return x + 0.0; }
+
 bool take_option_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name,
                        std::string& value, std::string& error) {
   const std::string& a = args[i];
@@ -64,12 +67,12 @@ bool parse_positive(const std::string& name, const std::string& text, double& ou
 nlohmann::json segment_json(const ztrack::planner::Segment<double>& seg) {
   nlohmann::json j;
   j["type"] = ztrack::planner::to_string(seg.type);
-  j["length_m"] = seg.length_m;
-  j["kappa_start"] = seg.kappa_start_per_m;
-  j["sigma"] = seg.sigma_per_m2;
-  j["x0"] = seg.start.x_m;
-  j["y0"] = seg.start.y_m;
-  j["psi0"] = seg.start.psi_rad;
+  j["length_m"] = num(seg.length_m);
+  j["kappa_start"] = num(seg.kappa_start_per_m);
+  j["sigma"] = num(seg.sigma_per_m2);
+  j["x0"] = num(seg.start.x_m);
+  j["y0"] = num(seg.start.y_m);
+  j["psi0"] = num(seg.start.psi_rad);
   return j;
 }
 
@@ -156,7 +159,7 @@ bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error) {
   auto path = std::make_unique<Path>();
   if (!plan_path(req, *path, error)) return false;
   out = nlohmann::json::object();
-  out["length_m"] = path->length_m();
+  out["length_m"] = num(path->length_m());
   nlohmann::json segs = nlohmann::json::array();
   for (const auto& seg : *path) segs.push_back(segment_json(seg));
   out["segments"] = segs;
@@ -189,17 +192,17 @@ bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error) {
       error = "trajectory evaluation failed at t = " + std::to_string(t);
       return false;
     }
-    samples.push_back({{"t", t},
-                       {"x", s.d.p_m.x()},
-                       {"y", s.d.p_m.y()},
-                       {"psi", s.psi_rad},
-                       {"kappa", s.kappa_per_m},
-                       {"vx", s.d.v_m_s.x()},
-                       {"vy", s.d.v_m_s.y()},
-                       {"ax", s.d.a_m_s2.x()},
-                       {"ay", s.d.a_m_s2.y()},
-                       {"jx", s.d.j_m_s3.x()},
-                       {"jy", s.d.j_m_s3.y()}});
+    samples.push_back({{"t", num(t)},
+                       {"x", num(s.d.p_m.x())},
+                       {"y", num(s.d.p_m.y())},
+                       {"psi", num(s.psi_rad)},
+                       {"kappa", num(s.kappa_per_m)},
+                       {"vx", num(s.d.v_m_s.x())},
+                       {"vy", num(s.d.v_m_s.y())},
+                       {"ax", num(s.d.a_m_s2.x())},
+                       {"ay", num(s.d.a_m_s2.y())},
+                       {"jx", num(s.d.j_m_s3.x())},
+                       {"jy", num(s.d.j_m_s3.y())}});
   }
   out["speed_m_s"] = req.speed_m_s;
   out["duration_s"] = T;
