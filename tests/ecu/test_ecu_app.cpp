@@ -304,6 +304,9 @@ TEST(EcuApp, StaleVehicleStateSafeStopWithinThreePeriods) {
   }
   CHECK(t_seen > 0);
   CHECK(t_seen - (t_last + timeout) <= 3 * kT);
+  UT_PRINT(StringFromFormat("SAFE_STOP on the bus %lld us after the last VEHICLE_STATE (timeout %lld us)",
+                            static_cast<long long>(t_seen - t_last), static_cast<long long>(timeout))
+               .asCharString());
   CHECK_EQUAL(3, r.veh.status.reason);  // VEHICLE_STATE_TIMEOUT
   CHECK_FALSE(r.veh.status.vs_ok);
   CHECK_TRUE(r.veh.status.pose_ok);
@@ -431,6 +434,24 @@ TEST(EcuApp, UnconfiguredReportsFaultInvalidConfigAndNeverCommands) {
   bad = EcuConfig<double>{};
   bad.supervisor.safe_stop_decel_m_s2 = 7.0;  // more than the limiter lets through
   CHECK(r.app.configure(bad) == Status::InvalidArgument);
+}
+
+TEST(EcuApp, TrajectoryDurationEndsTrackingWithoutFault) {
+  Rig<double> r;
+  CHECK(r.app.load_trajectory(r.ref, 500000) == Status::Ok);  // 0.5 s
+  r.engage();
+  const std::int64_t t0 = r.ctl.t0;
+  while (r.app.state() == SupervisorState::Tracking && r.t < t0 + 1000000) {
+    CHECK(r.app.load_trajectory(r.ref, 0) == Status::NotReady);  // never swapped while moving
+    r.period();
+  }
+  LONGS_EQUAL(500000, r.t - t0);
+  CHECK(r.app.reason() == Reason::TrajectoryComplete);
+  int guard = 0;
+  while (r.app.state() == SupervisorState::SafeStop && guard++ < 500) r.period();
+  r.run(2);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  CHECK_EQUAL(11, r.veh.status.reason);
 }
 
 TEST(EcuApp, BusOffStopsWithReasonBusOff) {
