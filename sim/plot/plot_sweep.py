@@ -20,7 +20,7 @@ def main(argv):
                 (float(row["rate_hz"]), float(row["max_error_on_path_m"])))
     fig, ax = plt.subplots(figsize=(7, 5))
     style = {"zoh": ("tab:red", "o", "ZOH (law at t_k)"),
-             "midpoint": ("tab:blue", "s", "midpoint (law at t_k + T/2)")}
+             "midpoint": ("tab:blue", "s", "midpoint (law at t_k + T/2, interval-mean feed-forward)")}
     for name, pts in series.items():
         pts.sort()
         c, mk, label = style.get(name, ("k", "x", name))

@@ -1,11 +1,13 @@
 // Closed-loop figures on the shipped scenarios: the paper scenario per controller, the
 // discretisation's order, every scenario x controller runs finite, same seed -> same
 // rows, and the float instantiation of the application in the loop.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "ztrack/app/control_app.hpp"
+#include "ztrack/reference/analytic.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/run.hpp"
@@ -216,4 +218,53 @@ TEST(ClosedLoop, FloatApplicationInTheLoop) {
                   double(T_us) * 1e-6);
   }
   CHECK(final_error < 5e-3);
+}
+
+// Order of accuracy on a smooth reference (the control engineer's analytic cosine,
+// x_r = (5 t, 5 cos(0.5 t))), starting on it, max error over 30 s. Measured:
+// ZOH 2.26e-3 / 1.13e-3 / 5.68e-4 m at 50 / 100 / 200 Hz (first order, ratio 2);
+// midpoint 6.1e-5 / 1.5e-5 / 3.8e-6 m (second order, ratio 4).
+static double cosine_max_error(double rate_hz, app::Discretisation d) {
+  const reference::CosineReference<double> ref(Vec2<double>(0, 0), 5.0, 5.0, 0.5);
+  app::ControlAppParams<double> p;
+  p.discretisation = d;
+  p.period_us = std::llround(1e6 / rate_hz);
+  app::ControlApp<double, reference::CosineReference<double>> ctl;
+  CHECK_EQUAL(int(Status::Ok), int(ctl.configure(p)));
+  CHECK_EQUAL(int(Status::Ok), int(ctl.start(ref, 0)));
+  Plant plant;
+  CHECK(plant.configure(PlantParams{}));
+  ReferenceDerivatives<double> r0;
+  ref.evaluate(0.0, r0);
+  const double v = r0.v_m_s.norm();
+  const double kappa = (r0.v_m_s.x() * r0.a_m_s2.y() - r0.v_m_s.y() * r0.a_m_s2.x()) / (v * v * v);
+  plant.reset(PlantState{r0.p_m.x(), r0.p_m.y(), std::atan2(r0.v_m_s.y(), r0.v_m_s.x()), v, std::atan(2.5 * kappa)});
+  const double T = double(p.period_us) * 1e-6;
+  double worst = 0;
+  for (std::int64_t k = 0; k * p.period_us <= 30000000; ++k) {
+    const PlantState& x = plant.state();
+    ReferenceDerivatives<double> r;
+    ref.evaluate(double(k) * T, r);
+    worst = std::max(worst, std::hypot(x.x_m - r.p_m.x(), x.y_m - r.p_m.y()));
+    const app::AppOutput<double> o =
+        ctl.step(k * p.period_us, app::Measurement<double>{x.x_m, x.y_m, x.psi_rad, x.v_m_s, x.steer_rad});
+    plant.advance(o.cmd, T);
+  }
+  return worst;
+}
+
+TEST(ClosedLoop, OrderOfAccuracyOnSmoothReference) {
+  const double z50 = cosine_max_error(50, app::Discretisation::Zoh);
+  const double z100 = cosine_max_error(100, app::Discretisation::Zoh);
+  const double z200 = cosine_max_error(200, app::Discretisation::Zoh);
+  const double m50 = cosine_max_error(50, app::Discretisation::Midpoint);
+  const double m100 = cosine_max_error(100, app::Discretisation::Midpoint);
+  const double m200 = cosine_max_error(200, app::Discretisation::Midpoint);
+  DOUBLES_EQUAL(2.0, z50 / z100, 0.3);
+  DOUBLES_EQUAL(2.0, z100 / z200, 0.3);
+  DOUBLES_EQUAL(4.0, m50 / m100, 0.6);
+  DOUBLES_EQUAL(4.0, m100 / m200, 0.6);
+  CHECK(z100 < 2e-3);
+  CHECK(m100 < 3e-5);
+  CHECK(z100 > 30.0 * m100);
 }
