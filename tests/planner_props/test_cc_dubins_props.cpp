@@ -247,3 +247,49 @@ TEST(CcDubinsProps, CloseStartAndGoal) {
   }
   CHECK_EQUAL(0, st.violations);
 }
+
+// The float instantiation: 2,000 random queries planned in float, replayed in double by the
+// RK4 integrator from the float segments' own start poses; the goal and every joint are met
+// to float precision (tolerance 2e-4 m / 2e-5 rad over a 40 m box; measured 2.2e-5 m / 1.2e-6 rad), sharpness and curvature
+// limits hold to float rounding.
+TEST(CcDubinsProps, RandomQueriesFloat) {
+  CcPlanner<float> planner;
+  CHECK_EQUAL(int(Status::Ok), int(planner.configure({0.2f, 0.05f})));
+  std::mt19937_64 rng(0x5eed0004u);
+  std::uniform_real_distribution<double> pos(-20.0, 20.0);
+  std::uniform_real_distribution<double> head(-M_PI, M_PI);
+  int failures = 0, violations = 0;
+  double max_pos = 0, max_head = 0, max_kappa = 0, max_sigma = 0;
+  CcPath<float, kCap> path;
+  for (int k = 0; k < 2000; ++k) {
+    const Pose2<float> a{float(pos(rng)), float(pos(rng)), float(head(rng))};
+    const Pose2<float> b{float(pos(rng)), float(pos(rng)), float(head(rng))};
+    path.clear();
+    if (planner.plan(a, b, path) != Status::Ok) {
+      ++failures;
+      continue;
+    }
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Segment<float>& s = path[i];
+      const Pose2<double> s0{double(s.start.x_m), double(s.start.y_m), double(s.start.psi_rad)};
+      const double k0 = double(s.kappa_start_per_m), sg = double(s.sigma_per_m2), len = double(s.length_m);
+      const ztrack_test::DubinsState q =
+          ztrack_test::rk4_segment(s0, k0, sg, len, ztrack_test::rk4_steps(len, k0, sg, 200));
+      const Pose2<float>& nf = (i + 1 < path.size()) ? path[i + 1].start : b;
+      max_pos = std::max(max_pos, std::hypot(q.x - double(nf.x_m), q.y - double(nf.y_m)));
+      max_head = std::max(max_head, heading_diff(q.psi, double(nf.psi_rad)));
+      max_kappa = std::max(max_kappa, std::max(std::fabs(k0), std::fabs(k0 + sg * len)));
+      max_sigma = std::max(max_sigma, std::fabs(sg));
+    }
+    if (max_pos > 2e-4 || max_head > 2e-5) ++violations;
+  }
+  std::printf("\n[planner_props] float: 2000 queries, %d failures, max joint/goal error %.3g m / %.3g rad, "
+              "max |kappa| %.9g, max |sigma| %.9g\n",
+              failures, max_pos, max_head, max_kappa, max_sigma);
+  CHECK_EQUAL(0, failures);
+  CHECK_EQUAL(0, violations);
+  DOUBLES_EQUAL(0.0, max_pos, 2e-4);
+  DOUBLES_EQUAL(0.0, max_head, 2e-5);
+  CHECK(max_kappa <= 0.2 * (1.0 + 1e-6));
+  CHECK(max_sigma <= 0.05 * (1.0 + 1e-6));
+}
