@@ -250,8 +250,8 @@ TEST(CcDubinsProps, CloseStartAndGoal) {
 
 // The float instantiation: 2,000 random queries planned in float, replayed in double by the
 // RK4 integrator from the float segments' own start poses; the goal and every joint are met
-// to float precision (tolerance 2e-4 m / 2e-5 rad over a 40 m box; measured 2.2e-5 m / 1.2e-6 rad), sharpness and curvature
-// limits hold to float rounding.
+// to float precision (tolerance 2e-4 m / 2e-5 rad over a 40 m box; measured 2.2e-5 m /
+// 1.2e-6 rad), sharpness and curvature limits hold to float rounding.
 TEST(CcDubinsProps, RandomQueriesFloat) {
   CcPlanner<float> planner;
   CHECK_EQUAL(int(Status::Ok), int(planner.configure({0.2f, 0.05f})));
