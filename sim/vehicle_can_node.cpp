@@ -24,7 +24,7 @@ constexpr int kStateReady = static_cast<int>(can::gen::SupervisorStateValue::kRe
 constexpr int kStateTracking = static_cast<int>(can::gen::SupervisorStateValue::kTracking);
 constexpr int kStateSafeStop = static_cast<int>(can::gen::SupervisorStateValue::kSafeStop);
 constexpr std::int64_t kMaxPlantStepUs = 1000;  // RK4 step of the real-time plant
-constexpr std::uint32_t kLockedCyclesToEngage = 10;
+constexpr std::uint32_t kLockedCyclesToEngage = 5;
 
 const char* state_name(int s) {
   static const char* const names[] = {"INIT", "READY", "TRACKING", "SAFE_STOP", "FAULT"};
@@ -111,7 +111,9 @@ void VehicleCanNode::handle(const can::Frame& f, std::int64_t now_us) {
       if (delta > P / 2) delta -= P;
       next_pub_us_ += std::clamp<std::int64_t>(delta, -1000, 1000);
       lock_pending_ = false;
-      locked_cycles_ = (delta >= -500 && delta <= 500) ? locked_cycles_ + 1U : 0U;
+      // within one tick of the target (the arrival time is known to a tick)
+      const std::int64_t tick_us = std::max<std::int64_t>(now_us - last_tick_us_, 500);
+      locked_cycles_ = (delta >= -tick_us && delta <= tick_us) ? locked_cycles_ + 1U : 0U;
     }
   } else if (f.id == AcCmd::kMsg.id) {
     const auto act = can::decode_raw(AcCmd::kAccelReqActive, f.data);

@@ -11,7 +11,7 @@
 // about lead_us old. The reference clock of the log is t0 = the publication time of the
 // pose the ECU engaged on, so the logged error |x(t) - x_r(t - t0)| is the error the ECU
 // itself tracks (docs/linux-platform.md). The node requests ENGAGE only after the lock
-// has held for 10 publications.
+// has held for 5 publications.
 #pragma once
 
 #include <cstdint>
@@ -97,7 +97,7 @@ class VehicleCanNode {
   std::int64_t t0_us_{0};
   std::int64_t settle_start_us_{0};
   bool lock_pending_{true};
-  std::uint32_t locked_cycles_{0};  ///< consecutive publications within 0.5 ms of the lock target
+  std::uint32_t locked_cycles_{0};  ///< consecutive publications within one tick of the lock target
   std::uint32_t pub_count_{0};
   std::uint8_t ctr_engage_{0}, ctr_state_{0}, ctr_xy_{0}, ctr_hd_{0}, epoch_{0};
   // latest commands

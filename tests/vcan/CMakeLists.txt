@@ -8,3 +8,14 @@ ztrack_add_cpputest(test_platform_linux SOURCES test_platform_linux_host.cpp
 add_executable(test_socketcan_vm test_socketcan_vm.cpp)
 target_link_libraries(test_socketcan_vm PRIVATE ztrack_platform_linux ztrack_test_main CppUTest::CppUTest)
 ztrack_warnings(test_socketcan_vm)
+
+# The VM suite: one QEMU boot running tests/vcan/vm_suite.sh, then host-side checks of
+# the recorded traffic (check_vcan_run.py). Needs root or the Debian packages of
+# scripts/lib/common.sh, and apt access for the kernel on first use.
+if(ZTRACK_VCAN_TESTS)
+  add_test(NAME vcan.suite
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_vcan_tests.sh --build-dir ${CMAKE_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+  set_tests_properties(vcan.suite PROPERTIES LABELS vcan TIMEOUT 900
+    FAIL_REGULAR_EXPRESSION "FAIL:")
+endif()

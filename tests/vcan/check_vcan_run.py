@@ -64,6 +64,21 @@ class Dbc:
         self.cm = cm
         self.db = canmatrix.formats.loadp_flat(path)
 
+    def half_lsb(self, frame_id, signal):
+        fr = self.db.frame_by_id(self.cm.ArbitrationId(frame_id))
+        for sg in fr.signals:
+            if sg.name == signal:
+                return float(sg.factor) / 2.0
+        raise KeyError(signal)
+
+    def timeout_s(self, frame_id, default):
+        fr = self.db.frame_by_id(self.cm.ArbitrationId(frame_id))
+        try:
+            v = fr.attribute("ZtRxTimeoutMs", self.db)
+            return float(v) / 1000.0 if v is not None else default
+        except Exception:  # noqa: BLE001 - older canmatrix: keep the protocol's default
+            return default
+
     def decode(self, frame_id, data):
         fr = self.db.frame_by_id(self.cm.ArbitrationId(frame_id))
         return {k: float(v.phys_value) for k, v in fr.decode(bytearray(data)).items()}
@@ -108,12 +123,15 @@ def check_run1(dbc, d):
 
     # commanded values: candump + canmatrix vs the ECU's own log, frame by frame
     rows = list(csv.DictReader(open(os.path.join(d, "run1_ecu.csv"))))
-    for name, cols in (("STEERING_CMD", (("STEER_ANGLE_CMD", "steer_rad", 0.5e-4),
-                                         ("STEER_RATE_CMD", "steer_rate_rad_s", 0.5e-4),
-                                         ("STEER_REQ_ACTIVE", "steer_active", 0.0))),
-                       ("ACCEL_CMD", (("ACCEL_REQ", "accel_m_s2", 0.5e-3),
-                                      ("ACCEL_REQ_ACTIVE", "accel_active", 0.0),
-                                      ("STANDSTILL_REQ", "standstill", 0.0)))):
+    # tolerance: half the DBC resolution of each signal (the encoder rounds to nearest)
+    for name, cols in (("STEERING_CMD", (("STEER_ANGLE_CMD", "steer_rad"),
+                                         ("STEER_RATE_CMD", "steer_rate_rad_s"),
+                                         ("STEER_REQ_ACTIVE", "steer_active"))),
+                       ("ACCEL_CMD", (("ACCEL_REQ", "accel_m_s2"),
+                                      ("ACCEL_REQ_ACTIVE", "accel_active"),
+                                      ("STANDSTILL_REQ", "standstill")))):
+        cols = [(sig, col, dbc.half_lsb(ID[name], sig) if dbc.half_lsb(ID[name], sig) < 0.5 else 0.0)
+                for sig, col in cols]
         key = "steer_frame" if name == "STEERING_CMD" else "accel_frame"
         logged = [r for r in rows if r.get(key)]
         wire = [(t, data) for t, cid, data in frames if cid == ID[name]]
@@ -136,7 +154,7 @@ def check_run1(dbc, d):
             for sig, col, tol in cols:
                 err = abs(dec[sig] - float(r[col]))
                 worst[sig] = max(worst[sig], err)
-                if err > tol + 1e-12:
+                if err > tol * (1 + 1e-6) + 1e-12:
                     bad += 1
             matched += 1
         check(matched > 0 and bad == 0 and matched >= 0.99 * len(wire),
@@ -157,10 +175,14 @@ def check_run1(dbc, d):
     except (OSError, ValueError) as e:
         check(False, f"b: summary.json readable ({e})")
         return
-    final = summary_value(summary, ("final_error_m", "final_pos_error_m", "final_error"))
-    max_err = summary_value(summary, ("max_error_m", "max_pos_error_m", "max_error"))
+    final = summary_value(summary, ("final_error_m",))
+    last5 = summary_value(summary, ("max_error_last_5s_m",))
+    settle = summary_value(summary, ("settle_time_s",))
+    max_err = summary_value(summary, ("max_error_on_path_m",))
+    rms = summary_value(summary, ("rms_error_m",))
     check(final is not None and final < 0.01,
-          f"b: closed loop over vcan: final position error {fmt(final)} m (< 0.01 m), max {fmt(max_err)} m")
+          f"b: closed loop over vcan: final position error {fmt(final)} m (< 0.01 m); max over the last 5 s "
+          f"{fmt(last5)} m, settled below 1 cm at {fmt(settle)} s, max on path {fmt(max_err)} m, rms {fmt(rms)} m")
 
 
 def summary_value(summary, keys):
@@ -205,12 +227,16 @@ def check_run2(dbc, d):
     kept = between and all(s == 2 and int(dd["VEHICLE_STATE_OK"]) == 1 for _, s, dd in between)
     check(kept, f"c: bad-CRC frame ignored: {len(between)} status frames after it stay TRACKING "
                 f"with VEHICLE_STATE_OK=1 until the stream stops ({t_last - t_bad:.3f} s later)")
+    ecu_txt = open(os.path.join(d, "run2_ecu.txt")).read()
+    rejected = [int(x) for x in __import__("re").findall(r"rejected (\d+)", ecu_txt)]
+    check(rejected and rejected[-1] >= 1,
+          f"c: ztrack-ecu counted the bad-CRC frame as rejected (rx rejected {rejected[-1] if rejected else 'n/a'})")
     t_ss, code = first_safe_stop_after(st, t_last)
     if t_ss is None:
         check(False, "c: no SAFE_STOP status after the VEHICLE_STATE stream stopped")
         return
     dt = t_ss - t_last
-    limit = STATE_TIMEOUT_S + 3 * ECU_PERIOD_S
+    limit = dbc.timeout_s(ID["VEHICLE_STATE"], STATE_TIMEOUT_S) + 3 * ECU_PERIOD_S
     check(dt <= limit and FAULT_NAMES[code] == "VEHICLE_STATE_TIMEOUT",
           f"c: SAFE_STOP ({FAULT_NAMES[code]}) on the bus {dt * 1000:.1f} ms after the last VEHICLE_STATE "
           f"(timeout 50 ms + 3 periods = {limit * 1000:.0f} ms)")
@@ -232,7 +258,7 @@ def check_run3(dbc, d):
         check(False, "d: no SAFE_STOP status after the simulator was killed")
         return
     dt = t_ss - t_kill
-    limit = POSE_TIMEOUT_S + 3 * ECU_PERIOD_S
+    limit = dbc.timeout_s(ID["POSE_XY"], POSE_TIMEOUT_S) + 3 * ECU_PERIOD_S
     check(dt <= limit and FAULT_NAMES[code] in ("POSE_TIMEOUT", "VEHICLE_STATE_TIMEOUT", "ENGAGE_REQUEST_TIMEOUT"),
           f"d: SAFE_STOP ({FAULT_NAMES[code]}) on the bus {dt * 1000:.1f} ms after the simulator's last frame "
           f"(limit {limit * 1000:.0f} ms)")

@@ -1,7 +1,7 @@
 #!/bin/sh
 # vm_suite.sh - runs INSIDE the QEMU VM (dash + busybox), started by run_vcan_tests.sh.
-# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend; /scenario.json
-# and /scenario_short.json. Everything the host-side checks need is left in /out
+# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend, and /scenario.json
+# (the tracking scenario). Everything the host-side checks need is left in /out
 # (copied out by run-in-vm.sh -o). Prints PASS/FAIL lines and "N passed, M failed".
 IF=vcan0
 pass=0 fail=0
@@ -63,10 +63,10 @@ echo "time b: $(( $(now_ms) - t0 )) ms" | tee /out/time_b.txt
 # VEHICLE_STATE frame with a wrong CRC is injected by cansend: the ECU must ignore it.
 t0=$(now_ms)
 start_dump /out/run2.candump
-ztrack-ecu --can "$IF" --scenario /scenario_short.json --log /out/run2_ecu.csv > /out/run2_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run2_ecu.csv > /out/run2_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
-ztrack-sim vehicle --can "$IF" --scenario /scenario_short.json --stop-state-at 4 --duration 6 \
+ztrack-sim vehicle --can "$IF" --scenario /scenario.json --stop-state-at 4 --duration 6 \
   --out /out/run2 > /out/run2_sim.txt 2>&1 &
 sim=$!
 sleep 3
@@ -86,10 +86,10 @@ echo "time c: $(( $(now_ms) - t0 )) ms" | tee /out/time_c.txt
 # ---------------------------------------------------------------- d. simulator killed
 t0=$(now_ms)
 start_dump /out/run3.candump
-ztrack-ecu --can "$IF" --scenario /scenario_short.json --log /out/run3_ecu.csv > /out/run3_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run3_ecu.csv > /out/run3_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
-ztrack-sim vehicle --can "$IF" --scenario /scenario_short.json --out /out/run3 > /out/run3_sim.txt 2>&1 &
+ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run3 > /out/run3_sim.txt 2>&1 &
 sim=$!
 sleep 4
 kill -KILL $sim
