@@ -38,6 +38,7 @@ const char* kUsage =
 struct Options {
   std::string scenario, out, controller, discretisation, rates;
   double rate_hz{0};
+  bool has_rate{false};
   bool has_seed{false};
   unsigned long long seed{0};
   bool plots{true};
@@ -78,6 +79,7 @@ bool parse_args(int argc, char** argv, Options& o, std::string& err) {
         err = "--rate must be a number";
         return false;
       }
+      o.has_rate = true;
     } else if (a == "--seed") {
       if (!value(v)) return false;
       char* end = nullptr;
@@ -125,7 +127,7 @@ int load(const Options& o, Scenario& s) {
   if (!o.discretisation.empty() && !app::parse_discretisation(o.discretisation.c_str(), s.app.discretisation)) {
     return usage("--discretisation must be zoh or midpoint");
   }
-  if (o.rate_hz != 0 && !set_rate(s, o.rate_hz, err)) return usage("--rate must be in [1, 10000] Hz");
+  if (o.has_rate && !set_rate(s, o.rate_hz, err)) return usage("--rate must be in [1, 10000] Hz");
   if (o.has_seed) s.noise.seed = o.seed;
   if (o.start_on_reference) s.start_on_reference = true;
   return 0;

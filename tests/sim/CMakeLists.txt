@@ -49,7 +49,11 @@ add_test(NAME sim.cli.bad_controller_flag
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim>
     "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/flag;--controller;lqr"
     -DRC=2 "-DEXPECT=--controller must be one of" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
-set_tests_properties(sim.cli.missing_file sim.cli.bad_usage sim.cli.bad_controller_flag PROPERTIES LABELS "cli;sim" TIMEOUT 60)
+add_test(NAME sim.cli.bad_rate_flag
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim>
+    "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/rate;--rate;0"
+    -DRC=2 "-DEXPECT=--rate must be in" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+set_tests_properties(sim.cli.missing_file sim.cli.bad_usage sim.cli.bad_controller_flag sim.cli.bad_rate_flag PROPERTIES LABELS "cli;sim" TIMEOUT 60)
 
 # Same seed, same log byte for byte (noise on: slalom.json has measurement noise).
 add_test(NAME sim.cli.same_seed_same_log

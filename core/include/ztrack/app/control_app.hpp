@@ -227,6 +227,8 @@ class ControlApp {
     return m::isfinite(du(0)) && m::isfinite(du(1));
   }
 
+  /// Eps controllers: tracker (thm:eps-path-tracking or lem:converge_unicycle), midpoint
+  /// re-evaluation with the interval-mean feed-forward, bicycle mapping (eq:bicycle-angular-accel).
   AppOutput<S>& step_eps(S t_s, const control::VehicleState<S>& x, AppOutput<S>& out,
                          const Measurement<S>& meas) {
     control::TrackerOutput<S> to;
@@ -272,6 +274,8 @@ class ControlApp {
     return out;
   }
 
+  /// Geometric controllers: steering angle from pure pursuit or Stanley, servoed by the
+  /// steering rate; speed loop a = a_r + k_v (v_r + k_s e_along - v).
   AppOutput<S>& step_geometric(S t_s, const control::VehicleState<S>& x, AppOutput<S>& out,
                                const Measurement<S>& meas) {
     const Vec2<S> rear(x.x_m, x.y_m);
