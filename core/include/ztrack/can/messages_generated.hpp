@@ -32,9 +32,9 @@ struct EngageRequest {
 template <class S>
 struct PoseXy {
   static constexpr MessageSpec kMsg{"POSE_XY", 0x110U, 8U, 10000, 50000};
-  /// CRC8: 0|8@1+ (1,0) [0|255]
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
   static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
-  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15]
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// POSE_EPOCH: 12|4@1+ (1,0) [0|15] - Localisation epoch (mod 16), equal in the POSE_XY and POSE_HEADING frames of one pose.
   static constexpr SignalSpec<S> kPoseEpoch{"POSE_EPOCH", 12U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
@@ -50,9 +50,9 @@ struct PoseXy {
 template <class S>
 struct PoseHeading {
   static constexpr MessageSpec kMsg{"POSE_HEADING", 0x111U, 8U, 10000, 50000};
-  /// CRC8: 0|8@1+ (1,0) [0|255]
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
   static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
-  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15]
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// POSE_EPOCH: 12|4@1+ (1,0) [0|15] - Localisation epoch (mod 16), equal in the POSE_XY and POSE_HEADING frames of one pose.
   static constexpr SignalSpec<S> kPoseEpoch{"POSE_EPOCH", 12U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
@@ -68,9 +68,9 @@ struct PoseHeading {
 template <class S>
 struct VehicleState {
   static constexpr MessageSpec kMsg{"VEHICLE_STATE", 0x120U, 8U, 10000, 50000};
-  /// CRC8: 0|8@1+ (1,0) [0|255]
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
   static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
-  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15]
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// VEHICLE_SPEED: 12|18@1- (0.001,0) [-100|100] "m/s" - Longitudinal speed, negative when reversing, 1 mm/s resolution.
   static constexpr SignalSpec<S> kVehicleSpeed{"VEHICLE_SPEED", 12U, 18U, true, c<S>(0.001L), c<S>(0.0L), c<S>(-100.0L), c<S>(100.0L), -100000, 100000, 0};
@@ -84,9 +84,9 @@ struct VehicleState {
 template <class S>
 struct SteeringCmd {
   static constexpr MessageSpec kMsg{"STEERING_CMD", 0x180U, 8U, 10000, 0};
-  /// CRC8: 0|8@1+ (1,0) [0|255]
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
   static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
-  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15]
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// STEER_REQ_ACTIVE: 12|1@1+ (1,0) [0|1] - 1: the EPS shall follow STEER_ANGLE_CMD; 0: no steering request.
   static constexpr SignalSpec<S> kSteerReqActive{"STEER_REQ_ACTIVE", 12U, 1U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(1.0L), 0, 1, 0};
@@ -102,9 +102,9 @@ struct SteeringCmd {
 template <class S>
 struct AccelCmd {
   static constexpr MessageSpec kMsg{"ACCEL_CMD", 0x181U, 8U, 10000, 0};
-  /// CRC8: 0|8@1+ (1,0) [0|255]
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
   static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
-  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15]
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// ACCEL_REQ_ACTIVE: 12|1@1+ (1,0) [0|1] - 1: powertrain and brake shall follow ACCEL_REQ; 0: no request.
   static constexpr SignalSpec<S> kAccelReqActive{"ACCEL_REQ_ACTIVE", 12U, 1U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(1.0L), 0, 1, 0};
@@ -120,9 +120,9 @@ struct AccelCmd {
 template <class S>
 struct ControllerStatus {
   static constexpr MessageSpec kMsg{"CONTROLLER_STATUS", 0x210U, 8U, 10000, 0};
-  /// CRC8: 0|8@1+ (1,0) [0|255]
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
   static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
-  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15]
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
   static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
   /// SUPERVISOR_STATE: 12|3@1+ (1,0) [0|4] - Supervisor state machine state.
   static constexpr SignalSpec<S> kSupervisorState{"SUPERVISOR_STATE", 12U, 3U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(4.0L), 0, 4, 4};

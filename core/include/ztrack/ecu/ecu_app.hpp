@@ -30,20 +30,39 @@
 namespace ztrack {
 namespace ecu {
 
-static_assert(static_cast<int>(SupervisorState::Fault) == static_cast<int>(can::gen::SupervisorStateValue::kFault) &&
-                  static_cast<int>(SupervisorState::SafeStop) == static_cast<int>(can::gen::SupervisorStateValue::kSafeStop) &&
-                  static_cast<int>(SupervisorState::Tracking) == static_cast<int>(can::gen::SupervisorStateValue::kTracking) &&
-                  static_cast<int>(SupervisorState::Ready) == static_cast<int>(can::gen::SupervisorStateValue::kReady),
-              "SupervisorState must match the DBC value table");
-static_assert(static_cast<int>(Reason::EngageRequestInvalid) == static_cast<int>(can::gen::FaultCodeValue::kEngageRequestInvalid) &&
-                  static_cast<int>(Reason::TrajectoryComplete) == static_cast<int>(can::gen::FaultCodeValue::kTrajectoryComplete) &&
-                  static_cast<int>(Reason::BusOff) == static_cast<int>(can::gen::FaultCodeValue::kBusOff) &&
-                  static_cast<int>(Reason::PoseTimeout) == static_cast<int>(can::gen::FaultCodeValue::kPoseTimeout) &&
-                  static_cast<int>(Reason::SafeStopTimeout) == static_cast<int>(can::gen::FaultCodeValue::kSafeStopTimeout),
-              "Reason must match the DBC value table");
-static_assert(static_cast<int>(EngageRequest::Disengage) == static_cast<int>(can::gen::EngageReqValue::kDisengage) &&
-                  static_cast<int>(EngageRequest::Invalid) == static_cast<int>(can::gen::EngageReqValue::kInvalid),
-              "EngageRequest must match the DBC value table");
+namespace detail {
+/// True if every SupervisorState, Reason and EngageRequest value equals the DBC value table entry.
+constexpr bool enums_match_dbc() {
+  using SV = can::gen::SupervisorStateValue;
+  using FC = can::gen::FaultCodeValue;
+  using EV = can::gen::EngageReqValue;
+  const SupervisorState st[] = {SupervisorState::Init, SupervisorState::Ready, SupervisorState::Tracking,
+                                SupervisorState::SafeStop, SupervisorState::Fault};
+  const SV sv[] = {SV::kInit, SV::kReady, SV::kTracking, SV::kSafeStop, SV::kFault};
+  for (int i = 0; i < 5; ++i) {
+    if (static_cast<int>(st[i]) != static_cast<int>(sv[i])) return false;
+  }
+  const Reason rs[] = {Reason::None, Reason::DisengageRequest, Reason::PoseTimeout, Reason::VehicleStateTimeout,
+                       Reason::EngageRequestTimeout, Reason::LocalisationInvalid, Reason::TrackerError,
+                       Reason::CommandNotFinite, Reason::BusOff, Reason::SafeStopTimeout, Reason::InvalidConfig,
+                       Reason::TrajectoryComplete, Reason::EngageRequestInvalid};
+  const FC fc[] = {FC::kNone, FC::kDisengageRequest, FC::kPoseTimeout, FC::kVehicleStateTimeout,
+                   FC::kEngageRequestTimeout, FC::kLocalisationInvalid, FC::kTrackerError, FC::kCommandNotFinite,
+                   FC::kBusOff, FC::kSafeStopTimeout, FC::kInvalidConfig, FC::kTrajectoryComplete,
+                   FC::kEngageRequestInvalid};
+  for (int i = 0; i < 13; ++i) {
+    if (static_cast<int>(rs[i]) != static_cast<int>(fc[i])) return false;
+  }
+  const EngageRequest er[] = {EngageRequest::None, EngageRequest::Engage, EngageRequest::Disengage,
+                              EngageRequest::Invalid};
+  const EV ev[] = {EV::kNone, EV::kEngage, EV::kDisengage, EV::kInvalid};
+  for (int i = 0; i < 4; ++i) {
+    if (static_cast<int>(er[i]) != static_cast<int>(ev[i])) return false;
+  }
+  return true;
+}
+static_assert(enums_match_dbc(), "supervisor enums must match the DBC value tables");
+}  // namespace detail
 
 /// ECU application parameters.
 template <class S>
