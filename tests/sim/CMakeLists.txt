@@ -66,3 +66,11 @@ add_test(NAME sim.cli.run_writes_outputs
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/straight.json
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outputs.cmake)
 set_tests_properties(sim.cli.run_writes_outputs PROPERTIES LABELS "cli;sim" TIMEOUT 120)
+
+# The weak fallback alone (what ztrack-sim answers when sim/vehicle_can.cpp is absent).
+add_executable(test_vehicle_fallback vehicle_fallback_main.cpp ${PROJECT_SOURCE_DIR}/sim/src/vehicle_mode_fallback.cpp)
+target_include_directories(test_vehicle_fallback PRIVATE ${PROJECT_SOURCE_DIR}/sim/include)
+ztrack_warnings(test_vehicle_fallback)
+add_test(NAME sim.cli.vehicle_fallback COMMAND test_vehicle_fallback)
+set_tests_properties(sim.cli.vehicle_fallback PROPERTIES LABELS "cli;sim" TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "fallback returned 2")
