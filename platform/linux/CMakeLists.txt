@@ -12,9 +12,7 @@ ztrack_warnings(ztrack_platform_linux)
 
 # ztrack-ecu: the ECU process. Scenario loading and planning come from the simulator's
 # library (ztrack_sim); the in-process vehicle of --no-can is sim/vehicle_can_node.cpp.
-if(EXISTS ${PROJECT_SOURCE_DIR}/sim/include/ztrack/sim/scenario.hpp)  # the sim library is there
-  add_executable(ztrack-ecu ecu_main.cpp ${PROJECT_SOURCE_DIR}/sim/vehicle_can_node.cpp)
-  target_include_directories(ztrack-ecu PRIVATE ${PROJECT_SOURCE_DIR}/sim)
-  target_link_libraries(ztrack-ecu PRIVATE ztrack_platform_linux ztrack_sim)
-  ztrack_warnings(ztrack-ecu)
-endif()
+add_executable(ztrack-ecu ecu_main.cpp ${PROJECT_SOURCE_DIR}/sim/vehicle_can_node.cpp)
+target_include_directories(ztrack-ecu PRIVATE ${PROJECT_SOURCE_DIR}/sim)
+target_link_libraries(ztrack-ecu PRIVATE ztrack_platform_linux ztrack_sim)
+ztrack_warnings(ztrack-ecu)

@@ -17,11 +17,13 @@
 #include <memory>
 #include <string>
 
+#include "ecu_scenario_config.hpp"
 #include "vehicle_can_node.hpp"
 #include "ztrack/app/control_app.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/platform/linux/engage_override.hpp"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
@@ -34,7 +36,6 @@ using namespace ztrack;
 using Traj = sim::SimTrajectory;
 using Ctl = app::ControlApp<double, Traj>;
 using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
-using Engage = can::gen::EngageRequest<double>;
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
@@ -208,13 +209,7 @@ class EcuTask final : public platform::PeriodicTask {
 
   /// The local stop switch: every ENGAGE_REQUEST now says DISENGAGE (alive counter kept, CRC resealed).
   void override_engage(std::size_t n_rx) {
-    for (std::size_t i = 0; i < n_rx; ++i) {
-      can::Frame& f = rx_[i];
-      if (f.extended || f.id != Engage::kMsg.id || f.len != 8 || !can::crc_ok(f)) continue;
-      const std::uint8_t ctr = can::alive_counter(f);
-      can::encode_raw(Engage::kEngageReq, static_cast<std::int64_t>(can::gen::EngageReqValue::kDisengage), f.data);
-      can::seal(f, ctr);
-    }
+    for (std::size_t i = 0; i < n_rx; ++i) platform::override_engage_to_disengage(rx_[i]);
   }
 
   void track(std::int64_t now_us) {
@@ -271,24 +266,6 @@ class EcuTask final : public platform::PeriodicTask {
   unsigned long long tx_failed_{0};
 };
 
-/// ECU parameters from the scenario. The tracking-error trip level must admit the
-/// scenario's own start offset (the paper's vehicle starts 9.4 m off the path).
-ecu::EcuConfig<double> ecu_config(const sim::Scenario& s, const Traj& traj, double error_limit_m) {
-  ecu::EcuConfig<double> c;
-  ReferenceDerivatives<double> r0;
-  traj.evaluate(0.0, r0);
-  const double offset_m = std::hypot(s.initial.x_m - r0.p_m.x(), s.initial.y_m - r0.p_m.y());
-  c.tracking_error_limit_m = error_limit_m > 0 ? error_limit_m : std::fmax(2.0, 2.0 * offset_m + 2.0);
-  const auto& v = s.app.vehicle;
-  c.period_us = s.app.period_us;
-  c.limits.max_steer_rad = std::fmin(v.max_steer_rad, 1.0);
-  c.limits.max_steer_rate_rad_s = std::fmin(v.max_steer_rate_rad_s, 2.0);
-  c.limits.max_accel_m_s2 = std::fmin(v.max_accel_m_s2, 5.0);
-  c.limits.min_accel_m_s2 = -std::fmin(std::fmax(v.max_accel_m_s2, v.brake_accel_m_s2), 10.0);
-  c.supervisor.safe_stop_decel_m_s2 = v.brake_accel_m_s2;
-  return c;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -312,7 +289,7 @@ int main(int argc, char** argv) {
   auto ctl = std::make_unique<Ctl>();
   Status st = ctl->configure(s.app);
   auto ecu_app = std::make_unique<Ecu>(*ctl);
-  const ecu::EcuConfig<double> ecfg = ecu_config(s, *traj, a.error_limit_m);
+  const ecu::EcuConfig<double> ecfg = platform::ecu_config_for(s, *traj, a.error_limit_m);
   if (st == Status::Ok) st = ecu_app->configure(ecfg);
   if (st == Status::Ok) {
     st = ecu_app->load_trajectory(*traj, static_cast<std::int64_t>(std::llround(s.duration_s * 1e6)));

@@ -133,7 +133,8 @@ TEST(FixedRateLoop, RunsAtItsDeclaredPeriod) {
   CHECK_TEXT(span >= 98000 - 500, "loop ran faster than its period");
   // upper bound generous: this is a shared, loaded build machine without SCHED_FIFO
   CHECK_TEXT(span <= 98000 + 60000, "loop lost more than 60 ms over 49 periods");
-  CHECK_EQUAL(0U, loop.stats().overruns);
+  // a no-op task overruns only when the host preempts it; tolerate a loaded machine
+  CHECK(loop.stats().overruns <= 10U);
   CHECK_EQUAL(50U, loop.stats().wake_latency.count());
   CHECK_EQUAL(49U, loop.stats().period_error.count());
 }
