@@ -123,7 +123,7 @@ class Supervisor {
     return Status::Ok;
   }
 
-  /// Advances the state machine at now_us on inputs `in`; returns the new state.
+  /// Advances the state machine at now_us on inputs `in`; returns the resulting state.
   SupervisorState step(std::int64_t now_us, const SupervisorInputs<S>& in) {
     entered_tracking_ = false;
     if (in.vehicle_state_fresh && m::isfinite(in.v_m_s)) last_speed_m_s_ = m::abs(in.v_m_s);
