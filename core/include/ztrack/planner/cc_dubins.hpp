@@ -295,8 +295,6 @@ class CcPlanner {
     // Directions of the same-side centre vectors (theta = 0 when the centres coincide).
     const S th_ll = dll > S(0) ? m::atan2(vlly, vllx) : S(0);
     const S th_rr = drr > S(0) ? m::atan2(vrry, vrrx) : S(0);
-    const S ell_x = dll > S(0) ? vllx / dll : S(1), ell_y = dll > S(0) ? vlly / dll : S(0);
-    const S err_x = drr > S(0) ? vrrx / drr : S(1), err_y = drr > S(0) ? vrry / drr : S(0);
     // LSL / RSR.
     if (dll >= two_r_sm - f.tol_p && dll > f.tol_p) {
       const S th = th_ll;
@@ -338,18 +336,16 @@ class CcPlanner {
                              defl(f.gpsi - h, ta));
       }
     }
-    // LRL / RLR: middle circle 2 r from both.
+    // LRL / RLR: middle circle 2 r from both. The centre triangle is isosceles (2 r, 2 r, d), so
+    // Omega_2 - Omega_1 has direction theta + side alpha and Omega_3 - Omega_2 theta - side alpha,
+    // with cos(alpha) = d / (4 r).
     const S four_r = c<S>(4) * r;
     if (dll <= four_r + f.tol_p) {
-      const S ca = m::min(dll / four_r, S(1));
-      const S sa = m::sqrt(S(1) - ca * ca);
-      const S al = m::acos(ca);
+      const S al = m::acos(m::min(dll / four_r, S(1)));
       for (int side = -1; side <= 1; side += 2) {
         const S sd = static_cast<S>(side);
         const S b1 = th_ll + sd * al;
-        const S mx = slx + two_r * (ell_x * ca - sd * ell_y * sa);
-        const S my = sly + two_r * (ell_y * ca + sd * ell_x * sa);
-        const S b2 = m::atan2(gly - my, glx - mx);
+        const S b2 = th_ll - sd * al;
         const S h1 = b1 + hp - mu;
         const S h2 = b2 - hp + mu;
         try3(cands, nc, prune, CcDubinsFamily::LRL, TurnDir::Left, TurnDir::Right, TurnDir::Left,
@@ -357,15 +353,11 @@ class CcPlanner {
       }
     }
     if (drr <= four_r + f.tol_p) {
-      const S ca = m::min(drr / four_r, S(1));
-      const S sa = m::sqrt(S(1) - ca * ca);
-      const S al = m::acos(ca);
+      const S al = m::acos(m::min(drr / four_r, S(1)));
       for (int side = -1; side <= 1; side += 2) {
         const S sd = static_cast<S>(side);
         const S b1 = th_rr + sd * al;
-        const S mx = srx + two_r * (err_x * ca - sd * err_y * sa);
-        const S my = sry + two_r * (err_y * ca + sd * err_x * sa);
-        const S b2 = m::atan2(gry - my, grx - mx);
+        const S b2 = th_rr - sd * al;
         const S h1 = b1 - hp + mu;
         const S h2 = b2 + hp - mu;
         try3(cands, nc, prune, CcDubinsFamily::RLR, TurnDir::Right, TurnDir::Left, TurnDir::Right,

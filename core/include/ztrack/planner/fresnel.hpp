@@ -14,6 +14,16 @@ namespace ztrack {
 namespace planner {
 namespace detail {
 
+/// 1/k for k = 1..129 as a compile-time table (no divisions in the series loops; v[0] = 0).
+template <class S>
+struct Reciprocals {
+  S v[130];
+  constexpr Reciprocals() : v{} {
+    v[0] = S(0);
+    for (int k = 1; k < 130; ++k) v[k] = c<S>(1.0L / static_cast<long double>(k));
+  }
+};
+
 /// Series / continued-fraction switch point |x| (eq:fresnel_integrals).
 template <class S>
 constexpr S fresnel_switch() { return c<S>(1.5); }
@@ -21,12 +31,13 @@ constexpr S fresnel_switch() { return c<S>(1.5); }
 /// Power series of F(x) = C(x) + i S(x) for small |x| (eq:fresnel_integrals).
 template <class S>
 void fresnel_series(S x, S& C, S& Sf) {
+  static constexpr Reciprocals<S> rc{};
   const S p = m::pi<S>() * x * x * c<S>(0.5);
   S term = x;  // x p^k / k!
   S sc = S(0);
   S ss = S(0);
   for (int k = 0; k < 64; ++k) {
-    const S contrib = term / static_cast<S>(2 * k + 1);
+    const S contrib = term * rc.v[2 * k + 1];
     switch (k & 3) {
       case 0: sc += contrib; break;
       case 1: ss += contrib; break;
@@ -34,7 +45,7 @@ void fresnel_series(S x, S& C, S& Sf) {
       default: ss -= contrib; break;
     }
     if (m::abs(contrib) <= m::epsilon<S>() * c<S>(0.25) * (m::abs(sc) + m::abs(ss))) break;
-    term = term * p / static_cast<S>(k + 1);
+    term = term * p * rc.v[k + 1];
   }
   C = sc;
   Sf = ss;

@@ -5,6 +5,7 @@
 // (eq:fresnel_integrals, the extended Dubins model eq:extended_dubins integrated in s).
 // J is computed without iteration over s:
 //   line / arc:           elementary closed forms;
+//   clothoid from k0 = 0: one Fresnel pair, J = (C(w) +- i S(w)) / a, w = sqrt(|sigma|/pi) s;
 //   short clothoid        (|k0| s <= 1 and |sigma| s^2 <= 1): the Taylor series of the integrand
 //                         (no cancellation, works for any tiny sigma);
 //   long clothoid:        completed square, w = sqrt(|sigma|/pi) (u + k0/sigma), and normalised
@@ -24,16 +25,6 @@
 namespace ztrack {
 namespace planner {
 namespace detail {
-
-/// 1/k for k = 1..82 as a compile-time table (avoids divisions in the series loop).
-template <class S>
-struct Reciprocals {
-  S v[83];
-  constexpr Reciprocals() : v{} {
-    v[0] = S(0);
-    for (int k = 1; k < 83; ++k) v[k] = c<S>(1.0L / static_cast<long double>(k));
-  }
-};
 
 /// Taylor series of J(s) for a short curve, |k0 s| <= 1 and |sigma s^2| <= 1 (eq:fresnel_integrals).
 template <class S>
@@ -122,6 +113,15 @@ void clothoid_integral(S k0_per_m, S sigma_per_m2, S s_m, S& j_re, S& j_im) {
       j_re = m::sin(th) / k0_per_m;
       j_im = c<S>(2) * h * h / k0_per_m;
     }
+    return;
+  }
+  if (k0_per_m == S(0)) {
+    // Starts at the inflection point: J = (C(w) +- i S(w)) / a, w = a s, a = sqrt(|sigma|/pi).
+    const S a = m::sqrt(m::abs(sigma_per_m2) / m::pi<S>());
+    S fc, fs;
+    fresnel(a * s_m, fc, fs);
+    j_re = fc / a;
+    j_im = sigma_per_m2 > S(0) ? fs / a : -fs / a;
     return;
   }
   if (m::abs(k0_per_m) * s_m <= S(1) && m::abs(sigma_per_m2) * s_m * s_m <= S(1)) {
