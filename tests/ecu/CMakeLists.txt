@@ -35,3 +35,10 @@ if(ZTRACK_ARM_CXX AND ZTRACK_ARM_NM AND NOT CMAKE_CROSSCOMPILING)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cortex_m_build.cmake)
   set_tests_properties(test_ecu_cortex_m4f_build PROPERTIES LABELS "unit;ecu;firmware" TIMEOUT 300)
 endif()
+
+# No heap use in the ECU step (plain executable: CppUTest's leak detector replaces operator new).
+add_executable(test_ecu_no_alloc test_ecu_no_alloc.cpp)
+target_link_libraries(test_ecu_no_alloc PRIVATE ztrack_hal ztrack_core)
+ztrack_warnings(test_ecu_no_alloc)
+add_test(NAME test_ecu_no_alloc COMMAND test_ecu_no_alloc)
+set_tests_properties(test_ecu_no_alloc PROPERTIES LABELS "unit;ecu" TIMEOUT 60)

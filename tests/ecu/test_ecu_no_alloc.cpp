@@ -1,0 +1,129 @@
+// Plain test program (CppUTest's leak detector replaces operator new, so not CppUTest):
+// counts operator new and (glibc) malloc/calloc/realloc while the ECU application with
+// the real ControlApp runs 5,000 periods over the loopback bus (engage, tracking,
+// disengage, safe stop), double and float; fails if any allocation happens.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+#include "ztrack/app/control_app.hpp"
+#include "ztrack/can/messages.hpp"
+#include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/reference/analytic.hpp"
+
+namespace {
+volatile long g_allocs = 0;
+volatile bool g_count = false;
+void counted() {
+  if (g_count) g_allocs = g_allocs + 1;
+}
+}  // namespace
+
+#if defined(__GLIBC__)
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void __libc_free(void*);
+void* malloc(std::size_t n) {
+  counted();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t s) {
+  counted();
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, std::size_t n) {
+  counted();
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
+
+void* operator new(std::size_t n) {
+  counted();
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p == nullptr) std::abort();
+  return p;
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace zc = ztrack::can;
+namespace g = ztrack::can::gen;
+using namespace ztrack;
+
+template <class S>
+static bool run() {
+  using Ref = reference::CircleReference<S>;
+  const Ref ref(Vec2<S>(S(0), S(0)), S(20), S(0.2), S(0));
+  app::ControlApp<S, Ref> ctl;
+  app::ControlAppParams<S> p;
+  if (ctl.configure(p) != Status::Ok) return false;
+  ecu::EcuApp<S, app::ControlApp<S, Ref>, Ref, app::Measurement<S>> ecu_app(ctl);
+  if (ecu_app.configure(ecu::EcuConfig<S>{}) != Status::Ok) return false;
+  if (ecu_app.load_trajectory(ref, 0) != Status::Ok) return false;
+  hal::LoopbackLink<64> link;
+  std::uint8_t c_vs = 0, c_xy = 0, c_hd = 0, c_en = 0;
+  double v = 4.0;
+  bool seen_tracking = false;
+  bool seen_stop = false;
+  g_count = true;
+  for (int i = 1; i <= 5000; ++i) {
+    const std::int64_t t = i * 10000LL;
+    const std::int64_t engage = i < 20 ? 0 : (i < 3000 ? 1 : 2);  // NONE, ENGAGE, DISENGAGE
+    zc::Frame f = zc::blank_frame(g::VehicleState<double>::kMsg);
+    zc::encode(g::VehicleState<double>::kVehicleSpeed, v, f.data);
+    zc::seal(f, c_vs);
+    c_vs = zc::next_counter(c_vs);
+    link.b().send(f);
+    f = zc::blank_frame(g::PoseXy<double>::kMsg);
+    zc::encode(g::PoseXy<double>::kPoseX, 20.0, f.data);
+    zc::seal(f, c_xy);
+    c_xy = zc::next_counter(c_xy);
+    link.b().send(f);
+    f = zc::blank_frame(g::PoseHeading<double>::kMsg);
+    zc::encode(g::PoseHeading<double>::kPoseHeading, 1.5708, f.data);
+    zc::encode_raw(g::PoseHeading<double>::kPoseValid, 1, f.data);
+    zc::seal(f, c_hd);
+    c_hd = zc::next_counter(c_hd);
+    link.b().send(f);
+    if (i % 2 == 0) {
+      f = zc::blank_frame(g::EngageRequest<double>::kMsg);
+      zc::encode_raw(g::EngageRequest<double>::kEngageReq, engage, f.data);
+      zc::seal(f, c_en);
+      c_en = zc::next_counter(c_en);
+      link.b().send(f);
+    }
+    zc::Frame rx[16];
+    std::size_t n = 0;
+    while (n < 16 && link.a().poll(rx[n])) ++n;
+    zc::Frame tx[3];
+    const std::size_t n_tx = ecu_app.step(t, rx, n, tx, 3);
+    for (std::size_t k = 0; k < n_tx; ++k) link.a().send(tx[k]);
+    while (link.b().poll(f)) {
+      if (f.id == g::AccelCmd<double>::kMsg.id &&
+          zc::decode_raw(g::AccelCmd<double>::kAccelReqActive, f.data).value == 1) {
+        v = std::fmax(0.0, v + 0.01 * zc::decode(g::AccelCmd<double>::kAccelReq, f.data).value);
+      }
+    }
+    seen_tracking = seen_tracking || ecu_app.state() == ecu::SupervisorState::Tracking;
+    seen_stop = seen_stop || ecu_app.state() == ecu::SupervisorState::SafeStop;
+  }
+  g_count = false;
+  return seen_tracking && seen_stop;
+}
+
+int main() {
+  const bool ok_d = run<double>();
+  const bool ok_f = run<float>();
+  std::printf("ECU no-alloc: double %s, float %s, %ld allocations during 2 x 5000 periods\n",
+              ok_d ? "ran" : "FAILED", ok_f ? "ran" : "FAILED", static_cast<long>(g_allocs));
+  return (ok_d && ok_f && g_allocs == 0) ? 0 : 1;
+}
