@@ -98,21 +98,21 @@ class CcPlanner {
     return Status::Ok;
   }
 
-  /// The CC circle of the configured limits (zeros before a successful configure()).
+  /// The CC circle of the configured limits, zeros before configure() (eq:fresnel_integrals).
   const CcCircle<S>& circle() const { return cc_; }
 
-  /// True after a successful configure().
+  /// True after a successful configure() (limits of subsec:Waypoint-Following-Clothoids).
   bool ready() const { return ready_; }
 
   /// Shortest valid CC-Dubins candidate from start to goal (zero curvature at both ends), without
-  /// emitting segments (F&S 2004 CC-Dubins); NotReady / InvalidArgument / Infeasible.
+  /// emitting segments (sec:CCPath-Tracking); NotReady / InvalidArgument / Infeasible.
   Status solve(const Pose2<S>& start, const Pose2<S>& goal, CcDubinsSolution<S>& out) const {
     CcPath<S, kMaxSegmentsPerLeg> tmp;
     return plan_impl(start, goal, tmp, &out);
   }
 
   /// APPENDS the segments of the shortest CC-Dubins path from start to goal (zero curvature at both
-  /// ends; F&S 2004, on eq:extended_dubins); CapacityExceeded if it does not fit (out unchanged).
+  /// ends; sec:CCPath-Tracking, eq:extended_dubins); CapacityExceeded if it does not fit (out unchanged).
   template <std::size_t N>
   Status plan(const Pose2<S>& start, const Pose2<S>& goal, CcPath<S, N>& out) const {
     CcPath<S, kMaxSegmentsPerLeg> tmp;
@@ -124,7 +124,8 @@ class CcPlanner {
   }
 
   /// Clears out, then plans consecutive legs waypoints[i] -> waypoints[i+1] (each a CC-Dubins path
-  /// with zero curvature at every waypoint); headings are kept continuous (unwrapped) across legs.
+  /// with zero curvature at every waypoint, sec:CCPath-Tracking); headings are kept continuous
+  /// (unwrapped) across legs.
   /// n < 2 or null -> InvalidArgument; on any error out is left empty.
   template <std::size_t N>
   Status plan_waypoints(const Pose2<S>* waypoints, std::size_t n, CcPath<S, N>& out) const {

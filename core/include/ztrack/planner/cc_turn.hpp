@@ -28,7 +28,8 @@ namespace ztrack {
 namespace planner {
 
 namespace detail {
-/// Angle wrapped to [0, 2 pi) without fmod for the small multiples of 2 pi the planner produces.
+/// Deflection wrapped to [0, 2 pi) without fmod for the small multiples of 2 pi the planner
+/// produces (turn deflection delta, sec:CCPath-Tracking).
 template <class S>
 S wrap_2pi_small(S a) {
   const S tp = m::two_pi<S>();
@@ -85,7 +86,7 @@ bool cc_elementary(const CcCircle<S>& cc, S delta_rad, S& sigma_per_m2, S& cloth
   return true;
 }
 
-/// Full CC turn (clothoid, arc, clothoid) of deflection delta >= delta_min (F&S 2004 CC turn).
+/// Full CC turn (clothoid, arc, clothoid) of deflection delta >= delta_min (sec:CCPath-Tracking).
 template <class S>
 CcTurn<S> cc_full_turn(const CcCircle<S>& cc, S delta_rad) {
   CcTurn<S> t;
@@ -101,7 +102,7 @@ CcTurn<S> cc_full_turn(const CcCircle<S>& cc, S delta_rad) {
 }
 
 /// Shortest CC turn of deflection delta (wrapped to [0, 2 pi)) that starts and ends on the CC
-/// circle (F&S 2004 CC turns); non-finite delta -> InvalidArgument and a straight turn.
+/// circle (sec:CCPath-Tracking, F&S 2004); non-finite delta -> InvalidArgument and a straight turn.
 template <class S>
 Status cc_turn(const CcCircle<S>& cc, S delta_rad, CcTurn<S>& out) {
   out = CcTurn<S>{};
@@ -132,7 +133,7 @@ Status cc_turn(const CcCircle<S>& cc, S delta_rad, CcTurn<S>& out) {
   return Status::Ok;
 }
 
-/// Length of the shortest CC turn of deflection delta (F&S 2004 CC turns); see cc_turn.
+/// Length of the shortest CC turn of deflection delta (sec:CCPath-Tracking); see cc_turn.
 template <class S>
 S cc_turn_length(const CcCircle<S>& cc, S delta_rad) {
   CcTurn<S> t;
