@@ -89,12 +89,19 @@ class RxChecker {
     return Status::Ok;
   }
 
+  /// False while the stream is invalidated by more than N consecutive wrong counters.
   bool stream_valid() const { return stream_valid_; }
+  /// Frames rejected for a wrong length.
   std::uint32_t length_errors() const { return length_errors_; }
+  /// Frames rejected for a CRC mismatch.
   std::uint32_t crc_errors() const { return crc_errors_; }
+  /// Wrong alive counters seen in total.
   std::uint32_t counter_errors() const { return counter_errors_; }
+  /// Wrong alive counters in a row (0 after a correct one).
   std::uint8_t consecutive_counter_errors() const { return consecutive_counter_errors_; }
+  /// Receive time of the last accepted frame.
   std::int64_t last_accept_us() const { return last_accept_us_; }
+  /// The check parameters.
   const RxCheckConfig& config() const { return cfg_; }
 
  private:

@@ -78,8 +78,11 @@ class ActuatorLimiter {
     return o;
   }
 
+  /// Steering angle last output (held in SAFE_STOP).
   S last_steer_rad() const { return last_steer_rad_; }
+  /// Acceleration last output.
   S last_accel_m_s2() const { return last_accel_m_s2_; }
+  /// The limits in use.
   const ActuatorLimits<S>& limits() const { return lim_; }
 
  private:

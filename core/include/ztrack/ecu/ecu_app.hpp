@@ -252,9 +252,13 @@ class EcuApp {
     return n_tx;
   }
 
+  /// Supervisor state after the last step.
   SupervisorState state() const { return sup_.state(); }
+  /// Supervisor reason code after the last step.
   Reason reason() const { return sup_.reason(); }
+  /// Counters and last values of the application.
   const EcuDiagnostics<S>& diagnostics() const { return diag_; }
+  /// Receive-check state of POSE_XY, POSE_HEADING, VEHICLE_STATE and ENGAGE_REQUEST.
   const can::RxChecker& rx_pose_xy() const { return rx_pose_xy_; }
   const can::RxChecker& rx_pose_heading() const { return rx_pose_hd_; }
   const can::RxChecker& rx_vehicle_state() const { return rx_vehicle_; }

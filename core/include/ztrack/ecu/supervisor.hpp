@@ -189,7 +189,9 @@ class Supervisor {
     fault_while_in_control_ = false;
   }
 
+  /// Current state.
   SupervisorState state() const { return state_; }
+  /// Reason of the last SAFE_STOP/FAULT (None until one happens, cleared on engage).
   Reason reason() const { return reason_; }
   /// True in the step in which READY -> TRACKING happened (start the controller).
   bool entered_tracking() const { return entered_tracking_; }
@@ -200,6 +202,7 @@ class Supervisor {
   }
   /// True once SAFE_STOP / FAULT has seen standstill (hold the brake).
   bool standstill_reached() const { return standstill_; }
+  /// The parameters in use.
   const SupervisorConfig<S>& config() const { return cfg_; }
 
  private:

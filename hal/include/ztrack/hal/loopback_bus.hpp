@@ -36,7 +36,9 @@ class FrameRing {
     --count_;
     return true;
   }
+  /// Frames queued.
   std::size_t size() const { return count_; }
+  /// Drops every queued frame.
   void clear() { head_ = count_ = 0; }
 
  private:
@@ -73,6 +75,7 @@ class LoopbackLink {
       n_filters_ = n;
       return Status::Ok;
     }
+    /// The state set by set_state() (Ok by default).
     BusState state() const override { return state_; }
 
     /// Sets the state this endpoint reports (tests: error passive, bus-off, down).
