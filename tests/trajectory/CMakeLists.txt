@@ -27,3 +27,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../control/check_core_headers.cmake)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/../control/check_core_headers.cmake)
   set_tests_properties(test_trajectory_core_header_rules PROPERTIES LABELS "unit;trajectory")
 endif()
+
+ztrack_add_cpputest(test_trajectory_random_paths SOURCES test_random_paths.cpp LIBS ztrack_core
+                    LABELS trajectory TIMEOUT 120)
