@@ -43,11 +43,11 @@ class VehicleTask final : public ztrack::platform::PeriodicTask {
   std::int64_t period_us() const override { return period_us_; }
   bool step(std::int64_t now_us) override {
     bus_.service(now_us);
-    const ztrack::hal::BusState before = bus_.state();
     const bool more = node_.tick(now_us, bus_);
-    if (bus_.state() != before) {
-      std::fprintf(stderr, "ztrack-sim vehicle: bus %s -> %s%s%s\n", ztrack::platform::to_string(before),
+    if (bus_.state() != last_bus_) {
+      std::fprintf(stderr, "ztrack-sim vehicle: bus %s -> %s%s%s\n", ztrack::platform::to_string(last_bus_),
                    ztrack::platform::to_string(bus_.state()), bus_.last_error()[0] ? ": " : "", bus_.last_error());
+      last_bus_ = bus_.state();
     }
     if (node_.phase() != last_phase_) {
       std::fprintf(stderr, "ztrack-sim vehicle: %s -> %s\n", ztrack::sim::to_string(last_phase_),
@@ -62,6 +62,7 @@ class VehicleTask final : public ztrack::platform::PeriodicTask {
   ztrack::platform::SocketCanBus& bus_;
   std::int64_t period_us_;
   ztrack::sim::VehiclePhase last_phase_{ztrack::sim::VehiclePhase::WaitReady};
+  ztrack::hal::BusState last_bus_{ztrack::hal::BusState::Ok};
 };
 
 }  // namespace

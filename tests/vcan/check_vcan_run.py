@@ -271,13 +271,54 @@ def check_run3(dbc, d):
     check(braking, f"d: every ACCEL_CMD after the stop brakes or holds ({len(acc)} frames)")
 
 
+def check_run4(dbc, d):
+    frames = read_candump(os.path.join(d, "run4.candump"))
+    st = statuses(dbc, frames)
+    t_track = [t for t, s, _, _ in st if s == 2]
+    if not t_track:
+        check(False, "e: ECU never TRACKING in the SIGTERM run")
+        return
+    t_ss, code = first_safe_stop_after(st, t_track[0])
+    check(t_ss is not None and FAULT_NAMES[code] == "DISENGAGE_REQUEST",
+          f"e: after SIGTERM the status frames show SAFE_STOP with reason "
+          f"{FAULT_NAMES[code] if code is not None else 'none'} (DISENGAGE_REQUEST expected)")
+    if t_ss is None:
+        return
+    later = [(t, s) for t, s, _, _ in st if t > t_ss]
+    t_init = next((t for t, s in later if s == 0), None)
+    speeds = [(t, dbc.decode(cid, data)["VEHICLE_SPEED"]) for t, cid, data in frames
+              if cid == ID["VEHICLE_STATE"] and t >= t_ss]
+    v0 = speeds[0][1] if speeds else float("nan")
+    # the vehicle's last report before the ECU declared standstill and went to INIT
+    v_init = ([v for t, v in speeds if t_init is not None and t <= t_init] or [float("nan")])[-1]
+    check(t_init is not None and v_init <= 0.05,
+          f"e: SAFE_STOP -> INIT after {(t_init - t_ss) if t_init else float('nan'):.2f} s, "
+          f"vehicle speed {v0:.2f} -> {v_init:.3f} m/s at INIT")
+    # safe-stop deceleration, reached through the ECU's jerk limit: the request only ever
+    # decreases, then holds the brake level
+    # (an ECU step sends ACCEL_CMD just before its CONTROLLER_STATUS: the window is
+    # shifted by 2 ms so that each frame is judged with the state of its own step)
+    acc = [(t, dbc.decode(cid, data)) for t, cid, data in frames
+           if cid == ID["ACCEL_CMD"] and t_ss - 0.002 <= t < (t_init or t_ss) - 0.002]
+    req = [a["ACCEL_REQ"] for _, a in acc]
+    monotone = all(b <= a + 1e-9 for a, b in zip(req, req[1:]))
+    active = all(int(a["ACCEL_REQ_ACTIVE"]) == 1 for _, a in acc)
+    t_brake = next((t for t, a in acc if a["ACCEL_REQ"] <= req[-1] + 1e-9), None) if req else None
+    check(req and monotone and active and req[-1] < 0,
+          f"e: {len(acc)} ACCEL_CMD frames of the safe stop: {req[0] if req else float('nan'):.2f} -> "
+          f"{req[-1] if req else float('nan'):.2f} m/s^2, never increasing, brake level reached after "
+          f"{(t_brake - t_ss) if t_brake else float('nan'):.2f} s (jerk-limited)")
+    tracking_after = [t for t, s, _, _ in st if t > t_ss and s == 2]
+    check(not tracking_after, "e: no TRACKING after the stop request")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--dbc", required=True)
     ap.add_argument("--dir", required=True, help="directory copied out of the VM")
     a = ap.parse_args()
     dbc = Dbc(a.dbc)
-    for fn in (check_run1, check_run2, check_run3):
+    for fn in (check_run1, check_run2, check_run3, check_run4):
         try:
             fn(dbc, a.dir)
         except (OSError, KeyError, ValueError, IndexError) as e:

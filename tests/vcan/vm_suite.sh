@@ -108,6 +108,64 @@ else
 fi
 echo "time d: $(( $(now_ms) - t0 )) ms" | tee /out/time_d.txt
 
+# ---------------------------------------------------------------- e. SIGTERM while tracking
+# The ECU is stopped mid-run: it must disengage, brake the vehicle to standstill and exit 0.
+t0=$(now_ms)
+start_dump /out/run4.candump
+ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run4_ecu.csv > /out/run4_ecu.txt 2>&1 &
+ecu=$!
+sleep 0.3
+ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run4 > /out/run4_sim.txt 2>&1 &
+sim=$!
+sleep 4
+kill -TERM $ecu
+if wait_gone $ecu 8; then ok "e: ECU ended within 8 s of SIGTERM while tracking"; else bad "e: ECU still running 8 s after SIGTERM"; kill -KILL $ecu; fi
+wait $ecu; ecurc=$?
+wait $sim; simrc=$?
+wait $dump_pid
+sed 's/^/  ecu: /' /out/run4_ecu.txt | tail -n 8
+if [ $ecurc = 0 ]; then ok "e: ztrack-ecu exit 0 after the safe stop"; else bad "e: ztrack-ecu exit $ecurc"; fi
+if grep -q "TRACKING -> SAFE_STOP (reason DISENGAGE_REQUEST" /out/run4_ecu.txt && grep -q "SAFE_STOP -> INIT" /out/run4_ecu.txt; then
+  ok "e: ECU log: TRACKING -> SAFE_STOP (DISENGAGE_REQUEST) -> INIT at standstill"
+else
+  bad "e: ECU log lacks the DISENGAGE_REQUEST safe stop to INIT"
+fi
+echo "time e: $(( $(now_ms) - t0 )) ms" | tee /out/time_e.txt
+
+# ---------------------------------------------------------------- f. interface down and up
+# vcan0 goes down for 0.5 s under a running loop: both ends see the bus Down, re-open when
+# it is back; the ECU leaves TRACKING for SAFE_STOP with reason BUS_OFF (a fault).
+t0=$(now_ms)
+start_dump /out/run5.candump
+ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run5_ecu.csv > /out/run5_ecu.txt 2>&1 &
+ecu=$!
+sleep 0.3
+ztrack-sim vehicle --can "$IF" --scenario /scenario.json --duration 6 --out /out/run5 > /out/run5_sim.txt 2>&1 &
+sim=$!
+sleep 3
+ip link set "$IF" down
+sleep 0.5
+ip link set "$IF" up
+wait $sim
+sleep 0.5
+kill -TERM $ecu
+wait_gone $ecu 8 || kill -KILL $ecu
+wait $ecu
+kill $dump_pid 2>/dev/null; wait $dump_pid
+sed 's/^/  ecu: /' /out/run5_ecu.txt | grep -E "bus|BUS_OFF|summary" | tail -n 6
+if grep -q "bus ok -> down" /out/run5_ecu.txt && grep -q "bus down -> ok" /out/run5_ecu.txt; then
+  ok "f: ECU saw its bus go down and re-opened it ($(grep -o 'reopens [0-9]*' /out/run5_ecu.txt | tail -n 1))"
+else
+  bad "f: ECU did not report bus down / re-open"
+fi
+if grep -q "bus ok -> down" /out/run5_sim.txt && grep -q "bus down -> ok" /out/run5_sim.txt; then
+  ok "f: the simulator saw the bus go down and re-opened it"
+else
+  bad "f: the simulator did not report bus down / re-open"
+fi
+if grep -q "SAFE_STOP because BUS_OFF" /out/run5_ecu.txt; then ok "f: ECU left TRACKING with reason BUS_OFF"; else bad "f: no SAFE_STOP because BUS_OFF"; fi
+echo "time f: $(( $(now_ms) - t0 )) ms" | tee /out/time_f.txt
+
 echo "vm suite time: $(( $(now_ms) - t_start )) ms"
 echo "$pass passed, $fail failed" | tee /out/vm_result.txt
 [ $fail = 0 ]
