@@ -1,6 +1,6 @@
 // ztrack-sim: host simulator. Subcommands:
 //   run SCENARIO.json --out DIR [--controller TYPE] [--rate HZ] [--discretisation zoh|midpoint]
-//                               [--seed N] [--start-on-reference] [--no-plots]
+//                               [--seed N] [--start-on-reference] [--scalar double|float] [--no-plots]
 //   compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D] [--start-on-reference] [--no-plots]
 //   sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]
 //     (sweep starts on the reference and reports the max error over the planned path,
@@ -28,7 +28,8 @@ namespace {
 
 const char* kUsage =
     "usage: ztrack-sim run SCENARIO.json --out DIR [--controller TYPE] [--rate HZ]\n"
-    "                      [--discretisation zoh|midpoint] [--seed N] [--start-on-reference] [--no-plots]\n"
+    "                      [--discretisation zoh|midpoint] [--seed N] [--start-on-reference]\n"
+    "                      [--scalar double|float] [--no-plots]\n"
     "       ztrack-sim compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D]\n"
     "                      [--start-on-reference] [--no-plots]\n"
     "       ztrack-sim sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]\n"
@@ -36,7 +37,7 @@ const char* kUsage =
     "TYPE: zero_error_eps | plain_eps | pure_pursuit | stanley\n";
 
 struct Options {
-  std::string scenario, out, controller, discretisation, rates;
+  std::string scenario, out, controller, discretisation, rates, scalar;
   double rate_hz{0};
   bool has_rate{false};
   bool has_seed{false};
@@ -71,6 +72,8 @@ bool parse_args(int argc, char** argv, Options& o, std::string& err) {
       if (!value(o.discretisation)) return false;
     } else if (a == "--rates") {
       if (!value(o.rates)) return false;
+    } else if (a == "--scalar") {
+      if (!value(o.scalar)) return false;
     } else if (a == "--rate") {
       if (!value(v)) return false;
       char* end = nullptr;
@@ -130,6 +133,10 @@ int load(const Options& o, Scenario& s) {
   if (o.has_rate && !set_rate(s, o.rate_hz, err)) return usage("--rate must be in [1, 10000] Hz");
   if (o.has_seed) s.noise.seed = o.seed;
   if (o.start_on_reference) s.start_on_reference = true;
+  if (!o.scalar.empty()) {
+    if (o.scalar != "double" && o.scalar != "float") return usage("--scalar must be double or float");
+    s.use_float = o.scalar == "float";
+  }
   return 0;
 }
 
@@ -155,8 +162,9 @@ int run_into(const Scenario& s, const std::string& dir, bool plots, Summary* sum
 }
 
 void print_summary(const Summary& s, const std::string& dir) {
-  std::printf("%s/%s @ %.0f Hz (%s): final error %.3e m, max error last 5 s %.3e m, RMS %.3e m, settle %s s\n",
-              s.scenario.c_str(), s.controller.c_str(), s.rate_hz, s.discretisation.c_str(), s.final_error_m,
+  std::printf("%s/%s @ %.0f Hz (%s, %s): final error %.3e m, max error last 5 s %.3e m, RMS %.3e m, settle %s s\n",
+              s.scenario.c_str(), s.controller.c_str(), s.rate_hz, s.discretisation.c_str(), s.scalar.c_str(),
+              s.final_error_m,
               s.max_error_last_5s_m, s.rms_error_m,
               s.settle_time_s ? std::to_string(*s.settle_time_s).c_str() : "never");
   std::printf("steps %lld, overruns %lld (max step %.1f us of %lld us), path_end_s %.3f; wrote %s/{log.csv,summary.json}\n",

@@ -38,6 +38,7 @@ bool write_summary_json(const std::string& path, const Summary& s, const Scenari
   j["scenario"] = s.scenario;
   j["controller"] = s.controller;
   j["discretisation"] = s.discretisation;
+  j["scalar"] = s.scalar;
   j["rate_hz"] = s.rate_hz;
   j["period_us"] = s.period_us;
   j["duration_s"] = s.duration_s;

@@ -39,6 +39,132 @@ void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum)
   }
 }
 
+namespace {
+
+/// The scenario's application parameters in scalar type S.
+template <class S>
+app::ControlAppParams<S> params_as(const app::ControlAppParams<double>& d) {
+  app::ControlAppParams<S> p;
+  p.controller = d.controller;
+  p.discretisation = d.discretisation;
+  p.period_us = d.period_us;
+  p.eps.eps_m = static_cast<S>(d.eps.eps_m);
+  p.eps.k_p = static_cast<S>(d.eps.k_p);
+  p.eps.k_d = static_cast<S>(d.eps.k_d);
+  p.eps.v_min_ref_m_s = static_cast<S>(d.eps.v_min_ref_m_s);
+  p.vehicle.wheelbase_m = static_cast<S>(d.vehicle.wheelbase_m);
+  p.vehicle.max_steer_rad = static_cast<S>(d.vehicle.max_steer_rad);
+  p.vehicle.max_steer_rate_rad_s = static_cast<S>(d.vehicle.max_steer_rate_rad_s);
+  p.vehicle.max_accel_m_s2 = static_cast<S>(d.vehicle.max_accel_m_s2);
+  p.vehicle.brake_accel_m_s2 = static_cast<S>(d.vehicle.brake_accel_m_s2);
+  p.vehicle.v_min_steer_m_s = static_cast<S>(d.vehicle.v_min_steer_m_s);
+  p.pure_pursuit.k_lookahead_s = static_cast<S>(d.pure_pursuit.k_lookahead_s);
+  p.pure_pursuit.l_min_m = static_cast<S>(d.pure_pursuit.l_min_m);
+  p.pure_pursuit.search_back_s = static_cast<S>(d.pure_pursuit.search_back_s);
+  p.pure_pursuit.search_ahead_s = static_cast<S>(d.pure_pursuit.search_ahead_s);
+  p.stanley.k_gain = static_cast<S>(d.stanley.k_gain);
+  p.stanley.k_soft_m_s = static_cast<S>(d.stanley.k_soft_m_s);
+  p.stanley.search_back_s = static_cast<S>(d.stanley.search_back_s);
+  p.stanley.search_ahead_s = static_cast<S>(d.stanley.search_ahead_s);
+  p.speed.k_v_per_s = static_cast<S>(d.speed.k_v_per_s);
+  p.speed.k_s_per_s = static_cast<S>(d.speed.k_s_per_s);
+  return p;
+}
+
+/// The closed loop with the application in scalar type S over `ref_s`; the error is
+/// always measured against the double reference `refd`.
+template <class S, class RefS>
+bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, RunResult& out,
+                 std::string& error) {
+  app::ControlApp<S, RefS> ctl;
+  const Status st = ctl.configure(params_as<S>(s.app));
+  if (st != Status::Ok) {
+    error = std::string("scenario: controller parameters rejected (") + to_string(st) + ")";
+    return false;
+  }
+  const std::int64_t t0_us = 0;
+  ctl.start(ref_s, t0_us);
+  GaussianNoise noise(s.noise.seed);
+
+  const std::int64_t T_us = ctl.period_us();
+  const double T_s = static_cast<double>(T_us) * 1e-6;
+  const std::int64_t duration_us = static_cast<std::int64_t>(std::llround(s.duration_s * 1e6));
+  const std::int64_t n = duration_us / T_us + 1;
+
+  out.rows.clear();
+  out.rows.reserve(static_cast<std::size_t>(n));
+  Summary& sum = out.summary;
+  sum = Summary{};
+  sum.scenario = s.name;
+  sum.controller = app::to_string(s.app.controller);
+  sum.discretisation = app::to_string(s.app.discretisation);
+  sum.scalar = s.use_float ? "float" : "double";
+  sum.rate_hz = s.rate_hz;
+  sum.period_us = T_us;
+  sum.duration_s = s.duration_s;
+  sum.path_end_s = refd.duration_s();
+  sum.path_length_m = refd.length_m();
+  sum.noise = s.noise.enabled();
+  sum.seed = s.noise.seed;
+  double wall_total_us = 0.0;
+
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::int64_t t_us = t0_us + k * T_us;
+    const PlantState& ps = plant.state();
+    const app::Measurement<double> md = measure(ps, s.noise, noise);
+    const app::Measurement<S> meas{static_cast<S>(md.x_m), static_cast<S>(md.y_m), static_cast<S>(md.psi_rad),
+                                   static_cast<S>(md.v_m_s), static_cast<S>(md.steer_rad)};
+    const auto w0 = std::chrono::steady_clock::now();
+    const app::AppOutput<S> o = ctl.step(t_us, meas);
+    const auto w1 = std::chrono::steady_clock::now();
+    const double wall_us = std::chrono::duration<double, std::micro>(w1 - w0).count();
+    wall_total_us += wall_us;
+    sum.max_step_us = std::max(sum.max_step_us, wall_us);
+    if (wall_us > static_cast<double>(T_us)) ++sum.overruns;
+    const app::ActuatorCommand<double> cmd{static_cast<double>(o.cmd.steer_rad),
+                                           static_cast<double>(o.cmd.steer_rate_rad_s),
+                                           static_cast<double>(o.cmd.accel_m_s2)};
+
+    LogRow r;
+    r.t_s = static_cast<double>(t_us - t0_us) * 1e-6;
+    r.x_m = ps.x_m;
+    r.y_m = ps.y_m;
+    r.psi_rad = ps.psi_rad;
+    r.v_m_s = ps.v_m_s;
+    r.steer_rad = ps.steer_rad;
+    r.steer_rate_rad_s = cmd.steer_rate_rad_s;
+    r.accel_m_s2 = cmd.accel_m_s2;
+    // Reference at t_k (also when the step refused to compute, from the trajectory itself).
+    ReferenceDerivatives<double> d;
+    refd.evaluate(r.t_s, d);
+    r.x_ref_m = d.p_m.x();
+    r.y_ref_m = d.p_m.y();
+    r.q_eps_x_m = static_cast<double>(o.diag.q_eps_m.x());
+    r.q_eps_y_m = static_cast<double>(o.diag.q_eps_m.y());
+    r.q_epsr_x_m = static_cast<double>(o.diag.q_eps_r_m.x());
+    r.q_epsr_y_m = static_cast<double>(o.diag.q_eps_r_m.y());
+    r.error_m = std::hypot(ps.x_m - d.p_m.x(), ps.y_m - d.p_m.y());
+    r.status = o.status;
+    r.in_proven_region = o.diag.in_proven_region;
+    out.rows.push_back(r);
+
+    if (o.status != Status::Ok) ++sum.steps_not_ok;
+    if (!o.diag.in_proven_region) ++sum.steps_outside_proven_region;
+    if (o.diag.steer_saturated) ++sum.steps_steer_saturated;
+    if (o.diag.accel_saturated) ++sum.steps_accel_saturated;
+    sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(cmd.steer_rate_rad_s));
+    sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(cmd.accel_m_s2));
+
+    if (k + 1 < n) plant.advance(cmd, T_s);
+  }
+  sum.steps = n;
+  sum.mean_step_us = wall_total_us / static_cast<double>(n);
+  summarise(out.rows, sum.path_end_s, sum);
+  return true;
+}
+
+}  // namespace
+
 bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   auto ref = std::make_unique<SimTrajectory>();
   if (!build_reference(s, *ref, error)) return false;
@@ -60,85 +186,28 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   } else {
     plant.reset(s.initial);
   }
-  app::ControlApp<double, SimTrajectory> ctl;
-  Status st = ctl.configure(s.app);
+  if (!s.use_float) return closed_loop<double>(s, *ref, *ref, plant, out, error);
+  // The application in float over the same path, segment by segment (as an ECU with a
+  // single-precision FPU would run it); the error is still measured in double.
+  using RefF = trajectory::CcTrajectory<float, kPathCapacity>;
+  auto pathf = std::make_unique<planner::CcPath<float, kPathCapacity>>();
+  for (const planner::Segment<double>& g : ref->path()) {
+    planner::Segment<float> f;
+    f.type = g.type;
+    f.start = Pose2<float>{static_cast<float>(g.start.x_m), static_cast<float>(g.start.y_m),
+                           static_cast<float>(g.start.psi_rad)};
+    f.length_m = static_cast<float>(g.length_m);
+    f.kappa_start_per_m = static_cast<float>(g.kappa_start_per_m);
+    f.sigma_per_m2 = static_cast<float>(g.sigma_per_m2);
+    pathf->push(f);
+  }
+  auto reff = std::make_unique<RefF>();
+  const Status st = reff->build(*pathf, static_cast<float>(s.speed_m_s));
   if (st != Status::Ok) {
-    error = std::string("scenario: controller parameters rejected (") + to_string(st) + ")";
+    error = std::string("scenario: float trajectory could not be built (") + to_string(st) + ")";
     return false;
   }
-  const std::int64_t t0_us = 0;
-  ctl.start(*ref, t0_us);
-  GaussianNoise noise(s.noise.seed);
-
-  const std::int64_t T_us = ctl.period_us();
-  const double T_s = static_cast<double>(T_us) * 1e-6;
-  const std::int64_t duration_us = static_cast<std::int64_t>(std::llround(s.duration_s * 1e6));
-  const std::int64_t n = duration_us / T_us + 1;
-
-  out.rows.clear();
-  out.rows.reserve(static_cast<std::size_t>(n));
-  Summary& sum = out.summary;
-  sum = Summary{};
-  sum.scenario = s.name;
-  sum.controller = app::to_string(s.app.controller);
-  sum.discretisation = app::to_string(s.app.discretisation);
-  sum.rate_hz = s.rate_hz;
-  sum.period_us = T_us;
-  sum.duration_s = s.duration_s;
-  sum.path_end_s = ref->duration_s();
-  sum.path_length_m = ref->length_m();
-  sum.noise = s.noise.enabled();
-  sum.seed = s.noise.seed;
-  double wall_total_us = 0.0;
-
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::int64_t t_us = t0_us + k * T_us;
-    const PlantState& ps = plant.state();
-    const app::Measurement<double> meas = measure(ps, s.noise, noise);
-    const auto w0 = std::chrono::steady_clock::now();
-    const app::AppOutput<double> o = ctl.step(t_us, meas);
-    const auto w1 = std::chrono::steady_clock::now();
-    const double wall_us = std::chrono::duration<double, std::micro>(w1 - w0).count();
-    wall_total_us += wall_us;
-    sum.max_step_us = std::max(sum.max_step_us, wall_us);
-    if (wall_us > static_cast<double>(T_us)) ++sum.overruns;
-
-    LogRow r;
-    r.t_s = static_cast<double>(t_us - t0_us) * 1e-6;
-    r.x_m = ps.x_m;
-    r.y_m = ps.y_m;
-    r.psi_rad = ps.psi_rad;
-    r.v_m_s = ps.v_m_s;
-    r.steer_rad = ps.steer_rad;
-    r.steer_rate_rad_s = o.cmd.steer_rate_rad_s;
-    r.accel_m_s2 = o.cmd.accel_m_s2;
-    // Reference at t_k (also when the step refused to compute, from the trajectory itself).
-    ReferenceDerivatives<double> d;
-    ref->evaluate(r.t_s, d);
-    r.x_ref_m = d.p_m.x();
-    r.y_ref_m = d.p_m.y();
-    r.q_eps_x_m = o.diag.q_eps_m.x();
-    r.q_eps_y_m = o.diag.q_eps_m.y();
-    r.q_epsr_x_m = o.diag.q_eps_r_m.x();
-    r.q_epsr_y_m = o.diag.q_eps_r_m.y();
-    r.error_m = std::hypot(ps.x_m - d.p_m.x(), ps.y_m - d.p_m.y());
-    r.status = o.status;
-    r.in_proven_region = o.diag.in_proven_region;
-    out.rows.push_back(r);
-
-    if (o.status != Status::Ok) ++sum.steps_not_ok;
-    if (!o.diag.in_proven_region) ++sum.steps_outside_proven_region;
-    if (o.diag.steer_saturated) ++sum.steps_steer_saturated;
-    if (o.diag.accel_saturated) ++sum.steps_accel_saturated;
-    sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(o.cmd.steer_rate_rad_s));
-    sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(o.cmd.accel_m_s2));
-
-    if (k + 1 < n) plant.advance(o.cmd, T_s);
-  }
-  sum.steps = n;
-  sum.mean_step_us = wall_total_us / static_cast<double>(n);
-  summarise(out.rows, sum.path_end_s, sum);
-  return true;
+  return closed_loop<float>(s, *ref, *reff, plant, out, error);
 }
 
 }  // namespace sim

@@ -196,6 +196,14 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     if (f.string("discretisation", disc, false) && !app::parse_discretisation(disc.c_str(), s.app.discretisation)) {
       err = "scenario: controller.discretisation must be \"zoh\" or \"midpoint\" (got \"" + disc + "\")";
     }
+    std::string scalar = "double";
+    if (f.string("scalar", scalar, false)) {
+      if (scalar == "float") {
+        s.use_float = true;
+      } else if (scalar != "double") {
+        err = "scenario: controller.scalar must be \"double\" or \"float\" (got \"" + scalar + "\")";
+      }
+    }
     if (const json* pp = f.object("pure_pursuit", false)) {
       Fields g(*pp, "controller.pure_pursuit", err);
       g.number("k_lookahead_s", s.app.pure_pursuit.k_lookahead_s, false, 0.0, 10.0, false, "in [0, 10]");

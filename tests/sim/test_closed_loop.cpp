@@ -126,6 +126,24 @@ TEST(ClosedLoop, MidpointBeatsZohAndConvergesFaster) {
   CHECK(mid100 > 0.0);
 }
 
+// The float application (ControlApp<float>, as on a single-precision FPU) keeps the
+// second-order behaviour down to 1 kHz, starting on the paper's reference. Measured max
+// error on the path: 2.59e-4 m at 100 Hz, 4.2e-6 m at 1 kHz (double: 2.59e-4, 3.8e-6).
+TEST(ClosedLoop, FloatMidpointAtHighRate) {
+  Scenario s = scenario("paper");
+  s.start_on_reference = true;
+  s.use_float = true;
+  const RunResult r100 = run_ok(s);
+  CHECK(r100.summary.scalar == "float");
+  std::string err;
+  CHECK(set_rate(s, 1000.0, err));
+  const RunResult r1000 = run_ok(s);
+  CHECK(rows_finite(r1000));
+  CHECK(r100.summary.max_error_on_path_m < 1e-3);
+  CHECK(r1000.summary.max_error_on_path_m < 2e-5);
+  CHECK(r1000.summary.max_error_on_path_m < 0.1 * r100.summary.max_error_on_path_m);
+}
+
 // Every shipped scenario with every controller runs, stays finite and within the limits;
 // the zero-error tracker ends within 1 cm of the reference on each (slalom, with lag and
 // noise, measured 5.6e-4 m final error).

@@ -9,9 +9,10 @@
 // (eq:a_bar_control_input) are mapped to (a, xi) (eq:bicycle-angular-accel). With
 // Discretisation::Midpoint the law is evaluated once at (t_k, x_k), the bicycle state is
 // predicted to t_k + T/2 under that command (RK4), and the law is evaluated again there,
-// with its feed-forward replaced by the exact mean over [t_k, t_k + T] of the tracked
-// point's acceleration, (qd(t_k + T) - qd(t_k)) / T (exact also across the jerk jumps at
-// the CC path's joints); that command is held (docs/discretisation.md: error O(T^2)
+// with its feed-forward replaced by the mean over [t_k, t_k + T] of the tracked point's
+// acceleration, (qd(t_k + T) - qd(t_k)) / T (exact also across the jerk jumps at the CC
+// path's joints; Simpson's rule on smooth intervals where the difference quotient would
+// only add rounding noise); that command is held (docs/discretisation.md: error O(T^2)
 // instead of O(T) on smooth references, and no O(T) kick at the joints).
 // Geometric controllers (PurePursuit, Stanley): steering angle from the path geometry,
 // servoed by a rate-limited steering rate; speed by a = a_r + k_v (v_r + k_s e_along - v).
@@ -215,15 +216,22 @@ class ControlApp {
     return true;
   }
 
-  /// du = (qd(t+T) - qd(t)) / T - qdd(t + T/2): mean minus midpoint value of the tracked
-  /// point's acceleration over the hold interval [t, t+T] (docs/discretisation.md).
+  /// du = mean - qdd(t + T/2), the mean of the tracked point's acceleration over the hold
+  /// interval [t, t+T] minus its midpoint value (docs/discretisation.md). The mean is
+  /// (qd(t+T) - qd(t)) / T, exact across the jerk jumps at the path's joints; where that
+  /// difference is within rounding noise of Simpson's (qdd(t) + 4 qdd(t+T/2) + qdd(t+T)) / 6
+  /// (a smooth interval; in float the difference quotient loses digits as T shrinks), Simpson's.
   bool interval_mean_correction(S t_s, S h, Vec2<S>& du) const {
     Vec2<S> qd0, qdd0, qd1, qdd1, qdm, qddm;
     if (!tracked_point_rates(t_s, qd0, qdd0) || !tracked_point_rates(t_s + period_s_, qd1, qdd1) ||
         !tracked_point_rates(t_s + h, qdm, qddm)) {
       return false;
     }
-    du = (qd1 - qd0) / period_s_ - qddm;
+    const Vec2<S> mean_fd = (qd1 - qd0) / period_s_;
+    const Vec2<S> mean_simpson = (qdd0 + c<S>(4) * qddm + qdd1) / c<S>(6);
+    const S noise = c<S>(64) * m::epsilon<S>() * (qd0.norm() + qd1.norm()) / period_s_;
+    const Vec2<S> mean = (mean_fd - mean_simpson).norm() > noise ? mean_fd : mean_simpson;
+    du = mean - qddm;
     return m::isfinite(du(0)) && m::isfinite(du(1));
   }
 

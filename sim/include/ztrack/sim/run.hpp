@@ -27,6 +27,7 @@ struct LogRow {
 /// Error figures and counters of one run (written as summary.json).
 struct Summary {
   std::string scenario, controller, discretisation;
+  std::string scalar{"double"};         ///< scalar type the application ran in
   double rate_hz{}, duration_s{}, path_end_s{}, path_length_m{};
   double final_error_m{}, max_error_last_5s_m{}, rms_error_m{};
   double max_error_on_path_last_5s_m{};  ///< max error over [path_end - 5 s, path_end)

@@ -25,6 +25,7 @@ struct Scenario {
   double rate_hz{100.0};
   app::ControlAppParams<double> app{};   ///< controller, gains, vehicle limits, period
   PlantState initial{};
+  bool use_float{false};            ///< run ControlApp<float> (an ECU with a single-precision FPU)
   bool start_on_reference{false};   ///< ignore `initial`: start exactly on x_r(0) at v_r, steering atan(L kappa_r)
   NoiseParams noise{};
 };
