@@ -17,14 +17,14 @@ inline Scenario scenario(Plant p, bool continuous) {
   Scenario sc;
   sc.plant = p;
   sc.continuous = continuous;
-  sc.t_end_s = 120.0;
-  sc.tail_from_s = 110.0;
-  sc.dt_ctrl_s = continuous ? 2e-3 : 1e-2;  // continuous: RK4 step; ZOH: 100 Hz
-  sc.substeps = 10;
+  sc.t_end_s = 100.0;
+  sc.tail_from_s = 90.0;
+  sc.dt_ctrl_s = 1e-2;  // continuous: closed-loop RK4 step; ZOH: 100 Hz control rate
+  sc.substeps = 2;      // ZOH: plant RK4 steps of 5 ms per control period
   return sc;
 }
 
-/// Zero-error tracking of reference k: tail error (last 10 s of 120 s) below tol_cont with the
+/// Zero-error tracking of reference k: tail error (last 10 s of 100 s) below tol_cont with the
 /// tracker inside the integrator and below tol_zoh at 100 Hz zero-order hold.
 template <class S>
 void check_zero_error(RefKind k, Plant p, double eps_m, double tol_cont, double tol_zoh,

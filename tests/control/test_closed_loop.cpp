@@ -62,7 +62,7 @@ TEST(ClosedLoopDouble, ZohErrorIsFirstOrderInControlPeriod) {
   Scenario s100 = scenario(Plant::Unicycle, false);
   Scenario s1k = s100;
   s1k.dt_ctrl_s = 1e-3;
-  s1k.substeps = 2;
+  s1k.substeps = 1;
   const Figures f100 = run_case<double, ctl::ZeroErrorTracker>(RefKind::Cosine, s100, 5.0, kKp, kKd);
   const Figures f1k = run_case<double, ctl::ZeroErrorTracker>(RefKind::Cosine, s1k, 5.0, kKp, kKd);
   print("zero-error cosine unicycle eps=5 double 100Hz-ZOH", f100);

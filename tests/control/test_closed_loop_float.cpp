@@ -11,20 +11,22 @@ TEST_GROUP(ClosedLoopFloat){};
 
 static const double kCont = 1e-4, kZoh = 1e-3;
 
-TEST(ClosedLoopFloat, ZeroErrorUnicycleAllReferences) {
-  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
-  for (RefKind k : ks) {
-    check_zero_error<float>(k, Plant::Unicycle, 5.0, kCont, kZoh, "float");
-    check_zero_error<float>(k, Plant::Unicycle, 1.0, kCont, kZoh, "float");
-  }
+static void zero_error_both_eps(RefKind k, Plant p) {
+  check_zero_error<float>(k, p, 5.0, kCont, kZoh, "float");
+  check_zero_error<float>(k, p, 1.0, kCont, kZoh, "float");
 }
 
-TEST(ClosedLoopFloat, ZeroErrorBicycleAllReferences) {
-  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
-  for (RefKind k : ks) {
-    check_zero_error<float>(k, Plant::Bicycle, 5.0, kCont, kZoh, "float");
-    check_zero_error<float>(k, Plant::Bicycle, 1.0, kCont, kZoh, "float");
-  }
+TEST(ClosedLoopFloat, ZeroErrorUnicycleLine) { zero_error_both_eps(RefKind::Line, Plant::Unicycle); }
+TEST(ClosedLoopFloat, ZeroErrorUnicycleCircle) { zero_error_both_eps(RefKind::Circle, Plant::Unicycle); }
+TEST(ClosedLoopFloat, ZeroErrorUnicycleCosine) { zero_error_both_eps(RefKind::Cosine, Plant::Unicycle); }
+TEST(ClosedLoopFloat, ZeroErrorUnicycleLemniscate) {
+  zero_error_both_eps(RefKind::Lemniscate, Plant::Unicycle);
+}
+TEST(ClosedLoopFloat, ZeroErrorBicycleLine) { zero_error_both_eps(RefKind::Line, Plant::Bicycle); }
+TEST(ClosedLoopFloat, ZeroErrorBicycleCircle) { zero_error_both_eps(RefKind::Circle, Plant::Bicycle); }
+TEST(ClosedLoopFloat, ZeroErrorBicycleCosine) { zero_error_both_eps(RefKind::Cosine, Plant::Bicycle); }
+TEST(ClosedLoopFloat, ZeroErrorBicycleLemniscate) {
+  zero_error_both_eps(RefKind::Lemniscate, Plant::Bicycle);
 }
 
 TEST(ClosedLoopFloat, PlainEpsTrackingErrorConvergesToEps) {
