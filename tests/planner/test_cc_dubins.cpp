@@ -29,7 +29,7 @@ struct PathFigures {
 /// Plans start -> goal and checks everything; returns the figures of the path.
 template <std::size_t N>
 PathFigures check_plan(const zp::CcPlanner<double>& pl, const Pose2<double>& start, const Pose2<double>& goal,
-                       zp::CcPath<double, N>& path) {
+                       zp::CcPath<double, N>& path, long double rk4_step_m = 0.005L) {
   path.clear();
   const Status st = pl.plan(start, goal, path);
   CHECK_TRUE(st == Status::Ok);
@@ -64,7 +64,7 @@ PathFigures check_plan(const zp::CcPlanner<double>& pl, const Pose2<double>& sta
     }
     k_prev = k1;
     fig.length += sg.length_m;
-    s = ztrack_test::rk4_segment(s, sg.length_m, ztrack_test::model_sigma(sg), 0.005L);
+    s = ztrack_test::rk4_segment(s, sg.length_m, ztrack_test::model_sigma(sg), rk4_step_m);
     end = zp::end_pose(sg);
   }
   DOUBLES_EQUAL(0.0, k_prev, 1e-12);  // zero curvature at the goal
@@ -276,6 +276,67 @@ TEST(CcDubins, PaperWaypoints) {
   CHECK_EQUAL(3u, next_wp);
   // Measured: leg 1 LSR 45.8605 m, leg 2 LSL 32.6709 m.
   DOUBLES_EQUAL(45.860519 + 32.670854, path.length_m(), 1e-5);
+}
+
+TEST(CcDubins, ManyLegsKeepHeadingsContinuous) {
+  // Ten waypoints circling twice counter-clockwise: headings unwrap past 4 pi; every leg joint is
+  // continuous (position, heading, zero curvature) to 1e-9 and the RK4 of the whole path passes
+  // every waypoint.
+  const zp::CcPlanner<double> pl = make_planner(0.2, 0.05);
+  Pose2<double> wps[10];
+  for (int i = 0; i < 10; ++i) {
+    const double a = 2.0 * M_PI * i / 5.0;
+    wps[i] = Pose2<double>{40.0 * std::cos(a), 40.0 * std::sin(a), a + M_PI / 2.0};
+  }
+  zp::CcPath<double, 128> path;
+  CHECK_TRUE(pl.plan_waypoints(wps, 10, path) == Status::Ok);
+  ztrack_test::State s{wps[0].x_m, wps[0].y_m, wps[0].psi_rad, 0.0L};
+  std::size_t next_wp = 1;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const zp::Segment<double>& sg = path[i];
+    if (i > 0) {
+      const Pose2<double> pe = zp::end_pose(path[i - 1]);
+      DOUBLES_EQUAL(pe.x_m, sg.start.x_m, 1e-9);
+      DOUBLES_EQUAL(pe.y_m, sg.start.y_m, 1e-9);
+      DOUBLES_EQUAL(pe.psi_rad, sg.start.psi_rad, 1e-9);  // unwrapped, no 2 pi jumps
+      DOUBLES_EQUAL(zp::kappa_at(path[i - 1], path[i - 1].length_m), zp::kappa_at(sg, 0.0), 1e-12);
+    }
+    s = ztrack_test::rk4_segment(s, sg.length_m, ztrack_test::model_sigma(sg), 0.005L);
+    const Pose2<double> e = zp::end_pose(sg);
+    if (next_wp < 10 && std::hypot(e.x_m - wps[next_wp].x_m, e.y_m - wps[next_wp].y_m) < 1e-6) {
+      CHECK_TRUE(std::hypot(static_cast<double>(s.x) - wps[next_wp].x_m, static_cast<double>(s.y) - wps[next_wp].y_m) <= 1e-9);
+      CHECK_TRUE(std::fabs(ztrack_test::angle_diff(s.psi, wps[next_wp].psi_rad)) <= 1e-9);
+      ++next_wp;
+    }
+  }
+  CHECK_EQUAL(10u, next_wp);
+  // Two counter-clockwise laps, each leg turning +72 degrees net: the final unwrapped heading is
+  // the last waypoint's (already unwrapped) heading, 9 * 72 degrees after the first.
+  const Pose2<double> last = zp::end_pose(path[path.size() - 1]);
+  DOUBLES_EQUAL(wps[9].psi_rad, last.psi_rad, 1e-9);
+}
+
+TEST(CcDubins, ExtremeInputs) {
+  const zp::CcPlanner<double> pl = make_planner(0.2, 0.05);
+  zp::CcPath<double, 16> p;
+  // Coordinates whose rounding exceeds r/1000: refused, not a wrong path.
+  CHECK_TRUE(pl.plan(Pose2<double>{}, Pose2<double>{1e300, 0.0, 0.0}, p) == Status::InvalidArgument);
+  CHECK_TRUE(pl.plan(Pose2<double>{-1e300, 0.0, 0.0}, Pose2<double>{1e300, 0.0, 0.0}, p) == Status::InvalidArgument);
+  CHECK_EQUAL(0u, p.size());
+  // Huge unwrapped headings are accepted; their own rounding (1e-10 rad at 1e6 rad) bounds the error.
+  CHECK_TRUE(pl.plan(Pose2<double>{0.0, 0.0, 1e6}, Pose2<double>{10.0, 10.0, -1e6}, p) == Status::Ok);
+  const Pose2<double> e = zp::end_pose(p[p.size() - 1]);
+  CHECK_TRUE(std::hypot(e.x_m - 10.0, e.y_m - 10.0) < 1e-8);
+  // A 100 km query (closed form only: 2e7 RK4 steps would accumulate their own rounding).
+  p.clear();
+  CHECK_TRUE(pl.plan(Pose2<double>{}, Pose2<double>{1e5, 3e4, 1.0}, p) == Status::Ok);
+  const Pose2<double> e100 = zp::end_pose(p[p.size() - 1]);
+  CHECK_TRUE(std::hypot(e100.x_m - 1e5, e100.y_m - 3e4) <= 1e-9);
+  // Very loose (r = 1 km, an 8.3 km path) and very tight limits (2 m path).
+  const zp::CcPlanner<double> loose = make_planner(1e-3, 1e-6);
+  (void)check_plan(loose, Pose2<double>{}, Pose2<double>{10.0, 10.0, 1.0}, p, 0.05L);
+  const zp::CcPlanner<double> sharp = make_planner(5.0, 1e4);
+  (void)check_plan(sharp, Pose2<double>{}, Pose2<double>{1.0, 1.0, -2.0}, p, 0.0005L);
 }
 
 TEST(CcDubins, ApiErrors) {

@@ -112,7 +112,9 @@ class CcPlanner {
   }
 
   /// APPENDS the segments of the shortest CC-Dubins path from start to goal (zero curvature at both
-  /// ends; sec:CCPath-Tracking, eq:extended_dubins); CapacityExceeded if it does not fit (out unchanged).
+  /// ends; sec:CCPath-Tracking, eq:extended_dubins); CapacityExceeded if it does not fit (out
+  /// unchanged); InvalidArgument for non-finite poses or coordinates so large that their rounding
+  /// exceeds r/1000 (plan in a local frame).
   template <std::size_t N>
   Status plan(const Pose2<S>& start, const Pose2<S>& goal, CcPath<S, N>& out) const {
     CcPath<S, kMaxSegmentsPerLeg> tmp;
@@ -485,12 +487,16 @@ class CcPlanner {
     const S absmax = m::max(m::max(m::abs(start.x_m), m::abs(start.y_m)),
                             m::max(m::abs(goal.x_m), m::abs(goal.y_m)));
     const S scale = S(1) + dist + cc_.r_m + absmax;
+    // Coordinates whose rounding exceeds r/1000 cannot be planned meaningfully in this scalar.
+    if (!m::isfinite(scale) || eps * scale > c<S>(1e-3) * cc_.r_m) return Status::InvalidArgument;
+    const S psi_mag = m::abs(start.psi_rad) + m::abs(goal.psi_rad);
     f.tol_p = c<S>(64) * eps * scale;
     // Deflections within tol_a of 0 or 2 pi are roundoff of a zero turn (else: spurious loops).
-    f.tol_a = c<S>(4) * eps * (S(1) + (dist + absmax) / cc_.r_m);
+    f.tol_a = c<S>(4) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
     // Residual accepted at the goal: a few hundred roundings at the problem's scale.
-    const S tol_res = c<S>(1024) * eps * scale;
-    const S tol_res_a = c<S>(1024) * eps * (S(1) + (dist + absmax) / cc_.r_m);
+    // (Large unwrapped headings carry their own rounding into every segment direction.)
+    const S tol_res = c<S>(1024) * eps * (scale + psi_mag * (dist + c<S>(4) * cc_.r_m));
+    const S tol_res_a = c<S>(1024) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
 
     // First pass prunes candidates that cannot be shortest and keeps only the best; if that one
     // does not verify, every candidate is ranked and tried in order of length, then once more

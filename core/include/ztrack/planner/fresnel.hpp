@@ -117,7 +117,7 @@ void fresnel(S x, S& C, S& Sf) {
       C = x;
       Sf = x;
     } else {
-      C = x > S(0) ? c<S>(0.5) : c<S>(-0.5);
+      C = x > S(0) ? c<S>(0.5) : -c<S>(0.5);
       Sf = C;
     }
     return;
