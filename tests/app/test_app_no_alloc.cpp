@@ -1,0 +1,54 @@
+// No heap in the application step: counts every operator new and malloc-family call
+// while ControlApp configures, starts and steps (every controller, both discretisations).
+// Plain executable (CppUTest's leak detector replaces operator new); exit 0 = no allocation.
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+#include "ztrack/app/control_app.hpp"
+#include "ztrack/reference/analytic.hpp"
+
+static long g_allocs = 0;
+
+void* operator new(std::size_t n) {
+  ++g_allocs;
+  void* p = std::malloc(n);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+void* operator new[](std::size_t n) {
+  ++g_allocs;
+  void* p = std::malloc(n);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+int main() {
+  using Ref = ztrack::reference::CosineReference<double>;
+  const Ref ref(ztrack::Vec2<double>(0, 0), 5.0, 5.0, 0.5);
+  static ztrack::app::ControlApp<double, Ref> app;  // static: its storage is not the heap either way
+  const long before = g_allocs;
+  double sum = 0;
+  for (auto t : {ztrack::app::ControllerType::ZeroErrorEps, ztrack::app::ControllerType::PlainEps,
+                 ztrack::app::ControllerType::PurePursuit, ztrack::app::ControllerType::Stanley}) {
+    for (auto d : {ztrack::app::Discretisation::Zoh, ztrack::app::Discretisation::Midpoint}) {
+      ztrack::app::ControlAppParams<double> p;
+      p.controller = t;
+      p.discretisation = d;
+      if (app.configure(p) != ztrack::Status::Ok) return 2;
+      app.start(ref, 0);
+      for (int k = 0; k < 200; ++k) {
+        const ztrack::app::AppOutput<double> o =
+            app.step(k * 10000, ztrack::app::Measurement<double>{0.05 * k, 5.0, 0.0, 5.0, 0.0});
+        sum += o.cmd.accel_m_s2;
+      }
+    }
+  }
+  const long n = g_allocs - before;
+  std::printf("allocations during configure/start/step: %ld (checksum %.3f)\n", n, sum);
+  return n == 0 ? 0 : 1;
+}
