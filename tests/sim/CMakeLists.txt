@@ -1,6 +1,5 @@
 # Simulator: unit tests of the plant and the scenario loader, closed-loop figures on the
 # shipped scenarios (label sim), and tests driving the ztrack-sim binary (label cli).
-set(ZT_SIM_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 ztrack_add_cpputest(test_sim
   SOURCES test_plant.cpp test_scenario.cpp test_closed_loop.cpp
   LIBS ztrack_sim
