@@ -88,7 +88,9 @@ class ZeroErrorTracker {
     return st;
   }
 
+  /// True after a successful configure().
   bool configured() const { return configured_; }
+  /// The parameters in use (valid only if configured()).
   const EpsTrackerParams<S>& params() const { return params_; }
 
   /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with
@@ -143,7 +145,9 @@ class PlainEpsTracker {
     return st;
   }
 
+  /// True after a successful configure().
   bool configured() const { return configured_; }
+  /// The parameters in use (valid only if configured()).
   const EpsTrackerParams<S>& params() const { return params_; }
 
   /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with

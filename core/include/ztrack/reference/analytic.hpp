@@ -15,6 +15,7 @@ namespace reference {
 template <class S>
 class LineReference {
  public:
+  /// Line through p0 at t = 0 with constant velocity v.
   LineReference(const Vec2<S>& p0_m, const Vec2<S>& v_m_s) : p0_m_(p0_m), v_m_s_(v_m_s) {}
 
   /// x_r(t) = p0 + v t and its derivatives (v, 0, 0); NotFinite for a non-finite t or parameter.
@@ -36,6 +37,7 @@ class LineReference {
 template <class S>
 class CircleReference {
  public:
+  /// Circle of centre c and radius r, angular rate w (rad/s), angle th0 at t = 0.
   CircleReference(const Vec2<S>& centre_m, S radius_m, S omega_rad_s, S phase_rad)
       : centre_m_(centre_m), radius_m_(radius_m), omega_rad_s_(omega_rad_s), phase_rad_(phase_rad) {}
 
@@ -67,6 +69,7 @@ class CircleReference {
 template <class S>
 class CosineReference {
  public:
+  /// Cosine from origin with forward speed v_x, amplitude A and angular frequency w.
   CosineReference(const Vec2<S>& origin_m, S v_x_m_s, S amplitude_m, S omega_rad_s)
       : origin_m_(origin_m), v_x_m_s_(v_x_m_s), amplitude_m_(amplitude_m), omega_rad_s_(omega_rad_s) {}
 
@@ -98,6 +101,7 @@ class CosineReference {
 template <class S>
 class LemniscateReference {
  public:
+  /// Figure eight of half-width a about centre, angular rate w.
   LemniscateReference(const Vec2<S>& centre_m, S half_width_m, S omega_rad_s)
       : centre_m_(centre_m), a_m_(half_width_m), omega_rad_s_(omega_rad_s) {}
 
@@ -130,6 +134,7 @@ class LemniscateReference {
 template <class S>
 class StationaryReference {
  public:
+  /// The fixed point p.
   explicit StationaryReference(const Vec2<S>& p_m) : p_m_(p_m) {}
 
   /// x_r(t) = p, all derivatives zero.
