@@ -52,9 +52,17 @@ TEST(ClosedLoopDouble, PlainEpsTrackingErrorConvergesToEps) {
   }
 }
 
-TEST(ClosedLoopDouble, BicycleStartingAtRestConverges) {
-  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
-  for (RefKind k : ks) check_bicycle_from_rest<double>(k, 5.0, kCont, kZoh, "double");
+TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesLine) {
+  check_bicycle_from_rest<double>(RefKind::Line, 5.0, kCont, kZoh, "double");
+}
+TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesCircle) {
+  check_bicycle_from_rest<double>(RefKind::Circle, 5.0, kCont, kZoh, "double");
+}
+TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesCosine) {
+  check_bicycle_from_rest<double>(RefKind::Cosine, 5.0, kCont, kZoh, "double");
+}
+TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesLemniscate) {
+  check_bicycle_from_rest<double>(RefKind::Lemniscate, 5.0, kCont, kZoh, "double");
 }
 
 TEST(ClosedLoopDouble, ZohErrorIsFirstOrderInControlPeriod) {

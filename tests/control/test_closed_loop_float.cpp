@@ -34,7 +34,15 @@ TEST(ClosedLoopFloat, PlainEpsTrackingErrorConvergesToEps) {
   for (RefKind k : ks) check_plain<float>(k, 5.0, 1e-3, "float");
 }
 
-TEST(ClosedLoopFloat, BicycleStartingAtRestConverges) {
-  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
-  for (RefKind k : ks) check_bicycle_from_rest<float>(k, 5.0, kCont, kZoh, "float");
+TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesLine) {
+  check_bicycle_from_rest<float>(RefKind::Line, 5.0, kCont, kZoh, "float");
+}
+TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesCircle) {
+  check_bicycle_from_rest<float>(RefKind::Circle, 5.0, kCont, kZoh, "float");
+}
+TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesCosine) {
+  check_bicycle_from_rest<float>(RefKind::Cosine, 5.0, kCont, kZoh, "float");
+}
+TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesLemniscate) {
+  check_bicycle_from_rest<float>(RefKind::Lemniscate, 5.0, kCont, kZoh, "float");
 }
