@@ -54,7 +54,7 @@ wait $ecu; ecurc=$?
 wait $dump_pid
 sed 's/^/  ecu: /' /out/run1_ecu.txt | tail -n 12
 sed 's/^/  sim: /' /out/run1_sim.txt | tail -n 8
-if [ $simrc = 0 ]; then ok "b: ztrack-sim vehicle engaged and completed over $IF"; else bad "b: ztrack-sim vehicle exit $simrc"; fi
+if [ $simrc = 0 ]; then ok "b: ztrack-sim vehicle: ECU engaged over $IF (exit 0)"; else bad "b: ztrack-sim vehicle exit $simrc"; fi
 if [ $ecurc = 0 ]; then ok "b: ztrack-ecu ended cleanly on SIGTERM"; else bad "b: ztrack-ecu exit $ecurc"; fi
 echo "time b: $(( $(now_ms) - t0 )) ms" | tee /out/time_b.txt
 
