@@ -23,8 +23,9 @@ volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 const char* const kVehicleUsage =
-    "usage: ztrack-sim vehicle --can IFACE --scenario FILE [--out DIR] [--duration S]\n"
+    "usage: ztrack-sim vehicle --can IFACE --scenario FILE [--out DIR] [--duration S] [--rate HZ]\n"
     "                          [--stop-state-at S] [--engage-timeout S] [--tick-us US] [--lead-us US]\n"
+    "  --rate HZ must equal ztrack-ecu's --rate if that is given (publication period = ECU period).\n"
     "  The simulated vehicle on CAN: sends ENGAGE_REQUEST, VEHICLE_STATE, POSE_XY/POSE_HEADING,\n"
     "  follows STEERING_CMD/ACCEL_CMD. Exit 0 if the ECU engaged, 2 if it never did (or bad\n"
     "  usage), 1 on set-up or I/O failure.\n";
@@ -72,6 +73,7 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
   std::string iface, scenario_path, out_dir;
   sim::VehicleCanOptions vo;
   double tick_us = 1000.0;
+  double rate_hz = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -94,6 +96,9 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
     } else if (a == "--tick-us" && has_value && number(argv[i + 1], v) && v >= 100 && v <= 10000) {
       tick_us = v;
       ++i;
+    } else if (a == "--rate" && has_value && number(argv[i + 1], v) && v > 0) {
+      rate_hz = v;
+      ++i;
     } else if (a == "--lead-us" && has_value && number(argv[i + 1], v) && v >= 0) {
       vo.lead_us = static_cast<std::int64_t>(v);
       ++i;
@@ -111,7 +116,7 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
   }
   std::string err;
   sim::Scenario s;
-  if (!sim::load_scenario(scenario_path, s, err)) {
+  if (!sim::load_scenario(scenario_path, s, err) || (rate_hz > 0 && !sim::set_rate(s, rate_hz, err))) {
     std::fprintf(stderr, "ztrack-sim vehicle: %s\n", err.c_str());
     return 2;
   }
