@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ZtrackWarnings)
+include(ZtrackEmulator)  # ztrack_target_runner(): scripts run cross-built programs through the emulator
 
 # What to build. The Cortex-M firmware build turns the host-only parts off.
 option(ZTRACK_BUILD_TESTS "Build the CppUTest unit tests" ON)

@@ -29,3 +29,6 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 # -L: the dynamic loader and shared libraries of the target live under this prefix.
 set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-aarch64;-L;/usr/${ZTRACK_CROSS_TRIPLE}")
 
+# qemu-user runs the tests 10-20x slower than native: ztrack_add_cpputest multiplies
+# each test's TIMEOUT by this factor.
+set(ZTRACK_EMULATOR_TIMEOUT_SCALE 10)

@@ -16,15 +16,18 @@ if(NOT ZTRACK_PYTHON3)
   find_program(ZTRACK_PYTHON3 NAMES python3)
 endif()
 set(ztrack_dbc ${PROJECT_SOURCE_DIR}/hal/dbc/ztrack.dbc)
+# The codec runs as a target program (through qemu-user in the aarch64 build: cmake/ZtrackEmulator.cmake).
+ztrack_target_runner(zt_codec_exe ztrack-codec)
+add_test(NAME dbc.codec_vs_canmatrix_double
+  COMMAND ${ZTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_codec_canmatrix.py ${ztrack_dbc} ${zt_codec_exe})
+add_test(NAME dbc.codec_vs_canmatrix_float
+  COMMAND ${ZTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_codec_canmatrix.py ${ztrack_dbc} ${zt_codec_exe} --float)
+set_tests_properties(dbc.codec_vs_canmatrix_double dbc.codec_vs_canmatrix_float
+  PROPERTIES LABELS "dbc;can" TIMEOUT 120)
 if(NOT CMAKE_CROSSCOMPILING)
-  add_test(NAME dbc.codec_vs_canmatrix_double
-    COMMAND ${ZTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_codec_canmatrix.py ${ztrack_dbc} $<TARGET_FILE:ztrack-codec>)
-  add_test(NAME dbc.codec_vs_canmatrix_float
-    COMMAND ${ZTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_codec_canmatrix.py ${ztrack_dbc} $<TARGET_FILE:ztrack-codec> --float)
   add_test(NAME dbc.generated_tables_in_sync
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_tables.sh ${ZTRACK_PYTHON3}
             ${PROJECT_SOURCE_DIR}/hal/dbc/gen_tables.py ${ztrack_dbc}
             ${PROJECT_SOURCE_DIR}/core/include/ztrack/can/messages_generated.hpp)
-  set_tests_properties(dbc.codec_vs_canmatrix_double dbc.codec_vs_canmatrix_float dbc.generated_tables_in_sync
-    PROPERTIES LABELS "dbc;can" TIMEOUT 120)
+  set_tests_properties(dbc.generated_tables_in_sync PROPERTIES LABELS "dbc;can" TIMEOUT 120)
 endif()

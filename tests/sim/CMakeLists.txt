@@ -7,6 +7,9 @@ ztrack_add_cpputest(test_sim
   TIMEOUT 600)
 target_compile_definitions(test_sim PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# ztrack-sim as a command (through the emulator when cross-compiled: cmake/ZtrackEmulator.cmake).
+ztrack_target_runner(zt_sim_exe ztrack-sim)
+
 # ztrack-sim on invalid scenario files: the message names the field, exit code 2.
 set(zt_inv ${CMAKE_CURRENT_SOURCE_DIR}/invalid)
 # (Messages are matched as plain substrings; square brackets are left out because CMake
@@ -17,7 +20,7 @@ function(zt_cli_invalid name expect)
     set(second "-DEXPECT2=${ARGV2}")
   endif()
   add_test(NAME sim.cli.invalid.${name}
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim>
+    COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
       "-DARGS=run;${zt_inv}/${name}.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/${name};--no-plots"
       -DRC=2 "-DEXPECT=${expect}" ${second} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
   set_tests_properties(sim.cli.invalid.${name} PROPERTIES LABELS "cli;sim" TIMEOUT 60)
@@ -38,31 +41,31 @@ zt_cli_invalid(bool_speed "scenario: initial_state.v_m_s must be a number")
 zt_cli_invalid(bad_discretisation "scenario: controller.discretisation must be \"zoh\" or \"midpoint\"")
 zt_cli_invalid(not_json "scenario: not valid JSON")
 add_test(NAME sim.cli.missing_file
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim>
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
     "-DARGS=run;${zt_inv}/does_not_exist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/nofile;--no-plots"
     -DRC=2 "-DEXPECT=scenario: cannot open" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
 add_test(NAME sim.cli.bad_usage
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim> "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json"
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe} "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json"
     -DRC=2 "-DEXPECT=missing --out DIR" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
 add_test(NAME sim.cli.bad_controller_flag
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim>
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
     "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/flag;--controller;lqr"
     -DRC=2 "-DEXPECT=--controller must be one of" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
 add_test(NAME sim.cli.bad_rate_flag
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim>
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
     "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/rate;--rate;0"
     -DRC=2 "-DEXPECT=--rate must be in" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
 set_tests_properties(sim.cli.missing_file sim.cli.bad_usage sim.cli.bad_controller_flag sim.cli.bad_rate_flag PROPERTIES LABELS "cli;sim" TIMEOUT 60)
 
 # Same seed, same log byte for byte (noise on: slalom.json has measurement noise).
 add_test(NAME sim.cli.same_seed_same_log
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/slalom.json
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe} -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/slalom.json
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/seed_out -P ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.cmake)
 set_tests_properties(sim.cli.same_seed_same_log PROPERTIES LABELS "cli;sim" TIMEOUT 120)
 
 # run writes log.csv and summary.json; the vehicle subcommand answers (CAN mode or fallback).
 add_test(NAME sim.cli.run_writes_outputs
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ztrack-sim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/straight.json
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe} -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/straight.json
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outputs.cmake)
 set_tests_properties(sim.cli.run_writes_outputs PROPERTIES LABELS "cli;sim" TIMEOUT 120)
 
