@@ -10,6 +10,8 @@ ZT_PACKAGES=(
   python3 python3-matplotlib python3-can python3-canmatrix
   can-utils gcovr
   qemu-system-x86 busybox-static cpio kmod xz-utils
+  g++-aarch64-linux-gnu qemu-user
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 
 # zt_ensure_packages PKG...: install what is missing. As root: apt-get update once,
@@ -32,4 +34,47 @@ zt_ensure_packages() {
     export ZT_APT_UPDATED=1
   fi
   apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null || return 1
+}
+
+# zt_ensure_arm64_cpputest: CppUTest for the aarch64 build from Debian multiarch
+# (libcpputest-dev:arm64). As root: add the arm64 architecture, apt-get update, install.
+zt_ensure_arm64_cpputest() {
+  dpkg-query -W -f='${db:Status-Abbrev}' libcpputest-dev:arm64 2>/dev/null | grep -q '^ii' && return 0
+  if [ "$(id -u)" -ne 0 ]; then
+    zt_log "missing libcpputest-dev:arm64; run: sudo dpkg --add-architecture arm64 &&" \
+      "sudo apt-get update && sudo apt-get install -y libcpputest-dev:arm64"
+    return 1
+  fi
+  zt_log "installing libcpputest-dev:arm64 (dpkg multiarch)"
+  export DEBIAN_FRONTEND=noninteractive
+  dpkg --print-foreign-architectures | grep -qx arm64 || dpkg --add-architecture arm64 || return 1
+  apt-get update -q >/dev/null || return 1
+  apt-get install -y -q --no-install-recommends libcpputest-dev:arm64 >/dev/null || return 1
+}
+
+# zt_run_cross_suites: the aarch64 Linux ECU build with its tests under qemu-aarch64
+# (preset aarch64) and the Cortex-M4F firmware in QEMU mps2-an386 (preset cortex-m4f).
+# Runs both, times each, returns non-zero if either failed.
+zt_run_cross_suites() {
+  local rc=0 t0
+  t0=$(date +%s)
+  zt_log "aarch64: configure, build, test under qemu-aarch64 (preset aarch64)"
+  if zt_ensure_arm64_cpputest && cmake --preset aarch64 >/dev/null && cmake --build --preset aarch64; then
+    zt_log "aarch64: built in $(( $(date +%s) - t0 )) s"
+    ctest --preset aarch64 || rc=1
+  else
+    zt_log "aarch64: configure or build FAILED"
+    rc=1
+  fi
+  zt_log "aarch64: finished in $(( $(date +%s) - t0 )) s"
+  t0=$(date +%s)
+  zt_log "cortex-m4f: firmware build and QEMU mps2-an386 tests (preset cortex-m4f)"
+  if cmake --preset cortex-m4f >/dev/null && cmake --build --preset cortex-m4f; then
+    ctest --preset cortex-m4f || rc=1
+  else
+    zt_log "cortex-m4f: configure or build FAILED"
+    rc=1
+  fi
+  zt_log "cortex-m4f: finished in $(( $(date +%s) - t0 )) s"
+  return $rc
 }
