@@ -84,4 +84,28 @@ void check_bicycle_from_rest(RefKind k, double eps_m, double tol_cont, double to
   }
 }
 
+/// Bicycle at rest 5 m off at (-3, 4) m with +80 and -80 degrees of heading error: both turn
+/// directions of the low-speed mode (the -80 degree start on the circle did not converge when
+/// the low-speed steering target ignored the tracker's alpha).
+template <class S>
+void check_bicycle_from_rest_both_turns(RefKind k, double eps_m, double tol_cont, double tol_zoh,
+                                        const char* scalar_name) {
+  char label[96];
+  for (const double dpsi_deg : {80.0, -80.0}) {
+    for (int cont = 1; cont >= 0; --cont) {
+      const Scenario sc = scenario(Plant::Bicycle, cont == 1);
+      const Figures f = with_reference<double>(k, [&](const auto&, const auto& rd) {
+        const Initial x0 = offset_start(rd, -3.0, 4.0, deg(dpsi_deg), 0.0);
+        return run_case<S, ctl::ZeroErrorTracker>(k, sc, eps_m, kKp, kKd, &x0);
+      });
+      std::snprintf(label, sizeof label, "bicycle from rest %s %+g deg eps=%g %s %s", name(k),
+                    dpsi_deg, eps_m, scalar_name, cont ? "continuous" : "100Hz-ZOH");
+      print(label, f);
+      CHECK(f.finite);
+      CHECK(f.low_speed_steps > 0);
+      DOUBLES_EQUAL(0.0, f.err_tail_max_m, cont ? tol_cont : tol_zoh);
+    }
+  }
+}
+
 }  // namespace cl

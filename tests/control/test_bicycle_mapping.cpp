@@ -67,12 +67,31 @@ TEST(BicycleMapping, LowSpeedModeAtRestIsFiniteAndSteersTowardFeedForward) {
   const BicycleCommand<double> d = map_to_bicycle<double>(ok_output(1.5, 3.0, 0.2), x, kParams);
   DOUBLES_EQUAL(4.0 * (0.6 - 0.55), d.xi_rad_s, 1e-12);
   CHECK_FALSE(d.saturated);
-  // Reversing slowly: still the low-speed mode, feed-forward uses v_min.
+  // Reversing slowly: still the low-speed mode; omega = v tan(phi)/L with v = -v_min, so a
+  // negative yaw rate needs a positive steering angle.
   x.v_m_s = -0.3;
   x.phi_rad = 0.0;
   const BicycleCommand<double> e = map_to_bicycle<double>(ok_output(-0.5, 0.0, -0.05), x, kParams);
   CHECK(e.status == Status::SpeedTooLowForSteering);
-  DOUBLES_EQUAL(4.0 * std::atan(2.5 * -0.05 / 0.5), e.xi_rad_s, 1e-12);
+  DOUBLES_EQUAL(4.0 * std::atan(2.5 * -0.05 / -0.5), e.xi_rad_s, 1e-12);
+  CHECK(e.xi_rad_s > 0.0);
+  // At rest with a < 0 the vehicle is about to reverse: same reversed sense.
+  x.v_m_s = 0.0;
+  const BicycleCommand<double> f = map_to_bicycle<double>(ok_output(-0.5, 0.0, -0.05), x, kParams);
+  DOUBLES_EQUAL(e.xi_rad_s, f.xi_rad_s, 1e-15);
+}
+
+TEST(BicycleMapping, LowSpeedFeedForwardIncludesTheTrackersTurn) {
+  // omega_ref = omega_r + alpha / gain: with omega_r = 0 and alpha = 0.1 rad/s^2 the target
+  // is atan(2.5 * 0.025 / 0.5) = 0.1244 rad (inside the 0.6 rad limit, rate unsaturated).
+  const VehicleState<double> x = bicycle_vehicle_state<double>(0, 0, 0, 0.2, 0.0, 2.5);
+  const BicycleCommand<double> c = map_to_bicycle<double>(ok_output(0.3, 0.1, 0.0), x, kParams);
+  CHECK(c.status == Status::SpeedTooLowForSteering);
+  DOUBLES_EQUAL(4.0 * std::atan(2.5 * (0.1 / 4.0) / 0.5), c.xi_rad_s, 1e-12);
+  CHECK_FALSE(c.saturated);
+  // alpha = 0 reduces to the reference feed-forward atan(L omega_r / max(v, v_min)).
+  const BicycleCommand<double> d = map_to_bicycle<double>(ok_output(0.3, 0.0, 0.04), x, kParams);
+  DOUBLES_EQUAL(4.0 * std::atan(2.5 * 0.04 / 0.5), d.xi_rad_s, 1e-12);
 }
 
 TEST(BicycleMapping, SteeringLimits) {

@@ -65,6 +65,19 @@ TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesLemniscate) {
   check_bicycle_from_rest<double>(RefKind::Lemniscate, 5.0, kCont, kZoh, "double");
 }
 
+TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsLine) {
+  check_bicycle_from_rest_both_turns<double>(RefKind::Line, 5.0, kCont, kZoh, "double");
+}
+TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsCircle) {
+  check_bicycle_from_rest_both_turns<double>(RefKind::Circle, 5.0, kCont, kZoh, "double");
+}
+TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsCosine) {
+  check_bicycle_from_rest_both_turns<double>(RefKind::Cosine, 5.0, kCont, kZoh, "double");
+}
+TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsLemniscate) {
+  check_bicycle_from_rest_both_turns<double>(RefKind::Lemniscate, 5.0, kCont, kZoh, "double");
+}
+
 TEST(ClosedLoopDouble, ZohErrorIsFirstOrderInControlPeriod) {
   // Cosine reference: the held command lags by dt/2, so the residual error scales ~ dt.
   Scenario s100 = scenario(Plant::Unicycle, false);

@@ -46,3 +46,7 @@ TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesCosine) {
 TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesLemniscate) {
   check_bicycle_from_rest<float>(RefKind::Lemniscate, 5.0, kCont, kZoh, "float");
 }
+
+TEST(ClosedLoopFloat, BicycleFromRestBothTurnDirectionsCircle) {
+  check_bicycle_from_rest_both_turns<float>(RefKind::Circle, 5.0, kCont, kZoh, "float");
+}

@@ -2,11 +2,17 @@
 // (eq:acker_angular_accel, eq:bicycle-angular-accel), with a defined low-speed mode.
 //
 // eq:bicycle-angular-accel divides by v. Below |v| < v_min_steer the map is not used:
-// the command keeps the tracker's acceleration and drives the steering angle toward the
-// feed-forward angle phi_ff = atan(L omega_r / max(v, v_min_steer)) with a bounded rate,
-// and reports Status::SpeedTooLowForSteering with steering_mapped = false. That status
-// means "valid, degraded" command: a vehicle at rest can start and the exact map takes
-// over once |v| >= v_min_steer.
+// the command keeps the tracker's acceleration and drives the steering angle, at a
+// bounded rate, toward the feed-forward angle
+//     phi_ff = atan(L omega_ref / v_ff),  omega_ref = omega_r + alpha tau,  tau = 1/gain,
+// i.e. the yaw rate the reference needs plus the turn the tracker asks for (alpha) over
+// one steering time constant, realised at v_ff = max(v, v_min_steer) going forward and
+// v_ff = -v_min_steer when reversing (or at rest with a < 0). With alpha = 0 this is the
+// plain feed-forward angle atan(L omega_r / max(v, v_min)). Without the alpha term a
+// vehicle at rest facing away from its reference straightens its wheels and can fail to
+// converge (a start 80 degrees off on the test circle did). The status is
+// Status::SpeedTooLowForSteering with steering_mapped = false, meaning "valid, degraded"
+// command: a vehicle at rest can start and the exact map takes over once |v| >= v_min_steer.
 #pragma once
 
 #include "ztrack/control/tracker_output.hpp"
@@ -24,7 +30,7 @@ struct BicycleParams {
   S v_min_steer_m_s{};                   ///< |v| below this: eq:bicycle-angular-accel not used (> 0)
   S max_steer_rad{};                     ///< |phi| limit, in (0, pi/2)
   S max_steer_rate_rad_s{};              ///< |xi| limit, > 0
-  S low_speed_steer_gain_per_s{c<S>(4)}; ///< xi = gain (phi_ff - phi) in the low-speed mode, > 0
+  S low_speed_steer_gain_per_s{c<S>(4)}; ///< low-speed mode: xi = gain (phi_ff - phi), tau = 1/gain; > 0
 };
 
 /// Bicycle command. status: Ok (exact map), SpeedTooLowForSteering (valid low-speed command,
@@ -97,9 +103,14 @@ BicycleCommand<S> map_to_bicycle(const TrackerOutput<S>& t, const VehicleState<S
     cmd.steering_mapped = true;
     cmd.status = Status::Ok;
   } else {
-    const S v_ff = m::max<S>(x.v_m_s, p.v_min_steer_m_s);
+    // Yaw rate wanted one steering time constant ahead (see the file comment); reversing
+    // turns the other way for the same steering angle, hence the signed v_ff.
+    const S tau_s = c<S>(1) / p.low_speed_steer_gain_per_s;
+    const S omega_ref = t.omega_r_rad_s + t.alpha_rad_s2 * tau_s;
+    const bool backward = x.v_m_s < c<S>(0) || (x.v_m_s == c<S>(0) && t.a_m_s2 < c<S>(0));
+    const S v_ff = backward ? -p.v_min_steer_m_s : m::max<S>(x.v_m_s, p.v_min_steer_m_s);
     const S phi_ff =
-        m::clamp<S>(m::atan(L * t.omega_r_rad_s / v_ff), -p.max_steer_rad, p.max_steer_rad);
+        m::clamp<S>(m::atan(L * omega_ref / v_ff), -p.max_steer_rad, p.max_steer_rad);
     xi = p.low_speed_steer_gain_per_s * (phi_ff - x.phi_rad);
     cmd.steering_mapped = false;
     cmd.status = Status::SpeedTooLowForSteering;
