@@ -32,12 +32,12 @@ FixedRateLoop::FixedRateLoop(PeriodicTask& task, const LoopOptions& options)
     : task_(task), options_(options) {}
 
 void FixedRateLoop::setup_realtime() {
+  char refused[256] = "";
   if (options_.lock_memory) {
     if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
       stats_.memory_locked = true;
-    } else if (options_.log != nullptr) {
-      std::fprintf(options_.log, "%s: mlockall not permitted (%s), running with pageable memory\n",
-                   task_.name(), std::strerror(errno));
+    } else {
+      std::snprintf(refused, sizeof refused, "mlockall (%s)", std::strerror(errno));
     }
   }
   if (options_.realtime) {
@@ -45,10 +45,15 @@ void FixedRateLoop::setup_realtime() {
     sp.sched_priority = options_.fifo_priority;
     if (sched_setscheduler(0, SCHED_FIFO, &sp) == 0) {
       stats_.realtime = true;
-    } else if (options_.log != nullptr) {
-      std::fprintf(options_.log, "%s: SCHED_FIFO %d not permitted (%s), running SCHED_OTHER\n",
-                   task_.name(), options_.fifo_priority, std::strerror(errno));
+    } else {
+      const std::size_t len = std::strlen(refused);
+      std::snprintf(refused + len, sizeof refused - len, "%sSCHED_FIFO %d (%s)", len ? ", " : "",
+                    options_.fifo_priority, std::strerror(errno));
     }
+  }
+  if (refused[0] != '\0' && options_.log != nullptr) {  // one line, whatever was refused
+    std::fprintf(options_.log, "%s: not permitted: %s; running with %s, %s\n", task_.name(), refused,
+                 stats_.realtime ? "SCHED_FIFO" : "SCHED_OTHER", stats_.memory_locked ? "locked memory" : "pageable memory");
   }
 }
 
