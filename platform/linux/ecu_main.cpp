@@ -104,7 +104,7 @@ void hex(const can::Frame& f, char* out) {
 class EcuTask final : public platform::PeriodicTask {
  public:
   EcuTask(Ecu& ecu, hal::CanBus& bus, platform::SocketCanBus* scan, std::int64_t period_us, std::FILE* log)
-      : ecu_(ecu), bus_(bus), scan_(scan), period_us_(period_us), log_(log) {}
+      : ecu_(ecu), bus_(bus), scan_(scan), period_us_(period_us), log_(log), last_bus_(bus.state()) {}
 
   const char* name() const override { return "ztrack-ecu"; }
   std::int64_t period_us() const override { return period_us_; }
@@ -255,7 +255,7 @@ class EcuTask final : public platform::PeriodicTask {
   std::int64_t stop_after_us_{0};
   bool stopping_{false};
   std::int64_t stop_us_{0};
-  hal::BusState last_bus_{hal::BusState::Ok};
+  hal::BusState last_bus_{hal::BusState::Ok};  // set from the bus in the constructor
   bool have_state_{false};
   ecu::SupervisorState last_state_{ecu::SupervisorState::Init};
   char visited_[512]{};
@@ -337,7 +337,10 @@ int main(int argc, char** argv) {
     }
   } else {
     const Status os = scan.open(a.iface.c_str());
-    if (os != Status::Ok) {
+    if (os == Status::NotReady && !scan.can_unsupported()) {
+      // the interface exists but is not usable yet (down): the bus retries every 100 ms
+      std::fprintf(stderr, "ztrack-ecu: %s not ready (%s), waiting for it\n", a.iface.c_str(), scan.last_error());
+    } else if (os != Status::Ok) {
       std::fprintf(stderr, "ztrack-ecu: cannot open %s: %s (%s)\n", a.iface.c_str(), scan.last_error(),
                    to_string(os));
       return 1;

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <cstdint>
+#include <cstring>
 
 #include "CppUTest/TestHarness.h"
 #include "ztrack/platform/linux/error_frame.hpp"
@@ -207,6 +208,10 @@ TEST(SocketCanBusHost, InterfaceWithoutCanIsNotReadyAndDown) {
   CHECK(BusState::Down == bus.state());
   CHECK(bus.last_error()[0] != '\0');
   CHECK(bus.fd() < 0);
+  // without SocketCAN in the kernel (this host, CI) the failure is at socket() and is
+  // flagged as permanent; with SocketCAN, binding to a non-CAN device fails instead
+  const bool at_socket = std::strncmp(bus.last_error(), "socket(PF_CAN)", 14) == 0;
+  CHECK_EQUAL(at_socket, bus.can_unsupported());
 }
 
 TEST_GROUP(LinuxClock){};

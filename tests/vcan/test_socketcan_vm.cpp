@@ -202,6 +202,27 @@ TEST(SocketCanVm, InterfaceDeletedAndRecreatedRecovers) {
   CHECK_FALSE(poll_for(b, r, 30));
 }
 
+TEST(SocketCanVm, OpenWhileDownWaitsForUp) {
+  SocketCanBus c;
+  CHECK_EQUAL(0, sh("ip link set vcan0 down"));
+  CHECK(Status::NotReady == c.open(kIf));  // exists, but down: retried, not refused
+  CHECK_FALSE(c.can_unsupported());
+  CHECK(BusState::Down == c.state());
+  CHECK_EQUAL(0, sh("ip link set vcan0 up"));
+  sleep_ms(150);
+  c.service(monotonic_now_us());
+  CHECK(BusState::Ok == c.state());
+  CHECK(Status::Ok == c.send(make(0x42, 1, 0)));
+  // b did not poll while the interface was down: its socket is still bound, the
+  // blip is counted, and the frames sent since are not lost
+  Frame r;
+  CHECK(poll_for(b, r, 100));
+  CHECK_EQUAL(0x42U, r.id);
+  CHECK(BusState::Ok == b.state());
+  CHECK_EQUAL(1U, b.counters().down_events);
+  CHECK_EQUAL(0U, b.counters().reopens);
+}
+
 TEST(SocketCanVm, OverflowIsCountedNotSilent) {
   // 3000 frames into a receiver that does not read: the socket buffer overflows and
   // the kernel's drop counter (SO_RXQ_OVFL) must account for every frame.

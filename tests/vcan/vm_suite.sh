@@ -166,6 +166,26 @@ fi
 if grep -q "SAFE_STOP because BUS_OFF" /out/run5_ecu.txt; then ok "f: ECU left TRACKING with reason BUS_OFF"; else bad "f: no SAFE_STOP because BUS_OFF"; fi
 echo "time f: $(( $(now_ms) - t0 )) ms" | tee /out/time_f.txt
 
+# ---------------------------------------------------------------- g. start with the bus down
+# ztrack-ecu started while vcan0 is down waits for it instead of giving up.
+t0=$(now_ms)
+ip link set "$IF" down
+ztrack-ecu --can "$IF" --scenario /scenario.json > /out/run6_ecu.txt 2>&1 &
+ecu=$!
+sleep 1
+ip link set "$IF" up
+sleep 1
+kill -TERM $ecu
+wait_gone $ecu 8 || kill -KILL $ecu
+wait $ecu; ecurc=$?
+sed 's/^/  ecu: /' /out/run6_ecu.txt | grep -E "not ready|bus" | head -n 3
+if [ $ecurc = 0 ] && grep -q "not ready" /out/run6_ecu.txt && grep -q "bus down -> ok" /out/run6_ecu.txt; then
+  ok "g: ztrack-ecu started on a down interface waited and opened it when it came up"
+else
+  bad "g: ztrack-ecu on a down interface (exit $ecurc)"
+fi
+echo "time g: $(( $(now_ms) - t0 )) ms" | tee /out/time_g.txt
+
 echo "vm suite time: $(( $(now_ms) - t_start )) ms"
 echo "$pass passed, $fail failed" | tee /out/vm_result.txt
 [ $fail = 0 ]

@@ -77,9 +77,12 @@ Status SocketCanBus::open_socket() {
   }
   const int s = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (s < 0) {
-    set_error("socket(PF_CAN)", errno);
+    const int err = errno;
+    can_unsupported_ = err == EAFNOSUPPORT || err == EPROTONOSUPPORT;
+    set_error("socket(PF_CAN)", err);
     return Status::NotReady;
   }
+  can_unsupported_ = false;
   // Only an interface that is administratively up counts as usable.
   ifreq ifr{};
   std::snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", ifname_.data());
@@ -165,6 +168,15 @@ void SocketCanBus::go_down(const char* where, int err) {
 
 void SocketCanBus::maybe_reopen() { service(monotonic_now_us()); }
 
+bool SocketCanBus::interface_up() const {
+  if (fd_ < 0) {
+    return false;
+  }
+  ifreq ifr{};
+  std::snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", ifname_.data());
+  return ::ioctl(fd_, SIOCGIFFLAGS, &ifr) == 0 && (ifr.ifr_flags & IFF_UP) != 0;
+}
+
 void SocketCanBus::service(std::int64_t now_us) {
   if (!wanted_open_ || fd_ >= 0) {
     return;
@@ -226,6 +238,7 @@ bool SocketCanBus::poll(can::Frame& out) {
       return false;
     }
   }
+  bool blip_seen = false;
   for (;;) {
     can_frame kf{};
     iovec iov{&kf, sizeof kf};
@@ -243,6 +256,14 @@ bool SocketCanBus::poll(can::Frame& out) {
       }
       if (err == EAGAIN || err == EWOULDBLOCK) {
         return false;
+      }
+      if (err == ENETDOWN && !blip_seen && interface_up()) {
+        // down and up again since the last poll: the socket is still bound, keep it
+        // (and the frames queued since) but count the loss of the bus
+        blip_seen = true;
+        ++counters_.down_events;
+        set_error("recv", err);
+        continue;
       }
       go_down("recv", err);  // ENETDOWN after `ip link set down`, ENODEV when deleted
       return false;

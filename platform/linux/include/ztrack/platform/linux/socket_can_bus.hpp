@@ -26,7 +26,7 @@ class SocketCanBus final : public hal::CanBus {
     std::uint64_t rx_frames{0};        ///< data frames handed to the caller
     std::uint64_t rx_error_frames{0};  ///< error frames seen (folded into state())
     std::uint64_t rx_kernel_drops{0};  ///< frames the kernel dropped (SO_RXQ_OVFL)
-    std::uint64_t down_events{0};      ///< transitions into BusState::Down
+    std::uint64_t down_events{0};      ///< transitions into Down (and down/up blips between polls)
     std::uint64_t reopens{0};          ///< successful re-opens after Down
   };
 
@@ -62,6 +62,9 @@ class SocketCanBus final : public hal::CanBus {
   const char* last_error() const { return last_error_.data(); }
   /// The interface name given to open().
   const char* interface_name() const { return ifname_.data(); }
+  /// True if the kernel has no SocketCAN at all (socket(PF_CAN) failed with
+  /// EAFNOSUPPORT/EPROTONOSUPPORT): retrying cannot help.
+  bool can_unsupported() const { return can_unsupported_; }
   /// The socket (or -1), e.g. for poll(2) in a caller's event loop.
   int fd() const { return fd_; }
 
@@ -72,6 +75,7 @@ class SocketCanBus final : public hal::CanBus {
   void set_error(const char* where, int err);
   Status apply_filters();
   void maybe_reopen();
+  bool interface_up() const;
 
   Options options_;
   int fd_{-1};
@@ -83,6 +87,7 @@ class SocketCanBus final : public hal::CanBus {
   std::array<hal::CanFilter, hal::CanBus::kMaxFilters> filters_{};
   std::size_t n_filters_{0};
   bool filters_set_{false};
+  bool can_unsupported_{false};
   std::uint32_t last_drop_count_{0};
   Counters counters_{};
 };
