@@ -125,19 +125,23 @@ LoopOptions quiet_options() {
 TEST_GROUP(FixedRateLoop){};
 
 TEST(FixedRateLoop, RunsAtItsDeclaredPeriod) {
-  CountingTask task(2000, 0, 50);
+  // 2 ms period with 1.2 ms of work per activation. Absolute deadlines: the 50th
+  // activation is due at t0 + 50 T, whatever the work; a loop sleeping a relative T after
+  // each step would need 49 x 3.2 ms = 157 ms between first and last activation.
+  CountingTask task(2000, 1200, 50);
   FixedRateLoop loop(task, quiet_options());
+  const std::int64_t t_before = monotonic_now_us();
   CHECK_EQUAL(50U, loop.run());
   CHECK_EQUAL(50, task.count_);
-  // 49 periods of 2 ms between first and last activation: 98 ms, allow scheduling noise
+  // clock_nanosleep(TIMER_ABSTIME) never wakes early (1 us for the truncation to us)
+  CHECK_TEXT(task.last_us_ - t_before >= 50 * 2000 - 1, "loop ran faster than its period");
   const std::int64_t span = task.last_us_ - task.first_us_;
-  CHECK_TEXT(span >= 98000 - 500, "loop ran faster than its period");
-  // upper bound generous: this is a shared, loaded build machine without SCHED_FIFO
-  CHECK_TEXT(span <= 98000 + 60000, "loop lost more than 60 ms over 49 periods");
-  // a no-op task overruns only when the host preempts it; tolerate a loaded machine
-  CHECK(loop.stats().overruns <= 10U);
+  // 98 ms on schedule; the margin (42 ms) is for a late last wake-up on a loaded host
+  CHECK_TEXT(span <= 140000, "activations drift: deadlines are not absolute");
   CHECK_EQUAL(50U, loop.stats().wake_latency.count());
   CHECK_EQUAL(49U, loop.stats().period_error.count());
+  CHECK_EQUAL(50U, loop.stats().exec_time.count());
+  CHECK(loop.stats().exec_time.percentile_us(0.5) >= 1199);
 }
 
 TEST(FixedRateLoop, CountsOverrunsAndSkipsMissedDeadlines) {
