@@ -18,8 +18,9 @@ set(ZTRACK_MCU_FLAGS "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 set(CMAKE_C_FLAGS_INIT "${ZTRACK_MCU_FLAGS} -ffunction-sections -fdata-sections")
 set(CMAKE_CXX_FLAGS_INIT "${ZTRACK_MCU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
 set(CMAKE_ASM_FLAGS_INIT "${ZTRACK_MCU_FLAGS}")
-# Release is -O2 here, not CMake's -O3: -O3 grows ztrack-fw-paper by ~20 KiB
-# (62 -> 83 KiB flash) for ~18 % fewer instructions per step (docs/cross-compilation.md).
+# Release is -O2 here, not CMake's -O3: at -O3 ztrack-fw-paper no longer fits the
+# 64 KiB flash budget (81 KiB against 58 KiB when measured; -O3 saves ~29 % of the
+# instructions per step, -Os costs ~50 % more for 47 KiB: docs/cross-compilation.md).
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "C flags, Release (firmware: -O2)")
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "C++ flags, Release (firmware: -O2)")
 # nano.specs: newlib-nano C and C++ libraries; nosys.specs: no OS system calls
