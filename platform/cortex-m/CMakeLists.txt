@@ -88,12 +88,16 @@ add_custom_command(OUTPUT ${host_ref}
   DEPENDS ${host_exe} COMMENT "Host reference figures of the paper loop" VERBATIM)
 add_custom_target(ztrack-fw-paper-host-reference ALL DEPENDS ${host_ref})
 
+# Tolerances: the positions are floats about 200 m from the origin (ulp 15 um), so the
+# tracking errors, differences of such floats, are multiples of ~15 um and newlib's and
+# glibc's float libm (sinf, atan2f, ...) move them by a few ulps: 0.1 mm on the errors,
+# 0.5 mm on the final position. A float plant would be ~300x worse (tests/firmware).
 add_test(NAME fw.paper_matches_host
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_figures.py ${host_ref}
     --exact status --exact segments --exact steps --exact first_failure
     --tol path_length_m=0.0005 --tol trajectory_duration_s=0.0001
     --tol steps_ok=2 --tol steps_degraded=2 --tol steps_failed=0
-    --tol final_error_m=0.00005 --tol steady_max_error_m=0.00005 --tol max_error_m=0.001
+    --tol final_error_m=0.0001 --tol steady_max_error_m=0.0001 --tol max_error_m=0.001
     --tol final_x_m=0.0005 --tol final_y_m=0.0005 --tol final_psi_rad=0.0001
     -- ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-paper>)
 set_tests_properties(fw.paper_matches_host PROPERTIES LABELS firmware TIMEOUT 300)
