@@ -95,6 +95,7 @@ add_custom_target(ztrack-fw-paper-host-reference ALL DEPENDS ${host_ref})
 add_test(NAME fw.paper_matches_host
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_figures.py ${host_ref}
     --exact status --exact segments --exact steps --exact first_failure
+    --exact nan_input_status --exact nan_input_command_finite
     --tol path_length_m=0.0005 --tol trajectory_duration_s=0.0001
     --tol steps_ok=2 --tol steps_degraded=2 --tol steps_failed=0
     --tol final_error_m=0.0001 --tol steady_max_error_m=0.0001 --tol max_error_m=0.001

@@ -14,4 +14,4 @@ ztrack_add_cpputest(test_firmware SOURCES test_paper_loop.cpp test_fmt.cpp LIBS 
 
 add_test(NAME fw_host.paper_program COMMAND ztrack-fw-paper-host float-dplant)
 set_tests_properties(fw_host.paper_program PROPERTIES LABELS "unit;firmware" TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "steps_failed=0" FAIL_REGULAR_EXPRESSION "status=[^o]")
+  PASS_REGULAR_EXPRESSION "steps_failed=0" FAIL_REGULAR_EXPRESSION "\nstatus=[^o]")

@@ -54,6 +54,9 @@ TEST(FwPaperLoop, FloatControllerDoublePlantConvergesToZeroError) {
   CHECK(fig.final_error_m <= fig.steady_max_error_m);
   // The start is about 9.4 m off the reference, so the transient is large.
   CHECK(fig.max_error_m > 5.0f);
+  // The final NaN measurement is refused with a Status and a finite (safe) command.
+  CHECK_EQUAL(static_cast<int>(Status::NotFinite), static_cast<int>(fig.nan_input_status));
+  CHECK(fig.nan_input_command_finite);
 }
 
 // Double throughout: measured below 1e-6 m; bound 1e-5 m.
@@ -132,7 +135,7 @@ TEST(FwPaperLoop, FiguresPrintAsKeyValueLines) {
     all.str(line);
     ++lines;
   });
-  CHECK_EQUAL(15, lines);
+  CHECK_EQUAL(17, lines);
   CHECK(!all.truncated());
   CHECK(std::strstr(all.c_str(), "status=ok\n") != nullptr);
   CHECK(std::strstr(all.c_str(), "segments=12\n") != nullptr);

@@ -92,6 +92,8 @@ struct PaperFigures {
   S final_x_m{};                      ///< plant state at the end
   S final_y_m{};
   S final_psi_rad{};
+  ztrack::Status nan_input_status{ztrack::Status::NotReady};  ///< a step with a NaN measurement
+  bool nan_input_command_finite{false};  ///< ... still commands finite values (the safe command)
 };
 
 /// Storage of one run (about 5 KiB for float and 64 segments); static on the MCU.
@@ -198,6 +200,17 @@ ztrack::Status run_paper_loop(const PaperScenario<S>& sc, PaperWorkspace<S, N>& 
   fig.final_x_m = static_cast<S>(x(Idx::x_m));
   fig.final_y_m = static_cast<S>(x(Idx::y_m));
   fig.final_psi_rad = static_cast<S>(m::wrap_pi<P>(x(Idx::psi_rad)));
+
+  // Bad input on the target too: a NaN position must give a Status and a finite command.
+  ztrack::app::Measurement<S> bad{};
+  bad.x_m = m::sqrt(S(-1));
+  bad.y_m = fig.final_y_m;
+  bad.psi_rad = fig.final_psi_rad;
+  bad.v_m_s = sc.speed_m_s;
+  const ztrack::app::AppOutput<S> bo = ws.app.step(sc.duration_us, bad);
+  fig.nan_input_status = bo.status;
+  fig.nan_input_command_finite = m::isfinite(bo.cmd.accel_m_s2) && m::isfinite(bo.cmd.steer_rad) &&
+                                 m::isfinite(bo.cmd.steer_rate_rad_s);
   fig.status = Status::Ok;
   return fig.status;
 }
@@ -225,6 +238,8 @@ void print_figures(const PaperFigures<S>& f, Sink&& sink) {
   line_f("final_x_m", f.final_x_m);
   line_f("final_y_m", f.final_y_m);
   line_f("final_psi_rad", f.final_psi_rad);
+  line_s("nan_input_status", ztrack::to_string(f.nan_input_status));
+  line_i("nan_input_command_finite", f.nan_input_command_finite ? 1 : 0);
 }
 
 }  // namespace ztrack_fw
