@@ -541,3 +541,120 @@ TEST(EcuApp, StatusFrameAtItsOwnRate) {
   }
   CHECK_EQUAL(10, n_status);
 }
+
+// ---- local safe-stop input: EcuApp::request_safe_stop
+
+template <class S>
+static void shutdown_while_tracking_brakes_to_standstill_and_never_reengages() {
+  Rig<S> r;
+  r.engage();
+  r.run(100);
+  CHECK(r.veh.v > 0.5);
+  const double held = r.veh.steer_cmd;
+  const int starts = r.ctl.starts;
+  CHECK(r.app.request_safe_stop(Reason::Shutdown) == Status::Ok);
+  CHECK(r.app.safe_stop_request() == Reason::Shutdown);
+  const std::int64_t t_req = r.t;
+  const double v0 = r.veh.v;
+  r.period();  // acted on in the very next step, visible in that step's status frame
+  CHECK_EQUAL(3, r.veh.status.state);
+  CHECK_EQUAL(14, r.veh.status.reason);  // SHUTDOWN
+  double prev_accel = r.veh.accel_cmd;
+  int guard = 0;
+  while (r.app.state() == SupervisorState::SafeStop && guard++ < 1000) {
+    CHECK_TRUE(r.veh.steer_active);
+    DOUBLES_EQUAL(held, r.veh.steer_cmd, 1e-4);  // steering held at its last value
+    DOUBLES_EQUAL(0.0, r.veh.rate_cmd, 1e-4);
+    CHECK_TRUE(r.veh.accel_active);
+    CHECK(r.veh.accel_cmd <= prev_accel + 1e-6);   // never increases
+    CHECK(r.veh.accel_cmd >= -2.0 - 1e-3);         // the configured 2 m/s^2
+    prev_accel = r.veh.accel_cmd;
+    r.period();
+  }
+  CHECK(guard < 1000);
+  CHECK(r.app.state() == SupervisorState::Init);
+  CHECK(r.app.reason() == Reason::Shutdown);
+  CHECK(r.veh.v <= 0.05);
+  // Stop time: v0 / 2 m/s^2 plus the jerk ramp from +1 to -2 m/s^2 (0.3 s), within 3 periods.
+  const double t_stop_s = 1e-6 * static_cast<double>(r.t - t_req);
+  CHECK(t_stop_s <= v0 / 2.0 + 0.3 + 0.03);
+  CHECK(t_stop_s >= v0 / 2.0);
+  // Never again: engage edges, perfect inputs, a service reset, an attempted clear.
+  CHECK(r.app.clear_safe_stop_request() == Status::NotReady);
+  r.app.reset_fault();
+  CHECK(r.app.request_safe_stop(Reason::LocalStopRequest) == Status::Ok);  // cannot weaken a shutdown
+  CHECK(r.app.safe_stop_request() == Reason::Shutdown);
+  for (int i = 0; i < 60; ++i) {
+    r.veh.engage = (i / 5) % 2 != 0 ? g::EngageReqValue::kEngage : g::EngageReqValue::kNone;
+    r.period();
+    CHECK(r.app.state() == SupervisorState::Init);
+  }
+  CHECK_EQUAL(0, r.veh.status.state);
+  CHECK_EQUAL(14, r.veh.status.reason);
+  CHECK_EQUAL(starts, r.ctl.starts);
+  CHECK_FALSE(r.veh.accel_active);
+  CHECK_FALSE(r.veh.steer_active);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+
+TEST(EcuApp, ShutdownWhileTrackingBrakesToStandstillAndNeverReengagesDouble) {
+  shutdown_while_tracking_brakes_to_standstill_and_never_reengages<double>();
+}
+
+TEST(EcuApp, ShutdownWhileTrackingBrakesToStandstillAndNeverReengagesFloat) {
+  shutdown_while_tracking_brakes_to_standstill_and_never_reengages<float>();
+}
+
+TEST(EcuApp, LocalStopRequestHoldsOffEngagementUntilCleared) {
+  Rig<double> r;
+  r.engage();
+  r.run(50);
+  CHECK(r.app.request_safe_stop(Reason::LocalStopRequest) == Status::Ok);
+  r.period();
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK_EQUAL(13, r.veh.status.reason);  // LOCAL_STOP_REQUEST
+  int guard = 0;
+  while (r.app.state() == SupervisorState::SafeStop && guard++ < 1000) r.period();
+  CHECK(r.app.state() == SupervisorState::Init);
+  r.veh.engage = g::EngageReqValue::kNone;
+  r.run(20);
+  r.veh.engage = g::EngageReqValue::kEngage;
+  r.run(20);
+  CHECK(r.app.state() == SupervisorState::Init);  // still held off
+  CHECK(r.app.clear_safe_stop_request() == Status::Ok);
+  CHECK(r.app.safe_stop_request() == Reason::None);
+  r.run(10);
+  CHECK(r.app.state() == SupervisorState::Ready);  // ENGAGE held through the clear does not engage
+  r.veh.engage = g::EngageReqValue::kNone;
+  r.run(3);
+  r.veh.engage = g::EngageReqValue::kEngage;
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK_EQUAL(2, r.ctl.starts);
+}
+
+TEST(EcuApp, LocalStopInReadySendsNoActuatorRequest) {
+  Rig<double> r;
+  r.run(10);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  CHECK(r.app.request_safe_stop(Reason::LocalStopRequest) == Status::Ok);
+  r.period();
+  CHECK(r.app.state() == SupervisorState::Init);
+  CHECK_EQUAL(0, r.veh.status.state);
+  CHECK_EQUAL(13, r.veh.status.reason);
+  CHECK_FALSE(r.veh.accel_active);
+  CHECK_FALSE(r.veh.steer_active);
+  CHECK_FALSE(r.veh.standstill_req);
+}
+
+TEST(EcuApp, RequestSafeStopRejectsOtherReasons) {
+  Rig<double> r;
+  r.engage();
+  const Reason others[] = {Reason::None, Reason::DisengageRequest, Reason::PoseTimeout, Reason::TrackerError,
+                           Reason::TrajectoryComplete, static_cast<Reason>(200)};
+  for (Reason x : others) CHECK(r.app.request_safe_stop(x) == Status::InvalidArgument);
+  CHECK(r.app.safe_stop_request() == Reason::None);
+  r.run(5);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK(r.app.clear_safe_stop_request() == Status::Ok);  // nothing to clear: harmless
+}

@@ -252,3 +252,105 @@ TEST(Supervisor, NamesMatchTheDbcValueTables) {
   CHECK_FALSE(is_fault(Reason::TrajectoryComplete));
   CHECK_TRUE(is_fault(Reason::BusOff));
 }
+
+// ---- local safe-stop input (SupervisorInputs::local_stop, set by EcuApp::request_safe_stop)
+
+TEST(Supervisor, LocalStopWhileTrackingStopsAndBlocksEngagementUntilCleared) {
+  to_tracking(2.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Engage;  // the driver keeps asking for ENGAGE throughout
+  in.local_stop = Reason::LocalStopRequest;
+  in.v_m_s = 2.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  CHECK(sup.reason() == Reason::LocalStopRequest);
+  CHECK_TRUE(sup.in_control());
+  in.v_m_s = 0.04;
+  CHECK(step(in) == SupervisorState::Init);  // not a fault: INIT at standstill
+  CHECK(sup.reason() == Reason::LocalStopRequest);
+  // While the request is active: perfect inputs and engage edges never give READY.
+  for (int i = 0; i < 40; ++i) {
+    in.engage_req = (i % 2) != 0 ? EngageRequest::Engage : EngageRequest::None;
+    CHECK(step(in) == SupervisorState::Init);
+    CHECK(sup.reason() == Reason::LocalStopRequest);
+  }
+  // Cleared with ENGAGE held from before: READY, but no engagement without a new edge.
+  in.local_stop = Reason::None;
+  in.engage_req = EngageRequest::Engage;
+  CHECK(step(in) == SupervisorState::Ready);
+  CHECK(step(in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::None;
+  CHECK(step(in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::Engage;
+  CHECK(step(in) == SupervisorState::Tracking);
+  CHECK(sup.reason() == Reason::None);
+}
+
+TEST(Supervisor, LocalStopInReadyGoesToInitWithoutTakingControl) {
+  CHECK(step(good()) == SupervisorState::Ready);
+  SupervisorInputs<double> in = good();
+  in.local_stop = Reason::Shutdown;
+  in.v_m_s = 3.0;  // a vehicle the ECU does not control may be moving: it is not braked
+  CHECK(step(in) == SupervisorState::Init);
+  CHECK(sup.reason() == Reason::Shutdown);
+  CHECK_FALSE(sup.in_control());
+  CHECK_FALSE(sup.standstill_reached());
+}
+
+TEST(Supervisor, LocalStopInInitIsReportedAndKeepsInit) {
+  SupervisorInputs<double> in = good();
+  in.local_stop = Reason::LocalStopRequest;
+  CHECK(step(in) == SupervisorState::Init);
+  CHECK(sup.reason() == Reason::LocalStopRequest);
+  in.local_stop = Reason::None;
+  CHECK(step(in) == SupervisorState::Ready);
+}
+
+TEST(Supervisor, FaultsTakePriorityOverALocalStop) {
+  to_tracking(2.0);
+  SupervisorInputs<double> in = good();
+  in.local_stop = Reason::Shutdown;
+  in.pose_fresh = false;
+  in.v_m_s = 2.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  CHECK(sup.reason() == Reason::PoseTimeout);
+  // A local stop that arrives first is upgraded by a later fault, and the stop ends in FAULT.
+  Supervisor<double> s2;
+  std::int64_t t2 = 0;
+  in = good();
+  CHECK(s2.step(t2 += kT, in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::Engage;
+  in.v_m_s = 2.0;
+  CHECK(s2.step(t2 += kT, in) == SupervisorState::Tracking);
+  in.local_stop = Reason::LocalStopRequest;
+  CHECK(s2.step(t2 += kT, in) == SupervisorState::SafeStop);
+  CHECK(s2.reason() == Reason::LocalStopRequest);
+  in.localisation_valid = false;
+  CHECK(s2.step(t2 += kT, in) == SupervisorState::SafeStop);
+  CHECK(s2.reason() == Reason::LocalisationInvalid);
+  in.v_m_s = 0.0;
+  CHECK(s2.step(t2 += kT, in) == SupervisorState::Fault);
+}
+
+TEST(Supervisor, LocalStopThatNeverReachesStandstillTimesOut) {
+  to_tracking(4.0);
+  SupervisorInputs<double> in = good();
+  in.local_stop = Reason::LocalStopRequest;
+  in.v_m_s = 4.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  const std::int64_t entry = t;
+  // 4 m/s at the default 2 m/s^2 = 2 s, plus the default 2 s margin; the speed stays at 4 m/s.
+  while (sup.state() == SupervisorState::SafeStop) step(in);
+  LONGS_EQUAL(4010000, t - entry);
+  CHECK(sup.state() == SupervisorState::Fault);
+  CHECK(sup.reason() == Reason::SafeStopTimeout);
+}
+
+TEST(Supervisor, LocalStopReasonsAreNotFaultsAndNamedAsInTheDbc) {
+  STRCMP_EQUAL("LOCAL_STOP_REQUEST", to_string(Reason::LocalStopRequest));
+  STRCMP_EQUAL("SHUTDOWN", to_string(Reason::Shutdown));
+  CHECK_FALSE(is_fault(Reason::LocalStopRequest));
+  CHECK_FALSE(is_fault(Reason::Shutdown));
+  CHECK_TRUE(is_local_stop(Reason::Shutdown));
+  CHECK_FALSE(is_local_stop(Reason::DisengageRequest));
+  CHECK_FALSE(is_local_stop(Reason::None));
+}

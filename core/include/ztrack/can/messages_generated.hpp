@@ -171,6 +171,8 @@ enum class FaultCodeValue : std::uint8_t {
   kInvalidConfig = 10,
   kTrajectoryComplete = 11,
   kEngageRequestInvalid = 12,
+  kLocalStopRequest = 13,
+  kShutdown = 14,
 };
 
 /// Value table (DBC VAL_) of signal PoseValid.

@@ -45,12 +45,13 @@ constexpr bool enums_match_dbc() {
   const Reason rs[] = {Reason::None, Reason::DisengageRequest, Reason::PoseTimeout, Reason::VehicleStateTimeout,
                        Reason::EngageRequestTimeout, Reason::LocalisationInvalid, Reason::TrackerError,
                        Reason::CommandNotFinite, Reason::BusOff, Reason::SafeStopTimeout, Reason::InvalidConfig,
-                       Reason::TrajectoryComplete, Reason::EngageRequestInvalid};
+                       Reason::TrajectoryComplete, Reason::EngageRequestInvalid, Reason::LocalStopRequest,
+                       Reason::Shutdown};
   const FC fc[] = {FC::kNone, FC::kDisengageRequest, FC::kPoseTimeout, FC::kVehicleStateTimeout,
                    FC::kEngageRequestTimeout, FC::kLocalisationInvalid, FC::kTrackerError, FC::kCommandNotFinite,
                    FC::kBusOff, FC::kSafeStopTimeout, FC::kInvalidConfig, FC::kTrajectoryComplete,
-                   FC::kEngageRequestInvalid};
-  for (int i = 0; i < 13; ++i) {
+                   FC::kEngageRequestInvalid, FC::kLocalStopRequest, FC::kShutdown};
+  for (int i = 0; i < 15; ++i) {
     if (static_cast<int>(rs[i]) != static_cast<int>(fc[i])) return false;
   }
   const EngageRequest er[] = {EngageRequest::None, EngageRequest::Engage, EngageRequest::Disengage,
@@ -156,6 +157,25 @@ class EcuApp {
   /// The platform's total count of missed control deadlines (reported, saturating, in the status frame).
   void set_overrun_count(std::uint32_t n) { overruns_ = n; }
 
+  /// Local safe-stop input (docs/protocol.md, "Local stop"), acted on from the next step(): TRACKING
+  /// -> SAFE_STOP with this reason (brake at the configured deceleration, steering held), READY -> INIT,
+  /// and no engagement while the request is active. LocalStopRequest holds until
+  /// clear_safe_stop_request(); Shutdown is never cleared (not even by reset_fault()) and takes
+  /// precedence. Any other reason: InvalidArgument and no effect.
+  Status request_safe_stop(Reason reason) {
+    if (!is_local_stop(reason)) return Status::InvalidArgument;
+    if (local_stop_ != Reason::Shutdown) local_stop_ = reason;
+    return Status::Ok;
+  }
+  /// Clears a LocalStopRequest (engaging again needs a fresh ENGAGE edge); NotReady after a Shutdown.
+  Status clear_safe_stop_request() {
+    if (local_stop_ == Reason::Shutdown) return Status::NotReady;
+    local_stop_ = Reason::None;
+    return Status::Ok;
+  }
+  /// The active local stop request: None, LocalStopRequest or Shutdown.
+  Reason safe_stop_request() const { return local_stop_; }
+
   /// One control period at now_us: consumes rx[0..n_rx), writes up to tx_capacity frames to tx,
   /// returns how many were written (STEERING_CMD, ACCEL_CMD, then CONTROLLER_STATUS when due).
   std::size_t step(std::int64_t now_us, const can::Frame* rx, std::size_t n_rx, can::Frame* tx,
@@ -191,6 +211,7 @@ class EcuApp {
     in.localisation_valid = loc_valid_;
     in.bus_off = bus_off_;
     in.engage_req = engage_req_;
+    in.local_stop = local_stop_;
     in.v_m_s = meas_.v_m_s;
     in.trajectory_complete = sup_.state() == SupervisorState::Tracking && duration_us_ > 0 &&
                              (now_us - t0_us_) >= duration_us_;
@@ -434,6 +455,7 @@ class EcuApp {
   bool have_pair_{false};
   std::int64_t last_pair_us_{0};
   EngageRequest engage_req_{EngageRequest::None};
+  Reason local_stop_{Reason::None};
   bool bus_off_{false};
   std::uint32_t overruns_{0};
   std::uint16_t outside_steps_{0};

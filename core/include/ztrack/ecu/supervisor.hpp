@@ -7,6 +7,8 @@
 //   SAFE_STOP --(standstill, non-fault reason)--> INIT
 //   SAFE_STOP --(standstill or stop time exceeded, fault reason)--> FAULT (latched)
 //   INIT/READY --(invalid configuration)--> FAULT
+//   TRACKING --(local stop request)--> SAFE_STOP;  READY --(local stop request)--> INIT
+//   INIT --(local stop request)--> stays INIT (no READY while the request is active)
 // Time is an explicit argument in integer microseconds.
 #pragma once
 
@@ -36,6 +38,8 @@ enum class Reason : std::uint8_t {
   InvalidConfig = 10,
   TrajectoryComplete = 11,
   EngageRequestInvalid = 12,
+  LocalStopRequest = 13,  ///< the platform's stop switch (EcuApp::request_safe_stop), clearable
+  Shutdown = 14,          ///< the ECU is shutting down (EcuApp::request_safe_stop), never cleared
 };
 
 /// Stable upper-case name of a state, as in the DBC value table.
@@ -66,13 +70,20 @@ constexpr const char* to_string(Reason r) {
     case Reason::InvalidConfig: return "INVALID_CONFIG";
     case Reason::TrajectoryComplete: return "TRAJECTORY_COMPLETE";
     case Reason::EngageRequestInvalid: return "ENGAGE_REQUEST_INVALID";
+    case Reason::LocalStopRequest: return "LOCAL_STOP_REQUEST";
+    case Reason::Shutdown: return "SHUTDOWN";
   }
   return "UNKNOWN";
 }
 
-/// True for reasons that end in FAULT (everything but None, a driver disengage and the trajectory's end).
+/// True for the reasons a local safe-stop request may carry (LocalStopRequest, Shutdown).
+constexpr bool is_local_stop(Reason r) { return r == Reason::LocalStopRequest || r == Reason::Shutdown; }
+
+/// True for reasons that end in FAULT (everything but None, a driver disengage, the trajectory's end
+/// and a local stop request).
 constexpr bool is_fault(Reason r) {
-  return r != Reason::None && r != Reason::DisengageRequest && r != Reason::TrajectoryComplete;
+  return r != Reason::None && r != Reason::DisengageRequest && r != Reason::TrajectoryComplete &&
+         !is_local_stop(r);
 }
 
 /// The driver's engage request (ENGAGE_REQUEST.ENGAGE_REQ).
@@ -105,6 +116,7 @@ struct SupervisorInputs {
   bool bus_off{false};
   bool trajectory_complete{false};
   EngageRequest engage_req{EngageRequest::None};
+  Reason local_stop{Reason::None};  ///< active local stop request (None, LocalStopRequest or Shutdown)
   S v_m_s{};  ///< measured speed, used only if vehicle_state_fresh
 };
 
@@ -127,8 +139,10 @@ class Supervisor {
   SupervisorState step(std::int64_t now_us, const SupervisorInputs<S>& in) {
     entered_tracking_ = false;
     if (in.vehicle_state_fresh && m::isfinite(in.v_m_s)) last_speed_m_s_ = m::abs(in.v_m_s);
-    // Arming: engaging needs a fresh released (NONE or DISENGAGE) request first.
-    if (!in.engage_fresh) {
+    // Arming: engaging needs a fresh released (NONE or DISENGAGE) request first; never while a
+    // local stop is requested, so an ENGAGE held through the request does not engage on its clear.
+    const bool local_stop = is_local_stop(in.local_stop);
+    if (!in.engage_fresh || local_stop) {
       armed_ = false;
     } else if (in.engage_req == EngageRequest::None || in.engage_req == EngageRequest::Disengage) {
       armed_ = true;
@@ -140,6 +154,8 @@ class Supervisor {
       case SupervisorState::Init:
         if (!config_valid) {
           enter_fault(Reason::InvalidConfig, false);
+        } else if (local_stop) {
+          reason_ = in.local_stop;  // reported: why INIT does not become READY
         } else if (in.trajectory_loaded && inputs_ok) {
           state_ = SupervisorState::Ready;
         }
@@ -147,6 +163,9 @@ class Supervisor {
       case SupervisorState::Ready:
         if (!config_valid) {
           enter_fault(Reason::InvalidConfig, false);
+        } else if (local_stop) {
+          state_ = SupervisorState::Init;  // not in control: nothing to stop, just no engagement
+          reason_ = in.local_stop;
         } else if (!(in.trajectory_loaded && inputs_ok)) {
           state_ = SupervisorState::Init;
         } else if (armed_ && in.engage_req == EngageRequest::Engage) {
@@ -215,6 +234,7 @@ class Supervisor {
     if (!in.localisation_valid) return Reason::LocalisationInvalid;
     if (!in.engage_fresh) return Reason::EngageRequestTimeout;
     if (in.engage_req == EngageRequest::Invalid) return Reason::EngageRequestInvalid;
+    if (is_local_stop(in.local_stop)) return in.local_stop;
     if (in.engage_req == EngageRequest::Disengage) return Reason::DisengageRequest;
     if (in.trajectory_complete) return Reason::TrajectoryComplete;
     return Reason::None;
