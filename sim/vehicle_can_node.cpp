@@ -35,8 +35,9 @@ const char* fault_name(int f) {
   static const char* const names[] = {"NONE", "DISENGAGE_REQUEST", "POSE_TIMEOUT", "VEHICLE_STATE_TIMEOUT",
                                       "ENGAGE_REQUEST_TIMEOUT", "LOCALISATION_INVALID", "TRACKER_ERROR",
                                       "COMMAND_NOT_FINITE", "BUS_OFF", "SAFE_STOP_TIMEOUT", "INVALID_CONFIG",
-                                      "TRAJECTORY_COMPLETE", "ENGAGE_REQUEST_INVALID"};
-  return (f >= 0 && f <= 12) ? names[f] : "UNKNOWN";
+                                      "TRAJECTORY_COMPLETE", "ENGAGE_REQUEST_INVALID", "LOCAL_STOP_REQUEST",
+                                      "SHUTDOWN"};
+  return (f >= 0 && f <= 14) ? names[f] : "UNKNOWN";
 }
 
 }  // namespace

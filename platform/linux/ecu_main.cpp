@@ -3,9 +3,9 @@
 // The vehicle-controller ECU as a Linux process: plans the scenario's CC trajectory at
 // start-up, then runs the ECU application step (ecu/ecu_app.hpp) in a fixed-rate loop
 // on SocketCAN: poll frames, EcuApp::step, send frames. SIGINT/SIGTERM end it cleanly:
-// while the vehicle is under control the driver's ENGAGE_REQUEST is overridden to
-// DISENGAGE (same alive counter, new CRC), so the supervisor takes its normal path
-// SAFE_STOP -> standstill; after standstill or at most 5 s the process prints the loop
+// the ECU application's local safe-stop input is set (EcuApp::request_safe_stop(SHUTDOWN)),
+// so while the vehicle is under control the supervisor goes SAFE_STOP -> standstill -> INIT
+// and never engages again; after standstill or at most 5 s the process prints the loop
 // jitter and a summary line and exits. --no-can runs the same loop on an in-memory
 // loopback bus with the simulated vehicle in-process (jitter measurement without CAN).
 #include <signal.h>
@@ -23,7 +23,6 @@
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
-#include "ztrack/platform/linux/engage_override.hpp"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
@@ -49,7 +48,7 @@ const char* const kUsage =
     "  --duration S  stop (as on SIGTERM) after S seconds\n"
     "  --error-limit M  tracking error that trips SAFE_STOP (default max(2, 2 x start offset + 2) m)\n"
     "  --no-can      in-memory loopback bus with the simulated vehicle in-process\n"
-    "SIGINT/SIGTERM: safe stop (DISENGAGE, brake to standstill, at most 5 s), then exit 0.\n";
+    "SIGINT/SIGTERM: safe stop (reason SHUTDOWN, brake to standstill, at most 5 s), then exit 0.\n";
 
 constexpr std::size_t kMaxRx = 64;
 constexpr std::int64_t kShutdownMaxUs = 5000000;
@@ -139,10 +138,13 @@ class EcuTask final : public platform::PeriodicTask {
       stop_us_ = now_us;
       std::fprintf(stderr, "ztrack-ecu: t=%.3f s: stop requested (%s) in %s: %s\n", rel(now_us),
                    g_stop ? "signal" : "--duration", ecu::to_string(ecu_.state()),
-                   in_control() ? "overriding ENGAGE_REQUEST to DISENGAGE, braking to standstill"
+                   in_control() ? "safe stop (SHUTDOWN), braking to standstill"
                                 : "vehicle not under control, exiting");
+      // the ECU's local stop input: TRACKING -> SAFE_STOP, READY -> INIT, never engages again
+      if (ecu_.request_safe_stop(ecu::Reason::Shutdown) != Status::Ok) {
+        std::fprintf(stderr, "ztrack-ecu: safe-stop request refused\n");
+      }
     }
-    if (stopping_) override_engage(n_rx);
 
     ecu_.set_bus_off(bus_.state() == hal::BusState::BusOff || bus_.state() == hal::BusState::Down);
     if (loop_ != nullptr) ecu_.set_overrun_count(static_cast<std::uint32_t>(loop_->stats().overruns));
@@ -205,11 +207,6 @@ class EcuTask final : public platform::PeriodicTask {
     std::fprintf(stderr, "ztrack-ecu: t=%.3f s: bus %s -> %s%s%s\n", rel(now_us), platform::to_string(before),
                  platform::to_string(scan_->state()), scan_->last_error()[0] ? ": " : "", scan_->last_error());
     last_bus_ = scan_->state();
-  }
-
-  /// The local stop switch: every ENGAGE_REQUEST now says DISENGAGE (alive counter kept, CRC resealed).
-  void override_engage(std::size_t n_rx) {
-    for (std::size_t i = 0; i < n_rx; ++i) platform::override_engage_to_disengage(rx_[i]);
   }
 
   void track(std::int64_t now_us) {

@@ -22,7 +22,7 @@ STATE_NAMES = ["INIT", "READY", "TRACKING", "SAFE_STOP", "FAULT"]
 FAULT_NAMES = ["NONE", "DISENGAGE_REQUEST", "POSE_TIMEOUT", "VEHICLE_STATE_TIMEOUT",
                "ENGAGE_REQUEST_TIMEOUT", "LOCALISATION_INVALID", "TRACKER_ERROR",
                "COMMAND_NOT_FINITE", "BUS_OFF", "SAFE_STOP_TIMEOUT", "INVALID_CONFIG",
-               "TRAJECTORY_COMPLETE", "ENGAGE_REQUEST_INVALID"]
+               "TRAJECTORY_COMPLETE", "ENGAGE_REQUEST_INVALID", "LOCAL_STOP_REQUEST", "SHUTDOWN"]
 
 results = []
 
@@ -279,9 +279,9 @@ def check_run4(dbc, d):
         check(False, "e: ECU never TRACKING in the SIGTERM run")
         return
     t_ss, code = first_safe_stop_after(st, t_track[0])
-    check(t_ss is not None and FAULT_NAMES[code] == "DISENGAGE_REQUEST",
+    check(t_ss is not None and FAULT_NAMES[code] == "SHUTDOWN",
           f"e: after SIGTERM the status frames show SAFE_STOP with reason "
-          f"{FAULT_NAMES[code] if code is not None else 'none'} (DISENGAGE_REQUEST expected)")
+          f"{FAULT_NAMES[code] if code is not None else 'none'} (SHUTDOWN expected)")
     if t_ss is None:
         return
     later = [(t, s) for t, s, _, _ in st if t > t_ss]

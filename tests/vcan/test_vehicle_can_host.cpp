@@ -12,7 +12,6 @@
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
-#include "ztrack/platform/linux/engage_override.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -65,11 +64,13 @@ struct Rig {
   }
 
   void ecu_step(std::int64_t t) {
+    if (stopping && ecu->safe_stop_request() == ecu::Reason::None) {
+      CHECK(ecu->request_safe_stop(ecu::Reason::Shutdown) == Status::Ok);  // as ztrack-ecu on SIGTERM
+    }
     can::Frame rx[64];
     std::size_t n = 0;
     while (n < 64 && link->a().poll(rx[n])) {
       if (rx[n].id == kVehicleStateId && can::crc_ok(rx[n])) last_state_rx_us = t;
-      if (stopping) platform::override_engage_to_disengage(rx[n]);
       ++n;
     }
     can::Frame tx[Ecu::kMaxTxPerStep];
@@ -151,7 +152,7 @@ TEST(VehicleCanClosedLoop, StoppedStateStreamTripsWithinTimeoutPlusThreePeriods)
   CHECK(r.vehicle.rows().size() >= 195U && r.vehicle.rows().size() <= 215U);
 }
 
-TEST(VehicleCanClosedLoop, StopSwitchDisengagesAndBrakesToStandstill) {
+TEST(VehicleCanClosedLoop, StopSwitchSafeStopsAndBrakesToStandstill) {
   Rig r;
   r.setup(25.0, sim::VehicleCanOptions{});
   std::int64_t t_stop = -1;
@@ -163,7 +164,7 @@ TEST(VehicleCanClosedLoop, StopSwitchDisengagesAndBrakesToStandstill) {
   });
   CHECK(t_stop > 0);
   CHECK(r.first_safe_stop_us >= t_stop);
-  CHECK(r.first_safe_stop_reason == ecu::Reason::DisengageRequest);
+  CHECK(r.first_safe_stop_reason == ecu::Reason::Shutdown);
   // 5 m/s at 2 m/s^2: 2.5 s to standstill, then INIT; never TRACKING again
   CHECK(r.saw_init_after_stop);
   CHECK(r.tracking_again_us < 0);
@@ -196,32 +197,4 @@ TEST(VehicleCanClosedLoop, VehicleDropsCommandsWithBadCrc) {
   CHECK(r.link->a().send(f) == Status::Ok);
   CHECK(r.vehicle.tick(0, r.link->b()));
   CHECK_EQUAL(1U, r.vehicle.counters().rx_bad_crc);
-}
-
-TEST_GROUP(EngageOverride){};
-
-TEST(EngageOverride, KeepsCounterAndReseals) {
-  using Engage = can::gen::EngageRequest<double>;
-  can::Frame f = can::blank_frame(Engage::kMsg);
-  can::encode_raw(Engage::kEngageReq, static_cast<std::int64_t>(can::gen::EngageReqValue::kEngage), f.data);
-  can::seal(f, 7);
-  CHECK(platform::override_engage_to_disengage(f));
-  CHECK(can::crc_ok(f));
-  CHECK_EQUAL(7U, can::alive_counter(f));
-  const auto v = can::decode_raw(Engage::kEngageReq, f.data);
-  CHECK(v.ok());
-  CHECK_EQUAL(static_cast<std::int64_t>(can::gen::EngageReqValue::kDisengage), v.value);
-}
-
-TEST(EngageOverride, LeavesBadCrcAndOtherIdsAlone) {
-  using Engage = can::gen::EngageRequest<double>;
-  can::Frame f = can::blank_frame(Engage::kMsg);
-  can::seal(f, 1);
-  f.data[0] = static_cast<std::uint8_t>(f.data[0] + 1U);
-  const can::Frame before = f;
-  CHECK_FALSE(platform::override_engage_to_disengage(f));
-  MEMCMP_EQUAL(before.data.data(), f.data.data(), 8);
-  can::Frame g = can::blank_frame(can::gen::VehicleState<double>::kMsg);
-  can::seal(g, 1);
-  CHECK_FALSE(platform::override_engage_to_disengage(g));
 }

@@ -109,7 +109,7 @@ fi
 echo "time d: $(( $(now_ms) - t0 )) ms" | tee /out/time_d.txt
 
 # ---------------------------------------------------------------- e. SIGTERM while tracking
-# The ECU is stopped mid-run: it must disengage, brake the vehicle to standstill and exit 0.
+# The ECU is stopped mid-run: it must safe-stop (reason SHUTDOWN), brake the vehicle to standstill and exit 0.
 t0=$(now_ms)
 start_dump /out/run4.candump
 ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run4_ecu.csv > /out/run4_ecu.txt 2>&1 &
@@ -125,10 +125,10 @@ wait $sim; simrc=$?
 wait $dump_pid
 sed 's/^/  ecu: /' /out/run4_ecu.txt | tail -n 8
 if [ $ecurc = 0 ]; then ok "e: ztrack-ecu exit 0 after the safe stop"; else bad "e: ztrack-ecu exit $ecurc"; fi
-if grep -q "TRACKING -> SAFE_STOP (reason DISENGAGE_REQUEST" /out/run4_ecu.txt && grep -q "SAFE_STOP -> INIT" /out/run4_ecu.txt; then
-  ok "e: ECU log: TRACKING -> SAFE_STOP (DISENGAGE_REQUEST) -> INIT at standstill"
+if grep -q "TRACKING -> SAFE_STOP (reason SHUTDOWN" /out/run4_ecu.txt && grep -q "SAFE_STOP -> INIT" /out/run4_ecu.txt; then
+  ok "e: ECU log: TRACKING -> SAFE_STOP (SHUTDOWN) -> INIT at standstill"
 else
-  bad "e: ECU log lacks the DISENGAGE_REQUEST safe stop to INIT"
+  bad "e: ECU log lacks the SHUTDOWN safe stop to INIT"
 fi
 echo "time e: $(( $(now_ms) - t0 )) ms" | tee /out/time_e.txt
 
