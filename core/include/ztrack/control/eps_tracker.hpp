@@ -71,12 +71,19 @@ TrackerOutput<S> refuse(TrackerOutput<S> out, Status why) {
   return out;
 }
 
-}  // namespace detail
-
-/// Zero-error eps-trajectory tracker: the eps-point tracks q_eps_r (eq:eps-trajectory,
-/// eq:reference_trajectory) so that x -> x_r (thm:eps-path-tracking).
+/// The point the eps-point is steered to (q, qd, qdd) and whether the proven region is
+/// bounded by the heading condition |psi_eps_r - psi| < pi/2 (thm:eps-path-tracking).
 template <class S>
-class ZeroErrorTracker {
+struct EpsPointTarget {
+  Vec2<S> q_m{Vec2<S>::Zero()};
+  Vec2<S> qd_m_s{Vec2<S>::Zero()};
+  Vec2<S> qdd_m_s2{Vec2<S>::Zero()};
+  bool heading_bounds_region{false};
+};
+
+/// Parameters and the shared step of both trackers; a tracker supplies only its eps-point target.
+template <class S>
+class EpsTrackerBase {
  public:
   /// Validates and stores the parameters; InvalidArgument keeps the tracker unconfigured.
   Status configure(const EpsTrackerParams<S>& p) {
@@ -93,39 +100,67 @@ class ZeroErrorTracker {
   /// The parameters in use (valid only if configured()).
   const EpsTrackerParams<S>& params() const { return params_; }
 
+ protected:
+  /// Shared step (eq:a_bar_control_input, lem:expo-point-control): checks the inputs, evaluates
+  /// ref at t_s, asks target(d, out, tgt) for the eps-point target (it fills out's reference
+  /// fields and returns a Status), then computes the command. Any error gives a = alpha = 0.
+  template <class Ref, class Target>
+  TrackerOutput<S> track(const Ref& ref, S t_s, const VehicleState<S>& x, const Target& target) const {
+    TrackerOutput<S> out;
+    if (!configured_) return refuse<S>(out, Status::NotReady);
+    if (!m::isfinite(t_s) || !is_finite<S>(x)) return refuse<S>(out, Status::NotFinite);
+    ReferenceDerivatives<S> d;
+    const Status rs = ref.evaluate(t_s, d);
+    if (rs != Status::Ok) return refuse<S>(out, rs);
+    if (!is_finite<S>(d)) return refuse<S>(out, Status::NotFinite);
+    out.x_r_m = d.p_m;
+    EpsPointTarget<S> tgt;
+    const Status ts = target(d, out, tgt);
+    if (ts != Status::Ok) return refuse<S>(out, ts);
+    out.status = Status::Ok;
+    eps_command<S>(params_, x, tgt.q_m, tgt.qd_m_s, tgt.qdd_m_s2, out);
+    if (out.status != Status::Ok) return refuse<S>(out, out.status);
+    out.in_proven_region =
+        !tgt.heading_bounds_region || m::abs(m::wrap_pi<S>(out.psi_eps_r_rad - x.psi_rad)) < c<S>(0.5) * m::pi<S>();
+    return out;
+  }
+
+  EpsTrackerParams<S> params_{};
+  bool configured_{false};
+};
+
+}  // namespace detail
+
+/// Zero-error eps-trajectory tracker: the eps-point tracks q_eps_r (eq:eps-trajectory,
+/// eq:reference_trajectory) so that x -> x_r (thm:eps-path-tracking).
+template <class S>
+class ZeroErrorTracker : public detail::EpsTrackerBase<S> {
+ public:
   /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with
   /// u_eps = qdd_eps_r - k_p (q_eps - q_eps_r) - k_d (qd_eps - qd_eps_r) (lem:expo-point-control)
   /// for reference ref at time t_s. Errors (NotReady, NotFinite, ReferenceSpeedTooLow, the
   /// reference's own Status) give a = alpha = 0.
   template <class Ref>
   TrackerOutput<S> step(const Ref& ref, S t_s, const VehicleState<S>& x) const {
-    TrackerOutput<S> out;
-    if (!configured_) return detail::refuse<S>(out, Status::NotReady);
-    if (!m::isfinite(t_s) || !is_finite<S>(x)) return detail::refuse<S>(out, Status::NotFinite);
-    ReferenceDerivatives<S> d;
-    const Status rs = ref.evaluate(t_s, d);
-    if (rs != Status::Ok) return detail::refuse<S>(out, rs);
-    if (!is_finite<S>(d)) return detail::refuse<S>(out, Status::NotFinite);
-    out.x_r_m = d.p_m;
-    FlatStates<S> f;
-    EpsTrajectoryPoint<S> e;
-    const Status es = eps_trajectory<S>(d, params_.eps_m, params_.v_min_ref_m_s, f, e);
-    out.psi_r_rad = f.psi_r_rad;
-    out.v_r_m_s = f.v_r_m_s;
-    out.omega_r_rad_s = f.omega_r_rad_s;
-    if (es != Status::Ok) return detail::refuse<S>(out, es);
-    out.q_eps_r_m = e.q_m;
-    out.psi_eps_r_rad = e.psi_eps_r_rad;
-    out.status = Status::Ok;
-    detail::eps_command<S>(params_, x, e.q_m, e.qd_m_s, e.qdd_m_s2, out);
-    if (out.status != Status::Ok) return detail::refuse<S>(out, out.status);
-    out.in_proven_region = m::abs(m::wrap_pi<S>(e.psi_eps_r_rad - x.psi_rad)) < c<S>(0.5) * m::pi<S>();
-    return out;
+    const EpsTrackerParams<S>& p = this->params_;
+    return this->track(ref, t_s, x,
+                       [&p](const ReferenceDerivatives<S>& d, TrackerOutput<S>& out, detail::EpsPointTarget<S>& tgt) {
+                         FlatStates<S> f;
+                         EpsTrajectoryPoint<S> e;
+                         const Status es = eps_trajectory<S>(d, p.eps_m, p.v_min_ref_m_s, f, e);
+                         out.psi_r_rad = f.psi_r_rad;
+                         out.v_r_m_s = f.v_r_m_s;
+                         out.omega_r_rad_s = f.omega_r_rad_s;
+                         if (es != Status::Ok) return es;
+                         out.q_eps_r_m = e.q_m;
+                         out.psi_eps_r_rad = e.psi_eps_r_rad;
+                         tgt.q_m = e.q_m;
+                         tgt.qd_m_s = e.qd_m_s;
+                         tgt.qdd_m_s2 = e.qdd_m_s2;
+                         tgt.heading_bounds_region = true;
+                         return Status::Ok;
+                       });
   }
-
- private:
-  EpsTrackerParams<S> params_{};
-  bool configured_{false};
 };
 
 /// Plain eps-tracker (lem:converge_unicycle): the eps-point tracks x_r, so |x - x_r| -> eps.
@@ -133,53 +168,30 @@ class ZeroErrorTracker {
 /// are reported when v_r > v_min_ref and are 0 otherwise. in_proven_region is always true
 /// (lem:converge_unicycle is global).
 template <class S>
-class PlainEpsTracker {
+class PlainEpsTracker : public detail::EpsTrackerBase<S> {
  public:
-  /// Validates and stores the parameters; InvalidArgument keeps the tracker unconfigured.
-  Status configure(const EpsTrackerParams<S>& p) {
-    const Status st = validate<S>(p);
-    if (st == Status::Ok) {
-      params_ = p;
-      configured_ = true;
-    }
-    return st;
-  }
-
-  /// True after a successful configure().
-  bool configured() const { return configured_; }
-  /// The parameters in use (valid only if configured()).
-  const EpsTrackerParams<S>& params() const { return params_; }
-
   /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with
   /// u_eps = xdd_r - k_p (q_eps - x_r) - k_d (qd_eps - xd_r) (lem:converge_unicycle).
   template <class Ref>
   TrackerOutput<S> step(const Ref& ref, S t_s, const VehicleState<S>& x) const {
-    TrackerOutput<S> out;
-    if (!configured_) return detail::refuse<S>(out, Status::NotReady);
-    if (!m::isfinite(t_s) || !is_finite<S>(x)) return detail::refuse<S>(out, Status::NotFinite);
-    ReferenceDerivatives<S> d;
-    const Status rs = ref.evaluate(t_s, d);
-    if (rs != Status::Ok) return detail::refuse<S>(out, rs);
-    if (!is_finite<S>(d)) return detail::refuse<S>(out, Status::NotFinite);
-    out.x_r_m = d.p_m;
-    out.q_eps_r_m = d.p_m;
-    FlatStates<S> f;
-    if (flat_states<S>(d, params_.v_min_ref_m_s, f) == Status::Ok) {
-      out.psi_r_rad = f.psi_r_rad;
-      out.psi_eps_r_rad = f.psi_r_rad;
-      out.v_r_m_s = f.v_r_m_s;
-      out.omega_r_rad_s = f.omega_r_rad_s;
-    }
-    out.status = Status::Ok;
-    detail::eps_command<S>(params_, x, d.p_m, d.v_m_s, d.a_m_s2, out);
-    if (out.status != Status::Ok) return detail::refuse<S>(out, out.status);
-    out.in_proven_region = true;
-    return out;
+    const EpsTrackerParams<S>& p = this->params_;
+    return this->track(ref, t_s, x,
+                       [&p](const ReferenceDerivatives<S>& d, TrackerOutput<S>& out, detail::EpsPointTarget<S>& tgt) {
+                         out.q_eps_r_m = d.p_m;
+                         FlatStates<S> f;
+                         if (flat_states<S>(d, p.v_min_ref_m_s, f) == Status::Ok) {
+                           out.psi_r_rad = f.psi_r_rad;
+                           out.psi_eps_r_rad = f.psi_r_rad;
+                           out.v_r_m_s = f.v_r_m_s;
+                           out.omega_r_rad_s = f.omega_r_rad_s;
+                         }
+                         tgt.q_m = d.p_m;
+                         tgt.qd_m_s = d.v_m_s;
+                         tgt.qdd_m_s2 = d.a_m_s2;
+                         tgt.heading_bounds_region = false;
+                         return Status::Ok;
+                       });
   }
-
- private:
-  EpsTrackerParams<S> params_{};
-  bool configured_{false};
 };
 
 }  // namespace control
