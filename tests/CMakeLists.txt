@@ -3,6 +3,16 @@ add_library(ztrack_test_main STATIC support/main.cpp)
 target_link_libraries(ztrack_test_main PUBLIC CppUTest::CppUTest)
 target_include_directories(ztrack_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
+# Allocation counter of the no-alloc test programs (global operator new/delete and glibc
+# malloc replacements): an OBJECT library, so its definitions are linked into each program.
+add_library(ztrack_alloc_counter OBJECT support/alloc_counter.cpp)
+target_include_directories(ztrack_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+ztrack_warnings(ztrack_alloc_counter)
+
+# ztrack_add_freestanding_check, ztrack_add_header_rules_test,
+# ztrack_add_cortex_m_compile_check, ztrack_add_no_alloc_test.
+include(ZtrackCoreChecks)
+
 file(GLOB ztrack_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS ztrack_test_dirs)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -2,36 +2,17 @@
 // while ControlApp configures, starts and steps (every controller, both discretisations).
 // Plain executable (CppUTest's leak detector replaces operator new); exit 0 = no allocation.
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "ztrack/app/control_app.hpp"
 #include "ztrack/reference/analytic.hpp"
 
-static long g_allocs = 0;
-
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  void* p = std::malloc(n);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-void* operator new[](std::size_t n) {
-  ++g_allocs;
-  void* p = std::malloc(n);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
 int main() {
+  if (!ztrack_test::alloc_counter_self_test()) return 1;
   using Ref = ztrack::reference::CosineReference<double>;
   const Ref ref(ztrack::Vec2<double>(0, 0), 5.0, 5.0, 0.5);
   static ztrack::app::ControlApp<double, Ref> app;  // static: its storage is not the heap either way
-  const long before = g_allocs;
+  ztrack_test::alloc_counting_start();
   double sum = 0;
   for (auto t : {ztrack::app::ControllerType::ZeroErrorEps, ztrack::app::ControllerType::PlainEps,
                  ztrack::app::ControllerType::PurePursuit, ztrack::app::ControllerType::Stanley}) {
@@ -48,7 +29,7 @@ int main() {
       }
     }
   }
-  const long n = g_allocs - before;
+  const long n = ztrack_test::alloc_counting_stop();
   std::printf("allocations during configure/start/step: %ld (checksum %.3f)\n", n, sum);
   return n == 0 ? 0 : 1;
 }

@@ -3,61 +3,13 @@
 // 10,000 control steps of ZeroErrorTracker + map_to_bicycle and PlainEpsTracker, in double
 // and float, with the RK4 plant in the loop.
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "ztrack/control/eps_tracker.hpp"
 #include "ztrack/model/bicycle.hpp"
 #include "ztrack/model/rk4.hpp"
 #include "ztrack/model/unicycle.hpp"
 #include "ztrack/reference/analytic.hpp"
-
-namespace {
-volatile long g_allocations = 0;
-volatile bool g_counting = false;
-void note_allocation() {
-  if (g_counting) g_allocations = g_allocations + 1;
-}
-}  // namespace
-
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t n) {
-  note_allocation();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  note_allocation();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  note_allocation();
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
-#endif
-
-void* operator new(std::size_t n) {
-  note_allocation();
-  void* p = std::malloc(n ? n : 1);
-  if (!p) std::abort();
-  return p;
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  note_allocation();
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -76,8 +28,7 @@ long control_loop_allocations(long steps, double& err_out) {
   xb << S(3), S(-2), S(0.5), S(0), S(0);
   model::UnicycleStateVec<S> xu;
   xu << S(-2), S(2), S(0.2), S(1), S(0);
-  g_allocations = 0;
-  g_counting = true;
+  ztrack_test::alloc_counting_start();
   for (long k = 0; k < steps; ++k) {
     const S t = S(k) * dt;
     const control::VehicleState<S> vb = control::bicycle_vehicle_state<S>(xb(0), xb(1), xb(2), xb(3),
@@ -89,37 +40,18 @@ long control_loop_allocations(long steps, double& err_out) {
     const control::TrackerOutput<S> p = plain.step(ref, t, vu);
     xu = model::rk4_step<S, 5>(model::UnicycleModel<S>{p.a_m_s2, p.alpha_rad_s2}, xu, dt);
   }
-  g_counting = false;
+  const long allocations = ztrack_test::alloc_counting_stop();
   ReferenceDerivatives<S> d;
   ref.evaluate(S(steps) * dt, d);
   err_out = double((Vec2<S>(xb(0), xb(1)) - d.p_m).norm());
-  return g_allocations;
+  return allocations;
 }
 
 }  // namespace
 
 int main() {
   // The counter must see a real allocation, or a pass below would mean nothing.
-  g_allocations = 0;
-  g_counting = true;
-  int* volatile probe = new int[16];
-  g_counting = false;
-  delete[] probe;
-  if (g_allocations == 0) {
-    std::printf("FAIL: the allocation counter did not see operator new\n");
-    return 1;
-  }
-#if defined(__GLIBC__)
-  g_allocations = 0;
-  g_counting = true;
-  void* volatile raw = std::malloc(64);
-  g_counting = false;
-  std::free(raw);
-  if (g_allocations == 0) {
-    std::printf("FAIL: the allocation counter did not see malloc\n");
-    return 1;
-  }
-#endif
+  if (!ztrack_test::alloc_counter_self_test()) return 1;
   double err_d = 0, err_f = 0;
   const long n_d = control_loop_allocations<double>(10000, err_d);
   const long n_f = control_loop_allocations<float>(10000, err_f);

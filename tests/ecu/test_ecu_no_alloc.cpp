@@ -4,63 +4,20 @@
 // disengage, safe stop), double and float; fails if any allocation happens.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "ztrack/app/control_app.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/reference/analytic.hpp"
 
-namespace {
-volatile long g_allocs = 0;
-volatile bool g_count = false;
-void counted() {
-  if (g_count) g_allocs = g_allocs + 1;
-}
-}  // namespace
-
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t n) {
-  counted();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  counted();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  counted();
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
-#endif
-
-void* operator new(std::size_t n) {
-  counted();
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (p == nullptr) std::abort();
-  return p;
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
 namespace zc = ztrack::can;
 namespace g = ztrack::can::gen;
 using namespace ztrack;
 
 template <class S>
-static bool run() {
+static bool run(long& allocations) {
   using Ref = reference::CircleReference<S>;
   const Ref ref(Vec2<S>(S(0), S(0)), S(20), S(0.2), S(0));
   app::ControlApp<S, Ref> ctl;
@@ -74,7 +31,7 @@ static bool run() {
   double v = 4.0;
   bool seen_tracking = false;
   bool seen_stop = false;
-  g_count = true;
+  ztrack_test::alloc_counting_start();
   for (int i = 1; i <= 5000; ++i) {
     const std::int64_t t = i * 10000LL;
     const std::int64_t engage = i < 20 ? 0 : (i < 3000 ? 1 : 2);  // NONE, ENGAGE, DISENGAGE
@@ -116,14 +73,16 @@ static bool run() {
     seen_tracking = seen_tracking || ecu_app.state() == ecu::SupervisorState::Tracking;
     seen_stop = seen_stop || ecu_app.state() == ecu::SupervisorState::SafeStop;
   }
-  g_count = false;
+  allocations += ztrack_test::alloc_counting_stop();
   return seen_tracking && seen_stop;
 }
 
 int main() {
-  const bool ok_d = run<double>();
-  const bool ok_f = run<float>();
+  if (!ztrack_test::alloc_counter_self_test()) return 1;
+  long allocations = 0;
+  const bool ok_d = run<double>(allocations);
+  const bool ok_f = run<float>(allocations);
   std::printf("ECU no-alloc: double %s, float %s, %ld allocations during 2 x 5000 periods\n",
-              ok_d ? "ran" : "FAILED", ok_f ? "ran" : "FAILED", static_cast<long>(g_allocs));
-  return (ok_d && ok_f && g_allocs == 0) ? 0 : 1;
+              ok_d ? "ran" : "FAILED", ok_f ? "ran" : "FAILED", allocations);
+  return (ok_d && ok_f && allocations == 0) ? 0 : 1;
 }

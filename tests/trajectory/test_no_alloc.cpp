@@ -3,53 +3,10 @@
 // a CcTrajectory is built and 100,000 evaluations/samples are taken, in double and float.
 // Prints PASS or FAIL (CTest matches them).
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
-
-namespace {
-volatile long g_allocations = 0;
-volatile bool g_counting = false;
-void count_allocation() {
-  if (g_counting) g_allocations = g_allocations + 1;
-}
-}  // namespace
-
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-void* malloc(std::size_t n) {
-  count_allocation();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  count_allocation();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  count_allocation();
-  return __libc_realloc(p, n);
-}
-void free(void* p) { __libc_free(p); }
-}
-#endif
-
-void* operator new(std::size_t n) {
-  count_allocation();
-  void* p = std::malloc(n ? n : 1);
-  if (!p) std::abort();
-  return p;
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 template <class S>
 static bool exercise(double& checksum) {
@@ -72,12 +29,12 @@ static bool exercise(double& checksum) {
 }
 
 int main() {
+  if (!ztrack_test::alloc_counter_self_test()) return 1;
   double checksum = 0.0;
-  g_counting = true;
+  ztrack_test::alloc_counting_start();
   const bool ok_d = exercise<double>(checksum);
   const bool ok_f = exercise<float>(checksum);
-  g_counting = false;
-  const long n = g_allocations;
+  const long n = ztrack_test::alloc_counting_stop();
   std::printf("allocations during plan/build/evaluate: %ld (checksum %.3f)\n", n, checksum);
   const bool pass = ok_d && ok_f && n == 0;
   std::printf("%s\n", pass ? "PASS" : "FAIL");

@@ -1,4 +1,4 @@
-# cmake -DHEADERS="a.hpp;b.hpp" -P check_core_headers.cmake
+# cmake -DHEADERS="a.hpp;b.hpp" -P ZtrackCheckCoreHeaders.cmake (through ztrack_add_header_rules_test)
 # Fails if one of these core headers includes an OS/heap header or names a
 # forbidden facility (core rules: no OS headers, no heap, no exceptions, no RTTI).
 set(forbidden_includes iostream cstdio stdio.h chrono thread mutex unistd.h vector string

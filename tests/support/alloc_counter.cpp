@@ -1,0 +1,93 @@
+// Global operator new/delete and (glibc) malloc-family replacements that count calls while
+// counting is on (see alloc_counter.hpp). One definition per executable: link the OBJECT
+// library ztrack_alloc_counter.
+#include "alloc_counter.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+
+namespace {
+volatile long g_allocations = 0;
+volatile bool g_counting = false;
+void note_allocation() {
+  if (g_counting) g_allocations = g_allocations + 1;
+}
+}  // namespace
+
+namespace ztrack_test {
+
+void alloc_counting_start() {
+  g_allocations = 0;
+  g_counting = true;
+}
+
+long alloc_counting_stop() {
+  g_counting = false;
+  return g_allocations;
+}
+
+long alloc_count() { return g_allocations; }
+
+bool alloc_counter_self_test() {
+  alloc_counting_start();
+  int* volatile probe = new int[16];
+  const long n_new = alloc_counting_stop();
+  delete[] probe;
+  if (n_new == 0) {
+    std::printf("FAIL: the allocation counter did not see operator new\n");
+    return false;
+  }
+#if defined(__GLIBC__)
+  alloc_counting_start();
+  void* volatile raw = std::malloc(64);
+  const long n_malloc = alloc_counting_stop();
+  std::free(raw);
+  if (n_malloc == 0) {
+    std::printf("FAIL: the allocation counter did not see malloc\n");
+    return false;
+  }
+#endif
+  return true;
+}
+
+}  // namespace ztrack_test
+
+#if defined(__GLIBC__)
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void __libc_free(void*);
+void* malloc(std::size_t n) {
+  note_allocation();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t s) {
+  note_allocation();
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, std::size_t n) {
+  note_allocation();
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
+
+void* operator new(std::size_t n) {
+  note_allocation();
+  void* p = std::malloc(n ? n : 1);
+  if (!p) std::abort();
+  return p;
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  note_allocation();
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
