@@ -81,8 +81,9 @@ struct EpsPointTarget {
   bool heading_bounds_region{false};
 };
 
-/// Parameters and the shared step of both trackers; a tracker supplies only its eps-point target.
-template <class S>
+/// Parameters and the shared step of both trackers; Tracker supplies only its eps-point target
+/// through `static Status eps_target(params, d, out, tgt)` (it fills out's reference fields).
+template <class S, class Tracker>
 class EpsTrackerBase {
  public:
   /// Validates and stores the parameters; InvalidArgument keeps the tracker unconfigured.
@@ -100,12 +101,12 @@ class EpsTrackerBase {
   /// The parameters in use (valid only if configured()).
   const EpsTrackerParams<S>& params() const { return params_; }
 
- protected:
-  /// Shared step (eq:a_bar_control_input, lem:expo-point-control): checks the inputs, evaluates
-  /// ref at t_s, asks target(d, out, tgt) for the eps-point target (it fills out's reference
-  /// fields and returns a Status), then computes the command. Any error gives a = alpha = 0.
-  template <class Ref, class Target>
-  TrackerOutput<S> track(const Ref& ref, S t_s, const VehicleState<S>& x, const Target& target) const {
+  /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with
+  /// u_eps = qdd_target - k_p (q_eps - q_target) - k_d (qd_eps - qd_target) (lem:expo-point-control)
+  /// for reference ref at time t_s, the target being the tracker's (see the tracker). Errors
+  /// (NotReady, NotFinite, ReferenceSpeedTooLow, the reference's own Status) give a = alpha = 0.
+  template <class Ref>
+  TrackerOutput<S> step(const Ref& ref, S t_s, const VehicleState<S>& x) const {
     TrackerOutput<S> out;
     if (!configured_) return refuse<S>(out, Status::NotReady);
     if (!m::isfinite(t_s) || !is_finite<S>(x)) return refuse<S>(out, Status::NotFinite);
@@ -115,7 +116,7 @@ class EpsTrackerBase {
     if (!is_finite<S>(d)) return refuse<S>(out, Status::NotFinite);
     out.x_r_m = d.p_m;
     EpsPointTarget<S> tgt;
-    const Status ts = target(d, out, tgt);
+    const Status ts = Tracker::eps_target(params_, d, out, tgt);
     if (ts != Status::Ok) return refuse<S>(out, ts);
     out.status = Status::Ok;
     eps_command<S>(params_, x, tgt.q_m, tgt.qd_m_s, tgt.qdd_m_s2, out);
@@ -125,6 +126,7 @@ class EpsTrackerBase {
     return out;
   }
 
+ private:
   EpsTrackerParams<S> params_{};
   bool configured_{false};
 };
@@ -132,65 +134,55 @@ class EpsTrackerBase {
 }  // namespace detail
 
 /// Zero-error eps-trajectory tracker: the eps-point tracks q_eps_r (eq:eps-trajectory,
-/// eq:reference_trajectory) so that x -> x_r (thm:eps-path-tracking).
+/// eq:reference_trajectory) so that x -> x_r (thm:eps-path-tracking): step() computes
+/// u_eps = qdd_eps_r - k_p (q_eps - q_eps_r) - k_d (qd_eps - qd_eps_r) (lem:expo-point-control).
 template <class S>
-class ZeroErrorTracker : public detail::EpsTrackerBase<S> {
+class ZeroErrorTracker : public detail::EpsTrackerBase<S, ZeroErrorTracker<S>> {
  public:
-  /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with
-  /// u_eps = qdd_eps_r - k_p (q_eps - q_eps_r) - k_d (qd_eps - qd_eps_r) (lem:expo-point-control)
-  /// for reference ref at time t_s. Errors (NotReady, NotFinite, ReferenceSpeedTooLow, the
-  /// reference's own Status) give a = alpha = 0.
-  template <class Ref>
-  TrackerOutput<S> step(const Ref& ref, S t_s, const VehicleState<S>& x) const {
-    const EpsTrackerParams<S>& p = this->params_;
-    return this->track(ref, t_s, x,
-                       [&p](const ReferenceDerivatives<S>& d, TrackerOutput<S>& out, detail::EpsPointTarget<S>& tgt) {
-                         FlatStates<S> f;
-                         EpsTrajectoryPoint<S> e;
-                         const Status es = eps_trajectory<S>(d, p.eps_m, p.v_min_ref_m_s, f, e);
-                         out.psi_r_rad = f.psi_r_rad;
-                         out.v_r_m_s = f.v_r_m_s;
-                         out.omega_r_rad_s = f.omega_r_rad_s;
-                         if (es != Status::Ok) return es;
-                         out.q_eps_r_m = e.q_m;
-                         out.psi_eps_r_rad = e.psi_eps_r_rad;
-                         tgt.q_m = e.q_m;
-                         tgt.qd_m_s = e.qd_m_s;
-                         tgt.qdd_m_s2 = e.qdd_m_s2;
-                         tgt.heading_bounds_region = true;
-                         return Status::Ok;
-                       });
+  /// Target q_eps_r and its derivatives (eq:eps-trajectory, eq:reference_trajectory); needs v_r > v_min_ref.
+  static Status eps_target(const EpsTrackerParams<S>& p, const ReferenceDerivatives<S>& d, TrackerOutput<S>& out,
+                           detail::EpsPointTarget<S>& tgt) {
+    FlatStates<S> f;
+    EpsTrajectoryPoint<S> e;
+    const Status es = eps_trajectory<S>(d, p.eps_m, p.v_min_ref_m_s, f, e);
+    out.psi_r_rad = f.psi_r_rad;
+    out.v_r_m_s = f.v_r_m_s;
+    out.omega_r_rad_s = f.omega_r_rad_s;
+    if (es != Status::Ok) return es;
+    out.q_eps_r_m = e.q_m;
+    out.psi_eps_r_rad = e.psi_eps_r_rad;
+    tgt.q_m = e.q_m;
+    tgt.qd_m_s = e.qd_m_s;
+    tgt.qdd_m_s2 = e.qdd_m_s2;
+    tgt.heading_bounds_region = true;
+    return Status::Ok;
   }
 };
 
-/// Plain eps-tracker (lem:converge_unicycle): the eps-point tracks x_r, so |x - x_r| -> eps.
+/// Plain eps-tracker (lem:converge_unicycle): the eps-point tracks x_r, so |x - x_r| -> eps:
+/// step() computes u_eps = xdd_r - k_p (q_eps - x_r) - k_d (qd_eps - xd_r).
 /// It needs no flat states (it is valid for a stationary reference too); psi_r, v_r, omega_r
 /// are reported when v_r > v_min_ref and are 0 otherwise. in_proven_region is always true
 /// (lem:converge_unicycle is global).
 template <class S>
-class PlainEpsTracker : public detail::EpsTrackerBase<S> {
+class PlainEpsTracker : public detail::EpsTrackerBase<S, PlainEpsTracker<S>> {
  public:
-  /// Unicycle inputs a = R_eps^-1 u_eps - omega_hat v (eq:a_bar_control_input) with
-  /// u_eps = xdd_r - k_p (q_eps - x_r) - k_d (qd_eps - xd_r) (lem:converge_unicycle).
-  template <class Ref>
-  TrackerOutput<S> step(const Ref& ref, S t_s, const VehicleState<S>& x) const {
-    const EpsTrackerParams<S>& p = this->params_;
-    return this->track(ref, t_s, x,
-                       [&p](const ReferenceDerivatives<S>& d, TrackerOutput<S>& out, detail::EpsPointTarget<S>& tgt) {
-                         out.q_eps_r_m = d.p_m;
-                         FlatStates<S> f;
-                         if (flat_states<S>(d, p.v_min_ref_m_s, f) == Status::Ok) {
-                           out.psi_r_rad = f.psi_r_rad;
-                           out.psi_eps_r_rad = f.psi_r_rad;
-                           out.v_r_m_s = f.v_r_m_s;
-                           out.omega_r_rad_s = f.omega_r_rad_s;
-                         }
-                         tgt.q_m = d.p_m;
-                         tgt.qd_m_s = d.v_m_s;
-                         tgt.qdd_m_s2 = d.a_m_s2;
-                         tgt.heading_bounds_region = false;
-                         return Status::Ok;
-                       });
+  /// Target x_r itself and its derivatives (lem:converge_unicycle); flat states only reported.
+  static Status eps_target(const EpsTrackerParams<S>& p, const ReferenceDerivatives<S>& d, TrackerOutput<S>& out,
+                           detail::EpsPointTarget<S>& tgt) {
+    out.q_eps_r_m = d.p_m;
+    FlatStates<S> f;
+    if (flat_states<S>(d, p.v_min_ref_m_s, f) == Status::Ok) {
+      out.psi_r_rad = f.psi_r_rad;
+      out.psi_eps_r_rad = f.psi_r_rad;
+      out.v_r_m_s = f.v_r_m_s;
+      out.omega_r_rad_s = f.omega_r_rad_s;
+    }
+    tgt.q_m = d.p_m;
+    tgt.qd_m_s = d.v_m_s;
+    tgt.qdd_m_s2 = d.a_m_s2;
+    tgt.heading_bounds_region = false;
+    return Status::Ok;
   }
 };
 
