@@ -61,7 +61,7 @@ zt_run_cross_suites() {
   zt_log "aarch64: configure, build, test under qemu-aarch64 (preset aarch64)"
   if zt_ensure_arm64_cpputest && cmake --preset aarch64 >/dev/null && cmake --build --preset aarch64; then
     zt_log "aarch64: built in $(( $(date +%s) - t0 )) s"
-    ctest --preset aarch64 || rc=1
+    zt_ctest aarch64 --preset aarch64 || rc=1
   else
     zt_log "aarch64: configure or build FAILED"
     rc=1
@@ -70,11 +70,52 @@ zt_run_cross_suites() {
   t0=$(date +%s)
   zt_log "cortex-m4f: firmware build and QEMU mps2-an386 tests (preset cortex-m4f)"
   if cmake --preset cortex-m4f >/dev/null && cmake --build --preset cortex-m4f; then
-    ctest --preset cortex-m4f || rc=1
+    zt_ctest cortex-m4f --preset cortex-m4f || rc=1
   else
     zt_log "cortex-m4f: configure or build FAILED"
     rc=1
   fi
   zt_log "cortex-m4f: finished in $(( $(date +%s) - t0 )) s"
+  return $rc
+}
+
+# zt_ctest NAME ARGS...: runs ctest ARGS, shows its output, and adds its counts to
+# ZT_PASSED / ZT_FAILED and a "NAME: P/T" entry to ZT_SUITES. A ctest run that does
+# not report its counts (configure error, no tests) counts as one failure.
+ZT_PASSED=0 ZT_FAILED=0 ZT_SUITES=()
+zt_ctest() {
+  local name=$1 log rc=0 total failed
+  shift
+  log=$(mktemp)
+  { ctest "$@" 2>&1; echo "$?" > "$log.rc"; } | tee "$log"
+  rc=$(cat "$log.rc")
+  if read -r failed total < <(sed -n 's/.*tests passed, \([0-9]*\) tests\{0,1\} failed out of \([0-9]*\).*/\1 \2/p' "$log" | tail -n1); then
+    ZT_PASSED=$((ZT_PASSED + total - failed)); ZT_FAILED=$((ZT_FAILED + failed))
+    ZT_SUITES+=("$name: $((total - failed))/$total")
+  else
+    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("$name: no result"); rc=1
+  fi
+  rm -f "$log" "$log.rc"
+  return "$rc"
+}
+
+# zt_run_coverage: the host suite built with --coverage (preset host-coverage), then
+# gcovr over core/ and hal/: fails when line coverage is below ZT_COVERAGE_MIN percent.
+# Report: build/host-coverage/coverage.html (per file) and coverage.txt.
+zt_run_coverage() {
+  local rc=0 t0 min=${ZT_COVERAGE_MIN:-90} out=build/host-coverage
+  t0=$(date +%s)
+  zt_log "coverage: instrumented host build and tests (preset host-coverage)"
+  if cmake --preset host-coverage >/dev/null && cmake --build --preset host-coverage >/dev/null; then
+    find "$out" -name '*.gcda' -delete
+    zt_ctest coverage --preset host-coverage -LE vcan || rc=1
+    gcovr -r . "$out" --filter 'core/' --filter 'hal/' --exclude-unreachable-branches \
+      --txt "$out/coverage.txt" --html-details "$out/coverage.html" \
+      --print-summary --fail-under-line "$min" || { zt_log "coverage: core/ + hal/ lines below ${min}%"; rc=1; }
+  else
+    zt_log "coverage: configure or build FAILED"
+    rc=1
+  fi
+  zt_log "coverage: finished in $(( $(date +%s) - t0 )) s (report: $out/coverage.html)"
   return $rc
 }
