@@ -1,6 +1,7 @@
 // Shared closed-loop assertions for the double and float test files.
 #pragma once
 
+#include <cstddef>
 #include <cstdio>
 
 #include "closed_loop_cases.hpp"
@@ -108,4 +109,61 @@ void check_bicycle_from_rest_both_turns(RefKind k, double eps_m, double tol_cont
   }
 }
 
+/// Tolerances and log name of one Scalar's closed-loop suite.
+struct Suite {
+  double tol_cont_m;        ///< tail error bound with the tracker inside the integrator
+  double tol_zoh_m;         ///< tail error bound at 100 Hz zero-order hold
+  const char* scalar_name;  ///< "double" or "float" in the [fig] lines
+};
+
+/// check_zero_error at eps = 5 m and at eps = 1 m.
+template <class S>
+void check_zero_error_both_eps(const Suite& s, RefKind k, Plant p) {
+  check_zero_error<S>(k, p, 5.0, s.tol_cont_m, s.tol_zoh_m, s.scalar_name);
+  check_zero_error<S>(k, p, 1.0, s.tol_cont_m, s.tol_zoh_m, s.scalar_name);
+}
+
+/// check_plain on each of the four references, for each eps of eps_m in turn, within tol_m.
+template <class S, std::size_t N>
+void check_plain_all_references(const Suite& s, const double (&eps_m)[N], double tol_m) {
+  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
+  for (RefKind k : ks) {
+    for (const double e : eps_m) check_plain<S>(k, e, tol_m, s.scalar_name);
+  }
+}
+
 }  // namespace cl
+
+/// TEST(GROUP, ZeroError<PLANT><REF>): zero-error tracking at eps = 5 m and 1 m in Scalar S.
+#define ZT_CL_ZERO_ERROR_TEST(GROUP, S, SUITE, PLANT, REF)                                         \
+  TEST(GROUP, ZeroError##PLANT##REF) {                                                             \
+    cl::check_zero_error_both_eps<S>(SUITE, cl::RefKind::REF, cl::Plant::PLANT);                   \
+  }
+
+/// The four zero-error TESTs of one plant (line, circle, cosine, lemniscate).
+#define ZT_CL_ZERO_ERROR_TESTS(GROUP, S, SUITE, PLANT)                                             \
+  ZT_CL_ZERO_ERROR_TEST(GROUP, S, SUITE, PLANT, Line)                                              \
+  ZT_CL_ZERO_ERROR_TEST(GROUP, S, SUITE, PLANT, Circle)                                            \
+  ZT_CL_ZERO_ERROR_TEST(GROUP, S, SUITE, PLANT, Cosine)                                            \
+  ZT_CL_ZERO_ERROR_TEST(GROUP, S, SUITE, PLANT, Lemniscate)
+
+/// TEST(GROUP, BicycleStartingAtRestConverges<REF>): check_bicycle_from_rest at eps = 5 m.
+#define ZT_CL_FROM_REST_TEST(GROUP, S, SUITE, REF)                                                 \
+  TEST(GROUP, BicycleStartingAtRestConverges##REF) {                                               \
+    cl::check_bicycle_from_rest<S>(cl::RefKind::REF, 5.0, (SUITE).tol_cont_m, (SUITE).tol_zoh_m,   \
+                                   (SUITE).scalar_name);                                           \
+  }
+
+/// The four from-rest TESTs (line, circle, cosine, lemniscate).
+#define ZT_CL_FROM_REST_TESTS(GROUP, S, SUITE)                                                     \
+  ZT_CL_FROM_REST_TEST(GROUP, S, SUITE, Line)                                                      \
+  ZT_CL_FROM_REST_TEST(GROUP, S, SUITE, Circle)                                                    \
+  ZT_CL_FROM_REST_TEST(GROUP, S, SUITE, Cosine)                                                    \
+  ZT_CL_FROM_REST_TEST(GROUP, S, SUITE, Lemniscate)
+
+/// TEST(GROUP, BicycleFromRestBothTurnDirections<REF>): +80 and -80 degrees at eps = 5 m.
+#define ZT_CL_BOTH_TURNS_TEST(GROUP, S, SUITE, REF)                                                \
+  TEST(GROUP, BicycleFromRestBothTurnDirections##REF) {                                            \
+    cl::check_bicycle_from_rest_both_turns<S>(cl::RefKind::REF, 5.0, (SUITE).tol_cont_m,           \
+                                              (SUITE).tol_zoh_m, (SUITE).scalar_name);             \
+  }

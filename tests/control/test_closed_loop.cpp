@@ -9,74 +9,25 @@ using namespace cl;
 
 TEST_GROUP(ClosedLoopDouble){};
 
-static const double kCont = 1e-6, kZoh = 1e-3;
+static const Suite kDouble{1e-6, 1e-3, "double"};  // tol_cont_m, tol_zoh_m
 
-TEST(ClosedLoopDouble, ZeroErrorUnicycleLine) {
-  check_zero_error<double>(RefKind::Line, Plant::Unicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Line, Plant::Unicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorUnicycleCircle) {
-  check_zero_error<double>(RefKind::Circle, Plant::Unicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Circle, Plant::Unicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorUnicycleCosine) {
-  check_zero_error<double>(RefKind::Cosine, Plant::Unicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Cosine, Plant::Unicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorUnicycleLemniscate) {
-  check_zero_error<double>(RefKind::Lemniscate, Plant::Unicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Lemniscate, Plant::Unicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorBicycleLine) {
-  check_zero_error<double>(RefKind::Line, Plant::Bicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Line, Plant::Bicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorBicycleCircle) {
-  check_zero_error<double>(RefKind::Circle, Plant::Bicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Circle, Plant::Bicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorBicycleCosine) {
-  check_zero_error<double>(RefKind::Cosine, Plant::Bicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Cosine, Plant::Bicycle, 1.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, ZeroErrorBicycleLemniscate) {
-  check_zero_error<double>(RefKind::Lemniscate, Plant::Bicycle, 5.0, kCont, kZoh, "double");
-  check_zero_error<double>(RefKind::Lemniscate, Plant::Bicycle, 1.0, kCont, kZoh, "double");
-}
+// ZeroError{Unicycle,Bicycle}{Line,Circle,Cosine,Lemniscate}: eps = 5 m and 1 m.
+ZT_CL_ZERO_ERROR_TESTS(ClosedLoopDouble, double, kDouble, Unicycle)
+ZT_CL_ZERO_ERROR_TESTS(ClosedLoopDouble, double, kDouble, Bicycle)
 
 TEST(ClosedLoopDouble, PlainEpsTrackingErrorConvergesToEps) {
-  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
-  for (RefKind k : ks) {
-    check_plain<double>(k, 5.0, 1e-3, "double");
-    check_plain<double>(k, 1.0, 1e-3, "double");
-  }
+  const double eps_m[] = {5.0, 1.0};
+  check_plain_all_references<double>(kDouble, eps_m, 1e-3);
 }
 
-TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesLine) {
-  check_bicycle_from_rest<double>(RefKind::Line, 5.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesCircle) {
-  check_bicycle_from_rest<double>(RefKind::Circle, 5.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesCosine) {
-  check_bicycle_from_rest<double>(RefKind::Cosine, 5.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, BicycleStartingAtRestConvergesLemniscate) {
-  check_bicycle_from_rest<double>(RefKind::Lemniscate, 5.0, kCont, kZoh, "double");
-}
+// BicycleStartingAtRestConverges{Line,Circle,Cosine,Lemniscate}.
+ZT_CL_FROM_REST_TESTS(ClosedLoopDouble, double, kDouble)
 
-TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsLine) {
-  check_bicycle_from_rest_both_turns<double>(RefKind::Line, 5.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsCircle) {
-  check_bicycle_from_rest_both_turns<double>(RefKind::Circle, 5.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsCosine) {
-  check_bicycle_from_rest_both_turns<double>(RefKind::Cosine, 5.0, kCont, kZoh, "double");
-}
-TEST(ClosedLoopDouble, BicycleFromRestBothTurnDirectionsLemniscate) {
-  check_bicycle_from_rest_both_turns<double>(RefKind::Lemniscate, 5.0, kCont, kZoh, "double");
-}
+// BicycleFromRestBothTurnDirections{Line,Circle,Cosine,Lemniscate}.
+ZT_CL_BOTH_TURNS_TEST(ClosedLoopDouble, double, kDouble, Line)
+ZT_CL_BOTH_TURNS_TEST(ClosedLoopDouble, double, kDouble, Circle)
+ZT_CL_BOTH_TURNS_TEST(ClosedLoopDouble, double, kDouble, Cosine)
+ZT_CL_BOTH_TURNS_TEST(ClosedLoopDouble, double, kDouble, Lemniscate)
 
 TEST(ClosedLoopDouble, ZohErrorIsFirstOrderInControlPeriod) {
   // Cosine reference: the held command lags by dt/2, so the residual error scales ~ dt.

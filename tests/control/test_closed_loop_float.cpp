@@ -9,44 +9,18 @@ using namespace cl;
 
 TEST_GROUP(ClosedLoopFloat){};
 
-static const double kCont = 1e-4, kZoh = 1e-3;
+static const Suite kFloat{1e-4, 1e-3, "float"};  // tol_cont_m, tol_zoh_m
 
-static void zero_error_both_eps(RefKind k, Plant p) {
-  check_zero_error<float>(k, p, 5.0, kCont, kZoh, "float");
-  check_zero_error<float>(k, p, 1.0, kCont, kZoh, "float");
-}
-
-TEST(ClosedLoopFloat, ZeroErrorUnicycleLine) { zero_error_both_eps(RefKind::Line, Plant::Unicycle); }
-TEST(ClosedLoopFloat, ZeroErrorUnicycleCircle) { zero_error_both_eps(RefKind::Circle, Plant::Unicycle); }
-TEST(ClosedLoopFloat, ZeroErrorUnicycleCosine) { zero_error_both_eps(RefKind::Cosine, Plant::Unicycle); }
-TEST(ClosedLoopFloat, ZeroErrorUnicycleLemniscate) {
-  zero_error_both_eps(RefKind::Lemniscate, Plant::Unicycle);
-}
-TEST(ClosedLoopFloat, ZeroErrorBicycleLine) { zero_error_both_eps(RefKind::Line, Plant::Bicycle); }
-TEST(ClosedLoopFloat, ZeroErrorBicycleCircle) { zero_error_both_eps(RefKind::Circle, Plant::Bicycle); }
-TEST(ClosedLoopFloat, ZeroErrorBicycleCosine) { zero_error_both_eps(RefKind::Cosine, Plant::Bicycle); }
-TEST(ClosedLoopFloat, ZeroErrorBicycleLemniscate) {
-  zero_error_both_eps(RefKind::Lemniscate, Plant::Bicycle);
-}
+// ZeroError{Unicycle,Bicycle}{Line,Circle,Cosine,Lemniscate}: eps = 5 m and 1 m.
+ZT_CL_ZERO_ERROR_TESTS(ClosedLoopFloat, float, kFloat, Unicycle)
+ZT_CL_ZERO_ERROR_TESTS(ClosedLoopFloat, float, kFloat, Bicycle)
 
 TEST(ClosedLoopFloat, PlainEpsTrackingErrorConvergesToEps) {
-  const RefKind ks[] = {RefKind::Line, RefKind::Circle, RefKind::Cosine, RefKind::Lemniscate};
-  for (RefKind k : ks) check_plain<float>(k, 5.0, 1e-3, "float");
+  const double eps_m[] = {5.0};
+  check_plain_all_references<float>(kFloat, eps_m, 1e-3);
 }
 
-TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesLine) {
-  check_bicycle_from_rest<float>(RefKind::Line, 5.0, kCont, kZoh, "float");
-}
-TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesCircle) {
-  check_bicycle_from_rest<float>(RefKind::Circle, 5.0, kCont, kZoh, "float");
-}
-TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesCosine) {
-  check_bicycle_from_rest<float>(RefKind::Cosine, 5.0, kCont, kZoh, "float");
-}
-TEST(ClosedLoopFloat, BicycleStartingAtRestConvergesLemniscate) {
-  check_bicycle_from_rest<float>(RefKind::Lemniscate, 5.0, kCont, kZoh, "float");
-}
+// BicycleStartingAtRestConverges{Line,Circle,Cosine,Lemniscate}.
+ZT_CL_FROM_REST_TESTS(ClosedLoopFloat, float, kFloat)
 
-TEST(ClosedLoopFloat, BicycleFromRestBothTurnDirectionsCircle) {
-  check_bicycle_from_rest_both_turns<float>(RefKind::Circle, 5.0, kCont, kZoh, "float");
-}
+ZT_CL_BOTH_TURNS_TEST(ClosedLoopFloat, float, kFloat, Circle)
