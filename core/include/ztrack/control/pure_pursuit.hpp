@@ -35,17 +35,16 @@ struct GeometricSteer {
   Status status{Status::NotReady};
 };
 
-/// Pure-pursuit steering law on the rear axle.
-template <class S>
-class PurePursuit {
- public:
-  /// Validates and stores the gains and the vehicle's wheelbase and steering limit.
-  Status configure(const PurePursuitParams<S>& p, S wheelbase_m, S max_steer_rad) {
-    if (!m::isfinite(p.k_lookahead_s) || !m::isfinite(p.l_min_m) || !m::isfinite(wheelbase_m) ||
-        !m::isfinite(max_steer_rad) || !m::isfinite(p.search_back_s) ||
-        !m::isfinite(p.search_ahead_s) || p.k_lookahead_s < S(0) || !(p.l_min_m > S(0)) ||
-        !(wheelbase_m > S(0)) || !(max_steer_rad > S(0)) || p.search_back_s < S(0) ||
-        !(p.search_ahead_s > S(0))) {
+namespace detail {
+
+/// What the geometric steering laws share: gains P (with search_back_s, search_ahead_s), the
+/// vehicle's wheelbase and steering limit, the foot-point search and the steering clip.
+template <class S, class P>
+class GeometricSteerLaw {
+ protected:
+  /// Stores the parameters if gains_ok and valid_steer_geometry; otherwise InvalidArgument, unconfigured.
+  Status store(bool gains_ok, const P& p, S wheelbase_m, S max_steer_rad) {
+    if (!gains_ok || !valid_steer_geometry(wheelbase_m, max_steer_rad, p.search_back_s, p.search_ahead_s)) {
       configured_ = false;
       return Status::InvalidArgument;
     }
@@ -56,8 +55,44 @@ class PurePursuit {
     return Status::Ok;
   }
 
+  /// NotReady unless configured, else the foot point of query near t_hint_s (foot_point_near_hint).
+  template <class Ref>
+  Status foot_point(const Ref& ref, const Vec2<S>& query, const Vec2<S>& rear_m, S psi_rad, S v_m_s, S t_hint_s,
+                    S t_min_s, PathPoint<S>& out) const {
+    if (!configured_) return Status::NotReady;
+    return foot_point_near_hint(ref, query, rear_m, psi_rad, v_m_s, t_hint_s, t_min_s, p_.search_back_s,
+                                p_.search_ahead_s, out);
+  }
+
+  /// out with steer_rad = delta clipped to +-max_steer_rad, the saturation flag and status Ok.
+  GeometricSteer<S> finish(GeometricSteer<S>& out, S delta_rad) const {
+    out.steer_rad = m::clamp(delta_rad, -max_steer_rad_, max_steer_rad_);
+    out.saturated = out.steer_rad != delta_rad;
+    out.status = Status::Ok;
+    return out;
+  }
+
+  P p_{};
+  S wheelbase_m_{c<S>(2.5)};
+  S max_steer_rad_{c<S>(0.6)};
+  bool configured_{false};
+};
+
+}  // namespace detail
+
+/// Pure-pursuit steering law on the rear axle.
+template <class S>
+class PurePursuit : public detail::GeometricSteerLaw<S, PurePursuitParams<S>> {
+ public:
+  /// Validates and stores the gains and the vehicle's wheelbase and steering limit.
+  Status configure(const PurePursuitParams<S>& p, S wheelbase_m, S max_steer_rad) {
+    return this->store(m::isfinite(p.k_lookahead_s) && m::isfinite(p.l_min_m) && p.k_lookahead_s >= S(0) &&
+                           p.l_min_m > S(0),
+                       p, wheelbase_m, max_steer_rad);
+  }
+
   /// Look-ahead distance l_d = k * v + l_min (pure pursuit), v clipped at 0.
-  S lookahead_m(S v_m_s) const { return p_.k_lookahead_s * m::max(v_m_s, S(0)) + p_.l_min_m; }
+  S lookahead_m(S v_m_s) const { return this->p_.k_lookahead_s * m::max(v_m_s, S(0)) + this->p_.l_min_m; }
 
   /// Steering angle delta = atan(2 L sin(alpha) / l) toward the goal point; t_hint_s is the
   /// previous foot point's time (or the clock at start), t_min_s the reference's start.
@@ -65,21 +100,8 @@ class PurePursuit {
   GeometricSteer<S> step(const Ref& ref, S t_hint_s, S t_min_s, const Vec2<S>& rear_m, S psi_rad,
                          S v_m_s) const {
     GeometricSteer<S> out;
-    if (!configured_) {
-      out.status = Status::NotReady;
-      return out;
-    }
-    if (!m::isfinite(rear_m.x()) || !m::isfinite(rear_m.y()) || !m::isfinite(psi_rad) ||
-        !m::isfinite(v_m_s) || !m::isfinite(t_hint_s)) {
-      out.status = Status::NotFinite;
-      return out;
-    }
-    const S lo = m::max(t_min_s, t_hint_s - p_.search_back_s);
-    const Status sn = nearest_on_reference(ref, rear_m, lo, t_hint_s + p_.search_ahead_s, out.nearest);
-    if (sn != Status::Ok) {
-      out.status = sn;
-      return out;
-    }
+    out.status = this->foot_point(ref, rear_m, rear_m, psi_rad, v_m_s, t_hint_s, t_min_s, out.nearest);
+    if (out.status != Status::Ok) return out;
     // Off the path by d, the goal is taken at sqrt(d^2 + l_d^2): l_d on the path, and a
     // goal ahead of the foot point always exists.
     const S l_d = lookahead_m(v_m_s);
@@ -97,18 +119,8 @@ class PurePursuit {
       out.status = Status::InvalidArgument;
       return out;
     }
-    const S delta = m::atan(S(2) * wheelbase_m_ * m::sin(alpha) / out.lookahead_m);
-    out.steer_rad = m::clamp(delta, -max_steer_rad_, max_steer_rad_);
-    out.saturated = out.steer_rad != delta;
-    out.status = Status::Ok;
-    return out;
+    return this->finish(out, m::atan(S(2) * this->wheelbase_m_ * m::sin(alpha) / out.lookahead_m));
   }
-
- private:
-  PurePursuitParams<S> p_{};
-  S wheelbase_m_{c<S>(2.5)};
-  S max_steer_rad_{c<S>(0.6)};
-  bool configured_{false};
 };
 
 }  // namespace control

@@ -168,5 +168,28 @@ Status point_at_distance_ahead(const Ref& ref, const Vec2<S>& query, S t_from_s,
   return out.status;
 }
 
+/// True if a geometric tracker's wheelbase and steering limit are finite and > 0 and its
+/// nearest-point search window (search_back_s >= 0, search_ahead_s > 0) is finite.
+template <class S>
+bool valid_steer_geometry(S wheelbase_m, S max_steer_rad, S search_back_s, S search_ahead_s) {
+  return m::isfinite(wheelbase_m) && m::isfinite(max_steer_rad) && m::isfinite(search_back_s) &&
+         m::isfinite(search_ahead_s) && wheelbase_m > S(0) && max_steer_rad > S(0) && search_back_s >= S(0) &&
+         search_ahead_s > S(0);
+}
+
+/// The geometric trackers' common first step: NotFinite unless the rear-axle pose, speed and
+/// hint are finite (out untouched), else the foot point of `query` on x_r(t) for t in
+/// [max(t_min_s, t_hint_s - search_back_s), t_hint_s + search_ahead_s] (nearest_on_reference).
+template <class S, class Ref>
+Status foot_point_near_hint(const Ref& ref, const Vec2<S>& query, const Vec2<S>& rear_m, S psi_rad, S v_m_s,
+                            S t_hint_s, S t_min_s, S search_back_s, S search_ahead_s, PathPoint<S>& out) {
+  if (!m::isfinite(rear_m.x()) || !m::isfinite(rear_m.y()) || !m::isfinite(psi_rad) || !m::isfinite(v_m_s) ||
+      !m::isfinite(t_hint_s)) {
+    return Status::NotFinite;
+  }
+  const S lo = m::max(t_min_s, t_hint_s - search_back_s);
+  return nearest_on_reference(ref, query, lo, t_hint_s + search_ahead_s, out);
+}
+
 }  // namespace control
 }  // namespace ztrack

@@ -25,28 +25,17 @@ struct StanleyParams {
 
 /// Stanley steering law on the front axle.
 template <class S>
-class Stanley {
+class Stanley : public detail::GeometricSteerLaw<S, StanleyParams<S>> {
  public:
   /// Validates and stores the gains and the vehicle's wheelbase and steering limit.
   Status configure(const StanleyParams<S>& p, S wheelbase_m, S max_steer_rad) {
-    if (!m::isfinite(p.k_gain) || !m::isfinite(p.k_soft_m_s) || !m::isfinite(wheelbase_m) ||
-        !m::isfinite(max_steer_rad) || !m::isfinite(p.search_back_s) ||
-        !m::isfinite(p.search_ahead_s) || !(p.k_gain > S(0)) || !(p.k_soft_m_s > S(0)) ||
-        !(wheelbase_m > S(0)) || !(max_steer_rad > S(0)) || p.search_back_s < S(0) ||
-        !(p.search_ahead_s > S(0))) {
-      configured_ = false;
-      return Status::InvalidArgument;
-    }
-    p_ = p;
-    wheelbase_m_ = wheelbase_m;
-    max_steer_rad_ = max_steer_rad;
-    configured_ = true;
-    return Status::Ok;
+    return this->store(m::isfinite(p.k_gain) && m::isfinite(p.k_soft_m_s) && p.k_gain > S(0) && p.k_soft_m_s > S(0),
+                       p, wheelbase_m, max_steer_rad);
   }
 
   /// Front-axle position x + L [cos psi, sin psi] (Stanley's control point).
   Vec2<S> front_axle_m(const Vec2<S>& rear_m, S psi_rad) const {
-    return rear_m + wheelbase_m_ * Vec2<S>(m::cos(psi_rad), m::sin(psi_rad));
+    return rear_m + this->wheelbase_m_ * Vec2<S>(m::cos(psi_rad), m::sin(psi_rad));
   }
 
   /// Steering angle delta = psi_e + atan(k e / (k_soft + v)), clipped to +-max_steer;
@@ -55,39 +44,17 @@ class Stanley {
   GeometricSteer<S> step(const Ref& ref, S t_hint_s, S t_min_s, const Vec2<S>& rear_m, S psi_rad,
                          S v_m_s) const {
     GeometricSteer<S> out;
-    if (!configured_) {
-      out.status = Status::NotReady;
-      return out;
-    }
-    if (!m::isfinite(rear_m.x()) || !m::isfinite(rear_m.y()) || !m::isfinite(psi_rad) ||
-        !m::isfinite(v_m_s) || !m::isfinite(t_hint_s)) {
-      out.status = Status::NotFinite;
-      return out;
-    }
     const Vec2<S> front = front_axle_m(rear_m, psi_rad);
-    const S lo = m::max(t_min_s, t_hint_s - p_.search_back_s);
-    const Status sn = nearest_on_reference(ref, front, lo, t_hint_s + p_.search_ahead_s, out.nearest);
-    if (sn != Status::Ok) {
-      out.status = sn;
-      return out;
-    }
+    out.status = this->foot_point(ref, front, rear_m, psi_rad, v_m_s, t_hint_s, t_min_s, out.nearest);
+    if (out.status != Status::Ok) return out;
     out.target = out.nearest;
     const Vec2<S> n(-out.nearest.tangent.y(), out.nearest.tangent.x());
     out.cross_track_m = n.dot(out.nearest.p_m - front);
     out.heading_error_rad = m::wrap_pi(out.nearest.psi_rad - psi_rad);
-    const S delta = out.heading_error_rad +
-                    m::atan(p_.k_gain * out.cross_track_m / (p_.k_soft_m_s + m::max(v_m_s, S(0))));
-    out.steer_rad = m::clamp(delta, -max_steer_rad_, max_steer_rad_);
-    out.saturated = out.steer_rad != delta;
-    out.status = Status::Ok;
-    return out;
+    const StanleyParams<S>& p = this->p_;
+    return this->finish(out, out.heading_error_rad +
+                                 m::atan(p.k_gain * out.cross_track_m / (p.k_soft_m_s + m::max(v_m_s, S(0)))));
   }
-
- private:
-  StanleyParams<S> p_{};
-  S wheelbase_m_{c<S>(2.5)};
-  S max_steer_rad_{c<S>(0.6)};
-  bool configured_{false};
 };
 
 }  // namespace control
