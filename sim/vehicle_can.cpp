@@ -1,7 +1,6 @@
 // `ztrack-sim vehicle --can IFACE --scenario FILE [--out DIR] ...`: the simulated vehicle
 // on a SocketCAN bus, closing the loop with a separate ztrack-ecu process.
-#include <signal.h>
-
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +10,7 @@
 #include "vehicle_can_node.hpp"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
+#include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
 #include "ztrack/sim/output.hpp"
 #include "ztrack/sim/reference_build.hpp"
@@ -19,9 +19,6 @@
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
-
 const char* const kVehicleUsage =
     "usage: ztrack-sim vehicle --can IFACE --scenario FILE [--out DIR] [--duration S] [--rate HZ]\n"
     "                          [--stop-state-at S] [--engage-timeout S] [--tick-us US] [--lead-us US]\n"
@@ -29,12 +26,6 @@ const char* const kVehicleUsage =
     "  The simulated vehicle on CAN: sends ENGAGE_REQUEST, VEHICLE_STATE, POSE_XY/POSE_HEADING,\n"
     "  follows STEERING_CMD/ACCEL_CMD. Exit 0 if the ECU engaged, 2 if it never did (or bad\n"
     "  usage), 1 on set-up or I/O failure.\n";
-
-bool number(const char* s, double& out) {
-  char* end = nullptr;
-  out = std::strtod(s, &end);
-  return end != s && *end == '\0';
-}
 
 class VehicleTask final : public ztrack::platform::PeriodicTask {
  public:
@@ -84,22 +75,22 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
       scenario_path = argv[++i];
     } else if (a == "--out" && has_value) {
       out_dir = argv[++i];
-    } else if (a == "--duration" && has_value && number(argv[i + 1], v) && v > 0) {
+    } else if (a == "--duration" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
       vo.duration_s = v;
       ++i;
-    } else if (a == "--stop-state-at" && has_value && number(argv[i + 1], v) && v >= 0) {
+    } else if (a == "--stop-state-at" && has_value && platform::parse_number(argv[i + 1], v) && v >= 0) {
       vo.stop_state_at_s = v;
       ++i;
-    } else if (a == "--engage-timeout" && has_value && number(argv[i + 1], v) && v > 0) {
+    } else if (a == "--engage-timeout" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
       vo.engage_timeout_s = v;
       ++i;
-    } else if (a == "--tick-us" && has_value && number(argv[i + 1], v) && v >= 100 && v <= 10000) {
+    } else if (a == "--tick-us" && has_value && platform::parse_number(argv[i + 1], v) && v >= 100 && v <= 10000) {
       tick_us = v;
       ++i;
-    } else if (a == "--rate" && has_value && number(argv[i + 1], v) && v > 0) {
+    } else if (a == "--rate" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
       rate_hz = v;
       ++i;
-    } else if (a == "--lead-us" && has_value && number(argv[i + 1], v) && v >= 0) {
+    } else if (a == "--lead-us" && has_value && platform::parse_number(argv[i + 1], v) && v >= 0) {
       vo.lead_us = static_cast<std::int64_t>(v);
       ++i;
     } else if (a == "-h" || a == "--help") {
@@ -144,11 +135,10 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
     std::fprintf(stderr, "ztrack-sim vehicle: cannot set CAN filters: %s\n", bus.last_error());
     return 1;
   }
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  if (!platform::install_stop_signals()) {
+    std::fprintf(stderr, "ztrack-sim vehicle: cannot install the SIGINT/SIGTERM handlers: %s\n", std::strerror(errno));
+    return 1;
+  }
 
   VehicleTask task(node, bus, static_cast<std::int64_t>(tick_us));
   platform::LoopOptions lo;
@@ -158,7 +148,7 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
   std::fprintf(stderr, "ztrack-sim vehicle: %s on %s, tick %.0f us, publish every %lld us, lead %lld us\n",
                s.name.c_str(), iface.c_str(), tick_us, static_cast<long long>(vo.publish_period_us),
                static_cast<long long>(vo.lead_us));
-  loop.run(&g_stop);
+  loop.run(platform::stop_flag());
   loop.print_stats();
 
   const sim::Summary sum = node.summary();
@@ -166,7 +156,7 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
   std::printf("ztrack-sim vehicle: %s; engaged %s, end: %s; %zu tracking rows, final error %.4f m, "
               "max error last 5 s %.4f m, rms %.4f m; tx %llu (failed %llu), rx %llu (bad CRC %llu), "
               "stale-command ticks %llu\n",
-              g_stop ? "stopped by signal" : "run over", node.engaged() ? "yes" : "no",
+              platform::stop_requested() ? "stopped by signal" : "run over", node.engaged() ? "yes" : "no",
               node.end_reason().empty() ? "-" : node.end_reason().c_str(), node.rows().size(), sum.final_error_m,
               sum.max_error_last_5s_m, sum.rms_error_m, static_cast<unsigned long long>(c.tx),
               static_cast<unsigned long long>(c.tx_failed), static_cast<unsigned long long>(c.rx),

@@ -4,7 +4,8 @@ add_library(ztrack_platform_linux STATIC
   src/socket_can_bus.cpp
   src/linux_clock.cpp
   src/latency_histogram.cpp
-  src/fixed_rate_loop.cpp)
+  src/fixed_rate_loop.cpp
+  src/process_cli.cpp)
 add_library(ztrack::platform_linux ALIAS ztrack_platform_linux)
 target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)

@@ -8,8 +8,7 @@
 // and never engages again; after standstill or at most 5 s the process prints the loop
 // jitter and a summary line and exits. --no-can runs the same loop on an in-memory
 // loopback bus with the simulated vehicle in-process (jitter measurement without CAN).
-#include <signal.h>
-
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +24,7 @@
 #include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
+#include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
@@ -35,9 +35,6 @@ using namespace ztrack;
 using Traj = sim::SimTrajectory;
 using Ctl = app::ControlApp<double, Traj>;
 using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
-
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 const char* const kUsage =
     "usage: ztrack-ecu --can IFACE --scenario FILE [--rate HZ] [--log CSV] [--duration S] [--error-limit M]\n"
@@ -65,7 +62,6 @@ bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     const bool v = i + 1 < argc;
-    char* end = nullptr;
     if (s == "--can" && v) {
       a.iface = argv[++i];
     } else if (s == "--scenario" && v) {
@@ -73,14 +69,11 @@ bool parse(int argc, char** argv, Args& a) {
     } else if (s == "--log" && v) {
       a.log = argv[++i];
     } else if (s == "--rate" && v) {
-      a.rate_hz = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(a.rate_hz > 0)) return false;
+      if (!platform::parse_number(argv[++i], a.rate_hz) || !(a.rate_hz > 0)) return false;
     } else if (s == "--duration" && v) {
-      a.duration_s = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(a.duration_s > 0)) return false;
+      if (!platform::parse_number(argv[++i], a.duration_s) || !(a.duration_s > 0)) return false;
     } else if (s == "--error-limit" && v) {
-      a.error_limit_m = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(a.error_limit_m > 0)) return false;
+      if (!platform::parse_number(argv[++i], a.error_limit_m) || !(a.error_limit_m > 0)) return false;
     } else if (s == "--no-can") {
       a.no_can = true;
     } else {
@@ -132,12 +125,13 @@ class EcuTask final : public platform::PeriodicTask {
     while (n_rx < kMaxRx && bus_.poll(rx_[n_rx])) ++n_rx;
     if (scan_ != nullptr && scan_->state() != last_bus_) note_bus(now_us, last_bus_);
 
-    const bool stop_now = g_stop != 0 || (stop_after_us_ > 0 && now_us - t_first_us_ >= stop_after_us_);
+    const bool by_signal = platform::stop_requested();
+    const bool stop_now = by_signal || (stop_after_us_ > 0 && now_us - t_first_us_ >= stop_after_us_);
     if (stop_now && !stopping_) {
       stopping_ = true;
       stop_us_ = now_us;
       std::fprintf(stderr, "ztrack-ecu: t=%.3f s: stop requested (%s) in %s: %s\n", rel(now_us),
-                   g_stop ? "signal" : "--duration", ecu::to_string(ecu_.state()),
+                   by_signal ? "signal" : "--duration", ecu::to_string(ecu_.state()),
                    in_control() ? "safe stop (SHUTDOWN), braking to standstill"
                                 : "vehicle not under control, exiting");
       // the ECU's local stop input: TRACKING -> SAFE_STOP, READY -> INIT, never engages again
@@ -349,11 +343,10 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  if (!platform::install_stop_signals()) {
+    std::fprintf(stderr, "ztrack-ecu: cannot install the SIGINT/SIGTERM handlers: %s\n", std::strerror(errno));
+    return 1;
+  }
 
   EcuTask task(*ecu_app, *bus, a.no_can ? nullptr : &scan, s.app.period_us, log);
   if (a.no_can) task.set_vehicle(vehicle.get(), &link.b());

@@ -1,8 +1,10 @@
 // Host-side unit tests of the Linux platform pieces that need no CAN kernel support:
 // jitter histogram, error-frame -> bus-state mapping, the fixed-rate loop, and the
-// SocketCAN backend's behaviour when SocketCAN is unavailable.
+// SocketCAN backend's behaviour when SocketCAN is unavailable, and the processes'
+// command-line number parsing and SIGINT/SIGTERM stop flag.
 #include <linux/can.h>
 #include <linux/can/error.h>
+#include <signal.h>
 #include <time.h>
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/latency_histogram.hpp"
 #include "ztrack/platform/linux/linux_clock.hpp"
+#include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
 
 using ztrack::Status;
@@ -228,4 +231,35 @@ TEST(LinuxClock, MonotonicMicroseconds) {
   const std::int64_t b = clk.now_us();
   CHECK(b - a >= 5000);
   CHECK(b - a < 1000000);
+}
+
+TEST_GROUP(ProcessCli){};
+
+TEST(ProcessCli, ParseNumberTakesWholeStringsOnly) {
+  double v = -1.0;
+  CHECK_TRUE(parse_number("100", v));
+  DOUBLES_EQUAL(100.0, v, 0.0);
+  CHECK_TRUE(parse_number("2.5e-3", v));
+  DOUBLES_EQUAL(2.5e-3, v, 1e-18);
+  CHECK_TRUE(parse_number("-7", v));
+  DOUBLES_EQUAL(-7.0, v, 0.0);
+  CHECK_FALSE(parse_number("", v));
+  CHECK_FALSE(parse_number(nullptr, v));
+  CHECK_FALSE(parse_number("10Hz", v));
+  CHECK_FALSE(parse_number("abc", v));
+  CHECK_FALSE(parse_number("1 ", v));
+}
+
+TEST(ProcessCli, SigtermAndSigintSetTheStopFlag) {
+  CHECK_TRUE(install_stop_signals());
+  CHECK(stop_flag() != nullptr);
+  CHECK_FALSE(stop_requested());
+  CHECK_EQUAL(0, raise(SIGTERM));  // handled: the test process keeps running
+  CHECK_TRUE(stop_requested());
+  CHECK_EQUAL(1, static_cast<int>(*stop_flag()));
+  CHECK_EQUAL(0, raise(SIGINT));
+  CHECK_TRUE(stop_requested());
+  // give the default dispositions back to the rest of the test process
+  signal(SIGTERM, SIG_DFL);
+  signal(SIGINT, SIG_DFL);
 }
