@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "pose_helpers.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
@@ -21,14 +22,11 @@ struct Query {
 
 template <class S>
 std::vector<Query<S>> make_queries(double kappa_max) {
-  std::mt19937_64 rng(42);
-  const double box = 4.0 / kappa_max;
-  std::uniform_real_distribution<double> pos(-box, box);
-  std::uniform_real_distribution<double> head(-M_PI, M_PI);
+  ztrack_test::RandomPoses poses(42, 4.0 / kappa_max);
   std::vector<Query<S>> q(kQueries);
   for (auto& e : q) {
-    e.a = {S(pos(rng)), S(pos(rng)), S(head(rng))};
-    e.b = {S(pos(rng)), S(pos(rng)), S(head(rng))};
+    e.a = poses.next<S>();
+    e.b = poses.next<S>();
   }
   return q;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pose_helpers.hpp"
 #include "ztrack/math/pose.hpp"
 
 namespace ztrack_test {
@@ -118,7 +119,7 @@ inline double dubins_g1_length(const ztrack::Pose2<double>& a, const ztrack::Pos
     if (!ok[i]) continue;
     const ztrack::Pose2<double> e = dubins_replay(a, cand[i], kappa);
     const double pos_err = std::hypot(e.x_m - b.x_m, e.y_m - b.y_m);
-    const double head_err = std::fabs(std::remainder(e.psi_rad - b.psi_rad, 2.0 * M_PI));
+    const double head_err = ztrack_test::heading_diff_rad(e.psi_rad, b.psi_rad);
     if (pos_err > 1e-7 * (1.0 + r) || head_err > 1e-7) continue;
     const double len = r * (cand[i].len[0] + cand[i].len[1] + cand[i].len[2]);
     if (len < best) best = len;

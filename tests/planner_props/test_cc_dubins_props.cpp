@@ -5,10 +5,10 @@
 // and convergence to the Dubins length as sigma_max grows.
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "dubins_g1.hpp"
 #include "extended_dubins_rk4.hpp"
+#include "pose_helpers.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/planner/segment_eval.hpp"
 
@@ -29,8 +29,6 @@ constexpr std::size_t kCap = 32;
 constexpr double kPosTol_m = 1e-9;
 constexpr double kHeadTol_rad = 1e-9;
 constexpr double kKappaJointTol = 1e-12;
-
-double heading_diff(double a, double b) { return std::fabs(std::remainder(a - b, 2.0 * M_PI)); }
 
 struct PropStats {
   int queries = 0;
@@ -58,14 +56,14 @@ void check_path(const CcPath<double, kCap>& path, const Pose2<double>& a, const 
   bool bad = false;
   if (n == 0) {
     // only a coincident start and goal may give an empty path
-    if (std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) > kPosTol_m || heading_diff(a.psi_rad, b.psi_rad) > kHeadTol_rad)
+    if (std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) > kPosTol_m || ztrack_test::heading_diff_rad(a.psi_rad, b.psi_rad) > kHeadTol_rad)
       bad = true;
     if (bad) ++st.violations;
     return;
   }
   // starts at the start pose with zero curvature, ends with zero curvature
   if (std::hypot(path[0].start.x_m - a.x_m, path[0].start.y_m - a.y_m) > kPosTol_m ||
-      heading_diff(path[0].start.psi_rad, a.psi_rad) > kHeadTol_rad)
+      ztrack_test::heading_diff_rad(path[0].start.psi_rad, a.psi_rad) > kHeadTol_rad)
     bad = true;
   if (std::fabs(path[0].kappa_start_per_m) > kKappaJointTol) bad = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -96,9 +94,9 @@ void check_path(const CcPath<double, kCap>& path, const Pose2<double>& a, const 
       next_kappa = 0.0;
     }
     const double rk_pos = std::hypot(q.x - next.x_m, q.y - next.y_m);
-    const double rk_head = heading_diff(q.psi, next.psi_rad);
+    const double rk_head = ztrack_test::heading_diff_rad(q.psi, next.psi_rad);
     const double cf_pos = std::hypot(cf.x_m - next.x_m, cf.y_m - next.y_m);
-    const double cf_head = heading_diff(cf.psi_rad, next.psi_rad);
+    const double cf_head = ztrack_test::heading_diff_rad(cf.psi_rad, next.psi_rad);
     const double kjump = std::fabs(k1 - next_kappa);
     st.max_rk4_pos_err_m = std::max(st.max_rk4_pos_err_m, rk_pos);
     st.max_rk4_head_err_rad = std::max(st.max_rk4_head_err_rad, rk_head);
@@ -127,15 +125,12 @@ PropStats run_random_queries(double kappa_max, double sigma_max, int count, std:
   CcPlanner<double> planner;
   const CcLimits<double> lim{kappa_max, sigma_max};
   CHECK_EQUAL(int(Status::Ok), int(planner.configure(lim)));
-  std::mt19937_64 rng(seed);
-  const double box_m = 4.0 / kappa_max;  // +-4 turning radii
-  std::uniform_real_distribution<double> pos(-box_m, box_m);
-  std::uniform_real_distribution<double> head(-M_PI, M_PI);
+  ztrack_test::RandomPoses poses(seed, 4.0 / kappa_max);  // +-4 turning radii
   PropStats st;
   CcPath<double, kCap> path;
   for (int k = 0; k < count; ++k) {
-    const Pose2<double> a{pos(rng), pos(rng), head(rng)};
-    const Pose2<double> b{pos(rng), pos(rng), head(rng)};
+    const Pose2<double> a = poses.next();
+    const Pose2<double> b = poses.next();
     path.clear();
     ++st.queries;
     if (planner.plan(a, b, path) != Status::Ok) {
@@ -255,15 +250,13 @@ TEST(CcDubinsProps, CloseStartAndGoal) {
 TEST(CcDubinsProps, RandomQueriesFloat) {
   CcPlanner<float> planner;
   CHECK_EQUAL(int(Status::Ok), int(planner.configure({0.2f, 0.05f})));
-  std::mt19937_64 rng(0x5eed0004u);
-  std::uniform_real_distribution<double> pos(-20.0, 20.0);
-  std::uniform_real_distribution<double> head(-M_PI, M_PI);
+  ztrack_test::RandomPoses poses(0x5eed0004u, 20.0);
   int failures = 0, violations = 0;
   double max_pos = 0, max_head = 0, max_kappa = 0, max_sigma = 0;
   CcPath<float, kCap> path;
   for (int k = 0; k < 2000; ++k) {
-    const Pose2<float> a{float(pos(rng)), float(pos(rng)), float(head(rng))};
-    const Pose2<float> b{float(pos(rng)), float(pos(rng)), float(head(rng))};
+    const Pose2<float> a = poses.next<float>();
+    const Pose2<float> b = poses.next<float>();
     path.clear();
     if (planner.plan(a, b, path) != Status::Ok) {
       ++failures;
@@ -277,7 +270,7 @@ TEST(CcDubinsProps, RandomQueriesFloat) {
           ztrack_test::rk4_segment(s0, k0, sg, len, ztrack_test::rk4_steps(len, k0, sg, 200));
       const Pose2<float>& nf = (i + 1 < path.size()) ? path[i + 1].start : b;
       max_pos = std::max(max_pos, std::hypot(q.x - double(nf.x_m), q.y - double(nf.y_m)));
-      max_head = std::max(max_head, heading_diff(q.psi, double(nf.psi_rad)));
+      max_head = std::max(max_head, ztrack_test::heading_diff_rad(q.psi, double(nf.psi_rad)));
       max_kappa = std::max(max_kappa, std::max(std::fabs(k0), std::fabs(k0 + sg * len)));
       max_sigma = std::max(max_sigma, std::fabs(sg));
     }

@@ -4,8 +4,8 @@
 // |dddp| <= v^3 (sigma_max + kappa_max^2), and it starts at the start pose and ends at the goal.
 #include <cmath>
 #include <cstdio>
-#include <random>
 
+#include "pose_helpers.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
@@ -23,17 +23,15 @@ TEST(CcTrajectoryRandomPaths, C2AtJointsAndBoundedDerivatives) {
   const double kappa_max = 0.2, sigma_max = 0.05, v = 5.0;
   ztrack::planner::CcPlanner<double> planner;
   CHECK_EQUAL(int(Status::Ok), int(planner.configure({kappa_max, sigma_max})));
-  std::mt19937_64 rng(0x7a3c0001u);
-  std::uniform_real_distribution<double> pos(-20.0, 20.0);
-  std::uniform_real_distribution<double> head(-M_PI, M_PI);
+  ztrack_test::RandomPoses poses(0x7a3c0001u, 20.0);
   const double a_bound = v * v * kappa_max;
   const double j_bound = v * v * v * (sigma_max + kappa_max * kappa_max);
   const double h = 1e-6;
   double worst_dp = 0, worst_dv = 0, worst_da = 0, worst_a = 0, worst_j = 0, worst_end = 0;
   int joints = 0;
   for (int k = 0; k < 500; ++k) {
-    const Pose2<double> a{pos(rng), pos(rng), head(rng)};
-    const Pose2<double> b{pos(rng), pos(rng), head(rng)};
+    const Pose2<double> a = poses.next();
+    const Pose2<double> b = poses.next();
     ztrack::planner::CcPath<double, kCap> path;
     CHECK_EQUAL(int(Status::Ok), int(planner.plan(a, b, path)));
     ztrack::trajectory::CcTrajectory<double, kCap> trj;
@@ -43,7 +41,7 @@ TEST(CcTrajectoryRandomPaths, C2AtJointsAndBoundedDerivatives) {
     CHECK_EQUAL(int(Status::Ok), int(trj.sample(trj.duration_s(), s1)));
     worst_end = std::fmax(worst_end, std::hypot(s0.d.p_m.x() - a.x_m, s0.d.p_m.y() - a.y_m));
     worst_end = std::fmax(worst_end, std::hypot(s1.d.p_m.x() - b.x_m, s1.d.p_m.y() - b.y_m));
-    worst_end = std::fmax(worst_end, std::fabs(std::remainder(s1.psi_rad - b.psi_rad, 2.0 * M_PI)));
+    worst_end = std::fmax(worst_end, ztrack_test::heading_diff_rad(s1.psi_rad, b.psi_rad));
     // joints, including the end of the path into the run-out
     for (std::size_t i = 1; i <= trj.size(); ++i) {
       const double ti = i < trj.size() ? trj.segment_start_s(i) : trj.duration_s();
