@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "ecu_period.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
@@ -222,12 +223,7 @@ struct Rig {
   void period() {
     t += kT;
     veh.send_inputs(t);
-    zc::Frame rx[64];
-    std::size_t n = 0;
-    while (n < 64 && link.a().poll(rx[n])) ++n;
-    zc::Frame tx[8];
-    last_n_tx = app.step(t, rx, n, tx, tx_capacity);
-    for (std::size_t i = 0; i < last_n_tx; ++i) link.a().send(tx[i]);
+    last_n_tx = ztrack_test::ecu_period<64, 8>(app, link, t, tx_capacity);
     veh.receive();
     veh.move(1e-6 * static_cast<double>(kT));
   }

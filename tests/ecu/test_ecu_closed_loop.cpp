@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "ecu_period.hpp"
 #include "ztrack/app/control_app.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
@@ -126,12 +127,7 @@ void closed_loop_on_circle(double max_error_m, double* measured_max) {
     t += kT;
     if (i == 20) plant.engage = g::EngageReqValue::kEngage;
     plant.send(link.b(), t);
-    zc::Frame rx[64];
-    std::size_t n = 0;
-    while (n < 64 && link.a().poll(rx[n])) ++n;
-    zc::Frame tx[3];
-    const std::size_t n_tx = ecu_app.step(t, rx, n, tx, 3);
-    for (std::size_t k = 0; k < n_tx; ++k) link.a().send(tx[k]);
+    ztrack_test::ecu_period<64, 3>(ecu_app, link, t);
     plant.receive(link.b());
     if (ecu_app.state() == ecu::SupervisorState::Tracking) {
       if (t_engage < 0) t_engage = t;

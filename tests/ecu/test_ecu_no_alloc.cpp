@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "alloc_counter.hpp"
+#include "ecu_period.hpp"
 #include "ztrack/app/control_app.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
@@ -58,12 +59,7 @@ static bool run(long& allocations) {
       c_en = zc::next_counter(c_en);
       link.b().send(f);
     }
-    zc::Frame rx[16];
-    std::size_t n = 0;
-    while (n < 16 && link.a().poll(rx[n])) ++n;
-    zc::Frame tx[3];
-    const std::size_t n_tx = ecu_app.step(t, rx, n, tx, 3);
-    for (std::size_t k = 0; k < n_tx; ++k) link.a().send(tx[k]);
+    ztrack_test::ecu_period<16, 3>(ecu_app, link, t);
     while (link.b().poll(f)) {
       if (f.id == g::AccelCmd<double>::kMsg.id &&
           zc::decode_raw(g::AccelCmd<double>::kAccelReqActive, f.data).value == 1) {
