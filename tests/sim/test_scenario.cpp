@@ -13,6 +13,17 @@ static const std::string kSrc = ZTRACK_SOURCE_DIR;
 
 TEST_GROUP(Scenario){};
 
+/// A scenario file with only the required keys (Stanley at 50 Hz, 2 m/s on a 10 m line,
+/// kappa_max 0.2 1/m), with vehicle.max_steer_rad given as text.
+static std::string minimal_scenario(const char* max_steer_rad) {
+  return std::string(R"({"name": "m", "duration_s": 5,
+    "vehicle": {"wheelbase_m": 2.5, "max_steer_rad": )") +
+         max_steer_rad + R"(, "max_steer_rate_rad_s": 2, "max_accel_m_s2": 4},
+    "trajectory": {"waypoints": [[0,0,0],[10,0,0]], "speed_m_s": 2, "kappa_max_per_m": 0.2, "sigma_max_per_m2": 0.05},
+    "controller": {"type": "stanley", "rate_hz": 50},
+    "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
+}
+
 TEST(Scenario, PaperScenarioLoads) {
   Scenario s;
   std::string err;
@@ -35,13 +46,9 @@ TEST(Scenario, PaperScenarioLoads) {
 }
 
 TEST(Scenario, MinimalFileTakesDefaults) {
-  const std::string text = R"({"name": "m", "duration_s": 5,
-    "vehicle": {"wheelbase_m": 2.5, "max_steer_rad": 0.6, "max_steer_rate_rad_s": 2, "max_accel_m_s2": 4},
-    "trajectory": {"waypoints": [[0,0,0],[10,0,0]], "speed_m_s": 2, "kappa_max_per_m": 0.2, "sigma_max_per_m2": 0.05},
-    "controller": {"type": "stanley", "rate_hz": 50},
-    "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
   Scenario s;
   std::string err;
+  const std::string text = minimal_scenario("0.6");
   CHECK_TRUE(parse_scenario(text, s, err));
   CHECK_EQUAL(int(app::ControllerType::Stanley), int(s.app.controller));
   LONGS_EQUAL(20000, s.app.period_us);
@@ -84,13 +91,9 @@ TEST(Scenario, InvalidFilesNameTheField) {
 }
 
 TEST(Scenario, CurvatureBeyondSteeringIsRefused) {
-  const std::string text = R"({"name": "m", "duration_s": 5,
-    "vehicle": {"wheelbase_m": 2.5, "max_steer_rad": 0.2, "max_steer_rate_rad_s": 2, "max_accel_m_s2": 4},
-    "trajectory": {"waypoints": [[0,0,0],[10,0,0]], "speed_m_s": 2, "kappa_max_per_m": 0.2, "sigma_max_per_m2": 0.05},
-    "controller": {"type": "stanley", "rate_hz": 50},
-    "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
   Scenario s;
   std::string err;
+  const std::string text = minimal_scenario("0.2");
   CHECK_FALSE(parse_scenario(text, s, err));
   STRCMP_CONTAINS("trajectory.kappa_max_per_m must be <= tan(vehicle.max_steer_rad)", err.c_str());
 }
