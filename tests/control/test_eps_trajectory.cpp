@@ -4,6 +4,7 @@
 // of eq:trailer_dynamics.
 #include <cmath>
 
+#include "fd_stencil.hpp"
 #include "ztrack/control/eps_trajectory.hpp"
 #include "ztrack/reference/analytic.hpp"
 
@@ -23,15 +24,12 @@ static Mismatch fd_mismatch(const Ref& r, S eps, S h) {
   Mismatch w{0, 0, 0, 0, 0};
   for (int i = 0; i < 40; ++i) {
     const S t = S(0.9) * S(i);
-    ReferenceDerivatives<S> dm, d0, dp;
-    r.evaluate(t - h, dm);
-    r.evaluate(t, d0);
-    r.evaluate(t + h, dp);
+    const ztrack_test::RefStencil<S> d = ztrack_test::reference_stencil<S>(r, t, h);
     FlatStates<S> fm, f0, fp;
     EpsTrajectoryPoint<S> em, e0, ep;
-    CHECK(eps_trajectory<S>(dm, eps, S(0.1), fm, em) == Status::Ok);
-    CHECK(eps_trajectory<S>(d0, eps, S(0.1), f0, e0) == Status::Ok);
-    CHECK(eps_trajectory<S>(dp, eps, S(0.1), fp, ep) == Status::Ok);
+    CHECK(eps_trajectory<S>(d.m, eps, S(0.1), fm, em) == Status::Ok);
+    CHECK(eps_trajectory<S>(d.o, eps, S(0.1), f0, e0) == Status::Ok);
+    CHECK(eps_trajectory<S>(d.p, eps, S(0.1), fp, ep) == Status::Ok);
     const S two_h = S(2) * h;
     w.qd = std::fmax(w.qd, double(((ep.q_m - em.q_m) / two_h - e0.qd_m_s).norm()));
     w.qdd = std::fmax(w.qdd, double(((ep.qd_m_s - em.qd_m_s) / two_h - e0.qdd_m_s2).norm()));

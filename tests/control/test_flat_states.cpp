@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fd_stencil.hpp"
 #include "ztrack/control/flat_states.hpp"
 #include "ztrack/reference/analytic.hpp"
 
@@ -47,14 +48,11 @@ static double fd_mismatch(S h) {
   double worst = 0;
   for (int i = 0; i < 40; ++i) {
     const S t = S(1.1) * S(i);
-    ReferenceDerivatives<S> dm, d0, dp;
-    r.evaluate(t - h, dm);
-    r.evaluate(t, d0);
-    r.evaluate(t + h, dp);
+    const ztrack_test::RefStencil<S> d = ztrack_test::reference_stencil<S>(r, t, h);
     FlatStates<S> fm, f0, fp;
-    CHECK(flat_states<S>(dm, S(0.1), fm) == Status::Ok);
-    CHECK(flat_states<S>(d0, S(0.1), f0) == Status::Ok);
-    CHECK(flat_states<S>(dp, S(0.1), fp) == Status::Ok);
+    CHECK(flat_states<S>(d.m, S(0.1), fm) == Status::Ok);
+    CHECK(flat_states<S>(d.o, S(0.1), f0) == Status::Ok);
+    CHECK(flat_states<S>(d.p, S(0.1), fp) == Status::Ok);
     const S two_h = S(2) * h;
     worst = std::fmax(worst, std::fabs(double(m::wrap_pi<S>(fp.psi_r_rad - fm.psi_r_rad) / two_h -
                                               f0.omega_r_rad_s)));
