@@ -127,23 +127,98 @@ LoopOptions quiet_options() {
 
 TEST_GROUP(FixedRateLoop){};
 
+// Virtual time: the loop's clock and sleep come from LoopTimeSource, so the deadline
+// arithmetic is checked exactly, whatever the host's load. A wake-up is late by a fixed
+// latency; step() consumes a fixed amount of (virtual) work.
+struct VirtualTime {
+  std::int64_t t_ns{1000000000};
+  std::int64_t latency_ns{0};
+  std::int64_t work_ns{0};
+  std::int64_t wake_us[64]{};
+  int wakes{0};
+  static std::int64_t now(void* ctx) { return static_cast<VirtualTime*>(ctx)->t_ns; }
+  static int sleep_until(void* ctx, std::int64_t deadline_ns) {
+    auto* v = static_cast<VirtualTime*>(ctx);
+    if (deadline_ns > v->t_ns) v->t_ns = deadline_ns;
+    v->t_ns += v->latency_ns;
+    return 0;
+  }
+};
+
+class VirtualTask : public PeriodicTask {
+ public:
+  VirtualTask(VirtualTime& vt, std::int64_t period_us, int stop_after)
+      : vt_(vt), period_(period_us), stop_after_(stop_after) {}
+  const char* name() const override { return "virtual-task"; }
+  std::int64_t period_us() const override { return period_; }
+  bool step(std::int64_t now_us) override {
+    if (vt_.wakes < 64) vt_.wake_us[vt_.wakes++] = now_us;
+    vt_.t_ns += vt_.work_ns;
+    return vt_.wakes < stop_after_;
+  }
+
+ private:
+  VirtualTime& vt_;
+  std::int64_t period_;
+  int stop_after_;
+};
+
+LoopOptions virtual_options(VirtualTime& vt) {
+  LoopOptions o = quiet_options();
+  o.time.now_ns = &VirtualTime::now;
+  o.time.sleep_until_ns = &VirtualTime::sleep_until;
+  o.time.ctx = &vt;
+  return o;
+}
+
 TEST(FixedRateLoop, RunsAtItsDeclaredPeriod) {
-  // 2 ms period with 1.2 ms of work per activation. Absolute deadlines: the 50th
-  // activation is due at t0 + 50 T, whatever the work; a loop sleeping a relative T after
-  // each step would need 49 x 3.2 ms = 157 ms between first and last activation.
-  CountingTask task(2000, 1200, 50);
+  // 2 ms period, 1.2 ms of work, every wake-up 50 us late. Absolute deadlines: wake k
+  // is at t0 + k T + 50 us exactly; a loop sleeping a relative T after each step would
+  // drift by 1.25 ms per activation.
+  VirtualTime vt;
+  vt.latency_ns = 50000;
+  vt.work_ns = 1200000;
+  const std::int64_t t0_us = vt.t_ns / 1000;
+  VirtualTask task(vt, 2000, 50);
+  FixedRateLoop loop(task, virtual_options(vt));
+  CHECK_EQUAL(50U, loop.run());
+  CHECK_EQUAL(50, vt.wakes);
+  for (int k = 0; k < 50; ++k) {
+    CHECK_EQUAL(t0_us + (k + 1) * 2000 + 50, vt.wake_us[k]);
+  }
+  CHECK_EQUAL(0U, loop.stats().overruns);
+  CHECK_EQUAL(50U, loop.stats().wake_latency.count());
+  CHECK_EQUAL(50, loop.stats().wake_latency.max_us());
+  CHECK_EQUAL(49U, loop.stats().period_error.count());
+  CHECK_EQUAL(0, loop.stats().period_error.max_us());
+  CHECK_EQUAL(1200, loop.stats().exec_time.percentile_us(0.5));
+}
+
+TEST(FixedRateLoop, OverrunSkipsToTheNextFreeDeadlineWithoutBurst) {
+  // 1 ms period, 2.5 ms of work: each activation overruns and misses the two deadlines
+  // inside its work, so wake-ups are exactly 3 ms apart (a relative sleep: 3.5 ms).
+  VirtualTime vt;
+  vt.work_ns = 2500000;
+  VirtualTask task(vt, 1000, 10);
+  FixedRateLoop loop(task, virtual_options(vt));
+  CHECK_EQUAL(10U, loop.run());
+  for (int k = 1; k < 10; ++k) {
+    CHECK_EQUAL(3000, vt.wake_us[k] - vt.wake_us[k - 1]);
+  }
+  CHECK_EQUAL(10U, loop.stats().overruns);
+  CHECK_EQUAL(20U, loop.stats().missed_periods);
+}
+
+TEST(FixedRateLoop, RealClockNeverWakesEarly) {
+  // The real CLOCK_MONOTONIC path: only bounds that hold on any host, however loaded.
+  CountingTask task(2000, 1200, 20);
   FixedRateLoop loop(task, quiet_options());
   const std::int64_t t_before = monotonic_now_us();
-  CHECK_EQUAL(50U, loop.run());
-  CHECK_EQUAL(50, task.count_);
+  CHECK_EQUAL(20U, loop.run());
+  CHECK_EQUAL(20, task.count_);
   // clock_nanosleep(TIMER_ABSTIME) never wakes early (1 us for the truncation to us)
-  CHECK_TEXT(task.last_us_ - t_before >= 50 * 2000 - 1, "loop ran faster than its period");
-  const std::int64_t span = task.last_us_ - task.first_us_;
-  // 98 ms on schedule; the margin (42 ms) is for a late last wake-up on a loaded host
-  CHECK_TEXT(span <= 140000, "activations drift: deadlines are not absolute");
-  CHECK_EQUAL(50U, loop.stats().wake_latency.count());
-  CHECK_EQUAL(49U, loop.stats().period_error.count());
-  CHECK_EQUAL(50U, loop.stats().exec_time.count());
+  CHECK_TEXT(task.last_us_ - t_before >= 20 * 2000 - 1, "loop ran faster than its period");
+  CHECK_EQUAL(20U, loop.stats().wake_latency.count());
   CHECK(loop.stats().exec_time.percentile_us(0.5) >= 1199);
 }
 

@@ -20,13 +20,25 @@ timespec ts_of(std::int64_t ns) {
   ts.tv_nsec = static_cast<long>(ns % 1000000000LL);
   return ts;
 }
-std::int64_t now_ns() {
+std::int64_t monotonic_now_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return ns_of(ts);
 }
 
 }  // namespace
+
+std::int64_t FixedRateLoop::now_ns() const {
+  return options_.time.now_ns != nullptr ? options_.time.now_ns(options_.time.ctx) : monotonic_now_ns();
+}
+
+int FixedRateLoop::sleep_until_ns(std::int64_t deadline_ns) const {
+  if (options_.time.sleep_until_ns != nullptr) {
+    return options_.time.sleep_until_ns(options_.time.ctx, deadline_ns);
+  }
+  const timespec when = ts_of(deadline_ns);
+  return clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &when, nullptr);
+}
 
 FixedRateLoop::FixedRateLoop(PeriodicTask& task, const LoopOptions& options)
     : task_(task), options_(options) {}
@@ -77,8 +89,7 @@ std::uint64_t FixedRateLoop::run(const volatile std::sig_atomic_t* stop) {
     if (options_.max_activations != 0U && n >= options_.max_activations) {
       break;
     }
-    const timespec when = ts_of(deadline);
-    int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &when, nullptr);
+    const int rc = sleep_until_ns(deadline);
     if (rc == EINTR) {
       continue;  // a signal: re-check the stop flag, then sleep to the same deadline
     }

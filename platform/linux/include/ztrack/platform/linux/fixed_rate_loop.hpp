@@ -24,12 +24,23 @@ class PeriodicTask {
   virtual bool step(std::int64_t now_us) = 0;
 };
 
+/// Where the loop reads time and sleeps. The default (all null) is CLOCK_MONOTONIC and
+/// clock_nanosleep(TIMER_ABSTIME); tests put a virtual clock here to check the deadline
+/// arithmetic exactly, independent of the host's scheduling.
+struct LoopTimeSource {
+  std::int64_t (*now_ns)(void* ctx){nullptr};
+  /// Sleeps until the absolute time deadline_ns; returns 0, or EINTR if interrupted.
+  int (*sleep_until_ns)(void* ctx, std::int64_t deadline_ns){nullptr};
+  void* ctx{nullptr};
+};
+
 struct LoopOptions {
   bool realtime{true};           ///< try SCHED_FIFO at fifo_priority
   int fifo_priority{50};
   bool lock_memory{true};        ///< try mlockall(MCL_CURRENT | MCL_FUTURE)
   std::uint64_t max_activations{0};  ///< 0 = unbounded
   std::FILE* log{stderr};        ///< where set-up notes and statistics go (nullptr: silent)
+  LoopTimeSource time{};         ///< null members: CLOCK_MONOTONIC + clock_nanosleep
 };
 
 struct LoopStats {
@@ -63,6 +74,9 @@ class FixedRateLoop {
 
  private:
   PeriodicTask& task_;
+  std::int64_t now_ns() const;
+  int sleep_until_ns(std::int64_t deadline_ns) const;
+
   LoopOptions options_;
   std::int64_t period_us_{0};
   LoopStats stats_;
