@@ -13,6 +13,13 @@ ztrack_warnings(ztrack_alloc_counter)
 # ztrack_add_cortex_m_compile_check, ztrack_add_no_alloc_test.
 include(ZtrackCoreChecks)
 
+# The source rules on every core header, not only on the ones a test directory lists
+# (planner/, math/pose.hpp, status.hpp, ... were in none); math/scalar.hpp is the one
+# header allowed <cmath> and std:: math.
+file(GLOB_RECURSE ztrack_core_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/include/*.hpp)
+list(FILTER ztrack_core_headers EXCLUDE REGEX "/ztrack/math/scalar\\.hpp$")
+ztrack_add_header_rules_test(core.header_rules HEADERS ${ztrack_core_headers} LABELS unit)
+
 file(GLOB ztrack_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS ztrack_test_dirs)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
