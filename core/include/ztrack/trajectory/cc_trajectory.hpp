@@ -127,7 +127,7 @@ class CcTrajectory {
     // kappa = sigma = 0, arcs sigma = 0.
     const S kappa = planner::kappa_at(seg, s_loc);
     const S sigma = seg.type == planner::SegmentType::Clothoid ? seg.sigma_per_m2 : S(0);
-    fill_derivatives(pose, kappa, sigma, out);
+    fill_derivatives(pose, m::cos(pose.psi_rad), m::sin(pose.psi_rad), kappa, sigma, out);
     out.s_m = s_start_m_[i] + s_loc;
     out.segment_index = i;
     out.phase = TrajectoryPhase::OnPath;
@@ -183,15 +183,13 @@ class CcTrajectory {
     Pose2<S> q = p;
     q.x_m = p.x_m + ds_m * c;
     q.y_m = p.y_m + ds_m * sn;
-    fill_derivatives(q, S(0), S(0), out);
+    fill_derivatives(q, c, sn, S(0), S(0), out);
   }
 
-  /// Closed-form time derivatives of the position for (psi, kappa, sigma_s) at speed v
-  /// (eq:extended_dubins differentiated with s = v t).
-  void fill_derivatives(const Pose2<S>& pose, S kappa, S sigma, TrajectorySample<S>& out) const {
+  /// Closed-form time derivatives of the position for (psi, kappa, sigma_s) at speed v, given
+  /// c = cos(psi), sn = sin(psi) (eq:extended_dubins differentiated with s = v t).
+  void fill_derivatives(const Pose2<S>& pose, S c, S sn, S kappa, S sigma, TrajectorySample<S>& out) const {
     const S v = speed_m_s_;
-    const S c = m::cos(pose.psi_rad);
-    const S sn = m::sin(pose.psi_rad);
     const Vec2<S> t_hat(c, sn);
     const Vec2<S> n_hat(-sn, c);
     const S v2 = v * v;
