@@ -18,8 +18,10 @@ endforeach()
 foreach(d IN LISTS SYS_INC)
   list(APPEND incs "-isystem" "${d}")
 endforeach()
-set(heap_rule "malloc|calloc|realloc|free|_Znwj|_Znaj|_ZdlPv.*|_ZdaPv.*|__cxa_throw|__cxa_allocate_exception|__gxx_personality_v0|printf|puts")
-set(double_rule "__aeabi_d[a-z0-9]+|__aeabi_[fil]2d|sin|cos|tan|atan|atan2|sqrt|hypot|fmod|exp|log")
+set(heap_rule "malloc|calloc|realloc|free|_Znwj.*|_Znaj.*|_ZdlPv.*|_ZdaPv.*|__cxa_throw|__cxa_allocate_exception|__gxx_personality_v0|printf|puts")
+# _Znwj.*/_Znaj.*: also the nothrow and aligned operator new; __aeabi_(u)i2d/(u)l2d: integer
+# to double conversions; the libm names are the double ones (the float ones end in f).
+set(double_rule "__aeabi_d[a-z0-9]+|__aeabi_(f|i|ui|l|ul)2d|sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|sqrt|cbrt|hypot|fmod|exp|exp2|expm1|log|log2|log10|log1p|pow|floor|ceil|round|lround|trunc|fabs|fmin|fmax|copysign|ldexp|frexp|modf")
 
 # Compiles with extra flags ARGN into obj and returns the undefined symbols (names) in out_var.
 function(zt_compile_undefined obj out_var)
