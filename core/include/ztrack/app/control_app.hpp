@@ -221,12 +221,15 @@ class ControlApp {
   /// (qd(t+T) - qd(t)) / T, exact across the jerk jumps at the path's joints; where that
   /// difference is within rounding noise of Simpson's (qdd(t) + 4 qdd(t+T/2) + qdd(t+T)) / 6
   /// (a smooth interval; in float the difference quotient loses digits as T shrinks), Simpson's.
-  bool interval_mean_correction(S t_s, S h, Vec2<S>& du) const {
-    Vec2<S> qd0, qdd0, qd1, qdd1, qdm, qddm;
-    if (!tracked_point_rates(t_s, qd0, qdd0) || !tracked_point_rates(t_s + period_s_, qd1, qdd1) ||
-        !tracked_point_rates(t_s + h, qdm, qddm)) {
-      return false;
-    }
+  /// The rates at t and t + T/2 are the trackers' own targets (to at t_s, tm at t_s + T/2,
+  /// both Ok); only t + T is evaluated here.
+  bool interval_mean_correction(S t_s, const control::TrackerOutput<S>& to,
+                                const control::TrackerOutput<S>& tm, Vec2<S>& du) const {
+    Vec2<S> qd1, qdd1;
+    if (!tracked_point_rates(t_s + period_s_, qd1, qdd1)) return false;
+    const Vec2<S>& qd0 = to.qd_eps_r_m_s;
+    const Vec2<S>& qdd0 = to.qdd_eps_r_m_s2;
+    const Vec2<S>& qddm = tm.qdd_eps_r_m_s2;
     const Vec2<S> mean_fd = (qd1 - qd0) / period_s_;
     const Vec2<S> mean_simpson = (qdd0 + c<S>(4) * qddm + qdd1) / c<S>(6);
     const S noise = c<S>(64) * m::epsilon<S>() * (qd0.norm() + qd1.norm()) / period_s_;
@@ -261,7 +264,7 @@ class ControlApp {
       // Feed-forward: the exact mean of the tracked point's acceleration over the hold
       // interval replaces its midpoint value (they differ where x_r's jerk jumps).
       Vec2<S> du = Vec2<S>::Zero();
-      if (tm.status == Status::Ok && interval_mean_correction(t_s, h, du)) {
+      if (tm.status == Status::Ok && interval_mean_correction(t_s, to, tm, du)) {
         const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
         tm.a_m_s2 += da(0);
         tm.alpha_rad_s2 += da(1);

@@ -118,6 +118,8 @@ class EpsTrackerBase {
     EpsPointTarget<S> tgt;
     const Status ts = Tracker::eps_target(params_, d, out, tgt);
     if (ts != Status::Ok) return refuse<S>(out, ts);
+    out.qd_eps_r_m_s = tgt.qd_m_s;
+    out.qdd_eps_r_m_s2 = tgt.qdd_m_s2;
     out.status = Status::Ok;
     eps_command<S>(params_, x, tgt.q_m, tgt.qd_m_s, tgt.qdd_m_s2, out);
     if (out.status != Status::Ok) return refuse<S>(out, out.status);

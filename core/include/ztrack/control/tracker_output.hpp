@@ -16,6 +16,8 @@ struct TrackerOutput {
   Vec2<S> u_eps{Vec2<S>::Zero()};              ///< point-control input (lem:expo-point-control)
   Vec2<S> q_eps_m{Vec2<S>::Zero()};            ///< eps-point (eq:control_ref_position)
   Vec2<S> q_eps_r_m{Vec2<S>::Zero()};          ///< its reference: q_eps_r (eq:eps-trajectory) or x_r
+  Vec2<S> qd_eps_r_m_s{Vec2<S>::Zero()};       ///< its velocity (eq:reference_trajectory, or dx_r/dt)
+  Vec2<S> qdd_eps_r_m_s2{Vec2<S>::Zero()};     ///< its acceleration (eq:reference_trajectory, or d2x_r/dt2)
   Vec2<S> x_r_m{Vec2<S>::Zero()};              ///< reference position x_r
   S psi_r_rad{};                               ///< eq:reference_trajectory_flat_states
   S psi_eps_r_rad{};                           ///< eq:y_eps_r_heading_vel_omega_r
