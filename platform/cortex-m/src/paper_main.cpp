@@ -5,7 +5,7 @@
 // tracking figures and the instructions per control step.
 //
 // Instruction counts: SysTick is read right before and after every ControlApp::step.
-// The median is exact without storing 4000 samples: the run is deterministic under
+// The median is exact without storing the 6000 samples: the run is deterministic under
 // QEMU's -icount, so pass 1 builds a coarse histogram (64-instruction bins) and pass 2
 // re-runs the loop and resolves the median's bin instruction by instruction. Pass 2
 // must reproduce pass 1's figures and maximum, which is reported as deterministic=1.
