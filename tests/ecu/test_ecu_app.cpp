@@ -327,6 +327,27 @@ TEST(EcuApp, StaleVehicleStateSafeStopWithinThreePeriods) {
   CHECK_EQUAL(0, r.veh.bad_frames);
 }
 
+TEST(EcuApp, StalePoseSafeStopWithinThreePeriods) {
+  Rig<double> r;
+  r.engage();
+  r.run(50);
+  r.veh.send_pose = false;
+  const std::int64_t t_last = r.t;  // last POSE_XY/POSE_HEADING pair was sent in this period
+  const std::int64_t timeout = g::PoseXy<double>::kMsg.rx_timeout_us;
+  std::int64_t t_seen = -1;
+  for (int i = 0; i < 20 && t_seen < 0; ++i) {
+    r.period();
+    if (r.veh.status.state == 3) t_seen = r.t;
+    if (r.t <= t_last + timeout) CHECK_EQUAL(2, r.veh.status.state);
+  }
+  CHECK(t_seen > 0);
+  // The pair is as old as its frames: the timeout is not stretched by re-pairing old frames.
+  CHECK(t_seen - (t_last + timeout) <= 3 * kT);
+  CHECK_EQUAL(2, r.veh.status.reason);  // POSE_TIMEOUT
+  CHECK_FALSE(r.veh.status.pose_ok);
+  CHECK_TRUE(r.veh.status.vs_ok);
+}
+
 TEST(EcuApp, BadCrcFrameIsIgnored) {
   Rig<double> r;
   r.engage();

@@ -184,13 +184,14 @@ class EcuApp {
     if (rx != nullptr) {
       for (std::size_t i = 0; i < n_rx; ++i) consume(rx[i], now_us);
     }
-    // Pose: a matched XY/heading pair, both accepted, decoded and fresh.
+    // Pose: a matched XY/heading pair, both accepted, decoded and fresh; the pair is as old as
+    // its older frame (not the time it was looked at, which would stretch the timeout).
     if (good_xy_.fresh(rx_pose_xy_, now_us) && good_hd_.fresh(rx_pose_hd_, now_us) && xy_epoch_ == hd_epoch_) {
       meas_.x_m = xy_x_;
       meas_.y_m = xy_y_;
       meas_.psi_rad = hd_psi_;
       loc_valid_ = hd_valid_;
-      last_pair_us_ = now_us;
+      last_pair_us_ = good_xy_.t_us < good_hd_.t_us ? good_xy_.t_us : good_hd_.t_us;
       have_pair_ = true;
     }
     const bool pose_fresh = have_pair_ && now_us >= last_pair_us_ &&
