@@ -104,3 +104,23 @@ TEST(Geometric, NearestOnCircle) {
   DOUBLES_EQUAL(3.0, pp.dist_m, 1e-9);
   DOUBLES_EQUAL(ang / 0.5, pp.t_s, 1e-6);
 }
+
+// A reference defined only for t <= 2 s (OutOfRange beyond): the foot point of a query past
+// its end is the end point, although the refinement interval reaches past it.
+TEST(Geometric, NearestStopsAtTheEndOfAFiniteReference) {
+  struct EndingLine {
+    Status evaluate(double t, ReferenceDerivatives<double>& d) const {
+      if (t > 2.0) return Status::OutOfRange;
+      d.p_m = Vec2<double>(5.0 * t, 0.0);
+      d.v_m_s = Vec2<double>(5.0, 0.0);
+      d.a_m_s2.setZero();
+      d.j_m_s3.setZero();
+      return Status::Ok;
+    }
+  } ref;
+  control::PathPoint<double> pp;
+  CHECK_EQUAL(int(Status::Ok), int(control::nearest_on_reference(ref, Vec2<double>(10.5, 1.0), 0.0, 3.0, pp)));
+  CHECK_EQUAL(int(Status::Ok), int(pp.status));
+  DOUBLES_EQUAL(2.0, pp.t_s, 1e-6);
+  DOUBLES_EQUAL(std::hypot(0.5, 1.0), pp.dist_m, 1e-5);
+}

@@ -33,6 +33,7 @@ struct PathPoint {
 /// Evaluates x_r at t_s and fills a PathPoint relative to `query` (eq:reference_trajectory_flat_states, psi_r, v_r, a_r).
 template <class S, class Ref>
 Status path_point_at(const Ref& ref, S t_s, const Vec2<S>& query, PathPoint<S>& out) {
+  out = PathPoint<S>{};
   ReferenceDerivatives<S> d;
   const Status st = ref.evaluate(t_s, d);
   out.t_s = t_s;
@@ -60,6 +61,17 @@ Status path_point_at(const Ref& ref, S t_s, const Vec2<S>& query, PathPoint<S>& 
 constexpr std::size_t kProjectionSamples = 48;
 constexpr std::size_t kProjectionRefinements = 24;
 
+/// True if the nearest-point search may use a point of this status: x_r was evaluated
+/// (Ok, or ReferenceSpeedTooLow where only the tangent is undefined).
+constexpr bool searchable(Status s) { return s == Status::Ok || s == Status::ReferenceSpeedTooLow; }
+
+/// True if a is a searchable point nearer to the query than b, or searchable when b is not.
+template <class S>
+bool nearer(const PathPoint<S>& a, const PathPoint<S>& b) {
+  if (searchable(a.status) != searchable(b.status)) return searchable(a.status);
+  return a.dist_m < b.dist_m;
+}
+
 /// Point of x_r(t), t in [t_lo_s, t_hi_s], nearest to `query` (the foot point of the
 /// geometric trackers' cross-track error): sampled minimum, then golden-section refinement.
 template <class S, class Ref>
@@ -81,10 +93,7 @@ Status nearest_on_reference(const Ref& ref, const Vec2<S>& query, S t_lo_s, S t_
   for (std::size_t i = 0; i < kProjectionSamples; ++i) {
     const S t = t_lo_s + h * S(i);
     PathPoint<S> pp;
-    if (path_point_at(ref, t, query, pp) == Status::NotFinite || pp.status == Status::OutOfRange ||
-        pp.status == Status::InvalidArgument || pp.status == Status::NotReady) {
-      continue;
-    }
+    if (!searchable(path_point_at(ref, t, query, pp))) continue;
     if (pp.dist_m < best_d) {
       best_d = pp.dist_m;
       best_t = t;
@@ -105,7 +114,7 @@ Status nearest_on_reference(const Ref& ref, const Vec2<S>& query, S t_lo_s, S t_
   path_point_at(ref, x1, query, p1);
   path_point_at(ref, x2, query, p2);
   for (std::size_t k = 0; k < kProjectionRefinements; ++k) {
-    if (p1.dist_m < p2.dist_m) {
+    if (nearer(p1, p2)) {
       b = x2;
       x2 = x1;
       p2 = p1;
@@ -119,9 +128,8 @@ Status nearest_on_reference(const Ref& ref, const Vec2<S>& query, S t_lo_s, S t_
       path_point_at(ref, x2, query, p2);
     }
   }
-  const S t_best = (p1.dist_m < p2.dist_m) ? x1 : x2;
-  path_point_at(ref, t_best, query, out);
-  if (out.dist_m > best_d) path_point_at(ref, best_t, query, out);
+  out = nearer(p1, p2) ? p1 : p2;
+  if (!searchable(out.status) || out.dist_m > best_d) path_point_at(ref, best_t, query, out);
   return out.status;
 }
 
