@@ -25,7 +25,7 @@ inline const char* name(RefKind k) {
 
 /// The four analytic references, in Scalar S: line at 4.1 m/s, circle r = 20 m at 4 m/s,
 /// cosine (v_x = 4 m/s, A = 5 m, w = 0.4 rad/s), Gerono lemniscate (a = 25 m, w = 0.15 rad/s,
-/// speed 3.75..5.3 m/s).
+/// speed 2.48..5.3 m/s).
 template <class S>
 struct References {
   ref::LineReference<S> line{Vec2<S>(S(0), S(0)), Vec2<S>(S(4), S(1))};

@@ -97,7 +97,8 @@ class CosineReference {
 };
 
 /// Lemniscate of Gerono (figure eight): x_r = cx + a sin(w t), y_r = cy + (a/2) sin(2 w t).
-/// Its speed never vanishes: it is at least a |w| (at the lobes' tips).
+/// Its speed a |w| sqrt(cos^2 wt + cos^2 2wt) never vanishes: it is at least (sqrt 7 / 4) a |w|
+/// (where cos^2 wt = 3/8) and at most sqrt 2 a |w| (at the crossing).
 template <class S>
 class LemniscateReference {
  public:
