@@ -1,5 +1,5 @@
 // Closed loop (sec:Simulation-Results): the zero-error eps-tracker (thm:eps-path-tracking)
-// drives a unicycle (eq:unicycle_dynamics, RK4 in this test, inputs held for each 10 ms
+// drives a unicycle (eq:unicycle_dynamics, core RK4 model, inputs held for each 10 ms
 // control period) along the CC trajectory through the paper's waypoints
 // [0,0,0], [30,5,5pi/4], [50,0,pi/4] with kappa_max = 0.2 1/m, sigma_max = 0.05 1/m^2
 // (NOTES erratum 5), v = 5 m/s, eps = 5 m, at 100 Hz, starting off the trajectory.
@@ -15,6 +15,8 @@
 #include <cstdio>
 
 #include "ztrack/control/eps_tracker.hpp"
+#include "ztrack/model/rk4.hpp"
+#include "ztrack/model/unicycle.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
@@ -30,23 +32,12 @@ struct Unicycle {
   double x, y, psi, v, omega;
 };
 
-Unicycle unicycle_rhs(const Unicycle& q, double a, double alpha) {
-  return {q.v * std::cos(q.psi), q.v * std::sin(q.psi), q.omega, a, alpha};
-}
-
-Unicycle axpy(const Unicycle& q, double h, const Unicycle& k) {
-  return {q.x + h * k.x, q.y + h * k.y, q.psi + h * k.psi, q.v + h * k.v, q.omega + h * k.omega};
-}
-
+/// One RK4 step of the core unicycle model (eq:unicycle_dynamics) with the inputs held.
 Unicycle rk4(const Unicycle& q, double a, double alpha, double h) {
-  const Unicycle k1 = unicycle_rhs(q, a, alpha);
-  const Unicycle k2 = unicycle_rhs(axpy(q, h / 2, k1), a, alpha);
-  const Unicycle k3 = unicycle_rhs(axpy(q, h / 2, k2), a, alpha);
-  const Unicycle k4 = unicycle_rhs(axpy(q, h, k3), a, alpha);
-  return {q.x + h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x), q.y + h / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y),
-          q.psi + h / 6 * (k1.psi + 2 * k2.psi + 2 * k3.psi + k4.psi),
-          q.v + h / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v),
-          q.omega + h / 6 * (k1.omega + 2 * k2.omega + 2 * k3.omega + k4.omega)};
+  ztrack::model::UnicycleStateVec<double> x;
+  x << q.x, q.y, q.psi, q.v, q.omega;
+  x = ztrack::model::rk4_step(ztrack::model::UnicycleModel<double>{a, alpha}, x, h);
+  return {x(0), x(1), x(2), x(3), x(4)};
 }
 
 struct LoopResult {
