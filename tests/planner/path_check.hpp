@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "ztrack/model/extended_dubins.hpp"
+#include "ztrack/model/rk4.hpp"
 #include "ztrack/planner/segment_eval.hpp"
 
 namespace ztrack_test {
@@ -14,33 +16,17 @@ struct State {
   long double x, y, psi, kappa;
 };
 
-/// RK4 over one segment of length len with constant sharpness sigma, step <= h.
+/// RK4 over one segment of length len with constant sharpness sigma, step <= h: the core's
+/// model::rk4_step of ExtendedDubinsModel in long double at v = 1 (sigma_t = sigma_s).
 inline State rk4_segment(State s, long double len, long double sigma, long double h) {
   if (len <= 0.0L) return s;
   const long double n = std::ceil(len / h);
   const int steps = static_cast<int>(n);
   const long double dt = len / n;
-  auto f = [sigma](const State& q, State& d) {
-    d.x = std::cos(q.psi);
-    d.y = std::sin(q.psi);
-    d.psi = q.kappa;
-    d.kappa = sigma;
-  };
-  for (int i = 0; i < steps; ++i) {
-    State k1, k2, k3, k4, t;
-    f(s, k1);
-    t = {s.x + 0.5L * dt * k1.x, s.y + 0.5L * dt * k1.y, s.psi + 0.5L * dt * k1.psi, s.kappa + 0.5L * dt * k1.kappa};
-    f(t, k2);
-    t = {s.x + 0.5L * dt * k2.x, s.y + 0.5L * dt * k2.y, s.psi + 0.5L * dt * k2.psi, s.kappa + 0.5L * dt * k2.kappa};
-    f(t, k3);
-    t = {s.x + dt * k3.x, s.y + dt * k3.y, s.psi + dt * k3.psi, s.kappa + dt * k3.kappa};
-    f(t, k4);
-    s.x += dt / 6.0L * (k1.x + 2.0L * k2.x + 2.0L * k3.x + k4.x);
-    s.y += dt / 6.0L * (k1.y + 2.0L * k2.y + 2.0L * k3.y + k4.y);
-    s.psi += dt / 6.0L * (k1.psi + 2.0L * k2.psi + 2.0L * k3.psi + k4.psi);
-    s.kappa += dt / 6.0L * (k1.kappa + 2.0L * k2.kappa + 2.0L * k3.kappa + k4.kappa);
-  }
-  return s;
+  const ztrack::model::ExtendedDubinsModel<long double> f{1.0L, sigma};
+  ztrack::model::ExtendedDubinsStateVec<long double> q(s.x, s.y, s.psi, s.kappa);
+  for (int i = 0; i < steps; ++i) q = ztrack::model::rk4_step(f, q, dt);
+  return {q(0), q(1), q(2), q(3)};
 }
 
 /// Sharpness the model integrates for a segment (lines and arcs have none).

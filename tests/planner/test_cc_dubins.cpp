@@ -2,13 +2,14 @@
 // random queries, multi-waypoint legs through the paper's waypoints, and API errors. Every path is
 // checked structurally (joints, curvature continuity, limits) and by an independent RK4 of the
 // extended Dubins model driven only by segment lengths and sharpness.
-#include "CppUTest/TestHarness.h"
-
 #include <cmath>
 #include <cstdint>
 
 #include "path_check.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
+
+// CppUTest last: its leak detector redefines operator new for what follows (Eigen).
+#include "CppUTest/TestHarness.h"
 
 namespace zp = ztrack::planner;
 using ztrack::Pose2;

@@ -1,11 +1,12 @@
 // CC turn geometry: ends on the CC circle heading mu outwards, deflection, chord, length formulas,
 // limits, and the emitted segments checked by an independent RK4 of the extended Dubins model.
-#include "CppUTest/TestHarness.h"
-
 #include <cmath>
 
 #include "path_check.hpp"
 #include "ztrack/planner/cc_turn.hpp"
+
+// CppUTest last: its leak detector redefines operator new for what follows (Eigen).
+#include "CppUTest/TestHarness.h"
 
 namespace zp = ztrack::planner;
 using ztrack::Pose2;
