@@ -453,6 +453,30 @@ TEST(EcuApp, UnconfiguredReportsFaultInvalidConfigAndNeverCommands) {
   CHECK(r.app.configure(bad) == Status::InvalidArgument);
 }
 
+TEST(EcuApp, ConfigureIsRefusedWhileInControl) {
+  Rig<double> r;
+  r.engage();
+  r.run(50);
+  const double steer = r.veh.steer_cmd;
+  const double accel = r.veh.accel_cmd;
+  CHECK(std::fabs(steer) > 0.05 && accel > 0.5);
+  // A reconfiguration would reset the limiter's held output (steering and accel slewing from 0).
+  CHECK(r.app.configure(EcuConfig<double>{}) == Status::NotReady);
+  r.period();
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  DOUBLES_EQUAL(steer, r.veh.steer_cmd, 1e-9);
+  DOUBLES_EQUAL(accel, r.veh.accel_cmd, 1e-9);
+  r.veh.engage = g::EngageReqValue::kDisengage;
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.configure(EcuConfig<double>{}) == Status::NotReady);
+  int guard = 0;
+  while (r.app.state() == SupervisorState::SafeStop && guard++ < 500) r.period();
+  CHECK(r.app.state() != SupervisorState::SafeStop);
+  CHECK(r.app.configure(EcuConfig<double>{}) == Status::Ok);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+
 TEST(EcuApp, TrajectoryDurationEndsTrackingWithoutFault) {
   Rig<double> r;
   CHECK(r.app.load_trajectory(r.ref, 500000) == Status::Ok);  // 0.5 s

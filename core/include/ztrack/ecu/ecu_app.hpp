@@ -117,8 +117,12 @@ class EcuApp {
 
   explicit EcuApp(Controller& controller) : ctl_(controller) {}
 
-  /// Validates and stores the parameters; InvalidArgument leaves the app unconfigured (it reports FAULT INVALID_CONFIG).
+  /// Validates and stores the parameters; InvalidArgument leaves the app unconfigured (it reports FAULT
+  /// INVALID_CONFIG); NotReady (nothing changed) in TRACKING or SAFE_STOP, whose held command it would reset.
   Status configure(const EcuConfig<S>& cfg) {
+    if (sup_.state() == SupervisorState::Tracking || sup_.state() == SupervisorState::SafeStop) {
+      return Status::NotReady;
+    }
     configured_ = false;
     const bool ok = cfg.period_us > 0 && cfg.period_us <= 100000 && validate(cfg.limits) &&
                     validate(cfg.supervisor) && m::isfinite(cfg.tracking_error_limit_m) &&
