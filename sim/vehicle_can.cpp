@@ -90,7 +90,7 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
     } else if (a == "--rate" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
       rate_hz = v;
       ++i;
-    } else if (a == "--lead-us" && has_value && platform::parse_number(argv[i + 1], v) && v >= 0) {
+    } else if (a == "--lead-us" && has_value && platform::parse_number(argv[i + 1], v) && v >= 0 && v <= 1e6) {
       vo.lead_us = static_cast<std::int64_t>(v);
       ++i;
     } else if (a == "-h" || a == "--help") {

@@ -71,7 +71,7 @@ bool parse(int argc, char** argv, Args& a) {
     } else if (s == "--rate" && v) {
       if (!platform::parse_number(argv[++i], a.rate_hz) || !(a.rate_hz > 0)) return false;
     } else if (s == "--duration" && v) {
-      if (!platform::parse_number(argv[++i], a.duration_s) || !(a.duration_s > 0)) return false;
+      if (!platform::parse_number(argv[++i], a.duration_s) || !(a.duration_s > 0 && a.duration_s <= 1e9)) return false;
     } else if (s == "--error-limit" && v) {
       if (!platform::parse_number(argv[++i], a.error_limit_m) || !(a.error_limit_m > 0)) return false;
     } else if (s == "--no-can") {

@@ -323,6 +323,9 @@ TEST(ProcessCli, ParseNumberTakesWholeStringsOnly) {
   CHECK_FALSE(parse_number("10Hz", v));
   CHECK_FALSE(parse_number("abc", v));
   CHECK_FALSE(parse_number("1 ", v));
+  CHECK_FALSE(parse_number("inf", v));
+  CHECK_FALSE(parse_number("nan", v));
+  CHECK_FALSE(parse_number("1e999", v));
 }
 
 TEST(ProcessCli, SigtermAndSigintSetTheStopFlag) {

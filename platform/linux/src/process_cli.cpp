@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <cmath>
 #include <cstdlib>
 
 namespace ztrack {
@@ -15,8 +16,10 @@ void on_stop_signal(int) { g_stop = 1; }
 bool parse_number(const char* s, double& out) {
   if (s == nullptr || *s == '\0') return false;
   char* end = nullptr;
-  out = std::strtod(s, &end);
-  return end != s && *end == '\0';
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || !std::isfinite(v)) return false;  // "inf"/"nan" would reach int64 casts
+  out = v;
+  return true;
 }
 
 bool install_stop_signals() {

@@ -7,7 +7,8 @@
 namespace ztrack {
 namespace platform {
 
-/// Parses all of s as a number (strtod); false for a null or empty string or trailing characters.
+/// Parses all of s as a finite number (strtod); false (out unchanged) for a null or empty string,
+/// trailing characters, inf or nan.
 bool parse_number(const char* s, double& out);
 
 /// Installs handlers for SIGINT and SIGTERM that set the stop flag; false if sigaction failed.
