@@ -116,6 +116,7 @@ Status SocketCanBus::open_socket() {
     return Status::NotReady;
   }
   fd_ = s;
+  last_drop_count_ = 0;  // SO_RXQ_OVFL counts per socket: a re-opened one starts again at 0
   const Status fs = apply_filters();
   if (fs != Status::Ok) {
     close_socket();
