@@ -6,6 +6,7 @@
 
 #include "ztrack/can/messages.hpp"
 #include "ztrack/can/signal.hpp"
+#include "ztrack/ecu/supervisor.hpp"
 #include "ztrack/math/scalar.hpp"
 
 namespace ztrack {
@@ -26,18 +27,13 @@ constexpr int kStateSafeStop = static_cast<int>(can::gen::SupervisorStateValue::
 constexpr std::int64_t kMaxPlantStepUs = 1000;  // RK4 step of the real-time plant
 constexpr std::uint32_t kLockedCyclesToEngage = 5;
 
+// CONTROLLER_STATUS values -> the supervisor's names (the DBC tables are the ecu enums' values).
 const char* state_name(int s) {
-  static const char* const names[] = {"INIT", "READY", "TRACKING", "SAFE_STOP", "FAULT"};
-  return (s >= 0 && s <= 4) ? names[s] : "UNKNOWN";
+  return (s >= 0 && s <= 255) ? ecu::to_string(static_cast<ecu::SupervisorState>(s)) : "UNKNOWN";
 }
 
 const char* fault_name(int f) {
-  static const char* const names[] = {"NONE", "DISENGAGE_REQUEST", "POSE_TIMEOUT", "VEHICLE_STATE_TIMEOUT",
-                                      "ENGAGE_REQUEST_TIMEOUT", "LOCALISATION_INVALID", "TRACKER_ERROR",
-                                      "COMMAND_NOT_FINITE", "BUS_OFF", "SAFE_STOP_TIMEOUT", "INVALID_CONFIG",
-                                      "TRAJECTORY_COMPLETE", "ENGAGE_REQUEST_INVALID", "LOCAL_STOP_REQUEST",
-                                      "SHUTDOWN"};
-  return (f >= 0 && f <= 14) ? names[f] : "UNKNOWN";
+  return (f >= 0 && f <= 255) ? ecu::to_string(static_cast<ecu::Reason>(f)) : "UNKNOWN";
 }
 
 }  // namespace
