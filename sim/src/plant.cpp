@@ -2,8 +2,10 @@
 #include "ztrack/sim/plant.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+
+#include "ztrack/model/bicycle.hpp"
+#include "ztrack/model/rk4.hpp"
 
 namespace ztrack {
 namespace sim {
@@ -11,32 +13,26 @@ namespace sim {
 namespace {
 
 // State [x, y, psi, v, phi, xi_act, a_act].
-using X = std::array<double, 7>;
+using X = VecN<double, 7>;
 
 X derivative(const X& x, const PlantParams& p, double xi_cmd, double a_cmd) {
   const double xi_c = std::clamp(xi_cmd, -p.max_steer_rate_rad_s, p.max_steer_rate_rad_s);
   const double a_c = std::clamp(a_cmd, -p.max_accel_m_s2, p.max_accel_m_s2);
   const double xi = p.tau_steer_s > 0 ? x[5] : xi_c;
   const double a = p.tau_accel_s > 0 ? x[6] : a_c;
-  const double phi = std::clamp(x[4], -p.max_steer_rad, p.max_steer_rad);
-  const double v = std::max(x[3], 0.0);
-  X d{};
-  d[0] = v * std::cos(x[2]);
-  d[1] = v * std::sin(x[2]);
-  d[2] = v * std::tan(phi) / p.wheelbase_m;
+  // The bicycle (eq:ackermann_dynamic_state_equations) at the clipped steering angle and speed.
+  model::BicycleStateVec<double> b = x.head<5>();
+  b[3] = std::max(x[3], 0.0);
+  b[4] = std::clamp(x[4], -p.max_steer_rad, p.max_steer_rad);
+  X d;
+  d.head<5>() = model::bicycle_derivative<double>(b, p.wheelbase_m, a, xi);
   // No reverse: a stopped vehicle does not roll backwards under braking.
-  d[3] = (x[3] <= 0.0 && a < 0.0) ? 0.0 : a;
+  if (x[3] <= 0.0 && a < 0.0) d[3] = 0.0;
   // The steering stops at its end stops.
-  d[4] = ((x[4] >= p.max_steer_rad && xi > 0.0) || (x[4] <= -p.max_steer_rad && xi < 0.0)) ? 0.0 : xi;
+  if ((x[4] >= p.max_steer_rad && xi > 0.0) || (x[4] <= -p.max_steer_rad && xi < 0.0)) d[4] = 0.0;
   d[5] = p.tau_steer_s > 0 ? (xi_c - x[5]) / p.tau_steer_s : 0.0;
   d[6] = p.tau_accel_s > 0 ? (a_c - x[6]) / p.tau_accel_s : 0.0;
   return d;
-}
-
-X axpy(const X& x, double h, const X& k) {
-  X r;
-  for (std::size_t i = 0; i < r.size(); ++i) r[i] = x[i] + h * k[i];
-  return r;
 }
 
 }  // namespace
@@ -61,14 +57,12 @@ void Plant::advance(const app::ActuatorCommand<double>& cmd, double dt_s) {
   // A non-finite command is treated as the safe one (the app never emits one).
   const double xi_cmd = std::isfinite(cmd.steer_rate_rad_s) ? cmd.steer_rate_rad_s : 0.0;
   const double a_cmd = std::isfinite(cmd.accel_m_s2) ? cmd.accel_m_s2 : -p_.max_accel_m_s2;
-  X x{s_.x_m, s_.y_m, s_.psi_rad, s_.v_m_s, s_.steer_rad, s_.steer_rate_rad_s, s_.accel_m_s2};
+  X x;
+  x << s_.x_m, s_.y_m, s_.psi_rad, s_.v_m_s, s_.steer_rad, s_.steer_rate_rad_s, s_.accel_m_s2;
   const double h = dt_s / p_.substeps;
+  const auto f = [&](const X& y) { return derivative(y, p_, xi_cmd, a_cmd); };
   for (int i = 0; i < p_.substeps; ++i) {
-    const X k1 = derivative(x, p_, xi_cmd, a_cmd);
-    const X k2 = derivative(axpy(x, 0.5 * h, k1), p_, xi_cmd, a_cmd);
-    const X k3 = derivative(axpy(x, 0.5 * h, k2), p_, xi_cmd, a_cmd);
-    const X k4 = derivative(axpy(x, h, k3), p_, xi_cmd, a_cmd);
-    for (std::size_t j = 0; j < x.size(); ++j) x[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    x = model::rk4_step<double, 7>(f, x, h);
     x[3] = std::max(x[3], 0.0);
     x[4] = std::clamp(x[4], -p_.max_steer_rad, p_.max_steer_rad);
   }
