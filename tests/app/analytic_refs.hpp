@@ -1,41 +1,22 @@
-// Analytic references for the app tests: a straight line and a circle at constant speed.
+// The app tests' references: the core's analytic line and circle with fixed parameters
+// (default-constructible, so a test can write `LineRef<S> ref;`).
 #pragma once
 
-#include "ztrack/math/scalar.hpp"
-#include "ztrack/reference/reference.hpp"
-#include "ztrack/status.hpp"
+#include "ztrack/math/vec.hpp"
+#include "ztrack/reference/analytic.hpp"
 
 namespace zt_test {
 
-/// x_r(t) = p0 + v t [cos h, sin h].
+/// Line through the origin along +x at 5 m/s: x_r(t) = (5 t, 0).
 template <class S>
-struct LineRef {
-  S x0{}, y0{}, heading{}, v{S(5)};
-  ztrack::Status evaluate(S t, ztrack::ReferenceDerivatives<S>& d) const {
-    if (!ztrack::m::isfinite(t)) return ztrack::Status::NotFinite;
-    const S c = ztrack::m::cos(heading), s = ztrack::m::sin(heading);
-    d.p_m = ztrack::Vec2<S>(x0 + v * t * c, y0 + v * t * s);
-    d.v_m_s = ztrack::Vec2<S>(v * c, v * s);
-    d.a_m_s2.setZero();
-    d.j_m_s3.setZero();
-    return ztrack::Status::Ok;
-  }
+struct LineRef : ztrack::reference::LineReference<S> {
+  LineRef() : ztrack::reference::LineReference<S>(ztrack::Vec2<S>(S(0), S(0)), ztrack::Vec2<S>(S(5), S(0))) {}
 };
 
-/// Counter-clockwise circle of radius r about the origin at speed v, starting at (r, 0).
+/// Counter-clockwise circle of radius 10 m about the origin at 5 m/s (0.5 rad/s), starting at (10, 0).
 template <class S>
-struct CircleRef {
-  S r{S(10)}, v{S(5)};
-  ztrack::Status evaluate(S t, ztrack::ReferenceDerivatives<S>& d) const {
-    if (!ztrack::m::isfinite(t)) return ztrack::Status::NotFinite;
-    const S w = v / r;
-    const S c = ztrack::m::cos(w * t), s = ztrack::m::sin(w * t);
-    d.p_m = ztrack::Vec2<S>(r * c, r * s);
-    d.v_m_s = ztrack::Vec2<S>(-r * w * s, r * w * c);
-    d.a_m_s2 = ztrack::Vec2<S>(-r * w * w * c, -r * w * w * s);
-    d.j_m_s3 = ztrack::Vec2<S>(r * w * w * w * s, -r * w * w * w * c);
-    return ztrack::Status::Ok;
-  }
+struct CircleRef : ztrack::reference::CircleReference<S> {
+  CircleRef() : ztrack::reference::CircleReference<S>(ztrack::Vec2<S>(S(0), S(0)), S(10), S(0.5), S(0)) {}
 };
 
 }  // namespace zt_test

@@ -17,7 +17,6 @@ TEST_GROUP(Geometric){};
 template <class S>
 static void pp_on_circle(double tol) {
   CircleRef<S> ref;
-  ref.r = S(10);
   control::PurePursuit<S> pp;
   control::PurePursuitParams<S> p;
   CHECK_EQUAL(int(Status::Ok), int(pp.configure(p, S(2.5), S(0.6))));
