@@ -41,6 +41,12 @@ TEST(FwFormat, IntegersAndHex) {
   STRCMP_EQUAL("18446744073709551615", t.u64(std::numeric_limits<std::uint64_t>::max()).c_str());
   t.clear();
   STRCMP_EQUAL("0x00c0ffee", t.hex32(0xC0FFEEu).c_str());
+  t.clear();
+  STRCMP_EQUAL("0xee", t.hex32(0xC0FFEEu, 2).c_str());
+  t.clear();
+  STRCMP_EQUAL("0x00c0ffee", t.hex32(0xC0FFEEu, 12).c_str());  // clamped to 8 digits
+  t.clear();
+  STRCMP_EQUAL("0xe", t.hex32(0xC0FFEEu, 0).c_str());  // at least one digit
 }
 
 TEST(FwFormat, TruncatesAtCapacityAndSaysSo) {

@@ -50,8 +50,10 @@ class TextBuffer {
     while (n > 0) ch(digits[--n]);
     return *this;
   }
-  /// Appends 0x and `width` hexadecimal digits of v.
+  /// Appends 0x and `width` (clamped to 1..8) hexadecimal digits of v.
   TextBuffer& hex32(std::uint32_t v, int width = 8) {
+    if (width < 1) width = 1;
+    if (width > 8) width = 8;  // a shift by 32 or more would be undefined
     str("0x");
     for (int i = width - 1; i >= 0; --i) {
       const std::uint32_t nib = (v >> (4 * i)) & 0xFu;
