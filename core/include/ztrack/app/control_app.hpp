@@ -53,15 +53,11 @@ class ControlApp {
     configured_ = false;
     ref_ = nullptr;
     const VehicleLimits<S>& v = p.vehicle;
-    const bool finite = m::isfinite(v.wheelbase_m) && m::isfinite(v.max_steer_rad) &&
-                        m::isfinite(v.max_steer_rate_rad_s) && m::isfinite(v.max_accel_m_s2) &&
-                        m::isfinite(v.brake_accel_m_s2) && m::isfinite(v.v_min_steer_m_s) &&
+    // Wheelbase and steering limits are checked by control::validate(BicycleParams) below.
+    const bool finite = m::isfinite(v.max_accel_m_s2) && m::isfinite(v.brake_accel_m_s2) &&
                         m::isfinite(p.speed.k_v_per_s) && m::isfinite(p.speed.k_s_per_s);
-    if (!finite || p.period_us <= 0 || p.period_us > 1000000 || !(v.wheelbase_m > S(0)) ||
-        !(v.max_steer_rad > S(0)) || !(v.max_steer_rad < c<S>(0.5) * m::pi<S>()) ||
-        !(v.max_steer_rate_rad_s > S(0)) || !(v.max_accel_m_s2 > S(0)) ||
-        !(v.brake_accel_m_s2 > S(0)) || !(v.v_min_steer_m_s > S(0)) || p.speed.k_v_per_s < S(0) ||
-        p.speed.k_s_per_s < S(0)) {
+    if (!finite || p.period_us <= 0 || p.period_us > 1000000 || !(v.max_accel_m_s2 > S(0)) ||
+        !(v.brake_accel_m_s2 > S(0)) || p.speed.k_v_per_s < S(0) || p.speed.k_s_per_s < S(0)) {
       return Status::InvalidArgument;
     }
     control::EpsTrackerParams<S> ep;
