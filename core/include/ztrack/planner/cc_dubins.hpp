@@ -34,8 +34,8 @@ namespace planner {
 /// Curvature and sharpness limits of the vehicle (sigma per metre of arc length).
 template <class S>
 struct CcLimits {
-  S kappa_max_per_m;
-  S sigma_max_per_m2;
+  S kappa_max_per_m{};
+  S sigma_max_per_m2{};
 };
 
 /// Word of a CC-Dubins path.
