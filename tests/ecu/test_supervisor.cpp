@@ -228,6 +228,31 @@ TEST(Supervisor, StopTimeLimitWithSpeedKnownGivesSafeStopTimeout) {
   CHECK(sup.reason() == Reason::SafeStopTimeout);
 }
 
+TEST(Supervisor, StopTimeLimitSaturatesForATinyDecelerationAndAHugeMargin) {
+  SupervisorConfig<double> cfg;
+  cfg.safe_stop_decel_m_s2 = 1e-20;  // valid (> 0): 4 m/s needs 4e20 s, beyond std::int64_t in us
+  CHECK(sup.configure(cfg) == ztrack::Status::Ok);
+  to_tracking(4.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Disengage;
+  in.v_m_s = 4.0;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  for (int i = 0; i < 100; ++i) CHECK(step(in) == SupervisorState::SafeStop);  // no overflowed limit
+  Supervisor<double> s2;
+  cfg = SupervisorConfig<double>{};
+  cfg.safe_stop_margin_us = INT64_MAX;
+  CHECK(s2.configure(cfg) == ztrack::Status::Ok);
+  SupervisorInputs<double> in2 = good();
+  std::int64_t t2 = kT;
+  CHECK(s2.step(t2, in2) == SupervisorState::Ready);
+  in2.engage_req = EngageRequest::Engage;
+  in2.v_m_s = 4.0;
+  CHECK(s2.step(t2 += kT, in2) == SupervisorState::Tracking);
+  in2.engage_req = EngageRequest::Disengage;
+  CHECK(s2.step(t2 += kT, in2) == SupervisorState::SafeStop);
+  for (int i = 0; i < 100; ++i) CHECK(s2.step(t2 += kT, in2) == SupervisorState::SafeStop);
+}
+
 TEST(Supervisor, StopWithSpeedUnknownFaultsAfterTheStopTime) {
   to_tracking(3.0);
   SupervisorInputs<double> in = good();
