@@ -66,6 +66,8 @@ void check_path(const CcPath<double, kCap>& path, const Pose2<double>& a, const 
       ztrack_test::heading_diff_rad(path[0].start.psi_rad, a.psi_rad) > kHeadTol_rad)
     bad = true;
   if (std::fabs(path[0].kappa_start_per_m) > kKappaJointTol) bad = true;
+  double kappa_ratio = 0.0;  // this path's max |kappa| / kappa_max and |sigma| / sigma_max
+  double sigma_ratio = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Segment<double>& s = path[i];
     if (!(s.length_m >= 0.0) || !std::isfinite(s.length_m)) bad = true;
@@ -74,8 +76,8 @@ void check_path(const CcPath<double, kCap>& path, const Pose2<double>& a, const 
     if (s.type == SegmentType::Clothoid && s.sigma_per_m2 == 0.0) bad = true;
     const double k0 = s.kappa_start_per_m;
     const double k1 = s.kappa_start_per_m + s.sigma_per_m2 * s.length_m;
-    st.max_kappa_ratio = std::max(st.max_kappa_ratio, std::max(std::fabs(k0), std::fabs(k1)) / lim.kappa_max_per_m);
-    st.max_sigma_ratio = std::max(st.max_sigma_ratio, std::fabs(s.sigma_per_m2) / lim.sigma_max_per_m2);
+    kappa_ratio = std::max(kappa_ratio, std::max(std::fabs(k0), std::fabs(k1)) / lim.kappa_max_per_m);
+    sigma_ratio = std::max(sigma_ratio, std::fabs(s.sigma_per_m2) / lim.sigma_max_per_m2);
     // a single segment never loops (a full circle is never part of a shortest path)
     const double turn = std::fabs(k0 * s.length_m + 0.5 * s.sigma_per_m2 * s.length_m * s.length_m);
     if (turn >= 2.0 * M_PI) bad = true;
@@ -106,7 +108,9 @@ void check_path(const CcPath<double, kCap>& path, const Pose2<double>& a, const 
     if (rk_pos > kPosTol_m || rk_head > kHeadTol_rad || cf_pos > kPosTol_m || cf_head > kHeadTol_rad) bad = true;
     if (kjump > kKappaJointTol) bad = true;
   }
-  if (st.max_kappa_ratio > 1.0 + 1e-12 || st.max_sigma_ratio > 1.0 + 1e-12) bad = true;
+  st.max_kappa_ratio = std::max(st.max_kappa_ratio, kappa_ratio);
+  st.max_sigma_ratio = std::max(st.max_sigma_ratio, sigma_ratio);
+  if (kappa_ratio > 1.0 + 1e-12 || sigma_ratio > 1.0 + 1e-12) bad = true;
   // never shorter than the G1 Dubins path with the same curvature bound
   const double dub = ztrack_test::dubins_g1_length(a, b, lim.kappa_max_per_m);
   const double len = path.length_m();
