@@ -49,7 +49,7 @@ function(ztrack_add_cortex_m_compile_check name)
   endif()
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DCXX=${ZTRACK_ARM_CXX} -DNM=${ZTRACK_ARM_NM} -DSRC=${A_SOURCE}
-      -DOUT=${A_OUT} "-DINC=${A_INC}" "-DSYS_INC=${A_SYS_INC}" ${opts}
+      -DOUT=${A_OUT} "-DINC=${A_INC}" "-DSYS_INC=${A_SYS_INC}" "-DWARNINGS=${ZTRACK_WARNING_FLAGS}" ${opts}
       -P ${ZTRACK_CORE_CHECKS_DIR}/ZtrackCortexMCheck.cmake)
   set_tests_properties(${name} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300)
 endfunction()

@@ -1,5 +1,5 @@
 # cmake -DCXX=arm-none-eabi-g++ -DNM=arm-none-eabi-nm -DSRC=x.cpp -DOUT=x.o "-DINC=a;b"
-#       "-DSYS_INC=c;d" [-DFORBID_DOUBLE=ON] [-DFLOAT_ONLY_DEFINE=NAME] -P ZtrackCortexMCheck.cmake
+#       "-DSYS_INC=c;d" "-DWARNINGS=-Wall;..." [-DFORBID_DOUBLE=ON] [-DFLOAT_ONLY_DEFINE=NAME] -P ZtrackCortexMCheck.cmake
 # (run by the tests that ztrack_add_cortex_m_compile_check() registers)
 # Compiles SRC for a Cortex-M4F (hard float, -fno-exceptions -fno-rtti, project warnings as
 # errors; INC with -I so that the warnings apply to those headers, SYS_INC with -isystem) and
@@ -7,9 +7,12 @@
 # must not need software double arithmetic or double libm either. FLOAT_ONLY_DEFINE: compile
 # SRC a second time with -D<that> (the float instantiations alone) and apply the double
 # rule to that object.
+# WARNINGS: the project's ZTRACK_WARNING_FLAGS (cmake/ZtrackWarnings.cmake).
+if(NOT WARNINGS)
+  message(FATAL_ERROR "ZtrackCortexMCheck.cmake: -DWARNINGS=<the project's warning flags> missing")
+endif()
 set(flags -std=c++17 -O2 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
-    -fno-exceptions -fno-rtti -ffunction-sections -Wall -Wextra -Wpedantic -Werror -Wshadow
-    -Wconversion -Wno-sign-conversion -Wdouble-promotion -Wcast-align
+    -fno-exceptions -fno-rtti -ffunction-sections ${WARNINGS}
     -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE)
 set(incs)
 foreach(d IN LISTS INC)
