@@ -86,6 +86,16 @@ TEST(PointControl, ValidateGains) {
         Status::InvalidArgument);
 }
 
+TEST(PointControl, ValidateGainsAcceptsWidelySpreadHurwitzGains) {
+  // (s^2 + k_d s + k_p)^2 is Hurwitz for every k_p, k_d > 0, however far apart they are.
+  CHECK(validate_gains<double>({1e-6, 100.0}) == Status::Ok);
+  CHECK(validate_gains<double>({1e6, 1e-3}) == Status::Ok);
+  CHECK(validate_gains<float>({1e4f, 0.01f}) == Status::Ok);
+  CHECK(validate_gains<float>({1e6f, 0.1f}) == Status::Ok);
+  CHECK(validate_gains<float>({1e-6f, 1e3f}) == Status::Ok);
+  CHECK(validate_gains<float>({1e6f, 0.0f}) == Status::InvalidArgument);
+}
+
 TEST(PointControl, DoubleIntegratorErrorDecaysAtPoleRate) {
   // Poles at -1, -3: from z(0) = [1, 0] the error of each axis is 1.5 e^-t - 0.5 e^-3t.
   const PointControlGains<double> g = gains_from_real_poles<double>(-1.0, -3.0).value;

@@ -90,10 +90,13 @@ bool is_hurwitz(const Mat<S, 4, 4>& M) {
 }
 
 /// Ok iff the gains are finite and A - B K is Hurwitz, else InvalidArgument (lem:expo-point-control).
+/// det(sI - (A - B K)) = (s^2 + k_d s + k_p)^2, so Hurwitz iff k_p > 0 and k_d > 0; tested in
+/// that closed form (the general is_hurwitz loses the answer to rounding for widely spread
+/// gains, e.g. k_p = 1e-6, k_d = 100 in double or k_p = 1e4, k_d = 0.01 in float).
 template <class S>
 Status validate_gains(const PointControlGains<S>& g) {
   if (!m::isfinite(g.k_p) || !m::isfinite(g.k_d)) return Status::InvalidArgument;
-  return is_hurwitz<S>(point_closed_loop<S>(g)) ? Status::Ok : Status::InvalidArgument;
+  return g.k_p > c<S>(0) && g.k_d > c<S>(0) ? Status::Ok : Status::InvalidArgument;
 }
 
 /// Gains placing both poles of each axis, s^2 + k_d s + k_p = (s - p1)(s - p2), at the
