@@ -87,7 +87,8 @@ bool parse_args(int argc, char** argv, Options& o, std::string& err) {
       if (!value(v)) return false;
       char* end = nullptr;
       o.seed = std::strtoull(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0') {
+      // strtoull accepts a sign and wraps: "-1" would be 2^64 - 1
+      if (end == v.c_str() || *end != '\0' || v.find('-') != std::string::npos) {
         err = "--seed must be a non-negative integer";
         return false;
       }
@@ -225,7 +226,7 @@ int cmd_sweep(const Options& o) {
     while (std::getline(ss, tok, ',')) {
       char* end = nullptr;
       const double r = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0' || r < 1 || r > 10000) return usage("--rates must be numbers in [1, 10000]");
+      if (end == tok.c_str() || *end != '\0' || !(r >= 1 && r <= 10000)) return usage("--rates must be numbers in [1, 10000]");
       rates.push_back(r);
     }
   }

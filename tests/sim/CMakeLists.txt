@@ -55,7 +55,16 @@ add_test(NAME sim.cli.bad_rate_flag
   COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
     "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/rate;--rate;0"
     -DRC=2 "-DEXPECT=--rate must be in" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
-set_tests_properties(sim.cli.missing_file sim.cli.bad_usage sim.cli.bad_controller_flag sim.cli.bad_rate_flag PROPERTIES LABELS "cli;sim" TIMEOUT 60)
+add_test(NAME sim.cli.nan_sweep_rate
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
+    "-DARGS=sweep;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/rates;--rates;10,nan;--no-plots"
+    -DRC=2 "-DEXPECT=--rates must be numbers in" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+add_test(NAME sim.cli.negative_seed
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
+    "-DARGS=run;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/seed;--seed;-1"
+    -DRC=2 "-DEXPECT=--seed must be a non-negative integer" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+set_tests_properties(sim.cli.missing_file sim.cli.bad_usage sim.cli.bad_controller_flag sim.cli.bad_rate_flag
+  sim.cli.nan_sweep_rate sim.cli.negative_seed PROPERTIES LABELS "cli;sim" TIMEOUT 60)
 
 # Same seed, same log byte for byte (noise on: slalom.json has measurement noise).
 add_test(NAME sim.cli.same_seed_same_log
