@@ -4,9 +4,8 @@ compares the "key=value" figures it prints with a reference file written by the
 host build of the same loop (ztrack-fw-paper-host). Passes iff the command exits
 0 and every compared key is present in both and agrees within its tolerance.
 
-Usage: compare_figures.py REFERENCE [--tol KEY=ABS]... -- COMMAND [ARGS...]
-Keys without --tol are compared exactly; only keys named by --tol or --exact
-are compared."""
+Usage: compare_figures.py REFERENCE [--exact KEY]... [--tol KEY=ABS]... -- COMMAND [ARGS...]
+Only the keys named are compared: --exact as text, --tol numerically within ABS."""
 import argparse
 import re
 import subprocess
