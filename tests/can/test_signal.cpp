@@ -150,6 +150,22 @@ TEST(Signal, InvalidSpecIsRefusedWithoutWriting) {
   CHECK_FALSE(zc::spec_valid(zero_factor));
 }
 
+template <class S>
+static void full_width_raw_max_saturates() {
+  // 63-bit unsigned, raw_max = INT64_MAX: S(raw_max) is 2^63, one past the largest raw value.
+  const zc::SignalSpec<S> w{"W", 0, 63, false, S(1), S(0), S(0), static_cast<S>(INT64_MAX), 0, INT64_MAX, 0};
+  CHECK_TRUE(zc::spec_valid(w));
+  std::array<std::uint8_t, 8> d{};
+  volatile S two63 = static_cast<S>(INT64_MAX);  // volatile: not folded at compile time
+  CHECK(zc::encode(w, S(two63), d) == Status::Ok);  // within half a count of max in S arithmetic
+  CHECK(zc::get_raw(w, d) == INT64_MAX);
+  CHECK(zc::encode(w, S(-0.25), d) == Status::Ok);
+  CHECK(zc::get_raw(w, d) == 0);
+}
+
+TEST(Signal, FullWidthRawMaxSaturatesDouble) { full_width_raw_max_saturates<double>(); }
+TEST(Signal, FullWidthRawMaxSaturatesFloat) { full_width_raw_max_saturates<float>(); }
+
 TEST(Signal, OffsetScalingLikeADbc) {
   // A temperature-style signal: 8 bit unsigned, factor 0.5, offset -40, [-40, 87.5].
   const zc::SignalSpec<double> t{"T", 20, 8, false, 0.5, -40.0, -40.0, 87.5, 0, 255, 80};

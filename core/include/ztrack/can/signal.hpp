@@ -105,9 +105,11 @@ Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data)
     raw = s.raw_max;
     st = Status::OutOfRange;
   } else {
-    raw = static_cast<std::int64_t>(m::floor(x + half));
-    if (raw < s.raw_min) raw = s.raw_min;
-    if (raw > s.raw_max) raw = s.raw_max;
+    // Clamped in S before the cast: near a 63-bit raw_max, S(raw_max) rounds up to 2^63 and the
+    // rounded value would not fit std::int64_t (UB).
+    const S r = m::floor(x + half);
+    raw = r >= static_cast<S>(s.raw_max) ? s.raw_max
+                                          : (r <= static_cast<S>(s.raw_min) ? s.raw_min : static_cast<std::int64_t>(r));
   }
   put_raw(s, raw, data);
   return st;
