@@ -162,15 +162,10 @@ class ControlApp {
     out.cmd.steer_rad = m::clamp(phi + rate * T, -v.max_steer_rad, v.max_steer_rad);
   }
 
-  /// Runs the configured eps tracker at (t_s, x) and maps to the bicycle (eq:a_bar_control_input, eq:bicycle-angular-accel).
-  void eps_law(S t_s, const control::VehicleState<S>& x, control::TrackerOutput<S>& to,
-               control::BicycleCommand<S>& bc) const {
-    if (p_.controller == ControllerType::ZeroErrorEps) {
-      to = zero_error_.step(*ref_, t_s, x);
-    } else {
-      to = plain_.step(*ref_, t_s, x);
-    }
-    bc = control::map_to_bicycle<S>(to, x, bicycle_);
+  /// The configured eps tracker's unicycle inputs at (t_s, x) (eq:a_bar_control_input).
+  control::TrackerOutput<S> track(S t_s, const control::VehicleState<S>& x) const {
+    return p_.controller == ControllerType::ZeroErrorEps ? zero_error_.step(*ref_, t_s, x)
+                                                         : plain_.step(*ref_, t_s, x);
   }
 
   /// True for the statuses under which the tracker's command is usable (possibly degraded).
@@ -238,9 +233,8 @@ class ControlApp {
   /// re-evaluation with the interval-mean feed-forward, bicycle mapping (eq:bicycle-angular-accel).
   AppOutput<S>& step_eps(S t_s, const control::VehicleState<S>& x, AppOutput<S>& out,
                          const Measurement<S>& meas) {
-    control::TrackerOutput<S> to;
-    control::BicycleCommand<S> bc;
-    eps_law(t_s, x, to, bc);
+    const control::TrackerOutput<S> to = track(t_s, x);
+    control::BicycleCommand<S> bc = control::map_to_bicycle<S>(to, x, bicycle_);
     out.diag.x_r_m = to.x_r_m;
     out.diag.q_eps_m = to.q_eps_m;
     out.diag.q_eps_r_m = to.q_eps_r_m;
@@ -254,9 +248,7 @@ class ControlApp {
       const S xi0 = m::clamp(bc.xi_rad_s, -p_.vehicle.max_steer_rate_rad_s, p_.vehicle.max_steer_rate_rad_s);
       const S a0 = m::clamp(bc.a_m_s2, -p_.vehicle.max_accel_m_s2, p_.vehicle.max_accel_m_s2);
       const control::VehicleState<S> xm = predict(x, a0, xi0, h);
-      control::TrackerOutput<S> tm;
-      control::BicycleCommand<S> bm;
-      eps_law(t_s + h, xm, tm, bm);
+      control::TrackerOutput<S> tm = track(t_s + h, xm);
       // Feed-forward: the exact mean of the tracked point's acceleration over the hold
       // interval replaces its midpoint value (they differ where x_r's jerk jumps).
       Vec2<S> du = Vec2<S>::Zero();
@@ -264,8 +256,8 @@ class ControlApp {
         const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
         tm.a_m_s2 += da(0);
         tm.alpha_rad_s2 += da(1);
-        bm = control::map_to_bicycle<S>(tm, xm, bicycle_);
       }
+      const control::BicycleCommand<S> bm = control::map_to_bicycle<S>(tm, xm, bicycle_);
       // Keep the sample-time command if the midpoint evaluation is not usable.
       if (tm.status == Status::Ok && usable(bm.status) && m::isfinite(bm.a_m_s2) &&
           m::isfinite(bm.xi_rad_s)) {
