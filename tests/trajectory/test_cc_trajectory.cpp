@@ -286,6 +286,16 @@ static void check_bad_inputs() {
     p[4].start.psi_rad += S(0.1);
     CHECK_EQUAL(int(Status::InvalidArgument), int(trj.build(p, S(1))));
   }
+  {  // finite fields whose closed-form end pose overflows to NaN (absurd sharpness)
+    const S huge = std::numeric_limits<S>::max() / S(10);
+    CcPath<S, kN> p = good;
+    p[1].sigma_per_m2 = huge;  // a joint
+    CHECK_EQUAL(int(Status::InvalidArgument), int(trj.build(p, S(1))));
+    p = good;
+    p[p.size() - 1].type = SegmentType::Clothoid;  // the last segment
+    p[p.size() - 1].sigma_per_m2 = huge;
+    CHECK_EQUAL(int(Status::InvalidArgument), int(trj.build(p, S(1))));
+  }
   CHECK(!trj.ready());
   CHECK_EQUAL(int(Status::NotReady), int(trj.evaluate(S(1), d)));
   // Built, then asked at a non-finite time: NotFinite and a finite output.

@@ -43,8 +43,9 @@ class CcTrajectory {
 
   /// Copies `path`, checks it and precomputes start times t_i = s_i / v (eq:trajectory_spacing).
   /// InvalidArgument (trajectory left unbuilt) for v <= 0 or not finite, an empty path,
-  /// a segment with a non-finite field or negative length, or consecutive segments whose
-  /// end and start poses disagree by more than a position/heading tolerance.
+  /// a segment with a non-finite field or negative length, consecutive segments whose
+  /// end and start poses disagree by more than a position/heading tolerance (or whose
+  /// closed-form end pose is not finite), or a non-finite end pose of the last segment.
   Status build(const planner::CcPath<S, N>& path, S speed_m_s) {
     ready_ = false;
     if (!m::isfinite(speed_m_s) || !(speed_m_s > S(0))) return Status::InvalidArgument;
@@ -62,11 +63,17 @@ class CcTrajectory {
     // Joints must meet: tolerance sqrt(eps) relative to the path's size.
     const S tol_m = m::sqrt(m::epsilon<S>()) * scale_m;
     const S tol_rad = m::sqrt(m::epsilon<S>()) * m::max(S(1), total_m * max_abs_kappa(path));
+    // Written as !(err <= tol) so that a non-finite closed-form end pose (finite fields can
+    // overflow it, e.g. an absurd sharpness) is refused rather than passing every comparison.
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
       const Pose2<S> e = planner::end_pose(path[i]);
       const Pose2<S>& b = path[i + 1].start;
-      if (m::hypot(e.x_m - b.x_m, e.y_m - b.y_m) > tol_m) return Status::InvalidArgument;
-      if (m::abs(m::wrap_pi(e.psi_rad - b.psi_rad)) > tol_rad) return Status::InvalidArgument;
+      if (!(m::hypot(e.x_m - b.x_m, e.y_m - b.y_m) <= tol_m)) return Status::InvalidArgument;
+      if (!(m::abs(m::wrap_pi(e.psi_rad - b.psi_rad)) <= tol_rad)) return Status::InvalidArgument;
+    }
+    const Pose2<S> end = planner::end_pose(path[path.size() - 1]);
+    if (!m::isfinite(end.x_m) || !m::isfinite(end.y_m) || !m::isfinite(end.psi_rad)) {
+      return Status::InvalidArgument;
     }
     path_ = path;
     speed_m_s_ = speed_m_s;
@@ -78,7 +85,7 @@ class CcTrajectory {
     }
     length_m_ = s_m;
     duration_s_ = s_m / speed_m_s;
-    end_pose_ = planner::end_pose(path[path.size() - 1]);
+    end_pose_ = end;
     ready_ = true;
     return Status::Ok;
   }
