@@ -133,13 +133,14 @@ class ControlApp {
   }
 
  private:
-  /// The safe command: hold the steering angle, zero steering rate, brake.
+  /// The safe command: hold the steering angle, zero steering rate, brake. p_ always holds
+  /// valid limits: the last configured ones, or the VehicleLimits defaults before any.
   AppOutput<S>& safe(AppOutput<S>& out, const Measurement<S>& meas, Status why) {
-    const S lim = configured_ ? p_.vehicle.max_steer_rad : c<S>(0.6);
+    const S lim = p_.vehicle.max_steer_rad;
     const S held = m::isfinite(meas.steer_rad) ? meas.steer_rad : last_steer_rad_;
     out.cmd.steer_rad = m::clamp(m::isfinite(held) ? held : S(0), -lim, lim);
     out.cmd.steer_rate_rad_s = S(0);
-    out.cmd.accel_m_s2 = configured_ ? -p_.vehicle.brake_accel_m_s2 : -c<S>(2.0);
+    out.cmd.accel_m_s2 = -p_.vehicle.brake_accel_m_s2;
     out.status = why;
     last_steer_rad_ = out.cmd.steer_rad;
     return out;
