@@ -38,6 +38,17 @@ bool alloc_counter_self_test() {
     std::printf("FAIL: the allocation counter did not see operator new\n");
     return false;
   }
+  struct alignas(64) Wide {
+    char bytes[64];
+  };
+  alloc_counting_start();
+  Wide* volatile wide = new Wide;
+  const long n_aligned = alloc_counting_stop();
+  delete wide;
+  if (n_aligned == 0) {
+    std::printf("FAIL: the allocation counter did not see over-aligned operator new\n");
+    return false;
+  }
 #if defined(__GLIBC__)
   alloc_counting_start();
   void* volatile raw = std::malloc(64);
@@ -91,3 +102,27 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+// Over-aligned new (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__): counted too; storage from
+// std::aligned_alloc, whose size must be a multiple of the alignment.
+namespace {
+void* aligned_new(std::size_t n, std::align_val_t al) noexcept {
+  note_allocation();
+  const std::size_t a = static_cast<std::size_t>(al);
+  return std::aligned_alloc(a, ((n ? n : 1) + a - 1) / a * a);
+}
+}  // namespace
+void* operator new(std::size_t n, std::align_val_t al) {
+  void* p = aligned_new(n, al);
+  if (!p) std::abort();
+  return p;
+}
+void* operator new[](std::size_t n, std::align_val_t al) { return operator new(n, al); }
+void* operator new(std::size_t n, std::align_val_t al, const std::nothrow_t&) noexcept { return aligned_new(n, al); }
+void* operator new[](std::size_t n, std::align_val_t al, const std::nothrow_t&) noexcept {
+  return aligned_new(n, al);
+}
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
