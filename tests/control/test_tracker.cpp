@@ -148,3 +148,26 @@ TEST(Tracker, StationaryReferenceWithPlainTrackerParksTheEpsPoint) {
   const Vec2<double> q = eps_point<double>(s(0), s(1), s(2), 1.0);
   DOUBLES_EQUAL(0.0, (q - Vec2<double>(6, -2)).norm(), 1e-6);
 }
+
+TEST(Tracker, ReportsTheTrackedPointsRates) {
+  // Zero-error: q_eps_r and its rates (eq:reference_trajectory); plain: x_r and its rates.
+  const CosineReference<double> cosine(Vec2<double>(0, 0), 4, 5, 0.4);
+  const VehicleState<double> x{1, 2, 0.3, 3, 0.1, 0};
+  ReferenceDerivatives<double> d;
+  CHECK(cosine.evaluate(2.5, d) == Status::Ok);
+  FlatStates<double> f;
+  EpsTrajectoryPoint<double> e;
+  CHECK(eps_trajectory<double>(d, 5.0, 0.1, f, e) == Status::Ok);
+  ZeroErrorTracker<double> z;
+  PlainEpsTracker<double> p;
+  CHECK(z.configure({5.0, 4.0, 4.0, 0.1}) == Status::Ok);
+  CHECK(p.configure({5.0, 4.0, 4.0, 0.1}) == Status::Ok);
+  const TrackerOutput<double> oz = z.step(cosine, 2.5, x);
+  CHECK(oz.status == Status::Ok);
+  DOUBLES_EQUAL(0.0, (oz.qd_eps_r_m_s - e.qd_m_s).norm(), 0.0);
+  DOUBLES_EQUAL(0.0, (oz.qdd_eps_r_m_s2 - e.qdd_m_s2).norm(), 0.0);
+  const TrackerOutput<double> op = p.step(cosine, 2.5, x);
+  CHECK(op.status == Status::Ok);
+  DOUBLES_EQUAL(0.0, (op.qd_eps_r_m_s - d.v_m_s).norm(), 0.0);
+  DOUBLES_EQUAL(0.0, (op.qdd_eps_r_m_s2 - d.a_m_s2).norm(), 0.0);
+}
