@@ -2,6 +2,7 @@
 #include "CppUTest/TestHarness.h"
 
 #include <cmath>
+#include <limits>
 
 #include "quadrature.hpp"
 #include "ztrack/planner/fresnel.hpp"
@@ -87,6 +88,39 @@ TEST(Fresnel, LimitsAtInfinityAndLargeArguments) {
     const double ph = std::fmod(x * x, 4.0) * M_PI / 2.0;
     DOUBLES_EQUAL(0.5 + std::sin(ph) / (M_PI * x), c, 1.0 / (x * x * x));
     DOUBLES_EQUAL(0.5 - std::cos(ph) / (M_PI * x), s, 1.0 / (x * x * x));
+  }
+}
+
+// Beyond 1/eps, x^2 has no digits left (and overflows from ~1e154 in double, 1.8e19 in float):
+// F = (1+i)/2 and g = i/(pi x) + 1/(pi^2 x^3) to rounding, never NaN.
+TEST(Fresnel, HugeFiniteArgumentsStayFinite) {
+  for (double x : {1e16, 1e100, 1e200, 1e300}) {
+    double c = 0.0, s = 0.0, gr = 1.0, gi = 1.0;
+    zp::fresnel(x, c, s);
+    DOUBLES_EQUAL(0.5, c, 0.0);
+    DOUBLES_EQUAL(0.5, s, 0.0);
+    zp::fresnel(-x, c, s);
+    DOUBLES_EQUAL(-0.5, c, 0.0);
+    DOUBLES_EQUAL(-0.5, s, 0.0);
+    zp::fresnel_aux(x, gr, gi);
+    CHECK_TRUE(std::isfinite(gr) && std::isfinite(gi));
+    DOUBLES_EQUAL(1.0, gi * M_PI * x, 1e-15);
+    CHECK_TRUE(gr >= 0.0 && gr <= gi);
+  }
+  // Continuous with the continued fraction at the switch to the asymptotic terms.
+  double g1r = 0.0, g1i = 0.0, g2r = 0.0, g2i = 0.0;
+  const double xs = 1.0 / std::numeric_limits<double>::epsilon();
+  zp::fresnel_aux(xs, g1r, g1i);
+  zp::fresnel_aux(xs * 1.0000001, g2r, g2i);
+  DOUBLES_EQUAL(1.0, g2i / g1i * 1.0000001, 1e-12);
+  for (float x : {1e8f, 1e20f, 1e30f, 3e38f}) {
+    float c = 0.0f, s = 0.0f, gr = 1.0f, gi = 1.0f;
+    zp::fresnel(x, c, s);
+    DOUBLES_EQUAL(0.5, double(c), 0.0);
+    DOUBLES_EQUAL(0.5, double(s), 0.0);
+    zp::fresnel_aux(x, gr, gi);
+    CHECK_TRUE(std::isfinite(gr) && std::isfinite(gi));
+    DOUBLES_EQUAL(1.0, double(gi) * M_PI * double(x), 1e-6);
   }
 }
 

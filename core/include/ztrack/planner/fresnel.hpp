@@ -4,7 +4,8 @@
 // Method: for |x| <= 1.5 the power series of F(x) = C + iS = sum_k (i pi/2)^k x^(2k+1) / (k! (2k+1));
 // above, F(x) = (1+i)/2 - x h(x) e^(i pi x^2/2), where x h(x) comes from the continued fraction
 // of erfc at z = sqrt(pi)/2 (1-i) x (erfc z = 2z/sqrt(pi) e^(-z^2) / (2z^2+1 - 1*2/(2z^2+5 - 3*4/...))),
-// evaluated with the modified Lentz algorithm. Absolute error ~1e-15 (double) for all finite x.
+// evaluated with the modified Lentz algorithm; for |x| > 1/eps the leading asymptotic terms (x^2
+// would overflow or carry no digits). Absolute error ~1e-15 (double) for all finite x.
 // Non-finite input: +-inf gives +-0.5, NaN gives NaN.
 #pragma once
 
@@ -27,6 +28,12 @@ struct Reciprocals {
 /// Series / continued-fraction switch point |x| (eq:fresnel_integrals).
 template <class S>
 constexpr S fresnel_switch() { return c<S>(1.5); }
+
+/// True for x > 1/eps: there |g(x)| < eps/pi, F(x) = (1+i)/2 to rounding, g(x) = i/(pi x) +
+/// 1/(pi^2 x^3) to rounding, and x^2 (the phase, the continued fraction) would lose every
+/// digit or overflow to inf (eq:fresnel_integrals).
+template <class S>
+bool fresnel_asymptotic(S ax) { return ax * m::epsilon<S>() > S(1); }
 
 /// Power series of F(x) = C(x) + i S(x) for small |x| (eq:fresnel_integrals).
 template <class S>
@@ -125,7 +132,10 @@ void fresnel(S x, S& C, S& Sf) {
   const S ax = m::abs(x);
   S cr;
   S sr;
-  if (ax <= detail::fresnel_switch<S>()) {
+  if (detail::fresnel_asymptotic(ax)) {
+    cr = c<S>(0.5);
+    sr = c<S>(0.5);
+  } else if (ax <= detail::fresnel_switch<S>()) {
     detail::fresnel_series(ax, cr, sr);
   } else {
     S g_re;
@@ -154,6 +164,12 @@ void fresnel_aux(S x, S& g_re, S& g_im) {
   if (!m::isfinite(ax)) {
     g_re = ax != ax ? ax : S(0);
     g_im = g_re;
+    return;
+  }
+  if (detail::fresnel_asymptotic(ax)) {
+    const S q = (S(1) / m::pi<S>()) / ax;  // 1/(pi x) without overflowing pi x
+    g_re = q * q / ax;
+    g_im = q;
     return;
   }
   if (ax > detail::fresnel_switch<S>()) {
