@@ -95,6 +95,29 @@ TEST(SegmentEval, TinySharpnessIsRobust) {
   }
 }
 
+// Subnormal sharpness: sqrt(|sigma|/pi) underflows to 0 (float: from |sigma| < ~4e-45), which
+// gave 0/0 = NaN; such a clothoid is the arc to rounding.
+TEST(SegmentEval, SubnormalSharpnessIsTheArc) {
+  for (double sg : {1e-310, -1e-310, 4.9e-324}) {
+    zp::Segment<double> c = make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.4, 30.0, 0.2, sg);
+    zp::Segment<double> a = c;
+    a.type = zp::SegmentType::Arc;
+    DOUBLES_EQUAL(zp::end_pose(a).x_m, zp::end_pose(c).x_m, 1e-14);
+    DOUBLES_EQUAL(zp::end_pose(a).y_m, zp::end_pose(c).y_m, 1e-14);
+  }
+  for (float sg : {1e-41f, -1e-41f, 1.4e-45f}) {
+    zp::Segment<float> c;
+    c.type = zp::SegmentType::Clothoid;
+    c.length_m = 10.0f;
+    c.kappa_start_per_m = 0.2f;
+    c.sigma_per_m2 = sg;
+    zp::Segment<float> a = c;
+    a.type = zp::SegmentType::Arc;
+    DOUBLES_EQUAL(double(zp::end_pose(a).x_m), double(zp::end_pose(c).x_m), 1e-6);
+    DOUBLES_EQUAL(double(zp::end_pose(a).y_m), double(zp::end_pose(c).y_m), 1e-6);
+  }
+}
+
 TEST(SegmentEval, KappaAtAndTypeFields) {
   const zp::Segment<double> c = make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 4.0, 0.2, -0.05);
   DOUBLES_EQUAL(0.2, zp::kappa_at(c, 0.0), 0.0);

@@ -102,7 +102,9 @@ void clothoid_integral(S k0_per_m, S sigma_per_m2, S s_m, S& j_re, S& j_im) {
     j_im = S(0);
     return;
   }
-  if (sigma_per_m2 == S(0)) {
+  // |sigma| s^2 <= eps: the sharpness moves the end by less than s eps, below rounding; computed
+  // as the arc, because sqrt(|sigma|/pi) and k0/sqrt(pi |sigma|) would underflow / overflow.
+  if (sigma_per_m2 == S(0) || m::abs(sigma_per_m2) * s_m * s_m <= m::epsilon<S>()) {
     const S th = k0_per_m * s_m;
     if (m::abs(th) < c<S>(1e-4)) {
       const S t2 = th * th;
