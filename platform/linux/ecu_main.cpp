@@ -95,8 +95,8 @@ void hex(const can::Frame& f, char* out) {
 /// The ECU activity, one activation per control period.
 class EcuTask final : public platform::PeriodicTask {
  public:
-  EcuTask(Ecu& ecu, hal::CanBus& bus, platform::SocketCanBus* scan, std::int64_t period_us, std::FILE* log)
-      : ecu_(ecu), bus_(bus), scan_(scan), period_us_(period_us), log_(log), last_bus_(bus.state()) {}
+  EcuTask(Ecu& ecu, hal::CanBus& bus, std::int64_t period_us, std::FILE* log)
+      : ecu_(ecu), bus_(bus), period_us_(period_us), log_(log), last_bus_(bus.state()) {}
 
   const char* name() const override { return "ztrack-ecu"; }
   std::int64_t period_us() const override { return period_us_; }
@@ -116,14 +116,14 @@ class EcuTask final : public platform::PeriodicTask {
       }
     }
     last_us_ = now_us;
-    if (scan_ != nullptr) {
-      const hal::BusState before = scan_->state();
-      scan_->service(now_us);
-      if (scan_->state() != before) note_bus(now_us, before);
+    {
+      const hal::BusState before = bus_.state();
+      bus_.service(now_us);
+      if (bus_.state() != before) note_bus(now_us, before);
     }
     std::size_t n_rx = 0;
     while (n_rx < kMaxRx && bus_.poll(rx_[n_rx])) ++n_rx;
-    if (scan_ != nullptr && scan_->state() != last_bus_) note_bus(now_us, last_bus_);
+    if (bus_.state() != last_bus_) note_bus(now_us, last_bus_);
 
     const bool by_signal = platform::stop_requested();
     const bool stop_now = by_signal || (stop_after_us_ > 0 && now_us - t_first_us_ >= stop_after_us_);
@@ -182,11 +182,11 @@ class EcuTask final : public platform::PeriodicTask {
                  visited_, faults_, ecu::to_string(ecu_.state()), ecu::to_string(ecu_.reason()), final_error_m_,
                  max_error_m_, d.steps, d.controller_steps, d.rx_frames, d.rx_rejected, d.rx_unknown,
                  static_cast<unsigned long long>(tx_ok_), static_cast<unsigned long long>(tx_failed_));
-    if (scan_ != nullptr) {
-      const auto& c = scan_->counters();
-      std::fprintf(out, "; bus %s, down events %llu, reopens %llu, kernel rx drops %llu",
-                   platform::to_string(scan_->state()), static_cast<unsigned long long>(c.down_events),
-                   static_cast<unsigned long long>(c.reopens), static_cast<unsigned long long>(c.rx_kernel_drops));
+    {
+      const hal::BusStatistics c = bus_.statistics();
+      std::fprintf(out, "; bus %s, down events %llu, reopens %llu, rx drops %llu",
+                   platform::to_string(bus_.state()), static_cast<unsigned long long>(c.down_events),
+                   static_cast<unsigned long long>(c.reopens), static_cast<unsigned long long>(c.rx_dropped));
     }
     std::fprintf(out, "\n");
   }
@@ -199,8 +199,8 @@ class EcuTask final : public platform::PeriodicTask {
 
   void note_bus(std::int64_t now_us, hal::BusState before) {
     std::fprintf(stderr, "ztrack-ecu: t=%.3f s: bus %s -> %s%s%s\n", rel(now_us), platform::to_string(before),
-                 platform::to_string(scan_->state()), scan_->last_error()[0] ? ": " : "", scan_->last_error());
-    last_bus_ = scan_->state();
+                 platform::to_string(bus_.state()), bus_.last_error()[0] ? ": " : "", bus_.last_error());
+    last_bus_ = bus_.state();
   }
 
   void track(std::int64_t now_us) {
@@ -233,7 +233,6 @@ class EcuTask final : public platform::PeriodicTask {
 
   Ecu& ecu_;
   hal::CanBus& bus_;
-  platform::SocketCanBus* scan_;
   std::int64_t period_us_;
   std::FILE* log_;
   const platform::FixedRateLoop* loop_{nullptr};
@@ -348,7 +347,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  EcuTask task(*ecu_app, *bus, a.no_can ? nullptr : &scan, s.app.period_us, log);
+  EcuTask task(*ecu_app, *bus, s.app.period_us, log);
   if (a.no_can) task.set_vehicle(vehicle.get(), &link.b());
   if (a.duration_s > 0) task.set_deadline(static_cast<std::int64_t>(a.duration_s * 1e6));
   platform::FixedRateLoop loop(task);

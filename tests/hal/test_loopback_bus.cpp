@@ -42,13 +42,13 @@ TEST(LoopbackBus, DeliversToThePeerInOrderNotToItself) {
   CHECK(b.send(frame(0x200, 3)) == Status::Ok);
   CHECK_TRUE(a.poll(out));
   CHECK_EQUAL(0x200U, out.id);
-  CHECK_EQUAL(2U, link.a().tx_count());
+  CHECK_EQUAL(2U, link.a().statistics().tx_frames);
 }
 
 TEST(LoopbackBus, FixedCapacityOverflowIsCountedAndOldestKept) {
   for (std::uint8_t i = 0; i < 6; ++i) CHECK(link.a().send(frame(0x100, i)) == Status::Ok);
   CHECK_EQUAL(4U, link.b().pending());
-  CHECK_EQUAL(2U, link.b().rx_overflows());
+  CHECK_EQUAL(2U, link.b().statistics().rx_dropped);
   Frame out{};
   for (std::uint8_t i = 0; i < 4; ++i) {
     CHECK_TRUE(link.b().poll(out));
@@ -70,7 +70,7 @@ TEST(LoopbackBus, FiltersAreHonoured) {
   CHECK_TRUE(link.b().poll(out));
   CHECK_EQUAL(0x120U, out.id);
   CHECK_FALSE(link.b().poll(out));
-  CHECK_EQUAL(2U, link.b().rx_filtered());
+  CHECK_EQUAL(2U, link.b().statistics().rx_filtered);
   // No filters: nothing is received.
   CHECK(link.b().set_filters(nullptr, 0) == Status::Ok);
   link.a().send(frame(0x111, 5));
@@ -84,7 +84,7 @@ TEST(LoopbackBus, BusOffAndDownNeitherSendNorReceive) {
   link.a().set_state(BusState::BusOff);
   CHECK(link.a().state() == BusState::BusOff);
   CHECK(link.a().send(frame(0x100, 1)) == Status::NotReady);
-  CHECK_EQUAL(1U, link.a().tx_refused());
+  CHECK_EQUAL(1U, link.a().statistics().tx_failed);
   link.b().send(frame(0x200, 2));  // dropped: receiver is bus-off
   Frame out{};
   CHECK_FALSE(link.a().poll(out));

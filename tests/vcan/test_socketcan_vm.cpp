@@ -87,8 +87,8 @@ TEST(SocketCanVm, SendReceiveStandardAndExtended) {
   CHECK_EQUAL(0xA2U, r.data[2]);
   // the sender does not hear itself (CAN_RAW_RECV_OWN_MSGS off)
   CHECK_FALSE(a.poll(r));
-  CHECK_EQUAL(2U, a.counters().tx_frames);
-  CHECK_EQUAL(2U, b.counters().rx_frames);
+  CHECK_EQUAL(2U, a.statistics().tx_frames);
+  CHECK_EQUAL(2U, b.statistics().rx_frames);
 }
 
 TEST(SocketCanVm, KernelFiltersPassOnlyConsumedIds) {
@@ -151,7 +151,7 @@ TEST(SocketCanVm, ErrorFramesDriveBusState) {
   CHECK(inject(CAN_ERR_RESTARTED, 0));
   CHECK_FALSE(poll_for(b, r, 30));
   CHECK(BusState::Ok == b.state());
-  CHECK_EQUAL(3U, b.counters().rx_error_frames);
+  CHECK_EQUAL(3U, b.statistics().error_frames);
   ::close(s);
 }
 
@@ -166,7 +166,7 @@ TEST(SocketCanVm, InterfaceDownThenUpRecovers) {
   sleep_ms(150);
   CHECK_FALSE(b.poll(r));  // re-open attempt while still down: stays Down
   CHECK(BusState::Down == b.state());
-  CHECK_EQUAL(0U, b.counters().reopens);
+  CHECK_EQUAL(0U, b.statistics().reopens);
   CHECK_EQUAL(0, sh("ip link set vcan0 up"));
   sleep_ms(150);  // > reopen_interval_us (100 ms)
   a.service(monotonic_now_us());
@@ -176,8 +176,8 @@ TEST(SocketCanVm, InterfaceDownThenUpRecovers) {
   CHECK(Status::Ok == a.send(make(0x56, 2, 7)));
   CHECK(poll_for(b, r, 100));
   CHECK_EQUAL(0x56U, r.id);
-  CHECK_EQUAL(1U, a.counters().down_events);
-  CHECK_EQUAL(1U, b.counters().reopens);
+  CHECK_EQUAL(1U, a.statistics().down_events);
+  CHECK_EQUAL(1U, b.statistics().reopens);
 }
 
 TEST(SocketCanVm, InterfaceDeletedAndRecreatedRecovers) {
@@ -219,8 +219,8 @@ TEST(SocketCanVm, OpenWhileDownWaitsForUp) {
   CHECK(poll_for(b, r, 100));
   CHECK_EQUAL(0x42U, r.id);
   CHECK(BusState::Ok == b.state());
-  CHECK_EQUAL(1U, b.counters().down_events);
-  CHECK_EQUAL(0U, b.counters().reopens);
+  CHECK_EQUAL(1U, b.statistics().down_events);
+  CHECK_EQUAL(0U, b.statistics().reopens);
 }
 
 TEST(SocketCanVm, OverflowIsCountedNotSilent) {
@@ -246,5 +246,5 @@ TEST(SocketCanVm, OverflowIsCountedNotSilent) {
   CHECK(Status::Ok == a.send(make(0x301, 1, 0)));
   CHECK(poll_for(b, r, 100));
   CHECK_EQUAL(0x301U, r.id);
-  CHECK_EQUAL(static_cast<std::uint64_t>(n_sent), got + b.counters().rx_kernel_drops);
+  CHECK_EQUAL(static_cast<std::uint64_t>(n_sent), got + b.statistics().rx_dropped);
 }

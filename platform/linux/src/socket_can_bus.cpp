@@ -8,6 +8,7 @@
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/uio.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -26,7 +27,22 @@ bool is_down_errno(int err) {
          err == ENETUNREACH || err == EPIPE;
 }
 
+std::int64_t clock_ns(clockid_t id) {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec);
+}
+
 }  // namespace
+
+std::int64_t kernel_rx_to_monotonic_us(std::int64_t rx_real_ns, std::int64_t real_now_ns,
+                                       std::int64_t mono_now_ns, std::int64_t floor_us) {
+  const std::int64_t real_minus_mono_ns = real_now_ns - mono_now_ns;
+  const std::int64_t rx_mono_us = (rx_real_ns - real_minus_mono_ns) / 1000;
+  const std::int64_t now_us = mono_now_ns / 1000;
+  if (rx_mono_us > now_us) return now_us < floor_us ? floor_us : now_us;
+  return rx_mono_us < floor_us ? floor_us : rx_mono_us;
+}
 
 SocketCanBus::SocketCanBus() : SocketCanBus(Options{}) {}
 SocketCanBus::SocketCanBus(const Options& options) : options_(options) {}
@@ -107,6 +123,9 @@ Status SocketCanBus::open_socket() {
   }
   // Kernel drop counter in every received message (best effort: old kernels lack it).
   (void)::setsockopt(s, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one);
+  // Kernel receive timestamp (CLOCK_REALTIME, ns) in every received message; best effort:
+  // without it poll() stamps frames with the poll time.
+  (void)::setsockopt(s, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one);
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
   addr.can_ifindex = static_cast<int>(index);
@@ -161,7 +180,7 @@ void SocketCanBus::go_down(const char* where, int err) {
   set_error(where, err);
   close_socket();
   if (state_ != hal::BusState::Down) {
-    ++counters_.down_events;
+    ++stats_.down_events;
   }
   state_ = hal::BusState::Down;
   last_attempt_us_ = monotonic_now_us();
@@ -187,20 +206,20 @@ void SocketCanBus::service(std::int64_t now_us) {
   }
   last_attempt_us_ = now_us;
   if (open_socket() == Status::Ok) {
-    ++counters_.reopens;
+    ++stats_.reopens;
   }
 }
 
 Status SocketCanBus::send(const can::Frame& frame) {
   const std::uint32_t max_id = frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK;
   if (frame.id > max_id || frame.len > CAN_MAX_DLEN) {
-    ++counters_.tx_failed;
+    ++stats_.tx_invalid;
     return Status::InvalidArgument;
   }
   if (fd_ < 0) {
     maybe_reopen();
     if (fd_ < 0) {
-      ++counters_.tx_failed;
+      ++stats_.tx_failed;
       return Status::NotReady;
     }
   }
@@ -211,7 +230,7 @@ Status SocketCanBus::send(const can::Frame& frame) {
   for (;;) {
     const ssize_t n = ::write(fd_, &kf, sizeof kf);
     if (n == static_cast<ssize_t>(sizeof kf)) {
-      ++counters_.tx_frames;
+      ++stats_.tx_frames;
       return Status::Ok;
     }
     const int err = n < 0 ? errno : EIO;
@@ -219,10 +238,10 @@ Status SocketCanBus::send(const can::Frame& frame) {
       continue;
     }
     if (err == EAGAIN || err == EWOULDBLOCK || err == ENOBUFS) {
-      ++counters_.tx_full;
+      ++stats_.tx_full;
       return Status::CapacityExceeded;
     }
-    ++counters_.tx_failed;
+    ++stats_.tx_failed;
     if (is_down_errno(err)) {
       go_down("send", err);
       return Status::NotReady;
@@ -243,7 +262,7 @@ bool SocketCanBus::poll(can::Frame& out) {
   for (;;) {
     can_frame kf{};
     iovec iov{&kf, sizeof kf};
-    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t)) + CMSG_SPACE(sizeof(timespec))];
     msghdr msg{};
     msg.msg_iov = &iov;
     msg.msg_iovlen = 1;
@@ -262,18 +281,25 @@ bool SocketCanBus::poll(can::Frame& out) {
         // down and up again since the last poll: the socket is still bound, keep it
         // (and the frames queued since) but count the loss of the bus
         blip_seen = true;
-        ++counters_.down_events;
+        ++stats_.down_events;
         set_error("recv", err);
         continue;
       }
       go_down("recv", err);  // ENETDOWN after `ip link set down`, ENODEV when deleted
       return false;
     }
+    bool have_rx_stamp = false;
+    std::int64_t rx_real_ns = 0;
     for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+        timespec ts{};
+        std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+        rx_real_ns = static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec);
+        have_rx_stamp = true;
+      } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
         std::uint32_t drops = 0;
         std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
-        counters_.rx_kernel_drops += static_cast<std::uint32_t>(drops - last_drop_count_);
+        stats_.rx_dropped += static_cast<std::uint32_t>(drops - last_drop_count_);
         last_drop_count_ = drops;
       }
     }
@@ -281,8 +307,12 @@ bool SocketCanBus::poll(can::Frame& out) {
       continue;  // not a classic CAN frame (cannot happen without CAN_RAW_FD_FRAMES)
     }
     if ((kf.can_id & CAN_ERR_FLAG) != 0U) {
-      ++counters_.rx_error_frames;
+      ++stats_.error_frames;
+      const hal::BusState before = state_;
       state_ = bus_state_after_error_frame(kf.can_id, kf.data, kf.can_dlc, state_);
+      if (state_ == hal::BusState::BusOff && before != hal::BusState::BusOff) {
+        ++stats_.bus_off_events;
+      }
       continue;
     }
     if ((kf.can_id & CAN_RTR_FLAG) != 0U) {
@@ -293,7 +323,17 @@ bool SocketCanBus::poll(can::Frame& out) {
     out.len = kf.can_dlc > CAN_MAX_DLEN ? std::uint8_t{CAN_MAX_DLEN} : kf.can_dlc;
     out.data = {};
     std::memcpy(out.data.data(), kf.data, out.len);
-    ++counters_.rx_frames;
+    // CLOCK_REALTIME -> CLOCK_MONOTONIC: one reading of each clock, the monotonic one
+    // taken twice around the real one so the offset is that of their midpoint.
+    const std::int64_t mono_before_ns = clock_ns(CLOCK_MONOTONIC);
+    const std::int64_t real_now_ns = clock_ns(CLOCK_REALTIME);
+    const std::int64_t mono_after_ns = clock_ns(CLOCK_MONOTONIC);
+    const std::int64_t mono_mid_ns = mono_before_ns + (mono_after_ns - mono_before_ns) / 2;
+    out.timestamp_us = have_rx_stamp
+                           ? kernel_rx_to_monotonic_us(rx_real_ns, real_now_ns, mono_mid_ns, last_rx_us_)
+                           : (mono_after_ns / 1000 < last_rx_us_ ? last_rx_us_ : mono_after_ns / 1000);
+    last_rx_us_ = out.timestamp_us;
+    ++stats_.rx_frames;
     return true;
   }
 }

@@ -1,8 +1,10 @@
 // HAL: an in-memory CAN bus for unit tests and the in-process simulator. A
 // LoopbackLink owns two endpoints wired to each other: what one sends, the other
 // receives (if its acceptance filters pass it), through fixed-capacity ring buffers.
-// Each endpoint's bus state is settable; a BusOff or Down endpoint neither sends
-// nor receives. No heap, no OS.
+// Delivery is instantaneous: a frame is stamped with the link's clock (if it was given
+// one) when it is queued at the receiver, which is also its send time. Each endpoint's
+// bus state is settable; a BusOff or Down endpoint neither sends nor receives.
+// No heap, no OS.
 #pragma once
 
 #include <array>
@@ -11,6 +13,7 @@
 
 #include "ztrack/can/frame.hpp"
 #include "ztrack/hal/can_bus.hpp"
+#include "ztrack/hal/clock.hpp"
 #include "ztrack/status.hpp"
 
 namespace ztrack {
@@ -53,21 +56,30 @@ class LoopbackLink {
  public:
   class Endpoint final : public CanBus {
    public:
-    /// Delivers f to the peer endpoint (filters applied); NotReady if this end is bus-off/down.
+    /// Delivers f to the peer endpoint (filters applied, stamped with the link's clock):
+    /// Ok; InvalidArgument for a bad id/len; NotReady if this end is bus-off/down.
+    /// A full receive queue at the peer is the peer's rx_dropped, not a send failure
+    /// (as on a real bus, the sender does not know). Cost: O(filters of the peer).
     Status send(const can::Frame& f) override {
       if (f.len > 8 || (!f.extended && f.id > 0x7FFU) || (f.extended && f.id > 0x1FFFFFFFU)) {
+        ++stats_.tx_invalid;
         return Status::InvalidArgument;
       }
       if (!usable()) {
-        ++tx_refused_;
+        ++stats_.tx_failed;
         return Status::NotReady;
       }
-      ++tx_count_;
-      peer_->deliver(f);
+      ++stats_.tx_frames;
+      peer_->deliver(f, clock_ != nullptr ? clock_->now_us() : can::kNoTimestamp);
       return Status::Ok;
     }
-    /// Takes the oldest received frame; false when none (or the endpoint is bus-off/down).
-    bool poll(can::Frame& out) override { return usable() && rx_.pop(out); }
+    /// Takes the oldest received frame (timestamp_us = delivery time on the link's clock,
+    /// kNoTimestamp without a clock); false when none (or the endpoint is bus-off/down).
+    bool poll(can::Frame& out) override {
+      if (!usable() || !rx_.pop(out)) return false;
+      ++stats_.rx_frames;
+      return true;
+    }
     /// Replaces the acceptance filters; n == 0 receives nothing, n > kMaxFilters is InvalidArgument.
     Status set_filters(const CanFilter* filters, std::size_t n) override {
       if (n > kMaxFilters || (n > 0 && filters == nullptr)) return Status::InvalidArgument;
@@ -77,17 +89,21 @@ class LoopbackLink {
     }
     /// The state set by set_state() (Ok by default).
     BusState state() const override { return state_; }
+    /// Counters since construction: rx_dropped = receive-queue overflows (oldest kept),
+    /// rx_filtered = frames the filters rejected, bus_off/down_events = set_state() transitions.
+    BusStatistics statistics() const override { return stats_; }
+    /// Nothing to do: the loopback has no driver to recover and no error frames.
+    void service(std::int64_t /*now_us*/) override {}
+    /// Always "": nothing can fail beyond what send()'s Status says.
+    const char* last_error() const override { return ""; }
 
-    /// Sets the state this endpoint reports (tests: error passive, bus-off, down).
-    void set_state(BusState s) { state_ = s; }
-    /// Frames received while the queue was full (dropped, oldest kept).
-    std::uint32_t rx_overflows() const { return rx_overflows_; }
-    /// Frames the filters rejected.
-    std::uint32_t rx_filtered() const { return rx_filtered_; }
-    /// Frames sent successfully.
-    std::uint32_t tx_count() const { return tx_count_; }
-    /// send() calls refused because the endpoint was bus-off or down.
-    std::uint32_t tx_refused() const { return tx_refused_; }
+    /// Sets the state this endpoint reports (tests: error passive, bus-off, down); entering
+    /// BusOff or Down counts bus_off_events / down_events.
+    void set_state(BusState s) {
+      if (s != state_ && s == BusState::BusOff) ++stats_.bus_off_events;
+      if (s != state_ && s == BusState::Down) ++stats_.down_events;
+      state_ = s;
+    }
     /// Frames waiting in the receive queue.
     std::size_t pending() const { return rx_.size(); }
 
@@ -100,30 +116,30 @@ class LoopbackLink {
       }
       return false;
     }
-    void deliver(const can::Frame& f) {
-      if (!usable()) return;
+    void deliver(const can::Frame& f, std::int64_t t_us) {
+      if (!usable()) return;  // a receiver that is off the bus does not see the frame at all
       if (!accepts(f)) {
-        ++rx_filtered_;
+        ++stats_.rx_filtered;
         return;
       }
-      if (!rx_.push(f)) ++rx_overflows_;
+      can::Frame stamped = f;
+      stamped.timestamp_us = t_us;
+      if (!rx_.push(stamped)) ++stats_.rx_dropped;
     }
 
     Endpoint* peer_{nullptr};
+    const MonotonicClock* clock_{nullptr};
     FrameRing<Capacity> rx_{};
     std::array<CanFilter, kMaxFilters> filters_{{CanFilter{0U, 0U}}};  // default: accept all
     std::size_t n_filters_{1};
     BusState state_{BusState::Ok};
-    std::uint32_t rx_overflows_{0};
-    std::uint32_t rx_filtered_{0};
-    std::uint32_t tx_count_{0};
-    std::uint32_t tx_refused_{0};
+    BusStatistics stats_{};
   };
 
-  LoopbackLink() {
-    a_.peer_ = &b_;
-    b_.peer_ = &a_;
-  }
+  /// A link without a clock: received frames carry can::kNoTimestamp.
+  LoopbackLink() : LoopbackLink(nullptr) {}
+  /// A link whose frames are stamped with clock.now_us() at delivery; clock must outlive the link.
+  explicit LoopbackLink(const MonotonicClock& clock) : LoopbackLink(&clock) {}
   LoopbackLink(const LoopbackLink&) = delete;
   LoopbackLink& operator=(const LoopbackLink&) = delete;
 
@@ -133,6 +149,13 @@ class LoopbackLink {
   Endpoint& b() { return b_; }
 
  private:
+  explicit LoopbackLink(const MonotonicClock* clock) {
+    a_.peer_ = &b_;
+    b_.peer_ = &a_;
+    a_.clock_ = clock;
+    b_.clock_ = clock;
+  }
+
   Endpoint a_{};
   Endpoint b_{};
 };

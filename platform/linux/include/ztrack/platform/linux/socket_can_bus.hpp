@@ -1,6 +1,7 @@
 // Linux SocketCAN backend of the HAL CAN bus: one non-blocking CAN_RAW socket with
-// kernel acceptance filters, error frames mapped to the bus state, and automatic
-// re-open after the interface went down (ip link set IFACE down/up, driver restart).
+// kernel acceptance filters, kernel receive timestamps (SO_TIMESTAMPNS, converted to
+// CLOCK_MONOTONIC), error frames mapped to the bus state, and automatic re-open after
+// the interface went down (ip link set IFACE down/up, driver restart).
 #pragma once
 
 #include <array>
@@ -17,17 +18,6 @@ class SocketCanBus final : public hal::CanBus {
   struct Options {
     std::int64_t reopen_interval_us{100000};  ///< how often a Down bus tries to re-open
     bool receive_own{false};                  ///< CAN_RAW_RECV_OWN_MSGS (tests only)
-  };
-  /// Totals since construction (never reset by re-opens).
-  struct Counters {
-    std::uint64_t tx_frames{0};        ///< frames accepted by the kernel
-    std::uint64_t tx_full{0};          ///< sends refused: queue full (EAGAIN/ENOBUFS)
-    std::uint64_t tx_failed{0};        ///< sends refused: interface down or other error
-    std::uint64_t rx_frames{0};        ///< data frames handed to the caller
-    std::uint64_t rx_error_frames{0};  ///< error frames seen (folded into state())
-    std::uint64_t rx_kernel_drops{0};  ///< frames the kernel dropped (SO_RXQ_OVFL)
-    std::uint64_t down_events{0};      ///< transitions into Down (and down/up blips between polls)
-    std::uint64_t reopens{0};          ///< successful re-opens after Down
   };
 
   SocketCanBus();
@@ -46,7 +36,9 @@ class SocketCanBus final : public hal::CanBus {
   /// Writes one frame without blocking: Ok, CapacityExceeded (kernel queue full),
   /// NotReady (bus Down: interface down, socket lost), InvalidArgument (bad id/len).
   Status send(const can::Frame& frame) override;
-  /// Takes one received data frame if any; error frames update state() and are consumed.
+  /// Takes one received data frame if any, stamped with the kernel's receive time on
+  /// CLOCK_MONOTONIC (see kernel_rx_to_monotonic_us; the poll time if the kernel gave no
+  /// stamp); error frames met on the way update state() and are consumed.
   bool poll(can::Frame& out) override;
   /// Installs kernel CAN_RAW_FILTERs (kept and re-applied on re-open); n == 0 blocks all.
   /// A filter matches standard and extended frames with (id & mask) == (f.id & f.mask).
@@ -55,11 +47,16 @@ class SocketCanBus final : public hal::CanBus {
   hal::BusState state() const override { return state_; }
 
   /// If Down and the retry interval has passed, tries to re-open (monotonic time, us).
-  void service(std::int64_t now_us);
+  /// Error frames share the socket's queue with data frames and are folded in by poll().
+  void service(std::int64_t now_us) override;
 
-  const Counters& counters() const { return counters_; }
+  /// Totals since construction, never reset by re-opens. tx_failed: NotReady and other
+  /// errors; rx_dropped: the kernel's SO_RXQ_OVFL count; rx_filtered stays 0 (the kernel
+  /// filters, user space never sees the rejected frames); down_events also counts a
+  /// down/up blip between two polls.
+  hal::BusStatistics statistics() const override { return stats_; }
   /// Human-readable reason of the last failure ("" if none), e.g. "recv: Network is down".
-  const char* last_error() const { return last_error_.data(); }
+  const char* last_error() const override { return last_error_.data(); }
   /// The interface name given to open().
   const char* interface_name() const { return ifname_.data(); }
   /// True if the kernel has no SocketCAN at all (socket(PF_CAN) failed with
@@ -89,8 +86,20 @@ class SocketCanBus final : public hal::CanBus {
   bool filters_set_{false};
   bool can_unsupported_{false};
   std::uint32_t last_drop_count_{0};
-  Counters counters_{};
+  std::int64_t last_rx_us_{0};  ///< last receive stamp handed out (keeps them monotonic)
+  hal::BusStatistics stats_{};
 };
+
+/// The kernel's receive stamp of a frame (CLOCK_REALTIME, ns) on CLOCK_MONOTONIC in us.
+/// Both clocks run at the same (NTP-slewed) rate and differ by an offset that changes only
+/// when the wall clock is stepped (settimeofday, NTP step, leap second); the offset is taken
+/// from one reading of both clocks at poll time, real_now_ns against mono_now_ns (any
+/// interleaving error is at most the time between the two readings, well under 1 us). A
+/// step between the frame's arrival and the poll would misplace it by the step, so the
+/// result is clamped to [floor_us, mono_now_ns / 1000]: never in the future, never before
+/// the previous frame's stamp. Pure function, O(1).
+std::int64_t kernel_rx_to_monotonic_us(std::int64_t rx_real_ns, std::int64_t real_now_ns,
+                                       std::int64_t mono_now_ns, std::int64_t floor_us);
 
 }  // namespace platform
 }  // namespace ztrack
