@@ -5,7 +5,8 @@ ztrack_add_cpputest(test_platform_linux SOURCES test_platform_linux_host.cpp
 
 # Runs inside the VM only (needs vcan0): built always so it cannot rot, never
 # registered for the host.
-add_executable(test_socketcan_vm test_socketcan_vm.cpp)
+add_executable(test_socketcan_vm test_socketcan_vm.cpp test_can_bus_contract_socketcan.cpp)
+target_include_directories(test_socketcan_vm PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)  # the CanBus contract
 target_link_libraries(test_socketcan_vm PRIVATE ztrack_platform_linux ztrack_test_main CppUTest::CppUTest)
 ztrack_warnings(test_socketcan_vm)
 

@@ -1,5 +1,8 @@
-// SocketCAN backend against a real kernel's vcan0. Runs INSIDE the QEMU VM only
-// (tests/vcan/run_vcan_tests.sh); it needs root, vcan0 up, and `ip` (busybox).
+// SocketCAN backend against a real kernel's vcan0: what only this backend does (error
+// frames, interface deleted and re-created, open while down, a down/up blip between polls).
+// What every backend does is the CanBus contract, test_can_bus_contract_socketcan.cpp in the
+// same binary. Runs INSIDE the QEMU VM only (tests/vcan/run_vcan_tests.sh); it needs root,
+// vcan0 up, and `ip` (busybox).
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <sys/socket.h>
@@ -69,62 +72,6 @@ TEST_GROUP(SocketCanVm) {
   }
 };
 
-TEST(SocketCanVm, SendReceiveStandardAndExtended) {
-  const Frame f = make(0x123, 8, 0x10);
-  CHECK(Status::Ok == a.send(f));
-  Frame r;
-  CHECK(poll_for(b, r, 100));
-  CHECK_EQUAL(0x123U, r.id);
-  CHECK_EQUAL(8U, r.len);
-  CHECK_FALSE(r.extended);
-  MEMCMP_EQUAL(f.data.data(), r.data.data(), 8);
-  const Frame e = make(0x1ABCDE0, 3, 0xA0, true);
-  CHECK(Status::Ok == a.send(e));
-  CHECK(poll_for(b, r, 100));
-  CHECK(r.extended);
-  CHECK_EQUAL(0x1ABCDE0U, r.id);
-  CHECK_EQUAL(3U, r.len);
-  CHECK_EQUAL(0xA2U, r.data[2]);
-  // the sender does not hear itself (CAN_RAW_RECV_OWN_MSGS off)
-  CHECK_FALSE(a.poll(r));
-  CHECK_EQUAL(2U, a.statistics().tx_frames);
-  CHECK_EQUAL(2U, b.statistics().rx_frames);
-}
-
-TEST(SocketCanVm, KernelFiltersPassOnlyConsumedIds) {
-  const CanFilter filters[2] = {{0x100, 0x7FF}, {0x210, 0x7F0}};  // 0x100 and 0x210..0x21F
-  CHECK(Status::Ok == b.set_filters(filters, 2));
-  const std::uint32_t ids[6] = {0x101, 0x100, 0x220, 0x215, 0x300, 0x21F};
-  for (std::uint32_t id : ids) {
-    CHECK(Status::Ok == a.send(make(id, 1, 0)));
-  }
-  Frame r;
-  std::uint32_t got[6] = {};
-  int n = 0;
-  while (n < 6 && poll_for(b, r, 50)) {
-    got[n++] = r.id;
-  }
-  CHECK_EQUAL(3, n);
-  CHECK_EQUAL(0x100U, got[0]);
-  CHECK_EQUAL(0x215U, got[1]);
-  CHECK_EQUAL(0x21FU, got[2]);
-  // n == 0: receive nothing at all
-  CHECK(Status::Ok == b.set_filters(nullptr, 0));
-  CHECK(Status::Ok == a.send(make(0x100, 1, 0)));
-  CHECK_FALSE(poll_for(b, r, 30));
-}
-
-TEST(SocketCanVm, PollNeverBlocks) {
-  Frame r;
-  const std::int64_t t0 = monotonic_now_us();
-  for (int i = 0; i < 100; ++i) {
-    CHECK_FALSE(b.poll(r));
-  }
-  const std::int64_t dt = monotonic_now_us() - t0;
-  // 100 empty polls under TCG emulation: far below one 10 ms control period
-  CHECK_TEXT(dt < 10000, "100 empty polls took 10 ms or more");
-}
-
 TEST(SocketCanVm, ErrorFramesDriveBusState) {
   // vcan has no controller; inject error frames with a raw socket (vcan echoes them
   // to every socket whose CAN_RAW_ERR_FILTER matches).
@@ -152,32 +99,8 @@ TEST(SocketCanVm, ErrorFramesDriveBusState) {
   CHECK_FALSE(poll_for(b, r, 30));
   CHECK(BusState::Ok == b.state());
   CHECK_EQUAL(3U, b.statistics().error_frames);
+  CHECK_EQUAL(1U, b.statistics().bus_off_events);
   ::close(s);
-}
-
-TEST(SocketCanVm, InterfaceDownThenUpRecovers) {
-  CHECK_EQUAL(0, sh("ip link set vcan0 down"));
-  Frame r;
-  CHECK(Status::NotReady == a.send(make(0x55, 1, 1)));   // ENETDOWN on write
-  CHECK(BusState::Down == a.state());
-  CHECK_FALSE(b.poll(r));                                 // ENETDOWN on read
-  CHECK(BusState::Down == b.state());
-  STRCMP_CONTAINS("down", b.last_error());
-  sleep_ms(150);
-  CHECK_FALSE(b.poll(r));  // re-open attempt while still down: stays Down
-  CHECK(BusState::Down == b.state());
-  CHECK_EQUAL(0U, b.statistics().reopens);
-  CHECK_EQUAL(0, sh("ip link set vcan0 up"));
-  sleep_ms(150);  // > reopen_interval_us (100 ms)
-  a.service(monotonic_now_us());
-  CHECK_FALSE(b.poll(r));
-  CHECK(BusState::Ok == a.state());
-  CHECK(BusState::Ok == b.state());
-  CHECK(Status::Ok == a.send(make(0x56, 2, 7)));
-  CHECK(poll_for(b, r, 100));
-  CHECK_EQUAL(0x56U, r.id);
-  CHECK_EQUAL(1U, a.statistics().down_events);
-  CHECK_EQUAL(1U, b.statistics().reopens);
 }
 
 TEST(SocketCanVm, InterfaceDeletedAndRecreatedRecovers) {
@@ -221,30 +144,4 @@ TEST(SocketCanVm, OpenWhileDownWaitsForUp) {
   CHECK(BusState::Ok == b.state());
   CHECK_EQUAL(1U, b.statistics().down_events);
   CHECK_EQUAL(0U, b.statistics().reopens);
-}
-
-TEST(SocketCanVm, OverflowIsCountedNotSilent) {
-  // 3000 frames into a receiver that does not read: the socket buffer overflows and
-  // the kernel's drop counter (SO_RXQ_OVFL) must account for every frame.
-  const int n_sent = 3000;
-  int sent = 0;
-  for (int i = 0; i < n_sent; ++i) {
-    if (a.send(make(0x300, 8, static_cast<std::uint8_t>(i))) == Status::Ok) {
-      ++sent;
-    }
-  }
-  CHECK_EQUAL(n_sent, sent);
-  Frame r;
-  std::uint64_t got = 0;
-  while (b.poll(r)) {
-    ++got;
-  }
-  CHECK(got > 0U);
-  CHECK(got < static_cast<std::uint64_t>(n_sent));
-  // the last frame read carries the drop count so far; frames dropped after it are
-  // reported with the next one
-  CHECK(Status::Ok == a.send(make(0x301, 1, 0)));
-  CHECK(poll_for(b, r, 100));
-  CHECK_EQUAL(0x301U, r.id);
-  CHECK_EQUAL(static_cast<std::uint64_t>(n_sent), got + b.statistics().rx_dropped);
 }

@@ -33,12 +33,19 @@ t_start=$(now_ms)
 
 # ---------------------------------------------------------------- a. backend
 t0=$(now_ms)
-if test_socketcan_vm -v > /out/socketcan.txt 2>&1; then
-  ok "a: SocketCAN backend on $IF ($(grep -o 'OK ([0-9]* tests' /out/socketcan.txt))"
+if test_socketcan_vm -v -xg CanBusContract > /out/socketcan.txt 2>&1; then
+  ok "a: SocketCAN backend on $IF ($(grep -o '[0-9]* ran' /out/socketcan.txt) tests)"
 else
   bad "a: SocketCAN backend on $IF"
 fi
 grep -E "^(TEST|OK|Errors|.*error:)" /out/socketcan.txt | sed 's/^/  /'
+# the CanBus contract (tests/hal/can_bus_contract.hpp), the suite the loopback passes on the host
+if test_socketcan_vm -v -g CanBusContract > /out/contract.txt 2>&1; then
+  ok "a: CanBus contract on SocketCAN $IF ($(grep -o '[0-9]* ran' /out/contract.txt) tests)"
+else
+  bad "a: CanBus contract on SocketCAN $IF"
+fi
+grep -E "^(TEST|OK|Errors|.*error:)" /out/contract.txt | sed 's/^/  /'
 echo "time a: $(( $(now_ms) - t0 )) ms" | tee /out/time_a.txt
 
 # ---------------------------------------------------------------- b/c. closed loop
