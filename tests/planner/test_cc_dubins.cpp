@@ -4,6 +4,7 @@
 // extended Dubins model driven only by segment lengths and sharpness.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "path_check.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
@@ -385,6 +386,72 @@ TEST(CcDubins, SolveReportsFamily) {
   CHECK_TRUE(pl.solve(Pose2<double>{}, Pose2<double>{30.0, 0.0, 0.0}, sol) == Status::Ok);
   STRCMP_EQUAL("S", zp::to_string(sol.family));
   DOUBLES_EQUAL(30.0, sol.length_m, 1e-12);
+}
+
+TEST(CcDubins, MirrorOfEveryWordSwapsLeftAndRight) {
+  using F = zp::CcDubinsFamily;
+  const F all[] = {F::S, F::L, F::R, F::LSL, F::RSR, F::LSR, F::RSL, F::LRL, F::RLR, F::LLL, F::RRR};
+  for (F f : all) {
+    CHECK_TRUE(zp::mirror(zp::mirror(f)) == f);
+    const char* name = zp::to_string(f);
+    const char* image = zp::to_string(zp::mirror(f));
+    CHECK_EQUAL(std::strlen(name), std::strlen(image));
+    for (std::size_t i = 0; name[i] != '\0'; ++i) {
+      const char expect = name[i] == 'L' ? 'R' : (name[i] == 'R' ? 'L' : name[i]);
+      CHECK_EQUAL(expect, image[i]);
+    }
+  }
+  CHECK_TRUE(zp::mirror(zp::TurnDir::Left) == zp::TurnDir::Right);
+  CHECK_TRUE(zp::mirror(zp::TurnDir::Right) == zp::TurnDir::Left);
+}
+
+// The right-handed words are the left-handed construction on the reflected query, so a query
+// reflected about the start's x-axis gets the mirrored word with the same deflections, line
+// and length (to the rounding of the goal heading's wrap to [-pi, pi), which is not exactly
+// odd: fmod(psi + pi, 2 pi) - pi). On a query that is its own mirror image (goal on the x-axis,
+// same heading) both handednesses tie exactly and the left-handed word, tried first, is chosen.
+TEST(CcDubins, ReflectedQueryGivesTheMirroredWord) {
+  const double lim[3][2] = {{0.2, 0.05}, {1.0, 1.0}, {0.1, 0.02}};
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;
+  auto uniform = [&state](double lo, double hi) {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  int right_handed = 0;
+  for (const auto& l : lim) {
+    const zp::CcPlanner<double> pl = make_planner(l[0], l[1]);
+    const double span = 5.0 * pl.circle().r_m;
+    for (int i = 0; i < 400; ++i) {
+      const Pose2<double> goal{uniform(-span, span), uniform(-span, span), uniform(-3.0, 3.0)};
+      zp::CcDubinsSolution<double> s, sm;
+      CHECK_TRUE(pl.solve(Pose2<double>{}, goal, s) == Status::Ok);
+      CHECK_TRUE(pl.solve(Pose2<double>{}, mirror(goal), sm) == Status::Ok);
+      CHECK_TRUE(sm.family == zp::mirror(s.family));
+      CHECK_EQUAL(s.turns, sm.turns);
+      for (int k = 0; k < s.turns; ++k) {
+        CHECK_TRUE(sm.dir[k] == zp::mirror(s.dir[k]));
+        DOUBLES_EQUAL(s.delta_rad[k], sm.delta_rad[k], 1e-13);
+      }
+      DOUBLES_EQUAL(s.line_m, sm.line_m, 1e-12);
+      DOUBLES_EQUAL(s.length_m, sm.length_m, 1e-12);
+      if (s.family == zp::CcDubinsFamily::RSR || s.family == zp::CcDubinsFamily::RSL ||
+          s.family == zp::CcDubinsFamily::RLR || s.family == zp::CcDubinsFamily::RRR) {
+        ++right_handed;
+      }
+    }
+    // goal straight behind: its own mirror image, LRL and RLR equally long -> LRL
+    const double r = pl.circle().r_m;
+    for (double behind : {0.2 * r, 0.25 * r, 0.3 * r}) {
+      zp::CcDubinsSolution<double> s;
+      CHECK_TRUE(pl.solve(Pose2<double>{}, Pose2<double>{-behind, 0.0, 0.0}, s) == Status::Ok);
+      const bool left_handed = s.family == zp::CcDubinsFamily::LRL || s.family == zp::CcDubinsFamily::LSL ||
+                               s.family == zp::CcDubinsFamily::LLL || s.family == zp::CcDubinsFamily::LSR;
+      CHECK_TEXT(left_handed, zp::to_string(s.family));
+    }
+  }
+  CHECK_TRUE(right_handed > 100);  // both handednesses were exercised
 }
 
 TEST(CcDubins, FloatInstantiation) {

@@ -15,6 +15,11 @@
 //       the single-turn U-turn, which would otherwise need a 2 pi loop.
 //   L / R: goal on the end of a single turn from the start; S: goal straight ahead.
 // The shortest existing candidate whose closed-form end reaches the goal is emitted.
+//
+// Each family is written once, for its left-handed word (L, LSL, LSR, LRL, LLL). The
+// right-handed word is the same construction on the query reflected about the start's x-axis
+// (goal (x, -y, -psi)), whose path reflected back is the original's with L and R swapped:
+// the deflections are the same, the turn directions and the word are mirrored (mirror()).
 #pragma once
 
 #include <cstddef>
@@ -59,6 +64,28 @@ constexpr const char* to_string(CcDubinsFamily f) {
   return "?";
 }
 
+/// The direction of the mirror-image turn (reflection about the start's x-axis): L <-> R.
+constexpr TurnDir mirror(TurnDir d) { return d == TurnDir::Left ? TurnDir::Right : TurnDir::Left; }
+
+/// The word of the mirror-image path (reflection about the start's x-axis): every L becomes R
+/// and every R becomes L (LSR <-> RSL, LLL <-> RRR, ...); S is its own image.
+constexpr CcDubinsFamily mirror(CcDubinsFamily f) {
+  switch (f) {
+    case CcDubinsFamily::S: return CcDubinsFamily::S;
+    case CcDubinsFamily::L: return CcDubinsFamily::R;
+    case CcDubinsFamily::R: return CcDubinsFamily::L;
+    case CcDubinsFamily::LSL: return CcDubinsFamily::RSR;
+    case CcDubinsFamily::RSR: return CcDubinsFamily::LSL;
+    case CcDubinsFamily::LSR: return CcDubinsFamily::RSL;
+    case CcDubinsFamily::RSL: return CcDubinsFamily::LSR;
+    case CcDubinsFamily::LRL: return CcDubinsFamily::RLR;
+    case CcDubinsFamily::RLR: return CcDubinsFamily::LRL;
+    case CcDubinsFamily::LLL: return CcDubinsFamily::RRR;
+    case CcDubinsFamily::RRR: return CcDubinsFamily::LLL;
+  }
+  return f;
+}
+
 /// One CC-Dubins candidate: up to three turns, and a line after the first turn (CSC) or alone (S).
 template <class S>
 struct CcDubinsSolution {
@@ -80,6 +107,38 @@ class CcPlanner {
   /// Maximum number of candidate paths examined per query.
   static constexpr std::size_t kMaxCandidates = 16;
 
+  // Tolerances of a query, in units of eps (the rounding unit of S) at the query's scale
+  // (scale = 1 + |goal - start| + r + max |coordinate|, metres; angles: that over the lever r,
+  // plus the headings' own magnitude). The factors are power-of-two margins over rough counts
+  // of the roundings behind each quantity, not tight bounds; what pins them is that the
+  // planner answers every property-test query and verifies every answer (tests/planner_props,
+  // docs/planner.md). Their order matters more than their values: a decision tolerance must
+  // stay far inside the residual accepted at the goal, or a snapped decision would be refused.
+
+  /// Two circle centres within kPositionRoundings eps scale of each other coincide (the goal
+  /// ends a single turn; the goal lies on the start's x-axis), and the existence bounds of the
+  /// families are widened by as much, so roundoff cannot make every family vanish at a
+  /// boundary. A centre is the goal rotated into the start frame (2 products and a sum with
+  /// 1-ulp cos/sin: ~4 roundings), plus an offset r(...) (~4), minus another centre and
+  /// normed (~3): about 12; 64 leaves a margin of 5 and is 16 times inside the goal residual.
+  static constexpr int kPositionRoundings = 64;
+  /// Deflections within kSnapRoundings eps (angle scale) of 0 or 2 pi are a zero turn; without
+  /// the snap the roundoff of a turn that should vanish becomes a 2 pi loop. A zero deflection
+  /// is a difference of two directions, each an atan2 (1 ulp) of positions rounded at the
+  /// query's scale over a lever of at least ~r, then wrapped: about 3 roundings of the angle
+  /// scale; 4 is kept tight on purpose, because snapping a genuine deflection of that size moves
+  /// the path's end by up to its lever times the snap, which must stay well inside the residual.
+  static constexpr int kSnapRoundings = 4;
+  /// The emitted path's end must be within kResidualRoundings eps scale of the goal (position)
+  /// and kResidualRoundings eps (angle scale) of its heading. The end is chained through up to
+  /// kMaxSegmentsPerLeg closed-form segment ends (each a Fresnel evaluation and a rotation, a
+  /// few tens of roundings): a few hundred roundings; 1024 is the next power of two with a
+  /// margin. The position residual adds eps |psi| times the lever |goal - start| + 4 r for the
+  /// rounding that large unwrapped headings carry into every segment direction. Measured worst
+  /// over 200,000 random queries (5 limit pairs, 3 r to 100 r): 4.1 (double) and 100 (float,
+  /// where snapped deflections dominate) position units, 2.7 / 3.6 angle units.
+  static constexpr int kResidualRoundings = 1024;
+
   /// Precomputes the CC circle (r, mu, delta_min) for the limits (eq:fresnel_integrals);
   /// InvalidArgument on bad limits (planner then not ready).
   Status configure(const CcLimits<S>& limits) {
@@ -94,6 +153,10 @@ class CcPlanner {
     // Lower bound of an elementary turn: its chord 2 r sin(delta/2 + mu) >= 2 r sin(mu) while
     // delta/2 <= pi - 2 mu (always for delta < delta_min when delta_min/2 <= pi - 2 mu).
     elem_lb_ = cc_.delta_min_rad * c<S>(0.5) <= m::pi<S>() - c<S>(2) * cc_.mu_rad ? turn0_.length_m : S(0);
+    two_r_m_ = c<S>(2) * cc_.r_m;
+    four_r_m_ = c<S>(4) * cc_.r_m;
+    two_r_sin_mu_m_ = c<S>(2) * cc_.r_m * cc_.sin_mu;
+    four_r_sin_mu_m_ = c<S>(2) * two_r_sin_mu_m_;
     ready_ = true;
     return Status::Ok;
   }
@@ -152,18 +215,92 @@ class CcPlanner {
     return Status::Ok;
   }
 
+
  private:
-  struct Frame {
-    S gx, gy, gpsi;        // goal in the start frame
-    S tol_p, tol_a;        // position / angle tolerances for degenerate geometry
+  // ----------------------------------------------------------------------------------------
+  // The query and its reflection
+  // ----------------------------------------------------------------------------------------
+
+  /// The goal seen from the start pose: position in the start frame, heading relative to the
+  /// start heading (wrapped to [-pi, pi)), and that heading's cosine and sine.
+  struct GoalInStartFrame {
+    S x_m, y_m, psi_rad, cos_psi, sin_psi;
   };
 
-  static S dist2(S x, S y) { return m::sqrt(x * x + y * y); }
+  /// The query reflected about the start's x-axis (y -> -y, psi -> -psi). A left turn of the
+  /// reflected query is a right turn of the original with the same deflection, so a path of
+  /// the reflected query reflected back is a path of the original with L and R swapped in its
+  /// word (the mirror symmetry of Dubins words). cos is even and sin odd: the reflected pair is
+  /// exact, no trigonometry is recomputed.
+  static GoalInStartFrame reflected(const GoalInStartFrame& g) {
+    return GoalInStartFrame{g.x_m, -g.y_m, -g.psi_rad, g.cos_psi, -g.sin_psi};
+  }
 
-  // Deflection wrapped to [0, 2 pi), with values within tol of 0 or 2 pi snapped to 0.
-  static S defl(S a, S tol) {
+  /// Decision tolerances of one query (plan_impl derives them).
+  struct Tolerances {
+    S position_m;  ///< two centres this close coincide; existence boundaries widened by it
+    S snap_rad;    ///< deflections this close to 0 or 2 pi are a zero turn (0 disables the snap)
+  };
+
+  struct Vec2 {
+    S x, y;
+  };
+
+  static S norm(const Vec2& v) { return m::sqrt(v.x * v.x + v.y * v.y); }
+
+  /// What the left-handed families need of one query, the original (mirrored == false) or the
+  /// reflected one (mirrored == true, whose words come out with L and R swapped). Circle centres
+  /// in the start frame (cc_circle.hpp): a turn leaving a pose runs on the left circle at
+  /// r (sin mu, cos mu) of that pose's frame, a turn arriving at a pose on the one at
+  /// r (-sin mu, cos mu); right circles are their mirror images (y -> -y).
+  struct LeftHandedView {
+    GoalInStartFrame goal;
+    bool mirrored;
+    Vec2 start_left;        ///< centre of the left circle of a turn leaving the start
+    Vec2 goal_left;         ///< centre of the left circle of a turn arriving at the goal
+    Vec2 goal_right;        ///< centre of the right circle of a turn arriving at the goal
+    S left_to_left_m;       ///< |goal_left - start_left| (d of the same-side families)
+    S left_to_left_rad;     ///< direction of goal_left - start_left (theta; 0 if they coincide)
+  };
+
+  LeftHandedView view_of(const GoalInStartFrame& g, bool mirrored) const {
+    const S r = cc_.r_m;
+    const S sm = cc_.sin_mu;
+    const S cm = cc_.cos_mu;
+    LeftHandedView v{};
+    v.goal = g;
+    v.mirrored = mirrored;
+    v.start_left = Vec2{r * sm, r * cm};
+    v.goal_left = Vec2{g.x_m + r * (-sm * g.cos_psi - cm * g.sin_psi), g.y_m + r * (-sm * g.sin_psi + cm * g.cos_psi)};
+    v.goal_right = Vec2{g.x_m + r * (-sm * g.cos_psi + cm * g.sin_psi), g.y_m + r * (-sm * g.sin_psi - cm * g.cos_psi)};
+    const Vec2 left_to_left{v.goal_left.x - v.start_left.x, v.goal_left.y - v.start_left.y};
+    v.left_to_left_m = norm(left_to_left);
+    v.left_to_left_rad = v.left_to_left_m > S(0) ? m::atan2(left_to_left.y, left_to_left.x) : S(0);
+    return v;
+  }
+
+  /// A left-handed word's family and turn direction as the view's query sees them.
+  static CcDubinsFamily word_of(const LeftHandedView& v, CcDubinsFamily left_handed) {
+    return v.mirrored ? mirror(left_handed) : left_handed;
+  }
+  static TurnDir dir_of(const LeftHandedView& v, TurnDir left_handed) {
+    return v.mirrored ? mirror(left_handed) : left_handed;
+  }
+  /// Which side of the centre line a CCC middle circle lies on, as a sign in the view's frame
+  /// (side_in_query: -1 / +1 in the original query's frame). Both handednesses try the sides in
+  /// the same order of the original frame, so equal-length candidates rank as they always did.
+  static S side_sign(const LeftHandedView& v, int side_in_query) {
+    return static_cast<S>(v.mirrored ? -side_in_query : side_in_query);
+  }
+
+  // ----------------------------------------------------------------------------------------
+  // Turns and the candidate list
+  // ----------------------------------------------------------------------------------------
+
+  /// Deflection of a turn: a wrapped to [0, 2 pi), values within snap_rad of 0 or 2 pi -> 0.
+  static S deflection(S a, S snap_rad) {
     S d = detail::wrap_2pi_small(a);
-    if (d > m::two_pi<S>() - tol || d < tol) d = S(0);
+    if (d > m::two_pi<S>() - snap_rad || d < snap_rad) d = S(0);
     return d;
   }
 
@@ -174,7 +311,8 @@ class CcPlanner {
     return t;
   }
 
-  // Cheap lower bound of turn_len (exact except for elementary turns).
+  /// Cheap lower bound of the length of a turn of deflection delta (exact except for
+  /// elementary turns, where it is elem_lb_).
   S turn_lb(S delta) const {
     if (delta == S(0)) return turn0_.length_m;
     if (delta >= cc_.delta_min_rad) {
@@ -183,212 +321,184 @@ class CcPlanner {
     return elem_lb_;
   }
 
-  // True if a candidate with this lower bound cannot beat the best one found so far.
-  static bool pruned(bool prune, const CcDubinsSolution<S>* cands, std::size_t nc, S lb) {
-    return prune && nc > 0 && lb >= cands[0].length_m;
-  }
+  /// The candidates of one query. keep_best_only (the pruning pass): items has room for one and
+  /// holds the shortest so far; otherwise up to kMaxCandidates sorted by length, equal lengths
+  /// in the order they were offered.
+  struct CandidateList {
+    CcDubinsSolution<S>* items;
+    std::size_t n;
+    bool keep_best_only;
 
-  // Pruning pass: keep only the best candidate (cands has room for one); full pass: keep all, sorted.
-  void add(CcDubinsSolution<S>* cands, std::size_t& nc, bool prune, const CcDubinsSolution<S>& s) const {
-    if (!m::isfinite(s.length_m)) return;
-    if (prune) {
-      if (nc == 0 || s.length_m < cands[0].length_m) cands[0] = s;
-      nc = 1;
-      return;
+    /// True if a candidate at least lower_bound_m long cannot beat the best one kept.
+    bool cannot_win(S lower_bound_m) const { return keep_best_only && n > 0 && lower_bound_m >= items[0].length_m; }
+
+    /// Keeps s (finite length only) as the pass requires.
+    void offer(const CcDubinsSolution<S>& s) {
+      if (!m::isfinite(s.length_m)) return;
+      if (keep_best_only) {
+        if (n == 0 || s.length_m < items[0].length_m) items[0] = s;
+        n = 1;
+        return;
+      }
+      if (n >= kMaxCandidates) return;
+      std::size_t i = n;  // insertion sort by length
+      while (i > 0 && s.length_m < items[i - 1].length_m) {
+        items[i] = items[i - 1];
+        --i;
+      }
+      items[i] = s;
+      ++n;
     }
-    if (nc >= kMaxCandidates) return;
-    // insertion sort by length
-    std::size_t i = nc;
-    while (i > 0 && s.length_m < cands[i - 1].length_m) {
-      cands[i] = cands[i - 1];
-      --i;
-    }
-    cands[i] = s;
-    ++nc;
-  }
+  };
 
-  void try3(CcDubinsSolution<S>* cands, std::size_t& nc, bool prune, CcDubinsFamily f, TurnDir a,
-            TurnDir b, TurnDir cdir, S d1, S d2, S d3) const {
-    if (pruned(prune, cands, nc, turn_lb(d1) + turn_lb(d2) + turn_lb(d3))) return;
+  /// Offers turn(first) + line + turn(last) of the view's word CSC.
+  void offer_csc(const LeftHandedView& v, CcDubinsFamily left_word, TurnDir first, TurnDir last,
+                 S first_rad, S line_m, S last_rad, CandidateList& list) const {
+    if (list.cannot_win(turn_lb(first_rad) + line_m + turn_lb(last_rad))) return;
     CcDubinsSolution<S> s;
-    s.family = f;
-    s.turns = 3;
-    s.dir[0] = a;
-    s.dir[1] = b;
-    s.dir[2] = cdir;
-    s.delta_rad[0] = d1;
-    s.delta_rad[1] = d2;
-    s.delta_rad[2] = d3;
-    s.line_m = S(0);
-    s.turn[0] = turn_of(d1);
-    s.turn[1] = turn_of(d2);
-    s.turn[2] = turn_of(d3);
-    s.length_m = s.turn[0].length_m + s.turn[1].length_m + s.turn[2].length_m;
-    add(cands, nc, prune, s);
-  }
-
-  void try2(CcDubinsSolution<S>* cands, std::size_t& nc, bool prune, CcDubinsFamily f, TurnDir a,
-            TurnDir b, S d1, S line, S d2) const {
-    if (pruned(prune, cands, nc, turn_lb(d1) + line + turn_lb(d2))) return;
-    CcDubinsSolution<S> s;
-    s.family = f;
+    s.family = word_of(v, left_word);
     s.turns = 2;
-    s.dir[0] = a;
-    s.dir[1] = b;
-    s.delta_rad[0] = d1;
-    s.delta_rad[1] = d2;
-    s.line_m = line;
-    s.turn[0] = turn_of(d1);
-    s.turn[1] = turn_of(d2);
-    s.length_m = s.turn[0].length_m + line + s.turn[1].length_m;
-    add(cands, nc, prune, s);
+    s.dir[0] = dir_of(v, first);
+    s.dir[1] = dir_of(v, last);
+    s.delta_rad[0] = first_rad;
+    s.delta_rad[1] = last_rad;
+    s.line_m = line_m;
+    s.turn[0] = turn_of(first_rad);
+    s.turn[1] = turn_of(last_rad);
+    s.length_m = s.turn[0].length_m + line_m + s.turn[1].length_m;
+    list.offer(s);
   }
 
-  void candidates(const Frame& f, bool prune, CcDubinsSolution<S>* cands, std::size_t& nc) const {
-    const S r = cc_.r_m;
-    const S sm = cc_.sin_mu;
-    const S cm = cc_.cos_mu;
-    const S mu = cc_.mu_rad;
-    const S hp = m::pi<S>() * c<S>(0.5);
-    const S ta = f.tol_a;
-    const S cg = m::cos(f.gpsi);
-    const S sg = m::sin(f.gpsi);
-    // Centres: start circles (turn starts), goal circles (turn ends).
-    const S slx = r * sm, sly = r * cm;
-    const S srx = r * sm, sry = -r * cm;
-    const S glx = f.gx + r * (-sm * cg - cm * sg), gly = f.gy + r * (-sm * sg + cm * cg);
-    const S grx = f.gx + r * (-sm * cg + cm * sg), gry = f.gy + r * (-sm * sg - cm * cg);
+  /// Offers three turns joined without lines, of the view's word CCC (middle direction given).
+  void offer_ccc(const LeftHandedView& v, CcDubinsFamily left_word, TurnDir middle, S first_rad,
+                 S middle_rad, S last_rad, CandidateList& list) const {
+    if (list.cannot_win(turn_lb(first_rad) + turn_lb(middle_rad) + turn_lb(last_rad))) return;
+    CcDubinsSolution<S> s;
+    s.family = word_of(v, left_word);
+    s.turns = 3;
+    s.dir[0] = dir_of(v, TurnDir::Left);
+    s.dir[1] = dir_of(v, middle);
+    s.dir[2] = dir_of(v, TurnDir::Left);
+    s.delta_rad[0] = first_rad;
+    s.delta_rad[1] = middle_rad;
+    s.delta_rad[2] = last_rad;
+    s.line_m = S(0);
+    s.turn[0] = turn_of(first_rad);
+    s.turn[1] = turn_of(middle_rad);
+    s.turn[2] = turn_of(last_rad);
+    s.length_m = s.turn[0].length_m + s.turn[1].length_m + s.turn[2].length_m;
+    list.offer(s);
+  }
 
-    // S: goal straight ahead.
-    if (m::abs(f.gy) <= f.tol_p && m::abs(f.gpsi) <= ta && f.gx >= -f.tol_p) {
-      CcDubinsSolution<S> s;
-      s.family = CcDubinsFamily::S;
-      s.turns = 0;
-      s.line_m = f.gx > S(0) ? f.gx : S(0);
-      s.length_m = s.line_m;
-      add(cands, nc, prune, s);
+  // ----------------------------------------------------------------------------------------
+  // The families, each written once for its left-handed word
+  // ----------------------------------------------------------------------------------------
+
+  /// S: the goal straight ahead with the start heading (its own mirror image).
+  void straight(const GoalInStartFrame& g, const Tolerances& tol, CandidateList& list) const {
+    if (!(m::abs(g.y_m) <= tol.position_m && m::abs(g.psi_rad) <= tol.snap_rad && g.x_m >= -tol.position_m)) return;
+    CcDubinsSolution<S> s;
+    s.family = CcDubinsFamily::S;
+    s.turns = 0;
+    s.line_m = g.x_m > S(0) ? g.x_m : S(0);
+    s.length_m = s.line_m;
+    list.offer(s);
+  }
+
+  /// L: the goal ends one left turn from the start (the two left circles coincide).
+  void single_turn(const LeftHandedView& v, const Tolerances& tol, CandidateList& list) const {
+    if (!(v.left_to_left_m <= tol.position_m)) return;
+    CcDubinsSolution<S> s;
+    s.family = word_of(v, CcDubinsFamily::L);
+    s.turns = 1;
+    s.dir[0] = dir_of(v, TurnDir::Left);
+    s.delta_rad[0] = deflection(v.goal.psi_rad, tol.snap_rad);
+    s.turn[0] = turn_of(s.delta_rad[0]);
+    s.length_m = s.turn[0].length_m;
+    list.offer(s);
+  }
+
+  /// LSL: outer tangent of the two left circles: line heading theta, length d - 2 r sin mu
+  /// (the line leaves each circle at angle mu); exists iff d >= 2 r sin mu.
+  void outer_tangent(const LeftHandedView& v, const Tolerances& tol, CandidateList& list) const {
+    const S d = v.left_to_left_m;
+    if (!(d >= two_r_sin_mu_m_ - tol.position_m && d > tol.position_m)) return;
+    const S theta = v.left_to_left_rad;
+    const S line_m = m::max(d - two_r_sin_mu_m_, S(0));
+    offer_csc(v, CcDubinsFamily::LSL, TurnDir::Left, TurnDir::Left, deflection(theta, tol.snap_rad), line_m,
+              deflection(v.goal.psi_rad - theta, tol.snap_rad), list);
+  }
+
+  /// LSR: inner tangent from the start's left circle to the goal's right circle, w = their
+  /// centre vector: line length l = sqrt(|w|^2 - 4 r^2 cos^2 mu) - 2 r sin mu, heading
+  /// atan2(w) + atan2(2 r cos mu, l + 2 r sin mu); exists iff |w| >= 2 r.
+  void inner_tangent(const LeftHandedView& v, const Tolerances& tol, CandidateList& list) const {
+    const Vec2 w{v.goal_right.x - v.start_left.x, v.goal_right.y - v.start_left.y};
+    const S d = norm(w);
+    if (!(d >= two_r_m_ - tol.position_m)) return;
+    const S q = d * d - two_r_m_ * two_r_m_ * cc_.cos_mu * cc_.cos_mu;
+    const S line_m = m::max(m::sqrt(m::max(q, S(0))) - two_r_sin_mu_m_, S(0));
+    // heading = atan2(w) + atan2(across, along), as one atan2 of w rotated by (along, across)
+    const S along_m = line_m + two_r_sin_mu_m_;
+    const S across_m = two_r_m_ * cc_.cos_mu;
+    const S heading_rad = m::atan2(w.y * along_m + w.x * across_m, w.x * along_m - w.y * across_m);
+    offer_csc(v, CcDubinsFamily::LSR, TurnDir::Left, TurnDir::Right, deflection(heading_rad, tol.snap_rad), line_m,
+              deflection(heading_rad - v.goal.psi_rad, tol.snap_rad), list);
+  }
+
+  /// LRL: a right circle tangent to both left circles, its centre 2 r from each; the centre
+  /// triangle is isosceles (2 r, 2 r, d), so the centre vectors first -> middle and middle ->
+  /// last have directions theta +- alpha and theta -+ alpha, cos alpha = d / (4 r); the
+  /// headings at the two junctions are those directions rotated by -+ (pi/2 - mu). Exists iff
+  /// d <= 4 r; both sides are tried.
+  void opposite_middle(const LeftHandedView& v, const Tolerances& tol, CandidateList& list) const {
+    const S d = v.left_to_left_m;
+    if (!(d <= four_r_m_ + tol.position_m)) return;
+    const S theta = v.left_to_left_rad;
+    const S alpha = m::acos(m::min(d / four_r_m_, S(1)));
+    const S quarter_turn = m::pi<S>() * c<S>(0.5);
+    for (int side = -1; side <= 1; side += 2) {
+      const S sign = side_sign(v, side);
+      const S first_to_middle_rad = theta + sign * alpha;
+      const S middle_to_last_rad = theta - sign * alpha;
+      const S first_junction_rad = first_to_middle_rad + quarter_turn - cc_.mu_rad;
+      const S second_junction_rad = middle_to_last_rad - quarter_turn + cc_.mu_rad;
+      offer_ccc(v, CcDubinsFamily::LRL, TurnDir::Right, deflection(first_junction_rad, tol.snap_rad),
+                deflection(first_junction_rad - second_junction_rad, tol.snap_rad),
+                deflection(v.goal.psi_rad - second_junction_rad, tol.snap_rad), list);
     }
-    // Same-side circle pairs.
-    const S vllx = glx - slx, vlly = gly - sly;
-    const S vrrx = grx - srx, vrry = gry - sry;
-    const S dll = dist2(vllx, vlly);
-    const S drr = dist2(vrrx, vrry);
-    // L / R: single turn.
-    if (dll <= f.tol_p) {
-      CcDubinsSolution<S> s;
-      s.family = CcDubinsFamily::L;
-      s.turns = 1;
-      s.dir[0] = TurnDir::Left;
-      s.delta_rad[0] = defl(f.gpsi, ta);
-      s.turn[0] = turn_of(s.delta_rad[0]);
-      s.length_m = s.turn[0].length_m;
-      add(cands, nc, prune, s);
+  }
+
+  /// LLL: three left turns without lines; consecutive left circles are 2 r sin mu apart along
+  /// the junction heading, so the junction headings are theta -+ gamma with
+  /// cos gamma = d / (4 r sin mu). Exists iff d <= 4 r sin mu, the gap below LSL's 2 r sin mu
+  /// (e.g. U-turns into a lane slightly wider than a single-turn U-turn); both sides are tried.
+  void same_middle(const LeftHandedView& v, const Tolerances& tol, CandidateList& list) const {
+    const S d = v.left_to_left_m;
+    if (!(d <= four_r_sin_mu_m_ + tol.position_m)) return;
+    const S theta = v.left_to_left_rad;
+    const S gamma = m::acos(m::min(d / four_r_sin_mu_m_, S(1)));
+    for (int side = -1; side <= 1; side += 2) {
+      const S sign = side_sign(v, side);
+      const S first_junction_rad = theta - sign * gamma;
+      const S second_junction_rad = theta + sign * gamma;
+      offer_ccc(v, CcDubinsFamily::LLL, TurnDir::Left, deflection(first_junction_rad, tol.snap_rad),
+                deflection(second_junction_rad - first_junction_rad, tol.snap_rad),
+                deflection(v.goal.psi_rad - second_junction_rad, tol.snap_rad), list);
     }
-    if (drr <= f.tol_p) {
-      CcDubinsSolution<S> s;
-      s.family = CcDubinsFamily::R;
-      s.turns = 1;
-      s.dir[0] = TurnDir::Right;
-      s.delta_rad[0] = defl(-f.gpsi, ta);
-      s.turn[0] = turn_of(s.delta_rad[0]);
-      s.length_m = s.turn[0].length_m;
-      add(cands, nc, prune, s);
-    }
-    const S two_r_sm = c<S>(2) * r * sm;
-    // Directions of the same-side centre vectors (theta = 0 when the centres coincide).
-    const S th_ll = dll > S(0) ? m::atan2(vlly, vllx) : S(0);
-    const S th_rr = drr > S(0) ? m::atan2(vrry, vrrx) : S(0);
-    // LSL / RSR.
-    if (dll >= two_r_sm - f.tol_p && dll > f.tol_p) {
-      const S th = th_ll;
-      const S line = m::max(dll - two_r_sm, S(0));
-      try2(cands, nc, prune, CcDubinsFamily::LSL, TurnDir::Left, TurnDir::Left, defl(th, ta), line,
-                           defl(f.gpsi - th, ta));
-    }
-    if (drr >= two_r_sm - f.tol_p && drr > f.tol_p) {
-      const S th = th_rr;
-      const S line = m::max(drr - two_r_sm, S(0));
-      try2(cands, nc, prune, CcDubinsFamily::RSR, TurnDir::Right, TurnDir::Right, defl(-th, ta), line,
-                           defl(th - f.gpsi, ta));
-    }
-    // LSR / RSL.
-    const S two_r = c<S>(2) * r;
-    {
-      const S vx = grx - slx, vy = gry - sly;
-      const S d = dist2(vx, vy);
-      if (d >= two_r - f.tol_p) {
-        const S q = d * d - two_r * two_r * cm * cm;
-        const S line = m::max(m::sqrt(m::max(q, S(0))) - two_r_sm, S(0));
-        // h = atan2(v) + atan2(b, a), as one atan2 of the rotated vector.
-        const S a = line + two_r_sm, b = two_r * cm;
-        const S h = m::atan2(vy * a + vx * b, vx * a - vy * b);
-        try2(cands, nc, prune, CcDubinsFamily::LSR, TurnDir::Left, TurnDir::Right, defl(h, ta), line,
-                             defl(h - f.gpsi, ta));
-      }
-    }
-    {
-      const S vx = glx - srx, vy = gly - sry;
-      const S d = dist2(vx, vy);
-      if (d >= two_r - f.tol_p) {
-        const S q = d * d - two_r * two_r * cm * cm;
-        const S line = m::max(m::sqrt(m::max(q, S(0))) - two_r_sm, S(0));
-        // h = atan2(v) - atan2(b, a), as one atan2 of the rotated vector.
-        const S a = line + two_r_sm, b = two_r * cm;
-        const S h = m::atan2(vy * a - vx * b, vx * a + vy * b);
-        try2(cands, nc, prune, CcDubinsFamily::RSL, TurnDir::Right, TurnDir::Left, defl(-h, ta), line,
-                             defl(f.gpsi - h, ta));
-      }
-    }
-    // LRL / RLR: middle circle 2 r from both. The centre triangle is isosceles (2 r, 2 r, d), so
-    // Omega_2 - Omega_1 has direction theta + side alpha and Omega_3 - Omega_2 theta - side alpha,
-    // with cos(alpha) = d / (4 r).
-    const S four_r = c<S>(4) * r;
-    if (dll <= four_r + f.tol_p) {
-      const S al = m::acos(m::min(dll / four_r, S(1)));
-      for (int side = -1; side <= 1; side += 2) {
-        const S sd = static_cast<S>(side);
-        const S b1 = th_ll + sd * al;
-        const S b2 = th_ll - sd * al;
-        const S h1 = b1 + hp - mu;
-        const S h2 = b2 - hp + mu;
-        try3(cands, nc, prune, CcDubinsFamily::LRL, TurnDir::Left, TurnDir::Right, TurnDir::Left,
-                             defl(h1, ta), defl(h1 - h2, ta), defl(f.gpsi - h2, ta));
-      }
-    }
-    if (drr <= four_r + f.tol_p) {
-      const S al = m::acos(m::min(drr / four_r, S(1)));
-      for (int side = -1; side <= 1; side += 2) {
-        const S sd = static_cast<S>(side);
-        const S b1 = th_rr + sd * al;
-        const S b2 = th_rr - sd * al;
-        const S h1 = b1 - hp + mu;
-        const S h2 = b2 + hp - mu;
-        try3(cands, nc, prune, CcDubinsFamily::RLR, TurnDir::Right, TurnDir::Left, TurnDir::Right,
-                             defl(-h1, ta), defl(h2 - h1, ta), defl(h2 - f.gpsi, ta));
-      }
-    }
-    // LLL / RRR: three same-side turns, no lines.
-    const S four_r_sm = c<S>(2) * two_r_sm;
-    if (dll <= four_r_sm + f.tol_p) {
-      const S th = th_ll;
-      const S ga = m::acos(m::min(dll / four_r_sm, S(1)));
-      for (int side = -1; side <= 1; side += 2) {
-        const S h1 = th - static_cast<S>(side) * ga;
-        const S h2 = th + static_cast<S>(side) * ga;
-        try3(cands, nc, prune, CcDubinsFamily::LLL, TurnDir::Left, TurnDir::Left, TurnDir::Left,
-                             defl(h1, ta), defl(h2 - h1, ta), defl(f.gpsi - h2, ta));
-      }
-    }
-    if (drr <= four_r_sm + f.tol_p) {
-      const S th = th_rr;
-      const S ga = m::acos(m::min(drr / four_r_sm, S(1)));
-      for (int side = -1; side <= 1; side += 2) {
-        const S h1 = th - static_cast<S>(side) * ga;
-        const S h2 = th + static_cast<S>(side) * ga;
-        try3(cands, nc, prune, CcDubinsFamily::RRR, TurnDir::Right, TurnDir::Right, TurnDir::Right,
-                             defl(-h1, ta), defl(h1 - h2, ta), defl(h2 - f.gpsi, ta));
-      }
-    }
+  }
+
+  /// Every candidate of the query: S, then each family for its left-handed word on the query
+  /// and on the reflected query (which yields the right-handed word), in the order
+  /// L R LSL RSR LSR RSL LRL RLR LLL RRR (the order decides between equal lengths).
+  void candidates(const GoalInStartFrame& goal, const Tolerances& tol, CandidateList& list) const {
+    straight(goal, tol, list);
+    const LeftHandedView views[2] = {view_of(goal, false), view_of(reflected(goal), true)};
+    for (const LeftHandedView& v : views) single_turn(v, tol, list);
+    for (const LeftHandedView& v : views) outer_tangent(v, tol, list);
+    for (const LeftHandedView& v : views) inner_tangent(v, tol, list);
+    for (const LeftHandedView& v : views) opposite_middle(v, tol, list);
+    for (const LeftHandedView& v : views) same_middle(v, tol, list);
   }
 
   // Emits candidate s from start into tmp (consecutive lines merged); returns the end pose.
@@ -464,7 +574,7 @@ class CcPlanner {
     const S ex = e.x_m - goal.x_m;
     const S ey = e.y_m - goal.y_m;
     const S ea = m::wrap_pi(e.psi_rad - goal.psi_rad);
-    return dist2(ex, ey) <= tol_res && m::abs(ea) <= tol_res_a;
+    return norm(Vec2{ex, ey}) <= tol_res && m::abs(ea) <= tol_res_a;
   }
 
   Status plan_impl(const Pose2<S>& start, const Pose2<S>& goal, CcPath<S, kMaxSegmentsPerLeg>& tmp,
@@ -479,44 +589,48 @@ class CcPlanner {
     const S s0 = m::sin(start.psi_rad);
     const S dx = goal.x_m - start.x_m;
     const S dy = goal.y_m - start.y_m;
-    Frame f;
-    f.gx = c0 * dx + s0 * dy;
-    f.gy = -s0 * dx + c0 * dy;
-    f.gpsi = m::wrap_pi(goal.psi_rad - start.psi_rad);
-    const S dist = dist2(dx, dy);
-    const S absmax = m::max(m::max(m::abs(start.x_m), m::abs(start.y_m)),
-                            m::max(m::abs(goal.x_m), m::abs(goal.y_m)));
-    const S scale = S(1) + dist + cc_.r_m + absmax;
+    GoalInStartFrame g{};
+    g.x_m = c0 * dx + s0 * dy;
+    g.y_m = -s0 * dx + c0 * dy;
+    g.psi_rad = m::wrap_pi(goal.psi_rad - start.psi_rad);
+    g.cos_psi = m::cos(g.psi_rad);
+    g.sin_psi = m::sin(g.psi_rad);
+    const S dist_m = norm(Vec2{dx, dy});
+    const S max_coordinate_m = m::max(m::max(m::abs(start.x_m), m::abs(start.y_m)),
+                                      m::max(m::abs(goal.x_m), m::abs(goal.y_m)));
+    // The magnitude every position of this query is rounded at.
+    const S scale_m = S(1) + dist_m + cc_.r_m + max_coordinate_m;
     // Coordinates whose rounding exceeds r/1000 cannot be planned meaningfully in this scalar.
-    if (!m::isfinite(scale) || eps * scale > c<S>(1e-3) * cc_.r_m) return Status::InvalidArgument;
-    const S psi_mag = m::abs(start.psi_rad) + m::abs(goal.psi_rad);
-    f.tol_p = c<S>(64) * eps * scale;
-    // Deflections within tol_a of 0 or 2 pi are roundoff of a zero turn (else: spurious loops).
-    f.tol_a = c<S>(4) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
-    // Residual accepted at the goal: a few hundred roundings at the problem's scale.
-    // (Large unwrapped headings carry their own rounding into every segment direction.)
-    const S tol_res = c<S>(1024) * eps * (scale + psi_mag * (dist + c<S>(4) * cc_.r_m));
-    const S tol_res_a = c<S>(1024) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
+    if (!m::isfinite(scale_m) || eps * scale_m > c<S>(1e-3) * cc_.r_m) return Status::InvalidArgument;
+    // Large unwrapped headings carry their own rounding eps |psi| into every direction.
+    const S heading_mag_rad = m::abs(start.psi_rad) + m::abs(goal.psi_rad);
+    // An angle derived from positions rounded at the query's scale, seen over the lever r.
+    const S angle_scale_rad = S(1) + (dist_m + max_coordinate_m) / cc_.r_m + heading_mag_rad;
+    Tolerances tol{};
+    tol.position_m = c<S>(kPositionRoundings) * eps * scale_m;
+    tol.snap_rad = c<S>(kSnapRoundings) * eps * angle_scale_rad;
+    const S residual_m = c<S>(kResidualRoundings) * eps * (scale_m + heading_mag_rad * (dist_m + c<S>(4) * cc_.r_m));
+    const S residual_rad = c<S>(kResidualRoundings) * eps * angle_scale_rad;
 
     // First pass prunes candidates that cannot be shortest and keeps only the best; if that one
     // does not verify, every candidate is ranked and tried in order of length, then once more
     // without snapping deflections.
     {
       CcDubinsSolution<S> best[1];
-      std::size_t nb = 0;
-      candidates(f, true, best, nb);
-      if (nb > 0 && verify(best[0], start, goal, tmp, tol_res, tol_res_a)) {
+      CandidateList list{best, 0, true};
+      candidates(g, tol, list);
+      if (list.n > 0 && verify(best[0], start, goal, tmp, residual_m, residual_rad)) {
         if (sol != nullptr) *sol = best[0];
         return Status::Ok;
       }
     }
     for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) f.tol_a = S(0);
+      if (pass == 1) tol.snap_rad = S(0);
       CcDubinsSolution<S> all[kMaxCandidates];
-      std::size_t na = 0;
-      candidates(f, false, all, na);
-      for (std::size_t i = 0; i < na; ++i) {
-        if (verify(all[i], start, goal, tmp, tol_res, tol_res_a)) {
+      CandidateList list{all, 0, false};
+      candidates(g, tol, list);
+      for (std::size_t i = 0; i < list.n; ++i) {
+        if (verify(all[i], start, goal, tmp, residual_m, residual_rad)) {
           if (sol != nullptr) *sol = all[i];
           return Status::Ok;
         }
@@ -530,6 +644,10 @@ class CcPlanner {
   CcTurn<S> turn0_{};
   S j_up_re_{}, j_up_im_{}, j_dn_re_{}, j_dn_im_{};
   S elem_lb_{};
+  S two_r_m_{};         ///< 2 r: inner-tangent existence bound (LSR)
+  S four_r_m_{};        ///< 4 r: opposite-middle existence bound (LRL)
+  S two_r_sin_mu_m_{};  ///< 2 r sin mu: what a tangent line loses to the two turns (LSL, LSR)
+  S four_r_sin_mu_m_{}; ///< 4 r sin mu: same-middle existence bound (LLL)
   bool ready_{false};
 };
 
