@@ -9,7 +9,7 @@ add_library(ztrack_sim STATIC
   src/run.cpp
   src/output.cpp)
 target_include_directories(ztrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ztrack_sim PUBLIC ztrack_core nlohmann_json::nlohmann_json)
+target_link_libraries(ztrack_sim PUBLIC ztrack_core ztrack_app_instances nlohmann_json::nlohmann_json)
 target_compile_definitions(ztrack_sim PRIVATE ZTRACK_SIM_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot")
 ztrack_warnings(ztrack_sim)
 

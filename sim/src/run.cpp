@@ -1,4 +1,4 @@
-// In-process closed loop: ControlApp at the scenario rate, plant between steps.
+// In-process closed loop: the scenario's controller at its rate, plant between steps.
 #include "ztrack/sim/run.hpp"
 
 #include <algorithm>
@@ -6,7 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller_instances.hpp"
+#include "ztrack/eval/any_controller.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
 
@@ -41,10 +42,12 @@ void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum)
 
 namespace {
 
-/// The scenario's application parameters in scalar type S.
+static_assert(kPathCapacity == app::kHostPathCapacity, "the host controller instances cover the sim's trajectory");
+
+/// The scenario's controller parameters in scalar type S.
 template <class S>
-app::ControlAppParams<S> params_as(const app::ControlAppParams<double>& d) {
-  app::ControlAppParams<S> p;
+app::ControllerParams<S> params_as(const app::ControllerParams<double>& d) {
+  app::ControllerParams<S> p;
   p.controller = d.controller;
   p.discretisation = d.discretisation;
   p.period_us = d.period_us;
@@ -58,6 +61,13 @@ app::ControlAppParams<S> params_as(const app::ControlAppParams<double>& d) {
   p.vehicle.max_accel_m_s2 = static_cast<S>(d.vehicle.max_accel_m_s2);
   p.vehicle.brake_accel_m_s2 = static_cast<S>(d.vehicle.brake_accel_m_s2);
   p.vehicle.v_min_steer_m_s = static_cast<S>(d.vehicle.v_min_steer_m_s);
+  return p;
+}
+
+/// The scenario's baseline gains in scalar type S.
+template <class S>
+eval::BaselineParams<S> baselines_as(const eval::BaselineParams<double>& d) {
+  eval::BaselineParams<S> p;
   p.pure_pursuit.k_lookahead_s = static_cast<S>(d.pure_pursuit.k_lookahead_s);
   p.pure_pursuit.l_min_m = static_cast<S>(d.pure_pursuit.l_min_m);
   p.pure_pursuit.search_back_s = static_cast<S>(d.pure_pursuit.search_back_s);
@@ -76,8 +86,8 @@ app::ControlAppParams<S> params_as(const app::ControlAppParams<double>& d) {
 template <class S, class RefS>
 bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, RunResult& out,
                  std::string& error) {
-  app::ControlApp<S, RefS> ctl;
-  const Status st = ctl.configure(params_as<S>(s.app));
+  eval::AnyController<S, RefS> ctl;
+  const Status st = ctl.configure(params_as<S>(s.app), baselines_as<S>(s.baselines));
   if (st != Status::Ok) {
     error = std::string("scenario: controller parameters rejected (") + to_string(st) + ")";
     return false;
@@ -115,7 +125,7 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     const app::Measurement<S> meas{static_cast<S>(md.x_m), static_cast<S>(md.y_m), static_cast<S>(md.psi_rad),
                                    static_cast<S>(md.v_m_s), static_cast<S>(md.steer_rad)};
     const auto w0 = std::chrono::steady_clock::now();
-    const app::AppOutput<S> o = ctl.step(t_us, meas);
+    const app::ControllerOutput<S> o = ctl.step(t_us, meas);
     const auto w1 = std::chrono::steady_clock::now();
     const double wall_us = std::chrono::duration<double, std::micro>(w1 - w0).count();
     wall_total_us += wall_us;

@@ -206,18 +206,18 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     }
     if (const json* pp = f.object("pure_pursuit", false)) {
       Fields g(*pp, "controller.pure_pursuit", err);
-      g.number("k_lookahead_s", s.app.pure_pursuit.k_lookahead_s, false, 0.0, 10.0, false, "in [0, 10]");
-      g.number("l_min_m", s.app.pure_pursuit.l_min_m, false, 0.0, 100.0, true, "in (0, 100]");
+      g.number("k_lookahead_s", s.baselines.pure_pursuit.k_lookahead_s, false, 0.0, 10.0, false, "in [0, 10]");
+      g.number("l_min_m", s.baselines.pure_pursuit.l_min_m, false, 0.0, 100.0, true, "in (0, 100]");
     }
     if (const json* st = f.object("stanley", false)) {
       Fields g(*st, "controller.stanley", err);
-      g.number("k_gain", s.app.stanley.k_gain, false, 0.0, 100.0, true, "in (0, 100]");
-      g.number("k_soft_m_s", s.app.stanley.k_soft_m_s, false, 0.0, 100.0, true, "in (0, 100]");
+      g.number("k_gain", s.baselines.stanley.k_gain, false, 0.0, 100.0, true, "in (0, 100]");
+      g.number("k_soft_m_s", s.baselines.stanley.k_soft_m_s, false, 0.0, 100.0, true, "in (0, 100]");
     }
     if (const json* sp = f.object("speed_loop", false)) {
       Fields g(*sp, "controller.speed_loop", err);
-      g.number("k_v_per_s", s.app.speed.k_v_per_s, false, 0.0, 100.0, false, "in [0, 100]");
-      g.number("k_s_per_s", s.app.speed.k_s_per_s, false, 0.0, 100.0, false, "in [0, 100]");
+      g.number("k_v_per_s", s.baselines.speed.k_v_per_s, false, 0.0, 100.0, false, "in [0, 100]");
+      g.number("k_s_per_s", s.baselines.speed.k_s_per_s, false, 0.0, 100.0, false, "in [0, 100]");
     }
   }
 

@@ -1,4 +1,4 @@
-// The ECU application with the real ControlApp (zero-error eps tracker, midpoint) in
+// The ECU application with the real TrackingController (zero-error eps tracker, midpoint) in
 // closed loop over the loopback CAN bus with a kinematic bicycle: the vehicle stands at
 // the circle's start reporting the reference speed, the driver engages, the vehicle
 // drives the circle for 30 s, and the tracking error reported in
@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "ecu_period.hpp"
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
@@ -107,11 +107,11 @@ void closed_loop_on_circle(double max_error_m, double* measured_max) {
   using Ref = reference::CircleReference<S>;
   const S R = S(20), w = S(0.2);  // 20 m radius at 4 m/s
   const Ref ref(Vec2<S>(S(0), S(0)), R, w, S(0));
-  app::ControlApp<S, Ref> ctl;
-  app::ControlAppParams<S> p;
+  app::TrackingController<S, Ref> ctl;
+  app::ControllerParams<S> p;
   p.period_us = kT;
   CHECK(ctl.configure(p) == Status::Ok);
-  ecu::EcuApp<S, app::ControlApp<S, Ref>, Ref, app::Measurement<S>> ecu_app(ctl);
+  ecu::EcuApp<S, app::TrackingController<S, Ref>, Ref, app::Measurement<S>> ecu_app(ctl);
   ecu::EcuConfig<S> cfg;
   CHECK(ecu_app.configure(cfg) == Status::Ok);
   CHECK(ecu_app.load_trajectory(ref, 0) == Status::Ok);

@@ -1,13 +1,13 @@
 // Plain test program (CppUTest's leak detector replaces operator new, so not CppUTest):
 // counts operator new and (glibc) malloc/calloc/realloc while the ECU application with
-// the real ControlApp runs 5,000 periods over the loopback bus (engage, tracking,
+// the real TrackingController runs 5,000 periods over the loopback bus (engage, tracking,
 // disengage, safe stop), double and float; fails if any allocation happens.
 #include <cmath>
 #include <cstdio>
 
 #include "alloc_counter.hpp"
 #include "ecu_period.hpp"
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
@@ -21,10 +21,10 @@ template <class S>
 static bool run(long& allocations) {
   using Ref = reference::CircleReference<S>;
   const Ref ref(Vec2<S>(S(0), S(0)), S(20), S(0.2), S(0));
-  app::ControlApp<S, Ref> ctl;
-  app::ControlAppParams<S> p;
+  app::TrackingController<S, Ref> ctl;
+  app::ControllerParams<S> p;
   if (ctl.configure(p) != Status::Ok) return false;
-  ecu::EcuApp<S, app::ControlApp<S, Ref>, Ref, app::Measurement<S>> ecu_app(ctl);
+  ecu::EcuApp<S, app::TrackingController<S, Ref>, Ref, app::Measurement<S>> ecu_app(ctl);
   if (ecu_app.configure(ecu::EcuConfig<S>{}) != Status::Ok) return false;
   if (ecu_app.load_trajectory(ref, 0) != Status::Ok) return false;
   hal::LoopbackLink<64> link;

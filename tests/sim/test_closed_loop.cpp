@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller_instances.hpp"
 #include "ztrack/reference/analytic.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
@@ -126,7 +126,7 @@ TEST(ClosedLoop, MidpointBeatsZohAndConvergesFaster) {
   CHECK(mid100 > 0.0);
 }
 
-// The float application (ControlApp<float>, as on a single-precision FPU) keeps the
+// The float application (TrackingController<float>, as on a single-precision FPU) keeps the
 // second-order behaviour down to 1 kHz, starting on the paper's reference. Measured max
 // error on the path: 2.59e-4 m at 100 Hz, 4.2e-6 m at 1 kHz (double: 2.59e-4, 3.8e-6).
 TEST(ClosedLoop, FloatMidpointAtHighRate) {
@@ -183,7 +183,7 @@ TEST(ClosedLoop, SameSeedSameRun) {
   CHECK(differs);
 }
 
-// The float instantiation of ControlApp over a float CC trajectory (the same path, segment
+// The float instantiation of TrackingController over a float CC trajectory (the same path, segment
 // by segment), driving the double plant at 100 Hz on the paper scenario. Measured: final
 // error about 1e-4 m (float resolution of positions ~60 m from the origin is 4e-6 m).
 TEST(ClosedLoop, FloatApplicationInTheLoop) {
@@ -204,7 +204,7 @@ TEST(ClosedLoop, FloatApplicationInTheLoop) {
   }
   auto reff = std::make_unique<RefF>();
   CHECK_EQUAL(int(Status::Ok), int(reff->build(*pathf, float(s.speed_m_s))));
-  app::ControlAppParams<float> pf;
+  app::ControllerParams<float> pf;
   pf.controller = app::ControllerType::ZeroErrorEps;
   pf.discretisation = app::Discretisation::Midpoint;
   pf.period_us = s.app.period_us;
@@ -215,7 +215,7 @@ TEST(ClosedLoop, FloatApplicationInTheLoop) {
   pf.vehicle.max_steer_rad = float(s.app.vehicle.max_steer_rad);
   pf.vehicle.max_steer_rate_rad_s = float(s.app.vehicle.max_steer_rate_rad_s);
   pf.vehicle.max_accel_m_s2 = float(s.app.vehicle.max_accel_m_s2);
-  app::ControlApp<float, RefF> ctl;
+  app::TrackingController<float, RefF> ctl;
   CHECK_EQUAL(int(Status::Ok), int(ctl.configure(pf)));
   CHECK_EQUAL(int(Status::Ok), int(ctl.start(*reff, 0)));
   Plant plant;
@@ -225,7 +225,7 @@ TEST(ClosedLoop, FloatApplicationInTheLoop) {
   double final_error = 0;
   for (std::int64_t k = 0; k * T_us <= 40000000; ++k) {
     const PlantState& p = plant.state();
-    const app::AppOutput<float> o = ctl.step(k * T_us, app::Measurement<float>{float(p.x_m), float(p.y_m),
+    const app::ControllerOutput<float> o = ctl.step(k * T_us, app::Measurement<float>{float(p.x_m), float(p.y_m),
                                                                               float(p.psi_rad), float(p.v_m_s),
                                                                               float(p.steer_rad)});
     CHECK(std::isfinite(o.cmd.steer_rate_rad_s) && std::isfinite(o.cmd.accel_m_s2));
@@ -244,10 +244,10 @@ TEST(ClosedLoop, FloatApplicationInTheLoop) {
 // midpoint 6.1e-5 / 1.5e-5 / 3.8e-6 m (second order, ratio 4).
 static double cosine_max_error(double rate_hz, app::Discretisation d) {
   const reference::CosineReference<double> ref(Vec2<double>(0, 0), 5.0, 5.0, 0.5);
-  app::ControlAppParams<double> p;
+  app::ControllerParams<double> p;
   p.discretisation = d;
   p.period_us = std::llround(1e6 / rate_hz);
-  app::ControlApp<double, reference::CosineReference<double>> ctl;
+  app::TrackingController<double, reference::CosineReference<double>> ctl;
   CHECK_EQUAL(int(Status::Ok), int(ctl.configure(p)));
   CHECK_EQUAL(int(Status::Ok), int(ctl.start(ref, 0)));
   Plant plant;
@@ -264,7 +264,7 @@ static double cosine_max_error(double rate_hz, app::Discretisation d) {
     ReferenceDerivatives<double> r;
     ref.evaluate(double(k) * T, r);
     worst = std::max(worst, std::hypot(x.x_m - r.p_m.x(), x.y_m - r.p_m.y()));
-    const app::AppOutput<double> o =
+    const app::ControllerOutput<double> o =
         ctl.step(k * p.period_us, app::Measurement<double>{x.x_m, x.y_m, x.psi_rad, x.v_m_s, x.steer_rad});
     plant.advance(o.cmd, T);
   }

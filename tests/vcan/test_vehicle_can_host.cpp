@@ -8,7 +8,7 @@
 
 #include "ecu_scenario_config.hpp"
 #include "vehicle_can_node.hpp"
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller_instances.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
@@ -20,7 +20,7 @@
 
 using namespace ztrack;
 using Traj = sim::SimTrajectory;
-using Ctl = app::ControlApp<double, Traj>;
+using Ctl = app::TrackingController<double, Traj>;
 using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
 
 namespace {

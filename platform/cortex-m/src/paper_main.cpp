@@ -4,7 +4,7 @@
 // figures; a float plant at 200 m from the origin adds ~1 cm of drift). Reports the
 // tracking figures and the instructions per control step.
 //
-// Instruction counts: SysTick is read right before and after every ControlApp::step.
+// Instruction counts: SysTick is read right before and after every TrackingController::step.
 // The median is exact without storing the 6000 samples: the run is deterministic under
 // QEMU's -icount, so pass 1 builds a coarse histogram (64-instruction bins) and pass 2
 // re-runs the loop and resolves the median's bin instruction by instruction. Pass 2

@@ -1,11 +1,11 @@
-// Plain data of the application step: which controller, its parameters, what it
-// measures and what it commands. Shared by the ECU, the simulator and the tests.
+// Plain data of a controller step: which controller, its parameters, what it measures
+// and what it commands. Shared by the product controller (app/tracking_controller.hpp),
+// the evaluation baselines (eval/), the ECU, the simulator and the tests. The baselines'
+// own gains (pure pursuit, Stanley, speed loop) are not here: eval/baseline_params.hpp.
 #pragma once
 
 #include <cstdint>
 
-#include "ztrack/control/pure_pursuit.hpp"
-#include "ztrack/control/stanley.hpp"
 #include "ztrack/math/scalar.hpp"
 #include "ztrack/math/vec.hpp"
 #include "ztrack/status.hpp"
@@ -13,7 +13,8 @@
 namespace ztrack {
 namespace app {
 
-/// The tracking law the application runs.
+/// The tracking law a controller runs: the product's two eps variants
+/// (app::TrackingController) or an evaluation baseline (eval::, simulator only).
 enum class ControllerType : std::uint8_t {
   ZeroErrorEps,  ///< eps-tracking of the eps-trajectory (thm:eps-path-tracking)
   PlainEps,      ///< eps-tracking of x_r itself (lem:converge_unicycle): error -> eps
@@ -91,13 +92,6 @@ struct VehicleLimits {
   S v_min_steer_m_s{c<S>(0.1)};         ///< below this speed eq:bicycle-angular-accel is not used
 };
 
-/// Speed loop of the geometric trackers: a = a_r + k_v (v_r + k_s e_along - v).
-template <class S>
-struct SpeedLoopParams {
-  S k_v_per_s{c<S>(1.0)};   ///< P gain on the speed error
-  S k_s_per_s{c<S>(0.5)};   ///< along-track position error to speed correction
-};
-
 /// Eps-tracker gains (lem:expo-point-control with K = [k_p I, k_d I]).
 template <class S>
 struct EpsGains {
@@ -107,20 +101,19 @@ struct EpsGains {
   S v_min_ref_m_s{c<S>(0.1)};  ///< references slower than this are refused (NOTES 7)
 };
 
-/// Everything the application is configured with, once, before start().
+/// Everything a controller is configured with, once, before start(). The product uses
+/// all of it (controller: ZeroErrorEps or its variant PlainEps); the baselines use the
+/// period and the vehicle limits (their gains: eval::BaselineParams).
 template <class S>
-struct ControlAppParams {
+struct ControllerParams {
   ControllerType controller{ControllerType::ZeroErrorEps};
-  Discretisation discretisation{Discretisation::Midpoint};
-  std::int64_t period_us{10000};  ///< task period T (the app runs every period_us)
-  EpsGains<S> eps{};
+  Discretisation discretisation{Discretisation::Midpoint};  ///< eps controllers only
+  std::int64_t period_us{10000};  ///< task period T (the controller runs every period_us)
+  EpsGains<S> eps{};              ///< eps controllers only
   VehicleLimits<S> vehicle{};
-  control::PurePursuitParams<S> pure_pursuit{};
-  control::StanleyParams<S> stanley{};
-  SpeedLoopParams<S> speed{};
 };
 
-/// What the application measures each period (rear axle, heading, speed, steering angle).
+/// What a controller measures each period (rear axle, heading, speed, steering angle).
 template <class S>
 struct Measurement {
   S x_m{};
@@ -130,7 +123,7 @@ struct Measurement {
   S steer_rad{};
 };
 
-/// What the application commands each period; held until the next step.
+/// What a controller commands each period; held until the next step.
 template <class S>
 struct ActuatorCommand {
   S steer_rad{};         ///< steering angle at the end of the period, within +-max_steer
@@ -140,7 +133,7 @@ struct ActuatorCommand {
 
 /// Diagnostics of one step, for logs and monitors.
 template <class S>
-struct AppDiagnostics {
+struct ControllerDiagnostics {
   S t_s{};                                 ///< time since start, seconds
   Vec2<S> x_r_m{Vec2<S>::Zero()};          ///< reference x_r(t)
   Vec2<S> q_eps_m{Vec2<S>::Zero()};        ///< control point: eps-point (eq:control_ref_position), rear axle (PP), front axle (Stanley)
@@ -154,10 +147,10 @@ struct AppDiagnostics {
 
 /// One step's command, its Status (Ok, or the reason for a safe/degraded command) and diagnostics.
 template <class S>
-struct AppOutput {
+struct ControllerOutput {
   ActuatorCommand<S> cmd{};
   Status status{Status::NotReady};
-  AppDiagnostics<S> diag{};
+  ControllerDiagnostics<S> diag{};
 };
 
 }  // namespace app

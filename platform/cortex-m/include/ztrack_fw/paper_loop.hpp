@@ -1,7 +1,7 @@
 // The paper's closed loop, written once for the Cortex-M4F firmware (ztrack-fw-paper)
 // and its host build (tests/firmware/): plan the CC-Dubins path through the paper's
 // waypoints, time it at constant speed (sec:CCPath-Tracking), and run the ECU's
-// application step (app::ControlApp, zero-error eps-tracker with the bicycle mapping,
+// product controller (app::TrackingController, zero-error eps-tracker with the bicycle mapping,
 // thm:eps-path-tracking, eq:bicycle-angular-accel) at 100 Hz against a kinematic
 // bicycle plant (eq:ackermann_dynamic_state_equations) integrated by RK4 sub-steps.
 //
@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/math/pose.hpp"
 #include "ztrack/math/scalar.hpp"
@@ -102,7 +102,7 @@ struct PaperWorkspace {
   ztrack::planner::CcPlanner<S> planner{};
   ztrack::planner::CcPath<S, N> path{};
   ztrack::trajectory::CcTrajectory<S, N> trajectory{};
-  ztrack::app::ControlApp<S, ztrack::trajectory::CcTrajectory<S, N>> app{};
+  ztrack::app::TrackingController<S, ztrack::trajectory::CcTrajectory<S, N>> app{};
 };
 
 /// A hook that does nothing around each control step (host build).
@@ -112,7 +112,7 @@ struct NoStepHook {
 };
 
 /// Plans, builds the trajectory, and runs the closed loop of `sc`; hook.before_step() and
-/// hook.after_step() bracket every ControlApp::step (thm:eps-path-tracking in closed loop).
+/// hook.after_step() bracket every TrackingController::step (thm:eps-path-tracking in closed loop).
 /// P is the plant's scalar (default S): the host also runs a float controller against a
 /// double plant to tell the controller's float error from the plant's.
 template <class S, std::size_t N, class Hook, class P = S>
@@ -136,7 +136,7 @@ ztrack::Status run_paper_loop(const PaperScenario<S>& sc, PaperWorkspace<S, N>& 
   fig.path_length_m = ws.trajectory.length_m();
   fig.trajectory_duration_s = ws.trajectory.duration_s();
 
-  ztrack::app::ControlAppParams<S> p{};
+  ztrack::app::ControllerParams<S> p{};
   p.controller = ztrack::app::ControllerType::ZeroErrorEps;
   p.period_us = sc.period_us;
   p.eps = sc.eps;
@@ -167,7 +167,7 @@ ztrack::Status run_paper_loop(const PaperScenario<S>& sc, PaperWorkspace<S, N>& 
     meas.steer_rad = static_cast<S>(x(Idx::phi_rad));
 
     hook.before_step();
-    const ztrack::app::AppOutput<S> out = ws.app.step(t_us, meas);
+    const ztrack::app::ControllerOutput<S> out = ws.app.step(t_us, meas);
     hook.after_step();
 
     ++fig.steps;
@@ -207,7 +207,7 @@ ztrack::Status run_paper_loop(const PaperScenario<S>& sc, PaperWorkspace<S, N>& 
   bad.y_m = fig.final_y_m;
   bad.psi_rad = fig.final_psi_rad;
   bad.v_m_s = sc.speed_m_s;
-  const ztrack::app::AppOutput<S> bo = ws.app.step(sc.duration_us, bad);
+  const ztrack::app::ControllerOutput<S> bo = ws.app.step(sc.duration_us, bad);
   fig.nan_input_status = bo.status;
   fig.nan_input_command_finite = m::isfinite(bo.cmd.accel_m_s2) && m::isfinite(bo.cmd.steer_rad) &&
                                  m::isfinite(bo.cmd.steer_rate_rad_s);

@@ -1,4 +1,4 @@
-// The in-process closed loop: plant (RK4 sub-steps, ZOH command) and ControlApp::step at
+// The in-process closed loop: plant (RK4 sub-steps, ZOH command) and the controller's step at
 // the scenario's rate; one log row per control step and a summary of the error.
 #pragma once
 
@@ -34,7 +34,7 @@ struct Summary {
   double max_error_on_path_m{};          ///< max error over [0, path_end)
   std::optional<double> settle_time_s;   ///< first time after which error stays < 1 cm
   std::int64_t steps{}, overruns{}, period_us{};
-  double max_step_us{}, mean_step_us{};   ///< wall time of ControlApp::step on this host
+  double max_step_us{}, mean_step_us{};   ///< wall time of the controller's step on this host
   std::int64_t steps_not_ok{}, steps_outside_proven_region{}, steps_steer_saturated{},
       steps_accel_saturated{};
   double max_abs_steer_rate_rad_s{}, max_abs_accel_m_s2{};

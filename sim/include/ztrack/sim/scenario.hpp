@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/eval/baseline_params.hpp"
 #include "ztrack/math/pose.hpp"
 #include "ztrack/sim/plant.hpp"
 
@@ -23,9 +24,10 @@ struct Scenario {
   double kappa_max_per_m{0.2};
   double sigma_max_per_m2{0.05};
   double rate_hz{100.0};
-  app::ControlAppParams<double> app{};   ///< controller, gains, vehicle limits, period
+  app::ControllerParams<double> app{};   ///< controller, gains, vehicle limits, period
+  eval::BaselineParams<double> baselines{};  ///< pure pursuit, Stanley and speed-loop gains (baselines only)
   PlantState initial{};
-  bool use_float{false};            ///< run ControlApp<float> (an ECU with a single-precision FPU)
+  bool use_float{false};            ///< run the controller in float (an ECU with a single-precision FPU)
   bool start_on_reference{false};   ///< ignore `initial`: start exactly on x_r(0) at v_r, steering atan(L kappa_r)
   NoiseParams noise{};
 };

@@ -1,13 +1,15 @@
-// Pins the application step: configuration checks, saturation of every command,
-// the safe command on bad input, and feed-forward on a reference the vehicle already
-// follows exactly; every controller, double and float.
+// Pins the controllers' step: configuration checks, saturation of every command, the
+// safe command on bad input, and feed-forward on a reference the vehicle already follows
+// exactly; the product (app::TrackingController) and, through eval::AnyController, every
+// controller the simulator runs, double and float.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "analytic_refs.hpp"
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
+#include "ztrack/eval/any_controller.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
 
@@ -21,8 +23,8 @@ const app::ControllerType kAll[] = {app::ControllerType::ZeroErrorEps, app::Cont
                                     app::ControllerType::PurePursuit, app::ControllerType::Stanley};
 
 template <class S>
-app::ControlAppParams<S> params(app::ControllerType t) {
-  app::ControlAppParams<S> p;
+app::ControllerParams<S> params(app::ControllerType t) {
+  app::ControllerParams<S> p;
   p.controller = t;
   p.period_us = 10000;
   p.vehicle.wheelbase_m = S(2.5);
@@ -34,7 +36,7 @@ app::ControlAppParams<S> params(app::ControllerType t) {
 }
 
 template <class S>
-void check_within_limits(const app::AppOutput<S>& o, const app::ControlAppParams<S>& p) {
+void check_within_limits(const app::ControllerOutput<S>& o, const app::ControllerParams<S>& p) {
   CHECK(m::isfinite(o.cmd.steer_rad) && m::isfinite(o.cmd.steer_rate_rad_s) && m::isfinite(o.cmd.accel_m_s2));
   CHECK(m::abs(o.cmd.steer_rad) <= p.vehicle.max_steer_rad);
   CHECK(m::abs(o.cmd.steer_rate_rad_s) <= p.vehicle.max_steer_rate_rad_s);
@@ -43,9 +45,9 @@ void check_within_limits(const app::AppOutput<S>& o, const app::ControlAppParams
 
 }  // namespace
 
-TEST_GROUP(ControlApp){};
+TEST_GROUP(Controllers){};
 
-TEST(ControlApp, NamesRoundTrip) {
+TEST(Controllers, NamesRoundTrip) {
   for (app::ControllerType t : kAll) {
     app::ControllerType back = app::ControllerType::Stanley;
     CHECK(app::parse_controller_type(app::to_string(t), back));
@@ -60,9 +62,9 @@ TEST(ControlApp, NamesRoundTrip) {
   CHECK_FALSE(app::parse_discretisation("euler", d));
 }
 
-TEST(ControlApp, RejectsBadConfiguration) {
-  app::ControlApp<double, LineRef<double>> a;
-  app::ControlAppParams<double> p = params<double>(app::ControllerType::ZeroErrorEps);
+TEST(Controllers, RejectsBadConfiguration) {
+  app::TrackingController<double, LineRef<double>> a;
+  app::ControllerParams<double> p = params<double>(app::ControllerType::ZeroErrorEps);
   p.period_us = 0;
   CHECK_EQUAL(int(Status::InvalidArgument), int(a.configure(p)));
   p = params<double>(app::ControllerType::ZeroErrorEps);
@@ -78,7 +80,7 @@ TEST(ControlApp, RejectsBadConfiguration) {
   // Unconfigured: start refused, step gives the safe command.
   LineRef<double> ref;
   CHECK_EQUAL(int(Status::NotReady), int(a.start(ref, 0)));
-  const app::AppOutput<double> o = a.step(0, app::Measurement<double>{0, 0, 0, 5, 0.1});
+  const app::ControllerOutput<double> o = a.step(0, app::Measurement<double>{0, 0, 0, 5, 0.1});
   CHECK_EQUAL(int(Status::NotReady), int(o.status));
   DOUBLES_EQUAL(0.0, o.cmd.steer_rate_rad_s, 0.0);
   CHECK(o.cmd.accel_m_s2 < 0.0);
@@ -91,8 +93,8 @@ static void nan_input_is_safe() {
   const S inf = std::numeric_limits<S>::infinity();
   for (app::ControllerType t : kAll) {
     LineRef<S> ref;
-    app::ControlApp<S, LineRef<S>> a;
-    const app::ControlAppParams<S> p = params<S>(t);
+    eval::AnyController<S, LineRef<S>> a;
+    const app::ControllerParams<S> p = params<S>(t);
     CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
     CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 1000000)));
     CHECK_EQUAL(std::int64_t(10000), a.period_us());
@@ -102,21 +104,21 @@ static void nan_input_is_safe() {
                                        {S(0), S(0), S(0), -inf, S(0)},
                                        {S(0), S(0), S(0), S(5), nan}};
     for (const app::Measurement<S>& mm : bad) {
-      const app::AppOutput<S> o = a.step(1000000, mm);
+      const app::ControllerOutput<S> o = a.step(1000000, mm);
       CHECK_EQUAL(int(Status::NotFinite), int(o.status));
       check_within_limits(o, p);
       DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), 0.0);
       DOUBLES_EQUAL(-2.0, double(o.cmd.accel_m_s2), 0.0);
     }
     // Before t0: refused, safe.
-    const app::AppOutput<S> early = a.step(0, app::Measurement<S>{S(0), S(0), S(0), S(5), S(0.2)});
+    const app::ControllerOutput<S> early = a.step(0, app::Measurement<S>{S(0), S(0), S(0), S(5), S(0.2)});
     CHECK_EQUAL(int(Status::OutOfRange), int(early.status));
     DOUBLES_EQUAL(0.2, double(early.cmd.steer_rad), 1e-7);
     DOUBLES_EQUAL(0.0, double(early.cmd.steer_rate_rad_s), 0.0);
   }
 }
-TEST(ControlApp, NonFiniteInputGivesSafeCommandDouble) { nan_input_is_safe<double>(); }
-TEST(ControlApp, NonFiniteInputGivesSafeCommandFloat) { nan_input_is_safe<float>(); }
+TEST(Controllers, NonFiniteInputGivesSafeCommandDouble) { nan_input_is_safe<double>(); }
+TEST(Controllers, NonFiniteInputGivesSafeCommandFloat) { nan_input_is_safe<float>(); }
 
 // Far off the reference, every controller saturates and stays within every limit,
 // and the steering angle is never driven past max_steer within the period.
@@ -125,8 +127,8 @@ static void saturation() {
   for (app::ControllerType t : kAll) {
     for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
       LineRef<S> ref;
-      app::ControlApp<S, LineRef<S>> a;
-      app::ControlAppParams<S> p = params<S>(t);
+      eval::AnyController<S, LineRef<S>> a;
+      app::ControllerParams<S> p = params<S>(t);
       p.discretisation = d;
       CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
       CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
@@ -137,7 +139,7 @@ static void saturation() {
                                            {S(80), S(0), S(0), S(20), S(0.59)}};
       bool any_steer_sat = false, any_accel_sat = false;
       for (const app::Measurement<S>& mm : cases) {
-        const app::AppOutput<S> o = a.step(500000, mm);
+        const app::ControllerOutput<S> o = a.step(500000, mm);
         check_within_limits(o, p);
         any_steer_sat = any_steer_sat || o.diag.steer_saturated;
         any_accel_sat = any_accel_sat || o.diag.accel_saturated;
@@ -150,8 +152,8 @@ static void saturation() {
     }
   }
 }
-TEST(ControlApp, CommandsAreSaturatedDouble) { saturation<double>(); }
-TEST(ControlApp, CommandsAreSaturatedFloat) { saturation<float>(); }
+TEST(Controllers, CommandsAreSaturatedDouble) { saturation<double>(); }
+TEST(Controllers, CommandsAreSaturatedFloat) { saturation<float>(); }
 
 // On a circle of radius 10 at 5 m/s with the exact steady steering angle, the
 // zero-error tracker needs no correction: a = 0, xi = 0 and error 0 (the reference is
@@ -162,15 +164,15 @@ template <class S>
 static void feed_forward_on_circle(double tol) {
   for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
     CircleRef<S> ref;
-    app::ControlApp<S, CircleRef<S>> a;
-    app::ControlAppParams<S> p = params<S>(app::ControllerType::ZeroErrorEps);
+    app::TrackingController<S, CircleRef<S>> a;
+    app::ControllerParams<S> p = params<S>(app::ControllerType::ZeroErrorEps);
     p.discretisation = d;
     CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
     CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
     const double t = 2.0, w = 0.5;
     const app::Measurement<S> mm{S(10 * std::cos(w * t)), S(10 * std::sin(w * t)),
                                  S(w * t + M_PI / 2), S(5), S(std::atan(0.25))};
-    const app::AppOutput<S> o = a.step(2000000, mm);
+    const app::ControllerOutput<S> o = a.step(2000000, mm);
     CHECK_EQUAL(int(Status::Ok), int(o.status));
     CHECK(o.diag.in_proven_region);
     const double tc = d == app::Discretisation::Zoh ? tol : std::max(tol, 1e-5);
@@ -182,37 +184,86 @@ static void feed_forward_on_circle(double tol) {
     DOUBLES_EQUAL(5.0, double((o.diag.q_eps_r_m - o.diag.x_r_m).norm()), 1e2 * tol);
   }
 }
-TEST(ControlApp, FeedForwardOnCircleDouble) { feed_forward_on_circle<double>(1e-9); }
-TEST(ControlApp, FeedForwardOnCircleFloat) { feed_forward_on_circle<float>(2e-4); }
+TEST(Controllers, FeedForwardOnCircleDouble) { feed_forward_on_circle<double>(1e-9); }
+TEST(Controllers, FeedForwardOnCircleFloat) { feed_forward_on_circle<float>(2e-4); }
 
 // Plain eps-tracking on the same circle: the eps-point is the one put on x_r, so the
 // rear axle on the circle is eps away from where plain eps wants it -> it commands.
-TEST(ControlApp, PlainEpsTargetsTheReferenceItself) {
+TEST(Controllers, PlainEpsTargetsTheReferenceItself) {
   CircleRef<double> ref;
-  app::ControlApp<double, CircleRef<double>> a;
+  app::TrackingController<double, CircleRef<double>> a;
   CHECK_EQUAL(int(Status::Ok), int(a.configure(params<double>(app::ControllerType::PlainEps))));
   CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
-  const app::AppOutput<double> o = a.step(0, app::Measurement<double>{10, 0, M_PI / 2, 5, std::atan(0.25)});
+  const app::ControllerOutput<double> o = a.step(0, app::Measurement<double>{10, 0, M_PI / 2, 5, std::atan(0.25)});
   DOUBLES_EQUAL(0.0, (o.diag.q_eps_r_m - o.diag.x_r_m).norm(), 1e-12);
   CHECK((o.diag.q_eps_m - o.diag.q_eps_r_m).norm() > 4.0);
 }
 
 // Geometric trackers on the line with the vehicle on it at speed: steering zero,
 // speed loop zero, error zero; behind by 1 m along track: accelerates by k_v k_s.
-TEST(ControlApp, GeometricSpeedLoop) {
+TEST(Controllers, GeometricSpeedLoop) {
   for (app::ControllerType t : {app::ControllerType::PurePursuit, app::ControllerType::Stanley}) {
     LineRef<double> ref;
-    app::ControlApp<double, LineRef<double>> a;
-    const app::ControlAppParams<double> p = params<double>(t);
-    CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
+    eval::AnyController<double, LineRef<double>> a;
+    const app::ControllerParams<double> p = params<double>(t);
+    const eval::BaselineParams<double> b;
+    CHECK_EQUAL(int(Status::Ok), int(a.configure(p, b)));
     CHECK_EQUAL(int(Status::Ok), int(a.start(ref, 0)));
-    app::AppOutput<double> o = a.step(1000000, app::Measurement<double>{5, 0, 0, 5, 0});
+    app::ControllerOutput<double> o = a.step(1000000, app::Measurement<double>{5, 0, 0, 5, 0});
     CHECK_EQUAL(int(Status::Ok), int(o.status));
     DOUBLES_EQUAL(0.0, o.cmd.steer_rad, 1e-9);
     DOUBLES_EQUAL(0.0, o.cmd.accel_m_s2, 1e-9);
     DOUBLES_EQUAL(0.0, o.diag.error_m, 1e-12);
     o = a.step(1010000, app::Measurement<double>{4.05, 0, 0, 5, 0});
-    DOUBLES_EQUAL(p.speed.k_v_per_s * p.speed.k_s_per_s * 1.0, o.cmd.accel_m_s2, 1e-9);
+    DOUBLES_EQUAL(b.speed.k_v_per_s * b.speed.k_s_per_s * 1.0, o.cmd.accel_m_s2, 1e-9);
     DOUBLES_EQUAL(1.0, o.diag.error_m, 1e-9);
+  }
+}
+
+// The product runs the eps tracker only: a baseline's type is refused (the ECU cannot be
+// configured with pure pursuit or Stanley), and AnyController gives the safe command, not
+// the previous controller's, once a configure() has failed.
+TEST(Controllers, ProductRefusesTheBaselinesTypes) {
+  LineRef<double> ref;
+  app::TrackingController<double, LineRef<double>> a;
+  for (app::ControllerType t : {app::ControllerType::PurePursuit, app::ControllerType::Stanley}) {
+    CHECK_EQUAL(int(Status::InvalidArgument), int(a.configure(params<double>(t))));
+    CHECK_FALSE(a.configured());
+  }
+  eval::AnyController<double, LineRef<double>> any;
+  CHECK_EQUAL(int(Status::Ok), int(any.configure(params<double>(app::ControllerType::ZeroErrorEps))));
+  CHECK_EQUAL(int(Status::Ok), int(any.start(ref, 0)));
+  CHECK_EQUAL(int(Status::Ok), int(any.step(1000000, app::Measurement<double>{5, 0, 0, 5, 0}).status));
+  eval::BaselineParams<double> bad;
+  bad.speed.k_v_per_s = -1.0;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(any.configure(params<double>(app::ControllerType::Stanley), bad)));
+  const app::ControllerOutput<double> o = any.step(1010000, app::Measurement<double>{5, 0, 0, 5, 0.1});
+  CHECK_EQUAL(int(Status::NotReady), int(o.status));
+  DOUBLES_EQUAL(0.1, o.cmd.steer_rad, 0.0);
+  DOUBLES_EQUAL(-2.0, o.cmd.accel_m_s2, 0.0);
+}
+
+// The product and AnyController (the simulator's dispatcher) give the same command, bit
+// for bit, for both eps variants and both discretisations.
+TEST(Controllers, DispatcherGivesTheProductsCommand) {
+  CircleRef<double> ref;
+  for (app::ControllerType t : {app::ControllerType::ZeroErrorEps, app::ControllerType::PlainEps}) {
+    for (app::Discretisation d : {app::Discretisation::Zoh, app::Discretisation::Midpoint}) {
+      app::ControllerParams<double> p = params<double>(t);
+      p.discretisation = d;
+      app::TrackingController<double, CircleRef<double>> a;
+      eval::AnyController<double, CircleRef<double>> b;
+      CHECK_EQUAL(int(Status::Ok), int(a.configure(p)));
+      CHECK_EQUAL(int(Status::Ok), int(b.configure(p)));
+      a.start(ref, 0);
+      b.start(ref, 0);
+      const app::Measurement<double> mm{9.5, 1.0, 1.7, 4.0, 0.2};
+      const app::ControllerOutput<double> oa = a.step(1500000, mm);
+      const app::ControllerOutput<double> ob = b.step(1500000, mm);
+      CHECK_EQUAL(int(oa.status), int(ob.status));
+      CHECK(oa.cmd.steer_rad == ob.cmd.steer_rad);
+      CHECK(oa.cmd.steer_rate_rad_s == ob.cmd.steer_rate_rad_s);
+      CHECK(oa.cmd.accel_m_s2 == ob.cmd.accel_m_s2);
+    }
   }
 }

@@ -1,0 +1,259 @@
+// The product controller, the one the ECU runs every period (and the simulator runs
+// in-process): the zero-error eps-tracker (thm:eps-path-tracking) with the bicycle
+// mapping (eq:bicycle-angular-accel); measurement in, saturated actuator command out,
+// never NaN.
+//
+// Configured once (variant, discretisation, gains, period, vehicle limits), started on a
+// reference (a CcTrajectory, or any Reference) at t0_us; then step(t_us, measurement)
+// every period_us. Time enters as integer microseconds; inside, t_s = (t_us - t0_us) 1e-6.
+//
+// Variant (ControllerParams::controller): ZeroErrorEps, the product, tracks the
+// eps-trajectory q_eps_r (eq:eps-trajectory), so the rear axle converges to x_r itself;
+// PlainEps, its documented variant, puts the eps-point on x_r (lem:converge_unicycle),
+// so the error tends to eps. Any other ControllerType is refused (the geometric
+// baselines are eval::PurePursuitController and eval::StanleyController).
+//
+// The tracker's unicycle inputs (a, alpha) (eq:a_bar_control_input) are mapped to
+// (a, xi) (eq:bicycle-angular-accel). With Discretisation::Midpoint the law is evaluated
+// once at (t_k, x_k), the bicycle state is predicted to t_k + T/2 under that command
+// (RK4), and the law is evaluated again there, with its feed-forward replaced by the mean
+// over [t_k, t_k + T] of the tracked point's acceleration, (qd(t_k + T) - qd(t_k)) / T
+// (exact also across the jerk jumps at the CC path's joints; Simpson's rule on smooth
+// intervals where the difference quotient would only add rounding noise); that command
+// is held (docs/discretisation.md: error O(T^2) instead of O(T) on smooth references,
+// and no O(T) kick at the joints).
+//
+// Saturation and the safe command: app/command_saturation.hpp. Bad input (non-finite
+// measurement, step before start or unconfigured) gives the safe command: zero steering
+// rate, braking deceleration, steering angle held, and a Status.
+//
+// The member functions are defined out of the class, so a translation unit that sees an
+// `extern template` declaration of an instantiation (core/instances/) compiles none of
+// them: the host build instantiates the controller once per scalar.
+#pragma once
+
+#include <cstdint>
+
+#include "ztrack/app/command_saturation.hpp"
+#include "ztrack/app/control_types.hpp"
+#include "ztrack/control/bicycle_mapping.hpp"
+#include "ztrack/control/eps_point.hpp"
+#include "ztrack/control/eps_tracker.hpp"
+#include "ztrack/control/eps_trajectory.hpp"
+#include "ztrack/control/flat_states.hpp"
+#include "ztrack/control/tracker_output.hpp"
+#include "ztrack/control/vehicle_state.hpp"
+#include "ztrack/math/scalar.hpp"
+#include "ztrack/math/vec.hpp"
+#include "ztrack/model/bicycle.hpp"
+#include "ztrack/model/rk4.hpp"
+#include "ztrack/reference/reference.hpp"
+#include "ztrack/status.hpp"
+
+namespace ztrack {
+namespace app {
+
+/// The zero-error eps tracking controller (plain eps as variant) over one reference, allocation-free.
+template <class S, class Ref>
+class TrackingController {
+ public:
+  /// Validates and stores the parameters; InvalidArgument (controller unconfigured) if any
+  /// is out of range or p.controller is not ZeroErrorEps / PlainEps.
+  Status configure(const ControllerParams<S>& p);
+
+  /// Binds the reference (kept by pointer, must outlive the controller) and the start time t0_us.
+  Status start(const Ref& ref, std::int64_t t0_us);
+
+  /// Task period T in microseconds (the controller is scheduled every period_us).
+  std::int64_t period_us() const { return p_.period_us; }
+  /// True after a successful configure().
+  bool configured() const { return configured_; }
+  /// The parameters in use.
+  const ControllerParams<S>& params() const { return p_; }
+
+  /// One control step at time t_us for measurement `meas`: the saturated command to hold
+  /// over [t_us, t_us + T) (thm:eps-path-tracking, eq:bicycle-angular-accel). Cost: one
+  /// tracker evaluation (two with Midpoint, plus one RK4 step and one reference evaluation).
+  ControllerOutput<S> step(std::int64_t t_us, const Measurement<S>& meas);
+
+ private:
+  /// The configured eps tracker's unicycle inputs at (t_s, x) (eq:a_bar_control_input).
+  control::TrackerOutput<S> track(S t_s, const control::VehicleState<S>& x) const;
+
+  /// Bicycle state advanced by h under held (a, xi): one RK4 step of
+  /// eq:ackermann_dynamic_state_equations, steering angle kept within its limit.
+  control::VehicleState<S> predict(const control::VehicleState<S>& x0, S a, S xi, S h) const;
+
+  /// Velocity and acceleration of the point the eps-point tracks at t_s: q_eps_r
+  /// (eq:reference_trajectory) for the zero-error tracker, x_r for plain eps-tracking.
+  bool tracked_point_rates(S t_s, Vec2<S>& qd, Vec2<S>& qdd) const;
+
+  /// du = mean - qdd(t + T/2), the mean of the tracked point's acceleration over the hold
+  /// interval [t, t+T] minus its midpoint value (docs/discretisation.md).
+  bool interval_mean_correction(S t_s, const control::TrackerOutput<S>& to,
+                                const control::TrackerOutput<S>& tm, Vec2<S>& du) const;
+
+  /// The safe command with status `why` (app/command_saturation.hpp).
+  ControllerOutput<S>& safe(ControllerOutput<S>& out, const Measurement<S>& meas, Status why) {
+    return safe_command<S>(p_.vehicle, meas, last_steer_rad_, why, out);
+  }
+
+  /// True for the statuses under which the tracker's command is usable (possibly degraded).
+  static bool usable(Status s) {
+    return s == Status::Ok || s == Status::SpeedTooLowForSteering || s == Status::OutsideProvenRegion;
+  }
+
+  ControllerParams<S> p_{};
+  control::BicycleParams<S> bicycle_{};
+  control::ZeroErrorTracker<S> zero_error_{};
+  control::PlainEpsTracker<S> plain_{};
+  const Ref* ref_{nullptr};
+  std::int64_t t0_us_{0};
+  S period_s_{c<S>(0.01)};
+  S last_steer_rad_{};
+  bool configured_{false};
+};
+
+template <class S, class Ref>
+Status TrackingController<S, Ref>::configure(const ControllerParams<S>& p) {
+  configured_ = false;
+  ref_ = nullptr;
+  control::BicycleParams<S> bp;
+  S period_s{};
+  if (configure_common<S>(p, bp, period_s) != Status::Ok) return Status::InvalidArgument;
+  control::EpsTrackerParams<S> ep;
+  ep.eps_m = p.eps.eps_m;
+  ep.k_p = p.eps.k_p;
+  ep.k_d = p.eps.k_d;
+  ep.v_min_ref_m_s = p.eps.v_min_ref_m_s;
+  Status st = Status::InvalidArgument;
+  if (p.controller == ControllerType::ZeroErrorEps) st = zero_error_.configure(ep);
+  if (p.controller == ControllerType::PlainEps) st = plain_.configure(ep);
+  if (st != Status::Ok) return Status::InvalidArgument;
+  p_ = p;
+  bicycle_ = bp;
+  period_s_ = period_s;
+  configured_ = true;
+  return Status::Ok;
+}
+
+template <class S, class Ref>
+Status TrackingController<S, Ref>::start(const Ref& ref, std::int64_t t0_us) {
+  if (!configured_) return Status::NotReady;
+  ref_ = &ref;
+  t0_us_ = t0_us;
+  last_steer_rad_ = S(0);
+  return Status::Ok;
+}
+
+template <class S, class Ref>
+control::TrackerOutput<S> TrackingController<S, Ref>::track(S t_s, const control::VehicleState<S>& x) const {
+  return p_.controller == ControllerType::ZeroErrorEps ? zero_error_.step(*ref_, t_s, x)
+                                                       : plain_.step(*ref_, t_s, x);
+}
+
+template <class S, class Ref>
+control::VehicleState<S> TrackingController<S, Ref>::predict(const control::VehicleState<S>& x0, S a, S xi,
+                                                             S h) const {
+  const S L = p_.vehicle.wheelbase_m;
+  model::BicycleStateVec<S> x;
+  x << x0.x_m, x0.y_m, x0.psi_rad, x0.v_m_s, x0.phi_rad;
+  const model::BicycleModel<S> f{L, a, xi};
+  const model::BicycleStateVec<S> y = model::rk4_step<S, 5>(f, x, h);
+  const S phi = m::clamp(y(model::BicycleIndex::phi_rad), -p_.vehicle.max_steer_rad, p_.vehicle.max_steer_rad);
+  return control::bicycle_vehicle_state<S>(y(model::BicycleIndex::x_m), y(model::BicycleIndex::y_m),
+                                           y(model::BicycleIndex::psi_rad), y(model::BicycleIndex::v_m_s), phi,
+                                           L);
+}
+
+template <class S, class Ref>
+bool TrackingController<S, Ref>::tracked_point_rates(S t_s, Vec2<S>& qd, Vec2<S>& qdd) const {
+  ReferenceDerivatives<S> d;
+  if (ref_->evaluate(t_s, d) != Status::Ok) return false;
+  if (p_.controller == ControllerType::PlainEps) {
+    qd = d.v_m_s;
+    qdd = d.a_m_s2;
+    return true;
+  }
+  control::FlatStates<S> f;
+  if (control::flat_states<S>(d, p_.eps.v_min_ref_m_s, f) != Status::Ok) return false;
+  control::EpsTrajectoryPoint<S> e;
+  if (control::eps_trajectory<S>(d.p_m, f, p_.eps.eps_m, e) != Status::Ok) return false;
+  qd = e.qd_m_s;
+  qdd = e.qdd_m_s2;
+  return true;
+}
+
+// The mean is (qd(t+T) - qd(t)) / T, exact across the jerk jumps at the path's joints;
+// where that difference is within rounding noise of Simpson's
+// (qdd(t) + 4 qdd(t+T/2) + qdd(t+T)) / 6 (a smooth interval; in float the difference
+// quotient loses digits as T shrinks), Simpson's. The rates at t and t + T/2 are the
+// trackers' own targets (to at t_s, tm at t_s + T/2, both Ok); only t + T is evaluated here.
+template <class S, class Ref>
+bool TrackingController<S, Ref>::interval_mean_correction(S t_s, const control::TrackerOutput<S>& to,
+                                                          const control::TrackerOutput<S>& tm,
+                                                          Vec2<S>& du) const {
+  Vec2<S> qd1, qdd1;
+  if (!tracked_point_rates(t_s + period_s_, qd1, qdd1)) return false;
+  const Vec2<S>& qd0 = to.qd_eps_r_m_s;
+  const Vec2<S>& qdd0 = to.qdd_eps_r_m_s2;
+  const Vec2<S>& qddm = tm.qdd_eps_r_m_s2;
+  const Vec2<S> mean_fd = (qd1 - qd0) / period_s_;
+  const Vec2<S> mean_simpson = (qdd0 + c<S>(4) * qddm + qdd1) / c<S>(6);
+  const S noise = c<S>(64) * m::epsilon<S>() * (qd0.norm() + qd1.norm()) / period_s_;
+  const Vec2<S> mean = (mean_fd - mean_simpson).norm() > noise ? mean_fd : mean_simpson;
+  du = mean - qddm;
+  return m::isfinite(du(0)) && m::isfinite(du(1));
+}
+
+template <class S, class Ref>
+ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Measurement<S>& meas) {
+  ControllerOutput<S> out;
+  S t_s{};
+  control::VehicleState<S> x{};
+  const Status in = begin_step<S>(configured_ && ref_ != nullptr, t_us, t0_us_, meas, p_.vehicle, t_s, x);
+  if (in != Status::Ok) return safe(out, meas, in);
+  out.diag.t_s = t_s;
+  // Tracker (thm:eps-path-tracking or lem:converge_unicycle), bicycle mapping (eq:bicycle-angular-accel).
+  const control::TrackerOutput<S> to = track(t_s, x);
+  control::BicycleCommand<S> bc = control::map_to_bicycle<S>(to, x, bicycle_);
+  out.diag.x_r_m = to.x_r_m;
+  out.diag.q_eps_m = to.q_eps_m;
+  out.diag.q_eps_r_m = to.q_eps_r_m;
+  out.diag.in_proven_region = to.in_proven_region;
+  out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - to.x_r_m).norm();
+  if (to.status != Status::Ok || !usable(bc.status)) {
+    return safe(out, meas, to.status != Status::Ok ? to.status : bc.status);
+  }
+  if (p_.discretisation == Discretisation::Midpoint) {
+    // Midpoint re-evaluation with the interval-mean feed-forward (docs/discretisation.md).
+    const S h = c<S>(0.5) * period_s_;
+    const S xi0 = m::clamp(bc.xi_rad_s, -p_.vehicle.max_steer_rate_rad_s, p_.vehicle.max_steer_rate_rad_s);
+    const S a0 = m::clamp(bc.a_m_s2, -p_.vehicle.max_accel_m_s2, p_.vehicle.max_accel_m_s2);
+    const control::VehicleState<S> xm = predict(x, a0, xi0, h);
+    control::TrackerOutput<S> tm = track(t_s + h, xm);
+    // Feed-forward: the exact mean of the tracked point's acceleration over the hold
+    // interval replaces its midpoint value (they differ where x_r's jerk jumps).
+    Vec2<S> du = Vec2<S>::Zero();
+    if (tm.status == Status::Ok && interval_mean_correction(t_s, to, tm, du)) {
+      const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
+      tm.a_m_s2 += da(0);
+      tm.alpha_rad_s2 += da(1);
+    }
+    const control::BicycleCommand<S> bm = control::map_to_bicycle<S>(tm, xm, bicycle_);
+    // Keep the sample-time command if the midpoint evaluation is not usable.
+    if (tm.status == Status::Ok && usable(bm.status) && m::isfinite(bm.a_m_s2) && m::isfinite(bm.xi_rad_s)) {
+      bc = bm;
+    }
+  }
+  if (!(m::isfinite(bc.a_m_s2) && m::isfinite(bc.xi_rad_s))) return safe(out, meas, Status::NotFinite);
+  out.diag.steering_mapped = bc.steering_mapped;
+  out.diag.steer_saturated = bc.saturated;
+  saturate_command<S>(p_.vehicle, period_s_, x.phi_rad, bc.xi_rad_s, bc.a_m_s2, out);
+  out.status = !to.in_proven_region ? Status::OutsideProvenRegion : bc.status;
+  last_steer_rad_ = out.cmd.steer_rad;
+  return out;
+}
+
+}  // namespace app
+}  // namespace ztrack
