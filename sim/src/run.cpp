@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "ztrack/app/tracking_controller_instances.hpp"
 #include "ztrack/eval/any_controller.hpp"
+#include "ztrack/loop/closed_loop.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
 
@@ -81,8 +83,24 @@ eval::BaselineParams<S> baselines_as(const eval::BaselineParams<double>& d) {
   return p;
 }
 
-/// The closed loop with the application in scalar type S over `ref_s`; the error is
-/// always measured against the double reference `refd`.
+/// Wall clock around each controller step (loop::BracketedController's probe): the host's
+/// step time and the overrun count of the summary.
+struct WallClockProbe {
+  std::chrono::steady_clock::time_point t0{};
+  double total_us{0.0}, max_us{0.0};
+  std::int64_t period_us{0}, overruns{0};
+  void before_step() { t0 = std::chrono::steady_clock::now(); }
+  void after_step() {
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    total_us += us;
+    max_us = std::max(max_us, us);
+    if (us > static_cast<double>(period_us)) ++overruns;
+  }
+};
+
+/// The closed loop (loop::run_closed_loop) with the controller in scalar type S over
+/// `ref_s`; the hook logs one row per step, the error always measured against the double
+/// reference `refd`.
 template <class S, class RefS>
 bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, RunResult& out,
                  std::string& error) {
@@ -97,7 +115,6 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
   GaussianNoise noise(s.noise.seed);
 
   const std::int64_t T_us = ctl.period_us();
-  const double T_s = static_cast<double>(T_us) * 1e-6;
   const std::int64_t duration_us = static_cast<std::int64_t>(std::llround(s.duration_s * 1e6));
   const std::int64_t n = duration_us / T_us + 1;
 
@@ -116,25 +133,15 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
   sum.path_length_m = refd.length_m();
   sum.noise = s.noise.enabled();
   sum.seed = s.noise.seed;
-  double wall_total_us = 0.0;
 
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::int64_t t_us = t0_us + k * T_us;
-    const PlantState& ps = plant.state();
-    const app::Measurement<double> md = measure(ps, s.noise, noise);
-    const app::Measurement<S> meas{static_cast<S>(md.x_m), static_cast<S>(md.y_m), static_cast<S>(md.psi_rad),
-                                   static_cast<S>(md.v_m_s), static_cast<S>(md.steer_rad)};
-    const auto w0 = std::chrono::steady_clock::now();
-    const app::ControllerOutput<S> o = ctl.step(t_us, meas);
-    const auto w1 = std::chrono::steady_clock::now();
-    const double wall_us = std::chrono::duration<double, std::micro>(w1 - w0).count();
-    wall_total_us += wall_us;
-    sum.max_step_us = std::max(sum.max_step_us, wall_us);
-    if (wall_us > static_cast<double>(T_us)) ++sum.overruns;
-    const app::ActuatorCommand<double> cmd{static_cast<double>(o.cmd.steer_rad),
-                                           static_cast<double>(o.cmd.steer_rate_rad_s),
-                                           static_cast<double>(o.cmd.accel_m_s2)};
-
+  WallClockProbe wall;
+  wall.period_us = T_us;
+  loop::BracketedController<eval::AnyController<S, RefS>, WallClockProbe> timed(ctl, wall);
+  const auto sensor = [&](const PlantState& ps) {
+    return loop::exact_measurement<S>(measure(ps, s.noise, noise));
+  };
+  const auto log_row = [&](std::int64_t, std::int64_t t_us, const PlantState& ps, const app::ControllerOutput<S>& o) {
+    const app::ActuatorCommand<double> cmd = loop::command_as<double>(o.cmd);
     LogRow r;
     r.t_s = static_cast<double>(t_us - t0_us) * 1e-6;
     r.x_m = ps.x_m;
@@ -164,11 +171,17 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     if (o.diag.accel_saturated) ++sum.steps_accel_saturated;
     sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(cmd.steer_rate_rad_s));
     sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(cmd.accel_m_s2));
-
-    if (k + 1 < n) plant.advance(cmd, T_s);
+  };
+  const Status ls = loop::run_closed_loop(loop::LoopTiming{t0_us, T_us, n}, timed, plant, sensor, log_row);
+  if (ls != Status::Ok) {
+    error = std::string("plant state not finite after t = ") + std::to_string(out.rows.back().t_s) + " s (" +
+            to_string(ls) + ")";
+    return false;
   }
   sum.steps = n;
-  sum.mean_step_us = wall_total_us / static_cast<double>(n);
+  sum.max_step_us = wall.max_us;
+  sum.overruns = wall.overruns;
+  sum.mean_step_us = wall.total_us / static_cast<double>(n);
   summarise(out.rows, sum.path_end_s, sum);
   return true;
 }

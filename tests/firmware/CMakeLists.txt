@@ -15,3 +15,13 @@ ztrack_add_cpputest(test_firmware SOURCES test_paper_loop.cpp test_fmt.cpp LIBS 
 add_test(NAME fw_host.paper_program COMMAND ztrack-fw-paper-host float-dplant)
 set_tests_properties(fw_host.paper_program PROPERTIES LABELS "unit;firmware" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "steps_failed=0" FAIL_REGULAR_EXPRESSION "\nstatus=[^o]")
+
+# The firmware's scenario is scenarios/paper.json, generated (platform/cortex-m/gen_paper_scenario.py)
+# into a committed header: fails when the JSON and the header drift apart.
+if(NOT CMAKE_CROSSCOMPILING AND ZTRACK_PYTHON3)
+  add_test(NAME fw_host.paper_scenario_in_sync
+    COMMAND ${ZTRACK_PYTHON3} ${PROJECT_SOURCE_DIR}/platform/cortex-m/gen_paper_scenario.py
+            ${PROJECT_SOURCE_DIR}/scenarios/paper.json
+            --check ${PROJECT_SOURCE_DIR}/platform/cortex-m/include/ztrack_fw/paper_scenario_generated.hpp)
+  set_tests_properties(fw_host.paper_scenario_in_sync PROPERTIES LABELS "unit;firmware" TIMEOUT 60)
+endif()

@@ -41,8 +41,9 @@ ztrack_fw::PaperFigures<S> run_loop(ztrack_fw::PaperWorkspace<S, kN>& ws, const 
 
 TEST_GROUP(FwPaperLoop){};
 
-// The firmware's configuration: float controller, double plant. Measured 2.2e-5 m final,
-// 3.4e-5 .. 4.3e-5 m steady (it moves with the core's discretisation); bound 5e-4 m.
+// The firmware's configuration: float controller, double plant. Measured on the host
+// 1.5e-5 m final, 2.2e-5 m steady (2.2e-5 / 2.2e-5 on the target; it moves with the
+// core's discretisation and the scenario's rounded angles); bound 5e-4 m.
 TEST(FwPaperLoop, FloatControllerDoublePlantConvergesToZeroError) {
   Status st = Status::NotReady;
   const auto fig = run_loop<float, double>(g_ws_f, ztrack_fw::paper_scenario<float>(), st);
@@ -103,7 +104,7 @@ TEST(FwPaperLoop, HookBracketsEveryStep) {
 
 TEST(FwPaperLoop, BadScenarioIsReportedWithoutRunning) {
   ztrack_fw::PaperScenario<float> sc = ztrack_fw::paper_scenario<float>();
-  sc.plant_substeps = 0;
+  sc.plant.substeps = 0;
   Status st = Status::Ok;
   auto fig = run_loop<float>(g_ws_f, sc, st);
   CHECK_EQUAL(static_cast<int>(Status::InvalidArgument), static_cast<int>(st));

@@ -1,50 +1,28 @@
-// The simulated vehicle: kinematic bicycle (eq:ackermann_dynamic_state_equations) with
-// steering-angle, steering-rate and acceleration limits, an optional first-order lag on
-// the steering-rate and acceleration actuators, integrated by RK4 at a sub-step of the
-// control period, and an optional seeded Gaussian measurement noise. Host code (double).
+// The simulated vehicle of the host programs: the core's kinematic bicycle plant
+// (loop::BicyclePlant, core/include/ztrack/loop/bicycle_plant.hpp: limits, actuator lag,
+// RK4 sub-steps) in double, and the host-side seeded Gaussian measurement noise.
 #pragma once
 
 #include <cstdint>
 
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/loop/bicycle_plant.hpp"
+#include "ztrack/status.hpp"
 
 namespace ztrack {
 namespace sim {
 
-/// Vehicle limits and actuator dynamics of the plant.
-struct PlantParams {
-  double wheelbase_m{2.5};
-  double max_steer_rad{0.6};
-  double max_steer_rate_rad_s{2.0};
-  double max_accel_m_s2{4.0};
-  double tau_steer_s{0.0};   ///< first-order lag of the steering-rate actuator, 0 = none
-  double tau_accel_s{0.0};   ///< first-order lag of the acceleration actuator, 0 = none
-  int substeps{10};          ///< RK4 steps per control period
-};
+/// Vehicle limits and actuator dynamics of the plant (loop::BicyclePlantParams in double).
+using PlantParams = loop::BicyclePlantParams<double>;
 
-/// True plant state: rear axle, heading, speed (never negative: no reverse), steering
-/// angle, and the actuators' actual outputs.
-struct PlantState {
-  double x_m{}, y_m{}, psi_rad{}, v_m_s{}, steer_rad{};
-  double steer_rate_rad_s{};  ///< actual steering rate (after the lag)
-  double accel_m_s2{};        ///< actual acceleration (after the lag)
-};
+/// True plant state (loop::BicyclePlantState in double).
+using PlantState = loop::BicyclePlantState<double>;
 
-/// Kinematic bicycle with limits and actuator lag.
-class Plant {
+/// The core's bicycle plant in double, with configure() answering true/false.
+class Plant : public loop::BicyclePlant<double> {
  public:
-  /// Stores the parameters; false if any is out of range (non-positive wheelbase, limits, substeps).
-  bool configure(const PlantParams& p);
-  /// Sets the state (steering angle clipped to its limit, speed to >= 0).
-  void reset(const PlantState& s);
-  /// Integrates over dt_s with the command held (ZOH), in `substeps` RK4 steps.
-  void advance(const app::ActuatorCommand<double>& cmd, double dt_s);
-  const PlantState& state() const { return s_; }
-  const PlantParams& params() const { return p_; }
-
- private:
-  PlantParams p_{};
-  PlantState s_{};
+  /// Stores the parameters; false (previous kept) if any is out of range (BicyclePlant::configure).
+  bool configure(const PlantParams& p) { return loop::BicyclePlant<double>::configure(p) == Status::Ok; }
 };
 
 /// Standard deviations of the measurement noise; all zero = exact measurements.

@@ -1,0 +1,4 @@
+# The core's one closed loop (core/include/ztrack/loop/): the loop's order and timing,
+# its stop on a non-finite plant, the bracketing adapter, and the bicycle plant in float
+# and double (the plant's limits and lag are pinned through sim::Plant in tests/sim).
+ztrack_add_cpputest(test_loop SOURCES test_closed_loop.cpp test_bicycle_plant.cpp LIBS ztrack_core LABELS loop)

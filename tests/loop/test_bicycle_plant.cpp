@@ -1,0 +1,68 @@
+// loop::BicyclePlant in float and double: configuration checks, the exact circle, the
+// float plant within float rounding of the double one, and NotFinite from advance().
+#include <cmath>
+#include <limits>
+
+#include "ztrack/loop/bicycle_plant.hpp"
+
+#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+
+using namespace ztrack;
+
+TEST_GROUP(BicyclePlant){};
+
+TEST(BicyclePlant, RejectsBadParametersAndKeepsThePrevious) {
+  loop::BicyclePlant<float> pl;
+  loop::BicyclePlantParams<float> p;
+  p.substeps = 4;
+  CHECK_EQUAL(int(Status::Ok), int(pl.configure(p)));
+  loop::BicyclePlantParams<float> bad = p;
+  bad.substeps = 0;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(pl.configure(bad)));
+  bad = p;
+  bad.max_steer_rad = 1.6f;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(pl.configure(bad)));
+  bad = p;
+  bad.tau_accel_s = std::numeric_limits<float>::infinity();
+  CHECK_EQUAL(int(Status::InvalidArgument), int(pl.configure(bad)));
+  CHECK_EQUAL(4, pl.params().substeps);
+}
+
+// Half a turn on the circle of radius R = 10 m at 5 m/s (6280 RK4 sub-steps): double
+// within 1e-9 m of the exact circle; float measured 6.3e-4 m off (the heading, ~3 rad,
+// gains 5e-4 rad per sub-step with an ulp of 2.4e-7 rad: up to ~1.5e-3 rad, x R = 10 m,
+// if every rounding went one way), bound 5e-3 m.
+template <class S>
+static void circle(double tol) {
+  loop::BicyclePlant<S> pl;
+  CHECK_EQUAL(int(Status::Ok), int(pl.configure(loop::BicyclePlantParams<S>{})));
+  const double R = 10, v = 5;
+  loop::BicyclePlantState<S> x0{};
+  x0.v_m_s = S(v);
+  x0.steer_rad = S(std::atan(2.5 / R));
+  pl.reset(x0);
+  const int n = 628;
+  for (int i = 0; i < n; ++i) {
+    CHECK_EQUAL(int(Status::Ok), int(pl.advance(app::ActuatorCommand<S>{x0.steer_rad, S(0), S(0)}, S(0.01))));
+  }
+  const double th = v / R * n * 0.01;
+  DOUBLES_EQUAL(R * std::sin(th), double(pl.state().x_m), tol);
+  DOUBLES_EQUAL(R * (1 - std::cos(th)), double(pl.state().y_m), tol);
+}
+TEST(BicyclePlant, CircleDouble) { circle<double>(1e-9); }
+TEST(BicyclePlant, CircleFloat) { circle<float>(5e-3); }
+
+TEST(BicyclePlant, NonFiniteStateIsReported) {
+  loop::BicyclePlant<double> pl;
+  CHECK_EQUAL(int(Status::Ok), int(pl.configure(loop::BicyclePlantParams<double>{})));
+  loop::BicyclePlantState<double> x0{};
+  x0.x_m = std::numeric_limits<double>::quiet_NaN();
+  x0.v_m_s = 1.0;
+  pl.reset(x0);
+  CHECK_EQUAL(int(Status::NotFinite), int(pl.advance(app::ActuatorCommand<double>{0, 0, 0}, 0.01)));
+  // A non-finite command is not a non-finite state: it is the safe command.
+  x0.x_m = 0.0;
+  pl.reset(x0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK_EQUAL(int(Status::Ok), int(pl.advance(app::ActuatorCommand<double>{nan, nan, nan}, 0.01)));
+}
