@@ -15,5 +15,5 @@ ztrack_warnings(ztrack_platform_linux)
 # library (ztrack_sim); the in-process vehicle of --no-can is sim/vehicle_can_node.cpp.
 add_executable(ztrack-ecu ecu_main.cpp ${PROJECT_SOURCE_DIR}/sim/vehicle_can_node.cpp)
 target_include_directories(ztrack-ecu PRIVATE ${PROJECT_SOURCE_DIR}/sim)
-target_link_libraries(ztrack-ecu PRIVATE ztrack_platform_linux ztrack_sim)
+target_link_libraries(ztrack-ecu PRIVATE ztrack_platform_linux ztrack_sim ztrack_app_instances)
 ztrack_warnings(ztrack-ecu)

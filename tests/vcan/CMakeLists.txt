@@ -22,6 +22,6 @@ endif()
 
 # ECU application + simulated CAN vehicle on the loopback bus, virtual time (host).
 ztrack_add_cpputest(test_vehicle_can SOURCES test_vehicle_can_host.cpp ${PROJECT_SOURCE_DIR}/sim/vehicle_can_node.cpp
-  LIBS ztrack_platform_linux ztrack_sim LABELS platform TIMEOUT 120)
+  LIBS ztrack_platform_linux ztrack_sim ztrack_app_instances LABELS platform TIMEOUT 120)
 target_include_directories(test_vehicle_can PRIVATE ${PROJECT_SOURCE_DIR}/sim ${PROJECT_SOURCE_DIR}/platform/linux)
 target_compile_definitions(test_vehicle_can PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
