@@ -8,24 +8,17 @@
 #include <string>
 
 #include "vehicle_can_node.hpp"
+#include "ztrack/cli/cli.hpp"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
+#include "ztrack/sim/commands.hpp"
 #include "ztrack/sim/output.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
-#include "ztrack/sim/vehicle_mode.hpp"
 
 namespace {
-
-const char* const kVehicleUsage =
-    "usage: ztrack-sim vehicle --can IFACE --scenario FILE [--out DIR] [--duration S] [--rate HZ]\n"
-    "                          [--stop-state-at S] [--engage-timeout S] [--tick-us US] [--lead-us US]\n"
-    "  --rate HZ must equal ztrack-ecu's --rate if that is given (publication period = ECU period).\n"
-    "  The simulated vehicle on CAN: sends ENGAGE_REQUEST, VEHICLE_STATE, POSE_XY/POSE_HEADING,\n"
-    "  follows STEERING_CMD/ACCEL_CMD. Exit 0 if the ECU engaged, 2 if it never did (or bad\n"
-    "  usage), 1 on set-up or I/O failure.\n";
 
 class VehicleTask final : public ztrack::platform::PeriodicTask {
  public:
@@ -59,52 +52,36 @@ class VehicleTask final : public ztrack::platform::PeriodicTask {
 
 }  // namespace
 
-int ztrack_sim_vehicle_main(int argc, char** argv) {
-  using namespace ztrack;
+namespace ztrack {
+namespace sim {
+
+int vehicle_main(int argc, char** argv) {
+  constexpr const char* kProgram = "ztrack-sim vehicle";
   std::string iface, scenario_path, out_dir;
   sim::VehicleCanOptions vo;
   double tick_us = 1000.0;
   double rate_hz = 0.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    double v = 0.0;
-    if (a == "--can" && has_value) {
-      iface = argv[++i];
-    } else if (a == "--scenario" && has_value) {
-      scenario_path = argv[++i];
-    } else if (a == "--out" && has_value) {
-      out_dir = argv[++i];
-    } else if (a == "--duration" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
-      vo.duration_s = v;
-      ++i;
-    } else if (a == "--stop-state-at" && has_value && platform::parse_number(argv[i + 1], v) && v >= 0) {
-      vo.stop_state_at_s = v;
-      ++i;
-    } else if (a == "--engage-timeout" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
-      vo.engage_timeout_s = v;
-      ++i;
-    } else if (a == "--tick-us" && has_value && platform::parse_number(argv[i + 1], v) && v >= 100 && v <= 10000) {
-      tick_us = v;
-      ++i;
-    } else if (a == "--rate" && has_value && platform::parse_number(argv[i + 1], v) && v > 0) {
-      rate_hz = v;
-      ++i;
-    } else if (a == "--lead-us" && has_value && platform::parse_number(argv[i + 1], v) && v >= 0 && v <= 1e6) {
-      vo.lead_us = static_cast<std::int64_t>(v);
-      ++i;
-    } else if (a == "-h" || a == "--help") {
-      std::fputs(kVehicleUsage, stdout);
-      return 0;
-    } else {
-      std::fprintf(stderr, "ztrack-sim vehicle: bad argument '%s'\n%s", a.c_str(), kVehicleUsage);
-      return 2;
-    }
-  }
-  if (iface.empty() || scenario_path.empty()) {
-    std::fprintf(stderr, "ztrack-sim vehicle: --can and --scenario are required\n%s", kVehicleUsage);
-    return 2;
-  }
+  double lead_us = static_cast<double>(vo.lead_us);
+  CLI::App app{"The simulated vehicle on CAN: sends ENGAGE_REQUEST, VEHICLE_STATE, POSE_XY/POSE_HEADING, follows "
+               "STEERING_CMD/ACCEL_CMD. Exit 0 if the ECU engaged, 2 if it never did (or bad usage), 1 on set-up "
+               "or I/O failure.",
+               "ztrack-sim vehicle"};
+  app.add_option("--can", iface, "SocketCAN interface (vcan0, can0)");
+  app.add_option("--scenario", scenario_path, "SCENARIO.json: vehicle, initial state, noise, reference");
+  app.add_option("--out", out_dir, "write log.csv and summary.json here");
+  cli::add_number(app, "--duration", vo.duration_s, {0.0, 1e300, true, "> 0"}, "seconds of tracking, then stop");
+  cli::add_number(app, "--stop-state-at", vo.stop_state_at_s, {0.0, 1e300, false, ">= 0"},
+                  "stop VEHICLE_STATE this long after engagement");
+  cli::add_number(app, "--engage-timeout", vo.engage_timeout_s, {0.0, 1e300, true, "> 0"},
+                  "give up if the ECU has not engaged by then (s)");
+  cli::add_number(app, "--tick-us", tick_us, {100.0, 10000.0, false, "in [100, 10000]"}, "vehicle loop period (us)");
+  cli::add_number(app, "--rate", rate_hz, {1.0, 10000.0, false, "in [1, 10000] Hz"},
+                  "publication rate in Hz; must equal ztrack-ecu's rate (default: the scenario's)");
+  cli::add_number(app, "--lead-us", lead_us, {0.0, 1e6, false, "in [0, 1e6]"},
+                  "publish this long before the ECU's activation");
+  if (const int rc = cli::parse(app, argc, argv, kProgram); rc >= 0) return rc;
+  vo.lead_us = static_cast<std::int64_t>(lead_us);
+  if (iface.empty() || scenario_path.empty()) return cli::usage_error(kProgram, "--can and --scenario are required");
   std::string err;
   sim::Scenario s;
   if (!sim::load_scenario(scenario_path, s, err) || (rate_hz > 0 && !sim::set_rate(s, rate_hz, err))) {
@@ -171,3 +148,6 @@ int ztrack_sim_vehicle_main(int argc, char** argv) {
   }
   return node.engaged() ? 0 : 2;
 }
+
+}  // namespace sim
+}  // namespace ztrack

@@ -1,4 +1,7 @@
-# Linux platform: SocketCAN backend, fixed-rate loop, ztrack-ecu.
+# Linux platform: SocketCAN backend, fixed-rate loop, process helpers (ztrack_platform_linux);
+# the command-line library (cli/), the ECU configuration and route planning (config/),
+# the ECU application and its loop activity (ecu_program/), and ztrack-ecu. Nothing here
+# includes or links sim/ (tests/arch checks it).
 add_library(ztrack_platform_linux STATIC
   src/error_frame.cpp
   src/socket_can_bus.cpp
@@ -11,9 +14,11 @@ target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)
 ztrack_warnings(ztrack_platform_linux)
 
-# ztrack-ecu: the ECU process. Scenario loading and planning come from the simulator's
-# library (ztrack_sim); the in-process vehicle of --no-can is sim/vehicle_can_node.cpp.
-add_executable(ztrack-ecu ecu_main.cpp ${PROJECT_SOURCE_DIR}/sim/vehicle_can_node.cpp)
-target_include_directories(ztrack-ecu PRIVATE ${PROJECT_SOURCE_DIR}/sim)
-target_link_libraries(ztrack-ecu PRIVATE ztrack_platform_linux ztrack_sim)
+add_subdirectory(cli)
+add_subdirectory(config)
+add_subdirectory(ecu_program)
+
+# ztrack-ecu: the composition root of the ECU process (main only wires).
+add_executable(ztrack-ecu ecu_main.cpp)
+target_link_libraries(ztrack-ecu PRIVATE ztrack_ecu_program ztrack_cli)
 ztrack_warnings(ztrack-ecu)

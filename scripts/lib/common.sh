@@ -6,7 +6,7 @@ zt_log() { printf '[ztrack] %s\n' "$*" >&2; }
 # Debian packages the host build, tests, demo and VM tests need.
 ZT_PACKAGES=(
   cmake make g++ pkg-config
-  cpputest libeigen3-dev nlohmann-json3-dev libbenchmark-dev
+  cpputest libeigen3-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev
   python3 python3-matplotlib python3-can python3-canmatrix
   can-utils gcovr
   qemu-system-x86 busybox-static cpio kmod xz-utils

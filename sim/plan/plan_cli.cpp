@@ -1,11 +1,11 @@
 // ztrack-plan argument parsing, planning and JSON output (see plan_cli.hpp).
 #include "plan_cli.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
 #include <sstream>
+
+#include "ztrack/cli/cli.hpp"
 
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/planner/segment.hpp"
@@ -17,52 +17,10 @@ namespace ztrack_plan {
 using Path = ztrack::planner::CcPath<double, kPathCapacity>;
 using Trajectory = ztrack::trajectory::CcTrajectory<double, kPathCapacity>;
 
-std::optional<double> parse_number(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 namespace {
 
 /// x with -0 turned into +0, so the JSON never shows "-0.0".
 double num(double x) { return x + 0.0; }
-
-bool take_option_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name,
-                       std::string& value, std::string& error) {
-  const std::string& a = args[i];
-  if (a.size() > name.size() && a.compare(0, name.size(), name) == 0 && a[name.size()] == '=') {
-    value = a.substr(name.size() + 1);
-    return true;
-  }
-  if (i + 1 >= args.size()) {
-    error = name + ": missing value";
-    return false;
-  }
-  value = args[++i];
-  return true;
-}
-
-bool is_option(const std::string& a, const std::string& name) {
-  return a == name || (a.size() > name.size() && a.compare(0, name.size() + 1, name + "=") == 0);
-}
-
-bool parse_positive(const std::string& name, const std::string& text, double& out, std::string& error) {
-  const std::optional<double> v = parse_number(text);
-  if (!v) {
-    error = name + ": not a finite number: '" + text + "'";
-    return false;
-  }
-  if (!(*v > 0.0)) {
-    error = name + ": must be > 0, got " + text;
-    return false;
-  }
-  out = *v;
-  return true;
-}
 
 nlohmann::json segment_json(const ztrack::planner::Segment<double>& seg) {
   nlohmann::json j;
@@ -101,58 +59,57 @@ bool plan_path(const PlanRequest& req, Path& path, std::string& error) {
 
 }  // namespace
 
-bool parse_plan_args(const std::vector<std::string>& args, PlanRequest& req, std::string& error) {
-  bool have_kappa = false, have_sigma = false;
-  std::vector<double> numbers;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    std::string value;
-    if (is_option(a, "--kappa-max")) {
-      if (!take_option_value(args, i, "--kappa-max", value, error)) return false;
-      if (!parse_positive("--kappa-max", value, req.kappa_max_per_m, error)) return false;
-      have_kappa = true;
-    } else if (is_option(a, "--sigma-max")) {
-      if (!take_option_value(args, i, "--sigma-max", value, error)) return false;
-      if (!parse_positive("--sigma-max", value, req.sigma_max_per_m2, error)) return false;
-      have_sigma = true;
-    } else if (is_option(a, "--speed")) {
-      if (!take_option_value(args, i, "--speed", value, error)) return false;
-      if (!parse_positive("--speed", value, req.speed_m_s, error)) return false;
-    } else if (is_option(a, "--sample")) {
-      if (!take_option_value(args, i, "--sample", value, error)) return false;
-      double dt = 0;
-      if (!parse_positive("--sample", value, dt, error)) return false;
-      req.sample_dt_s = dt;
-    } else if (a.size() > 2 && a[0] == '-' && a[1] == '-') {
-      error = "unknown option '" + a + "'";
-      return false;
-    } else {
-      const std::optional<double> v = parse_number(a);
-      if (!v) {
-        error = "waypoint value " + std::to_string(numbers.size() + 1) + ": not a finite number: '" + a + "'";
-        return false;
-      }
-      numbers.push_back(*v);
+int parse_plan_command_line(int argc, const char* const* argv, PlanCommand& cmd) {
+  // "-.5" is a number, but CLI11 would take it for the short option "-."
+  std::vector<std::string> args(argv, argv + argc);
+  for (std::string& a : args) {
+    double x = 0.0;
+    if (a.size() > 1 && a[0] == '-' && a[1] == '.' && ztrack::cli::parse_finite(a, x)) a.insert(1, "0");
+  }
+  std::vector<const char*> av;
+  for (const std::string& a : args) av.push_back(a.c_str());
+
+  PlanRequest& req = cmd.request;
+  double sample_dt = 0.0;
+  std::vector<std::string> numbers;
+  CLI::App app{"Plans CC-Dubins paths through oriented waypoints and prints JSON. K in 1/m, S (sharpness "
+               "dkappa/ds) in 1/m^2, V in m/s (default 1), DT in s; headings in rad.",
+               "ztrack-plan"};
+  const ztrack::cli::Range positive{0.0, 1e300, true, "> 0"};
+  auto* kappa = ztrack::cli::add_number(app, "--kappa-max", req.kappa_max_per_m, positive, "curvature limit K (1/m)");
+  auto* sigma = ztrack::cli::add_number(app, "--sigma-max", req.sigma_max_per_m2, positive, "sharpness limit S (1/m^2)");
+  ztrack::cli::add_number(app, "--speed", req.speed_m_s, positive, "speed V of --sample (m/s, default 1)");
+  auto* sample = ztrack::cli::add_number(app, "--sample", sample_dt, positive, "sample the trajectory every DT s");
+  app.add_option("waypoints", numbers, "x0 y0 th0 x1 y1 th1 [x y th ...]");
+  CLI::App* batch = app.add_subcommand("batch", "stdin lines 'x0 y0 th0 x1 y1 th1 kappa_max sigma_max' -> JSON lines");
+  const int rc = ztrack::cli::parse(app, static_cast<int>(av.size()), av.data(), "ztrack-plan");
+  if (rc >= 0) return rc;
+  cmd.batch = batch->parsed();
+  if (cmd.batch) {
+    if (kappa->count() + sigma->count() + sample->count() > 0 || !numbers.empty()) {
+      return ztrack::cli::usage_error("ztrack-plan", "batch takes no further arguments");
     }
+    return -1;
   }
-  if (!have_kappa) {
-    error = "--kappa-max is required";
-    return false;
+  if (sample->count() > 0) req.sample_dt_s = sample_dt;
+  if (kappa->count() == 0) return ztrack::cli::usage_error("ztrack-plan", "--kappa-max is required");
+  if (sigma->count() == 0) return ztrack::cli::usage_error("ztrack-plan", "--sigma-max is required");
+  std::vector<double> v;
+  for (const std::string& a : numbers) {
+    double x = 0.0;
+    if (!ztrack::cli::parse_finite(a, x)) {
+      return ztrack::cli::usage_error("ztrack-plan", "waypoint value " + std::to_string(v.size() + 1) +
+                                                         ": not a finite number: '" + a + "'");
+    }
+    v.push_back(x);
   }
-  if (!have_sigma) {
-    error = "--sigma-max is required";
-    return false;
-  }
-  if (numbers.size() < 6 || numbers.size() % 3 != 0) {
-    error = "expected waypoints as x y theta triples, at least two of them; got " +
-            std::to_string(numbers.size()) + " numbers";
-    return false;
+  if (v.size() < 6 || v.size() % 3 != 0) {
+    return ztrack::cli::usage_error("ztrack-plan", "expected waypoints as x y theta triples, at least two of them; got " +
+                                                       std::to_string(v.size()) + " numbers");
   }
   req.waypoints.clear();
-  for (std::size_t k = 0; k < numbers.size(); k += 3) {
-    req.waypoints.push_back(ztrack::Pose2<double>{numbers[k], numbers[k + 1], numbers[k + 2]});
-  }
-  return true;
+  for (std::size_t k = 0; k < v.size(); k += 3) req.waypoints.push_back(ztrack::Pose2<double>{v[k], v[k + 1], v[k + 2]});
+  return -1;
 }
 
 bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error) {
@@ -222,11 +179,11 @@ nlohmann::json run_batch_line(const std::string& line) {
   }
   double v[8];
   for (std::size_t i = 0; i < 8; ++i) {
-    const std::optional<double> x = parse_number(fields[i]);
-    if (!x) {
+    double x = 0.0;
+    if (!ztrack::cli::parse_finite(fields[i], x)) {
       return {{"error", "field " + std::to_string(i + 1) + " (" + kNames[i] + "): not a number: '" + fields[i] + "'"}};
     }
-    v[i] = *x;
+    v[i] = x;
   }
   for (std::size_t i = 6; i < 8; ++i) {
     if (!(v[i] > 0.0)) {

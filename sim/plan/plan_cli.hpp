@@ -1,6 +1,6 @@
 // ztrack-plan: the host command-line front end of the CC-Dubins planner and the
 // time-indexed CC trajectory. Split from main() so the parsing can be reasoned
-// about on its own; every function returns an error message instead of exiting.
+// about on its own; the planning functions return an error message instead of exiting.
 #pragma once
 
 #include <cstddef>
@@ -27,12 +27,16 @@ struct PlanRequest {
   std::vector<ztrack::Pose2<double>> waypoints;
 };
 
-/// Parses one strictly numeric, finite field; nullopt if it is not.
-std::optional<double> parse_number(const std::string& text);
+/// What the command line asks for: batch mode, or one plan.
+struct PlanCommand {
+  bool batch{false};
+  PlanRequest request;
+};
 
-/// Parses the command line (without argv[0]) of the planning mode; on error returns
-/// false and fills `error`.
-bool parse_plan_args(const std::vector<std::string>& args, PlanRequest& req, std::string& error);
+/// Parses the command line (argv[0] the program) through CLI11 (ztrack_cli): -1 to go
+/// on with `cmd`, else the exit status (0 after --help, 2 after a message naming the
+/// bad argument on stderr).
+int parse_plan_command_line(int argc, const char* const* argv, PlanCommand& cmd);
 
 /// Plans the legs and builds the JSON result; on error returns false and fills `error`.
 bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error);

@@ -5,8 +5,11 @@
 //   sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]
 //     (sweep starts on the reference and reports the max error over the planned path,
 //      for the ZOH and midpoint discretisations at each rate)
-//   vehicle ...            (CAN vehicle mode, see vehicle_mode.hpp)
-// Exit codes: 0 success, 1 run/I/O failure, 2 bad usage or invalid scenario.
+//   vehicle ...     the simulated vehicle on SocketCAN (sim/vehicle_can.cpp)
+//   sitl ...        ztrack-ecu's application and loop against the vehicle on a loopback bus (sim/sitl.cpp)
+//   ecu-config ...  the ECU configuration of a scenario, or --check one (src/cmd_ecu_config.cpp)
+// Command lines through CLI11 (ztrack_cli). Exit codes: 0 success, 1 run/I/O failure,
+// 2 bad usage or invalid scenario.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -16,10 +19,11 @@
 #include <vector>
 
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/cli/cli.hpp"
+#include "ztrack/sim/commands.hpp"
 #include "ztrack/sim/output.hpp"
 #include "ztrack/sim/run.hpp"
 #include "ztrack/sim/scenario.hpp"
-#include "ztrack/sim/vehicle_mode.hpp"
 
 using namespace ztrack;
 using namespace ztrack::sim;
@@ -33,7 +37,9 @@ const char* kUsage =
     "       ztrack-sim compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D]\n"
     "                      [--start-on-reference] [--no-plots]\n"
     "       ztrack-sim sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]\n"
-    "       ztrack-sim vehicle ...\n"
+    "       ztrack-sim vehicle --can IFACE --scenario FILE [...]   (ztrack-sim vehicle --help)\n"
+    "       ztrack-sim sitl --config ECU.json --scenario FILE [...]  (ztrack-sim sitl --help)\n"
+    "       ztrack-sim ecu-config SCENARIO.json [--can IFACE] [--out FILE] [--check ECU.json]\n"
     "TYPE: zero_error_eps | plain_eps | pure_pursuit | stanley\n";
 
 struct Options {
@@ -41,7 +47,7 @@ struct Options {
   double rate_hz{0};
   bool has_rate{false};
   bool has_seed{false};
-  unsigned long long seed{0};
+  std::uint64_t seed{0};
   bool plots{true};
   bool start_on_reference{false};
 };
@@ -52,70 +58,19 @@ int usage(const std::string& msg) {
   return 2;
 }
 
-bool parse_args(int argc, char** argv, Options& o, std::string& err) {
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string& dst) {
-      if (i + 1 >= argc) {
-        err = a + " needs a value";
-        return false;
-      }
-      dst = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--out") {
-      if (!value(o.out)) return false;
-    } else if (a == "--controller") {
-      if (!value(o.controller)) return false;
-    } else if (a == "--discretisation") {
-      if (!value(o.discretisation)) return false;
-    } else if (a == "--rates") {
-      if (!value(o.rates)) return false;
-    } else if (a == "--scalar") {
-      if (!value(o.scalar)) return false;
-    } else if (a == "--rate") {
-      if (!value(v)) return false;
-      char* end = nullptr;
-      o.rate_hz = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0') {
-        err = "--rate must be a number";
-        return false;
-      }
-      o.has_rate = true;
-    } else if (a == "--seed") {
-      if (!value(v)) return false;
-      char* end = nullptr;
-      o.seed = std::strtoull(v.c_str(), &end, 10);
-      // strtoull accepts a sign and wraps: "-1" would be 2^64 - 1
-      if (end == v.c_str() || *end != '\0' || v.find('-') != std::string::npos) {
-        err = "--seed must be a non-negative integer";
-        return false;
-      }
-      o.has_seed = true;
-    } else if (a == "--no-plots") {
-      o.plots = false;
-    } else if (a == "--start-on-reference") {
-      o.start_on_reference = true;
-    } else if (!a.empty() && a[0] == '-') {
-      err = "unknown option " + a;
-      return false;
-    } else if (o.scenario.empty()) {
-      o.scenario = a;
-    } else {
-      err = "unexpected argument " + a;
-      return false;
-    }
-  }
-  if (o.scenario.empty()) {
-    err = "missing SCENARIO.json";
-    return false;
-  }
-  if (o.out.empty()) {
-    err = "missing --out DIR";
-    return false;
-  }
-  return true;
+/// The options every one of run, compare and sweep accepts (as they always did).
+void add_run_options(CLI::App& sub, Options& o) {
+  sub.add_option("scenario", o.scenario, "SCENARIO.json");
+  sub.add_option("--out", o.out, "output directory");
+  sub.add_option("--controller", o.controller, "zero_error_eps | plain_eps | pure_pursuit | stanley");
+  sub.add_option("--discretisation", o.discretisation, "zoh | midpoint");
+  sub.add_option("--rates", o.rates, "sweep: comma-separated rates in Hz");
+  sub.add_option("--scalar", o.scalar, "double | float");
+  cli::add_number(sub, "--rate", o.rate_hz, {1.0, 10000.0, false, "in [1, 10000] Hz"}, "control rate in Hz")
+      ->each([&o](const std::string&) { o.has_rate = true; });
+  cli::add_unsigned(sub, "--seed", o.seed, o.has_seed, "noise seed");
+  sub.add_flag_callback("--no-plots", [&o] { o.plots = false; }, "do not run the plot scripts");
+  sub.add_flag("--start-on-reference", o.start_on_reference, "start exactly on x_r(0)");
 }
 
 /// Loads the scenario and applies the command-line overrides; exit code 0 or 2.
@@ -131,7 +86,7 @@ int load(const Options& o, Scenario& s) {
   if (!o.discretisation.empty() && !app::parse_discretisation(o.discretisation.c_str(), s.app.discretisation)) {
     return usage("--discretisation must be zoh or midpoint");
   }
-  if (o.has_rate && !set_rate(s, o.rate_hz, err)) return usage("--rate must be in [1, 10000] Hz");
+  if (o.has_rate && !set_rate(s, o.rate_hz, err)) return usage("--rate must be in [1, 10000] Hz");  // checked at parse
   if (o.has_seed) s.noise.seed = o.seed;
   if (o.start_on_reference) s.start_on_reference = true;
   if (!o.scalar.empty()) {
@@ -224,9 +179,8 @@ int cmd_sweep(const Options& o) {
     std::stringstream ss(o.rates);
     std::string tok;
     while (std::getline(ss, tok, ',')) {
-      char* end = nullptr;
-      const double r = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0' || !(r >= 1 && r <= 10000)) return usage("--rates must be numbers in [1, 10000]");
+      double r = 0.0;
+      if (!cli::parse_finite(tok, r) || !(r >= 1 && r <= 10000)) return usage("--rates must be numbers in [1, 10000]");
       rates.push_back(r);
     }
   }
@@ -283,15 +237,24 @@ int cmd_sweep(const Options& o) {
 int main(int argc, char** argv) {
   if (argc < 2) return usage("");
   const std::string cmd = argv[1];
-  if (cmd == "vehicle") return ztrack_sim_vehicle_main(argc - 1, argv + 1);
+  if (cmd == "vehicle") return sim::vehicle_main(argc - 1, argv + 1);
+  if (cmd == "sitl") return sim::sitl_main(argc - 1, argv + 1);
+  if (cmd == "ecu-config") return sim::ecu_config_main(argc - 1, argv + 1);
   if (cmd == "-h" || cmd == "--help" || cmd == "help") {
     std::cout << kUsage;
     return 0;
   }
   if (cmd != "run" && cmd != "compare" && cmd != "sweep") return usage("unknown subcommand " + cmd);
   Options o;
-  std::string err;
-  if (!parse_args(argc, argv, o, err)) return usage(err);
+  CLI::App app{"ztrack host simulator", "ztrack-sim"};
+  for (const char* name : {"run", "compare", "sweep"}) add_run_options(*app.add_subcommand(name), o);
+  app.require_subcommand(1);
+  if (const int rc = cli::parse(app, argc, argv, "ztrack-sim"); rc >= 0) {
+    if (rc == 2) std::cerr << kUsage;
+    return rc;
+  }
+  if (o.scenario.empty()) return usage("missing SCENARIO.json");
+  if (o.out.empty()) return usage("missing --out DIR");
   if (cmd == "run") return cmd_run(o);
   if (cmd == "compare") return cmd_compare(o);
   return cmd_sweep(o);

@@ -1,7 +1,7 @@
 # Simulator: unit tests of the plant and the scenario loader, closed-loop figures on the
 # shipped scenarios (label sim), and tests driving the ztrack-sim binary (label cli).
 ztrack_add_cpputest(test_sim
-  SOURCES test_plant.cpp test_scenario.cpp test_closed_loop.cpp
+  SOURCES test_plant.cpp test_scenario.cpp test_closed_loop.cpp test_ecu_config_agreement.cpp
   LIBS ztrack_sim
   LABELS sim
   TIMEOUT 600)
@@ -72,16 +72,25 @@ add_test(NAME sim.cli.same_seed_same_log
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/seed_out -P ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.cmake)
 set_tests_properties(sim.cli.same_seed_same_log PROPERTIES LABELS "cli;sim" TIMEOUT 120)
 
-# run writes log.csv and summary.json; the vehicle subcommand answers (CAN mode or fallback).
+# run writes log.csv and summary.json; the vehicle subcommand answers.
 add_test(NAME sim.cli.run_writes_outputs
   COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe} -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/straight.json
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_out -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outputs.cmake)
 set_tests_properties(sim.cli.run_writes_outputs PROPERTIES LABELS "cli;sim" TIMEOUT 120)
 
-# The weak fallback alone (what ztrack-sim answers when sim/vehicle_can.cpp is absent).
-add_executable(test_vehicle_fallback vehicle_fallback_main.cpp ${PROJECT_SOURCE_DIR}/sim/src/vehicle_mode_fallback.cpp)
-target_include_directories(test_vehicle_fallback PRIVATE ${PROJECT_SOURCE_DIR}/sim/include)
-ztrack_warnings(test_vehicle_fallback)
-add_test(NAME sim.cli.vehicle_fallback COMMAND test_vehicle_fallback)
-set_tests_properties(sim.cli.vehicle_fallback PROPERTIES LABELS "cli;sim" TIMEOUT 30
-  PASS_REGULAR_EXPRESSION "fallback returned 2")
+# The shipped ECU configuration agrees with its scenario; a differing one is named (exit 2),
+# and ztrack-sim sitl refuses a pair that describes different runs.
+add_test(NAME sim.cli.paper_ecu_config_agrees
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
+    "-DARGS=ecu-config;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--check;${PROJECT_SOURCE_DIR}/config/ecu/paper.json"
+    -DRC=0 "-DEXPECT=" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+add_test(NAME sim.cli.ecu_config_disagrees
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
+    "-DARGS=ecu-config;${PROJECT_SOURCE_DIR}/scenarios/slalom.json;--check;${PROJECT_SOURCE_DIR}/config/ecu/paper.json"
+    -DRC=2 "-DEXPECT=differs from scenario" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+add_test(NAME sim.cli.sitl_refuses_different_runs
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
+    "-DARGS=sitl;--config;${PROJECT_SOURCE_DIR}/config/ecu/paper.json;--scenario;${PROJECT_SOURCE_DIR}/scenarios/straight.json"
+    -DRC=2 "-DEXPECT=describe different runs" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+set_tests_properties(sim.cli.paper_ecu_config_agrees sim.cli.ecu_config_disagrees sim.cli.sitl_refuses_different_runs
+  PROPERTIES LABELS "cli;sim" TIMEOUT 60)

@@ -21,7 +21,6 @@ if(ZTRACK_VCAN_TESTS)
 endif()
 
 # ECU application + simulated CAN vehicle on the loopback bus, virtual time (host).
-ztrack_add_cpputest(test_vehicle_can SOURCES test_vehicle_can_host.cpp ${PROJECT_SOURCE_DIR}/sim/vehicle_can_node.cpp
-  LIBS ztrack_platform_linux ztrack_sim LABELS platform TIMEOUT 120)
-target_include_directories(test_vehicle_can PRIVATE ${PROJECT_SOURCE_DIR}/sim ${PROJECT_SOURCE_DIR}/platform/linux)
+ztrack_add_cpputest(test_vehicle_can SOURCES test_vehicle_can_host.cpp
+  LIBS ztrack_ecu_program ztrack_sim_can LABELS platform TIMEOUT 120)
 target_compile_definitions(test_vehicle_can PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

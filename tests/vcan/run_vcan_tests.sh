@@ -61,12 +61,16 @@ d = json.load(open(sys.argv[1]))
 d["duration_s"] = float(sys.argv[3])
 json.dump(d, open(sys.argv[2], "w"), indent=1)
 PYEOF
+# the ECU's configuration of the same run (docs/ecu-config.md: derived from the scenario,
+# so the two agree; config/ecu/paper.json is the same file with 60 s of tracking)
+"$SIM" ecu-config "$OUT/scenario.json" --can vcan0 --out "$OUT/ecu.json" ||
+  { echo "FAIL: ztrack-sim ecu-config"; echo "0 passed, 1 failed"; exit 1; }
 
 echo "VM timing: ${QEMU_ARGS:-plain TCG (guest time = host time)}"
 t0=$(date +%s.%N)
 VCAN_QEMU_ARGS=$QEMU_ARGS "$ROOT/toolchain/vm/run-in-vm.sh" -t 600 -p can-utils \
   -b "$ECU" -b "$SIM" -b "$UT" -b candump -b cansend \
-  -f "$OUT/scenario.json:/scenario.json" -f "$ROOT/tests/vcan/vm_suite.sh:/vm_suite.sh" \
+  -f "$OUT/scenario.json:/scenario.json" -f "$OUT/ecu.json:/ecu.json" -f "$ROOT/tests/vcan/vm_suite.sh:/vm_suite.sh" \
   -o "$OUT/vm" sh /vm_suite.sh > "$OUT/console.log" 2>&1
 vmrc=$?
 t1=$(date +%s.%N)

@@ -1,7 +1,7 @@
 // Host-side unit tests of the Linux platform pieces that need no CAN kernel support:
 // jitter histogram, error-frame -> bus-state mapping, the fixed-rate loop, and the
 // SocketCAN backend's behaviour when SocketCAN is unavailable, and the processes'
-// command-line number parsing and SIGINT/SIGTERM stop flag.
+// SIGINT/SIGTERM stop flag (number parsing: tests/cli).
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <signal.h>
@@ -309,24 +309,6 @@ TEST(LinuxClock, MonotonicMicroseconds) {
 }
 
 TEST_GROUP(ProcessCli){};
-
-TEST(ProcessCli, ParseNumberTakesWholeStringsOnly) {
-  double v = -1.0;
-  CHECK_TRUE(parse_number("100", v));
-  DOUBLES_EQUAL(100.0, v, 0.0);
-  CHECK_TRUE(parse_number("2.5e-3", v));
-  DOUBLES_EQUAL(2.5e-3, v, 1e-18);
-  CHECK_TRUE(parse_number("-7", v));
-  DOUBLES_EQUAL(-7.0, v, 0.0);
-  CHECK_FALSE(parse_number("", v));
-  CHECK_FALSE(parse_number(nullptr, v));
-  CHECK_FALSE(parse_number("10Hz", v));
-  CHECK_FALSE(parse_number("abc", v));
-  CHECK_FALSE(parse_number("1 ", v));
-  CHECK_FALSE(parse_number("inf", v));
-  CHECK_FALSE(parse_number("nan", v));
-  CHECK_FALSE(parse_number("1e999", v));
-}
 
 TEST(ProcessCli, SigtermAndSigintSetTheStopFlag) {
   CHECK_TRUE(install_stop_signals());

@@ -1,17 +1,18 @@
-// The ECU application and the simulated CAN vehicle (sim/vehicle_can_node.*) on an
-// in-memory loopback bus in virtual time: the frame path, phase lock, reference-time
-// mapping, timeouts and the SIGTERM stop switch, deterministically and without a kernel.
+// The ECU application as ztrack-ecu builds it (ztrack_ecu_program's EcuStack from the ECU
+// configuration of the scenario) and the simulated CAN vehicle (sim/vehicle_can_node.*)
+// on an in-memory loopback bus in virtual time: the frame path, phase lock,
+// reference-time mapping, timeouts and the SIGTERM stop switch, deterministically and
+// without a kernel.
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
 
-#include "ecu_scenario_config.hpp"
 #include "vehicle_can_node.hpp"
-#include "ztrack/app/control_app.hpp"
 #include "ztrack/can/messages.hpp"
-#include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/ecu_program/ecu_stack.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/sim/ecu_config_from_scenario.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -20,8 +21,7 @@
 
 using namespace ztrack;
 using Traj = sim::SimTrajectory;
-using Ctl = app::ControlApp<double, Traj>;
-using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
+using Ecu = ecu_program::Ecu;
 
 namespace {
 
@@ -33,8 +33,8 @@ constexpr std::uint32_t kVehicleStateId = can::gen::VehicleState<double>::kMsg.i
 struct Rig {
   sim::Scenario s;
   std::unique_ptr<Traj> traj = std::make_unique<Traj>();
-  std::unique_ptr<Ctl> ctl = std::make_unique<Ctl>();
-  std::unique_ptr<Ecu> ecu;
+  ecu_program::EcuStack stack;
+  Ecu* ecu{nullptr};
   std::unique_ptr<hal::LoopbackLink<256>> link = std::make_unique<hal::LoopbackLink<256>>();
   sim::VehicleCanNode vehicle;
   bool stopping{false};
@@ -52,10 +52,11 @@ struct Rig {
     CHECK_TEXT(sim::load_scenario(kPaper, s, err), err.c_str());
     s.duration_s = duration_s;
     CHECK_TEXT(sim::build_reference(s, *traj, err), err.c_str());
-    CHECK(ctl->configure(s.app) == Status::Ok);
-    ecu = std::make_unique<Ecu>(*ctl);
-    CHECK(ecu->configure(platform::ecu_config_for(s, *traj, 0.0)) == Status::Ok);
-    CHECK(ecu->load_trajectory(*traj, static_cast<std::int64_t>(std::llround(duration_s * 1e6))) == Status::Ok);
+    config::EcuProgramConfig cfg;
+    CHECK_TEXT(sim::ecu_config_from_scenario(s, "", cfg, err), err.c_str());
+    STRCMP_EQUAL("", sim::disagreement(s, cfg).c_str());
+    CHECK_TEXT(ecu_program::build_ecu_stack(cfg, stack, err), err.c_str());
+    ecu = stack.ecu.get();
     sim::VehicleCanOptions vo = vo_in;
     vo.ecu_period_us = s.app.period_us;
     vo.publish_period_us = s.app.period_us;

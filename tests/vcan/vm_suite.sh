@@ -1,7 +1,8 @@
 #!/bin/sh
 # vm_suite.sh - runs INSIDE the QEMU VM (dash + busybox), started by run_vcan_tests.sh.
-# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend, and /scenario.json
-# (the tracking scenario). Everything the host-side checks need is left in /out
+# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend, /scenario.json
+# (the tracking scenario, for the vehicle) and /ecu.json (the ECU configuration of the
+# same run, written from it by `ztrack-sim ecu-config`). Everything the host-side checks need is left in /out
 # (copied out by run-in-vm.sh -o). Prints PASS/FAIL lines and "N passed, M failed".
 IF=vcan0
 pass=0 fail=0
@@ -44,7 +45,7 @@ echo "time a: $(( $(now_ms) - t0 )) ms" | tee /out/time_a.txt
 # ---------------------------------------------------------------- b/c. closed loop
 t0=$(now_ms)
 start_dump /out/run1.candump
-ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run1_ecu.csv > /out/run1_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json --log /out/run1_ecu.csv > /out/run1_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
 ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run1 > /out/run1_sim.txt 2>&1
@@ -63,7 +64,7 @@ echo "time b: $(( $(now_ms) - t0 )) ms" | tee /out/time_b.txt
 # VEHICLE_STATE frame with a wrong CRC is injected by cansend: the ECU must ignore it.
 t0=$(now_ms)
 start_dump /out/run2.candump
-ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run2_ecu.csv > /out/run2_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json --log /out/run2_ecu.csv > /out/run2_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
 ztrack-sim vehicle --can "$IF" --scenario /scenario.json --stop-state-at 4 --duration 6 \
@@ -86,7 +87,7 @@ echo "time c: $(( $(now_ms) - t0 )) ms" | tee /out/time_c.txt
 # ---------------------------------------------------------------- d. simulator killed
 t0=$(now_ms)
 start_dump /out/run3.candump
-ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run3_ecu.csv > /out/run3_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json --log /out/run3_ecu.csv > /out/run3_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
 ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run3 > /out/run3_sim.txt 2>&1 &
@@ -112,7 +113,7 @@ echo "time d: $(( $(now_ms) - t0 )) ms" | tee /out/time_d.txt
 # The ECU is stopped mid-run: it must safe-stop (reason SHUTDOWN), brake the vehicle to standstill and exit 0.
 t0=$(now_ms)
 start_dump /out/run4.candump
-ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run4_ecu.csv > /out/run4_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json --log /out/run4_ecu.csv > /out/run4_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
 ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run4 > /out/run4_sim.txt 2>&1 &
@@ -137,7 +138,7 @@ echo "time e: $(( $(now_ms) - t0 )) ms" | tee /out/time_e.txt
 # it is back; the ECU leaves TRACKING for SAFE_STOP with reason BUS_OFF (a fault).
 t0=$(now_ms)
 start_dump /out/run5.candump
-ztrack-ecu --can "$IF" --scenario /scenario.json --log /out/run5_ecu.csv > /out/run5_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json --log /out/run5_ecu.csv > /out/run5_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
 ztrack-sim vehicle --can "$IF" --scenario /scenario.json --duration 6 --out /out/run5 > /out/run5_sim.txt 2>&1 &
@@ -170,7 +171,7 @@ echo "time f: $(( $(now_ms) - t0 )) ms" | tee /out/time_f.txt
 # ztrack-ecu started while vcan0 is down waits for it instead of giving up.
 t0=$(now_ms)
 ip link set "$IF" down
-ztrack-ecu --can "$IF" --scenario /scenario.json > /out/run6_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json > /out/run6_ecu.txt 2>&1 &
 ecu=$!
 sleep 1
 ip link set "$IF" up

@@ -2,9 +2,6 @@
 
 #include <signal.h>
 
-#include <cmath>
-#include <cstdlib>
-
 namespace ztrack {
 namespace platform {
 
@@ -12,15 +9,6 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void on_stop_signal(int) { g_stop = 1; }
 }  // namespace
-
-bool parse_number(const char* s, double& out) {
-  if (s == nullptr || *s == '\0') return false;
-  char* end = nullptr;
-  const double v = std::strtod(s, &end);
-  if (end == s || *end != '\0' || !std::isfinite(v)) return false;  // "inf"/"nan" would reach int64 casts
-  out = v;
-  return true;
-}
 
 bool install_stop_signals() {
   struct sigaction sa {};

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/config/route.hpp"
 #include "ztrack/math/pose.hpp"
 #include "ztrack/sim/plant.hpp"
 
@@ -36,6 +37,9 @@ bool parse_scenario(const std::string& json_text, Scenario& out, std::string& er
 
 /// Reads and parses a scenario file (as parse_scenario; also fails on an unreadable file).
 bool load_scenario(const std::string& path, Scenario& out, std::string& error);
+
+/// The scenario's route (waypoints, speed, CC limits) as the planner's input.
+config::RouteSpec route_of(const Scenario& s);
 
 /// Sets the control rate (and period_us = round(1e6 / rate)); false with a message if out of range.
 bool set_rate(Scenario& s, double rate_hz, std::string& error);

@@ -1,15 +1,11 @@
-// Command-line and signal helpers shared by the Linux processes (ztrack-ecu,
-// ztrack-sim vehicle): whole-string number parsing and the SIGINT/SIGTERM stop flag.
+// Signal helpers shared by the Linux processes (ztrack-ecu, ztrack-sim vehicle and sitl):
+// the SIGINT/SIGTERM stop flag. Command lines go through ztrack_cli (cli/).
 #pragma once
 
 #include <csignal>
 
 namespace ztrack {
 namespace platform {
-
-/// Parses all of s as a finite number (strtod); false (out unchanged) for a null or empty string,
-/// trailing characters, inf or nan.
-bool parse_number(const char* s, double& out);
 
 /// Installs handlers for SIGINT and SIGTERM that set the stop flag; false if sigaction failed.
 bool install_stop_signals();

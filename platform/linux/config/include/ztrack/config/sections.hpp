@@ -1,0 +1,27 @@
+// Readers of the JSON sections that scenario files and ECU configuration files share:
+// "vehicle" (limits), the controller law and its gains, and the route (waypoints and
+// CC limits). One definition of each field's name, range and message for both kinds of
+// file (docs/scenario-parameters.md, docs/ecu-config.md).
+#pragma once
+
+#include "ztrack/app/control_types.hpp"
+#include "ztrack/config/json_fields.hpp"
+#include "ztrack/config/route.hpp"
+
+namespace ztrack {
+namespace config {
+
+/// vehicle.{wheelbase_m, max_steer_rad, max_steer_rate_rad_s, max_accel_m_s2} (required),
+/// brake_accel_m_s2 (default max_accel / 2), v_min_steer_m_s (default 0.1).
+void read_vehicle_limits(JsonFields& f, app::VehicleLimits<double>& out);
+
+/// controller.{type (required), eps_m, k_p, k_d, v_min_ref_m_s, discretisation,
+/// pure_pursuit.*, stanley.*, speed_loop.*} into `app` (not the period).
+void read_controller_law(JsonFields& f, app::ControlAppParams<double>& app);
+
+/// waypoints (2 to 16 [x_m, y_m, psi_rad]), speed_m_s, kappa_max_per_m (<= tan(max_steer) / L
+/// of `vehicle`), sigma_max_per_m2 (all required).
+void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteSpec& out);
+
+}  // namespace config
+}  // namespace ztrack

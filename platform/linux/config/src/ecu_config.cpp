@@ -1,0 +1,193 @@
+// ECU configuration files (see ecu_config.hpp, docs/ecu-config.md).
+#include "ztrack/config/ecu_config.hpp"
+
+#include <cmath>
+
+#include "ztrack/can/messages.hpp"
+#include "ztrack/config/json_fields.hpp"
+#include "ztrack/config/sections.hpp"
+
+namespace ztrack {
+namespace config {
+
+namespace {
+
+constexpr const char* kKind = "ecu-config";
+
+std::int64_t seconds_to_us(double s) { return static_cast<std::int64_t>(std::llround(s * 1e6)); }
+
+}  // namespace
+
+bool set_ecu_rate(EcuProgramConfig& c, double rate_hz, std::string& error) {
+  if (!std::isfinite(rate_hz) || rate_hz < 1.0 || rate_hz > 10000.0) {
+    error = std::string(kKind) + ": rates.control_hz must be in [1, 10000]";
+    return false;
+  }
+  c.rate_hz = rate_hz;
+  c.app.period_us = static_cast<std::int64_t>(std::llround(1e6 / rate_hz));
+  return true;
+}
+
+bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::string& error) {
+  error.clear();
+  nlohmann::json root;
+  if (!parse_json_object(text, kKind, root, error)) return false;
+  EcuProgramConfig c;
+  std::string err;
+  JsonFields top(root, "", kKind, err);
+  top.string("name", c.name, true);
+
+  if (const nlohmann::json* can = top.object("can", false)) {
+    JsonFields f = top.child(*can, "can");
+    if (f.string("interface", c.can_interface, false) && f.has("interface") &&
+        (c.can_interface.empty() || c.can_interface.size() >= 16)) {
+      f.fail(f.name("interface") + " must be an interface name of 1 to 15 characters");
+    }
+  }
+
+  if (const nlohmann::json* r = top.object("rates", true)) {
+    JsonFields f = top.child(*r, "rates");
+    double hz = 100.0;
+    if (f.number("control_hz", hz, true, 1.0, 10000.0, false, "in [1, 10000]")) set_ecu_rate(c, hz, err);
+    double every = 1.0;
+    f.integer("status_every_n_steps", every, false, 1.0, 1000.0, "an integer in [1, 1000]");
+    c.status_every_n_steps = static_cast<std::uint32_t>(every);
+  }
+
+  if (const nlohmann::json* v = top.object("vehicle", true)) {
+    JsonFields f = top.child(*v, "vehicle");
+    read_vehicle_limits(f, c.app.vehicle);
+  }
+
+  if (const nlohmann::json* ctl = top.object("controller", true)) {
+    JsonFields f = top.child(*ctl, "controller");
+    read_controller_law(f, c.app);
+  }
+
+  if (const nlohmann::json* a = top.object("actuators", false)) {
+    JsonFields f = top.child(*a, "actuators");
+    f.number("max_jerk_m_s3", c.max_jerk_m_s3, false, 0.0, 1000.0, true, "in (0, 1000]");
+  }
+
+  if (const nlohmann::json* s = top.object("supervisor", false)) {
+    JsonFields f = top.child(*s, "supervisor");
+    f.number("tracking_error_limit_m", c.tracking_error_limit_m, false, 0.0, 1000.0, true, "in (0, 1000]");
+    f.number("standstill_speed_m_s", c.standstill_speed_m_s, false, 0.0, 5.0, true, "in (0, 5]");
+    double n = c.max_outside_region_steps;
+    if (f.integer("max_outside_region_steps", n, false, 0.0, 65535.0, "an integer in [0, 65535]")) {
+      c.max_outside_region_steps = static_cast<std::uint16_t>(n);
+    }
+    n = c.max_consecutive_counter_errors;
+    if (f.integer("max_consecutive_counter_errors", n, false, 0.0, 15.0, "an integer in [0, 15]")) {
+      c.max_consecutive_counter_errors = static_cast<std::uint8_t>(n);
+    }
+    n = c.resync_frames;
+    if (f.integer("resync_frames", n, false, 1.0, 15.0, "an integer in [1, 15]")) {
+      c.resync_frames = static_cast<std::uint8_t>(n);
+    }
+  }
+
+  if (const nlohmann::json* t = top.object("timeouts", false)) {
+    JsonFields f = top.child(*t, "timeouts");
+    double margin_s = 2.0, shutdown_s = 5.0;
+    if (f.number("safe_stop_margin_s", margin_s, false, 0.0, 60.0, true, "in (0, 60]")) {
+      c.safe_stop_margin_us = seconds_to_us(margin_s);
+    }
+    if (f.number("shutdown_s", shutdown_s, false, 0.0, 600.0, true, "in (0, 600]")) {
+      c.shutdown_max_us = seconds_to_us(shutdown_s);
+    }
+  }
+
+  if (const nlohmann::json* r = top.object("route", true)) {
+    JsonFields f = top.child(*r, "route");
+    std::string source = "config";
+    if (f.string("source", source, false) && source != "config") {
+      f.fail(f.name("source") + " must be \"config\" (routes over CAN are not implemented yet; got \"" + source +
+             "\")");
+    }
+    read_route(f, c.app.vehicle, c.route);
+    f.number("tracking_s", c.tracking_s, true, 0.0, 3600.0, true, "in (0, 3600]");
+  }
+
+  if (!err.empty()) {
+    error = err;
+    return false;
+  }
+  out = std::move(c);
+  return true;
+}
+
+bool load_ecu_config(const std::string& path, EcuProgramConfig& out, std::string& error) {
+  std::string text;
+  if (!read_text_file(path, kKind, text, error)) return false;
+  return parse_ecu_config(text, out, error);
+}
+
+std::string to_json_text(const EcuProgramConfig& c) {
+  using json = nlohmann::ordered_json;  // the fields in the order of docs/ecu-config.md
+  json j = json::object();
+  j["name"] = c.name;
+  if (!c.can_interface.empty()) j["can"] = {{"interface", c.can_interface}};
+  j["rates"] = {{"control_hz", c.rate_hz}, {"status_every_n_steps", c.status_every_n_steps}};
+  const auto& v = c.app.vehicle;
+  j["vehicle"] = {{"wheelbase_m", v.wheelbase_m},
+                  {"max_steer_rad", v.max_steer_rad},
+                  {"max_steer_rate_rad_s", v.max_steer_rate_rad_s},
+                  {"max_accel_m_s2", v.max_accel_m_s2},
+                  {"brake_accel_m_s2", v.brake_accel_m_s2},
+                  {"v_min_steer_m_s", v.v_min_steer_m_s}};
+  j["controller"] = {{"type", app::to_string(c.app.controller)},
+                     {"eps_m", c.app.eps.eps_m},
+                     {"k_p", c.app.eps.k_p},
+                     {"k_d", c.app.eps.k_d},
+                     {"v_min_ref_m_s", c.app.eps.v_min_ref_m_s},
+                     {"discretisation", app::to_string(c.app.discretisation)},
+                     {"pure_pursuit",
+                      {{"k_lookahead_s", c.app.pure_pursuit.k_lookahead_s}, {"l_min_m", c.app.pure_pursuit.l_min_m}}},
+                     {"stanley", {{"k_gain", c.app.stanley.k_gain}, {"k_soft_m_s", c.app.stanley.k_soft_m_s}}},
+                     {"speed_loop", {{"k_v_per_s", c.app.speed.k_v_per_s}, {"k_s_per_s", c.app.speed.k_s_per_s}}}};
+  j["actuators"] = {{"max_jerk_m_s3", c.max_jerk_m_s3}};
+  j["supervisor"] = {{"tracking_error_limit_m", c.tracking_error_limit_m},
+                     {"standstill_speed_m_s", c.standstill_speed_m_s},
+                     {"max_outside_region_steps", c.max_outside_region_steps},
+                     {"max_consecutive_counter_errors", c.max_consecutive_counter_errors},
+                     {"resync_frames", c.resync_frames}};
+  j["timeouts"] = {{"safe_stop_margin_s", static_cast<double>(c.safe_stop_margin_us) * 1e-6},
+                   {"shutdown_s", static_cast<double>(c.shutdown_max_us) * 1e-6}};
+  json wps = json::array();
+  for (const auto& w : c.route.waypoints) wps.push_back({w.x_m, w.y_m, w.psi_rad});
+  j["route"] = {{"source", "config"},
+                {"waypoints", wps},
+                {"speed_m_s", c.route.speed_m_s},
+                {"kappa_max_per_m", c.route.kappa_max_per_m},
+                {"sigma_max_per_m2", c.route.sigma_max_per_m2},
+                {"tracking_s", c.tracking_s}};
+  return j.dump(2) + "\n";
+}
+
+ecu::EcuConfig<double> ecu_app_config(const EcuProgramConfig& c) {
+  using St = can::gen::SteeringCmd<double>;
+  using Ac = can::gen::AccelCmd<double>;
+  ecu::EcuConfig<double> e;
+  const auto& v = c.app.vehicle;
+  e.period_us = c.app.period_us;
+  // |command| limits: the vehicle's, inside the DBC's symmetric-or-not signal ranges
+  e.limits.max_steer_rad = std::fmin(v.max_steer_rad, std::fmin(St::kSteerAngleCmd.max, -St::kSteerAngleCmd.min));
+  e.limits.max_steer_rate_rad_s =
+      std::fmin(v.max_steer_rate_rad_s, std::fmin(St::kSteerRateCmd.max, -St::kSteerRateCmd.min));
+  e.limits.max_accel_m_s2 = std::fmin(v.max_accel_m_s2, Ac::kAccelReq.max);
+  e.limits.min_accel_m_s2 = std::fmax(-std::fmax(v.max_accel_m_s2, v.brake_accel_m_s2), Ac::kAccelReq.min);
+  e.limits.max_jerk_m_s3 = c.max_jerk_m_s3;
+  e.supervisor.safe_stop_decel_m_s2 = v.brake_accel_m_s2;
+  e.supervisor.standstill_speed_m_s = c.standstill_speed_m_s;
+  e.supervisor.safe_stop_margin_us = c.safe_stop_margin_us;
+  e.tracking_error_limit_m = c.tracking_error_limit_m;
+  e.max_outside_region_steps = c.max_outside_region_steps;
+  e.max_consecutive_counter_errors = c.max_consecutive_counter_errors;
+  e.resync_frames = c.resync_frames;
+  e.status_every_n_steps = c.status_every_n_steps;
+  return e;
+}
+
+}  // namespace config
+}  // namespace ztrack

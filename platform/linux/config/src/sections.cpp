@@ -1,0 +1,91 @@
+// Shared JSON sections of scenarios and ECU configurations (see sections.hpp).
+#include "ztrack/config/sections.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace ztrack {
+namespace config {
+
+void read_vehicle_limits(JsonFields& f, app::VehicleLimits<double>& out) {
+  double L = 2.5, steer = 0.6, rate = 2.0, acc = 4.0;
+  f.number("wheelbase_m", L, true, 0.0, 20.0, true, "in (0, 20]");
+  f.number("max_steer_rad", steer, true, 0.0, 1.2, true, "in (0, 1.2]");
+  f.number("max_steer_rate_rad_s", rate, true, 0.0, 20.0, true, "in (0, 20]");
+  f.number("max_accel_m_s2", acc, true, 0.0, 20.0, true, "in (0, 20]");
+  double brake = 0.5 * acc;
+  f.number("brake_accel_m_s2", brake, false, 0.0, acc, true, "in (0, max_accel_m_s2]");
+  double vmin = 0.1;
+  f.number("v_min_steer_m_s", vmin, false, 0.0, 5.0, true, "in (0, 5]");
+  out.wheelbase_m = L;
+  out.max_steer_rad = steer;
+  out.max_steer_rate_rad_s = rate;
+  out.max_accel_m_s2 = acc;
+  out.brake_accel_m_s2 = brake;
+  out.v_min_steer_m_s = vmin;
+}
+
+void read_controller_law(JsonFields& f, app::ControlAppParams<double>& app) {
+  std::string type;
+  if (f.string("type", type, true) && !app::parse_controller_type(type.c_str(), app.controller)) {
+    f.fail(f.name("type") + " must be one of zero_error_eps, plain_eps, pure_pursuit, stanley (got \"" + type + "\")");
+  }
+  f.number("eps_m", app.eps.eps_m, false, 0.0, 50.0, true, "> 0 (and <= 50)");
+  f.number("k_p", app.eps.k_p, false, 0.0, 1e4, true, "> 0");
+  f.number("k_d", app.eps.k_d, false, 0.0, 1e4, true, "> 0");
+  f.number("v_min_ref_m_s", app.eps.v_min_ref_m_s, false, 0.0, 10.0, false, "in [0, 10]");
+  std::string disc = "midpoint";
+  if (f.string("discretisation", disc, false) && !app::parse_discretisation(disc.c_str(), app.discretisation)) {
+    f.fail(f.name("discretisation") + " must be \"zoh\" or \"midpoint\" (got \"" + disc + "\")");
+  }
+  if (const nlohmann::json* pp = f.object("pure_pursuit", false)) {
+    JsonFields g = f.child(*pp, "pure_pursuit");
+    g.number("k_lookahead_s", app.pure_pursuit.k_lookahead_s, false, 0.0, 10.0, false, "in [0, 10]");
+    g.number("l_min_m", app.pure_pursuit.l_min_m, false, 0.0, 100.0, true, "in (0, 100]");
+  }
+  if (const nlohmann::json* st = f.object("stanley", false)) {
+    JsonFields g = f.child(*st, "stanley");
+    g.number("k_gain", app.stanley.k_gain, false, 0.0, 100.0, true, "in (0, 100]");
+    g.number("k_soft_m_s", app.stanley.k_soft_m_s, false, 0.0, 100.0, true, "in (0, 100]");
+  }
+  if (const nlohmann::json* sp = f.object("speed_loop", false)) {
+    JsonFields g = f.child(*sp, "speed_loop");
+    g.number("k_v_per_s", app.speed.k_v_per_s, false, 0.0, 100.0, false, "in [0, 100]");
+    g.number("k_s_per_s", app.speed.k_s_per_s, false, 0.0, 100.0, false, "in [0, 100]");
+  }
+}
+
+void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteSpec& out) {
+  if (f.ok()) {
+    if (!f.has("waypoints")) {
+      f.fail(f.name("waypoints") + " is missing");
+    } else if (!f.at("waypoints").is_array()) {
+      f.fail(f.name("waypoints") + " must be an array of [x_m, y_m, psi_rad]");
+    } else if (f.at("waypoints").size() < 2) {
+      f.fail(f.name("waypoints") + " must have at least 2 waypoints");
+    } else if (f.at("waypoints").size() > kMaxWaypoints) {
+      f.fail(f.name("waypoints") + " must have at most " + std::to_string(kMaxWaypoints) + " waypoints");
+    } else {
+      std::size_t i = 0;
+      for (const nlohmann::json& w : f.at("waypoints")) {
+        bool good = w.is_array() && w.size() == 3;
+        for (std::size_t k = 0; good && k < 3; ++k) good = w[k].is_number() && std::isfinite(w[k].get<double>());
+        if (!good) {
+          f.fail(f.name("waypoints") + "[" + std::to_string(i) + "] must be [x_m, y_m, psi_rad] (3 finite numbers)");
+          break;
+        }
+        out.waypoints.push_back(Pose2<double>{w[0].get<double>(), w[1].get<double>(), w[2].get<double>()});
+        ++i;
+      }
+    }
+  }
+  f.number("speed_m_s", out.speed_m_s, true, 0.0, 50.0, true, "> 0 (and <= 50)");
+  f.number("kappa_max_per_m", out.kappa_max_per_m, true, 0.0, 10.0, true, "in (0, 10]");
+  f.number("sigma_max_per_m2", out.sigma_max_per_m2, true, 0.0, 10.0, true, "in (0, 10]");
+  if (f.ok() && std::tan(vehicle.max_steer_rad) / vehicle.wheelbase_m < out.kappa_max_per_m) {
+    f.fail(f.name("kappa_max_per_m") + " must be <= tan(vehicle.max_steer_rad) / vehicle.wheelbase_m");
+  }
+}
+
+}  // namespace config
+}  // namespace ztrack

@@ -1,0 +1,2 @@
+// A planted sim/ header (tests/arch).
+#pragma once
