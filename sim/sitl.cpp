@@ -3,7 +3,7 @@
 // and loop (ztrack_ecu_program: EcuStack from the ECU configuration, EcuTask in a
 // FixedRateLoop on the real-time clock, exactly as ztrack-ecu runs them) against the
 // simulated vehicle (VehicleCanNode, from the scenario), wired over an in-memory loopback
-// bus instead of SocketCAN. The vehicle is ticked in 1 ms steps before each ECU
+// bus instead of SocketCAN (frames stamped with CLOCK_MONOTONIC at delivery). The vehicle is ticked in 1 ms steps before each ECU
 // activation. The two files must describe the same run (sim::disagreement). The loop's
 // jitter statistics at exit are the figures of docs/linux-platform.md.
 #include <cerrno>
@@ -19,6 +19,7 @@
 #include "ztrack/ecu_program/ecu_task.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
+#include "ztrack/platform/linux/linux_clock.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/sim/commands.hpp"
 #include "ztrack/sim/ecu_config_from_scenario.hpp"
@@ -105,7 +106,9 @@ int sitl_main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", kProgram, err.c_str());
     return 2;
   }
-  static hal::LoopbackLink<256> link;
+  // frames are stamped at delivery on the loop's clock, as SocketCAN stamps them on receipt
+  static const platform::LinuxClock clock;
+  static hal::LoopbackLink<256> link(clock);
   VehicleCanNode vehicle;
   VehicleCanOptions vo;
   vo.ecu_period_us = cfg.app.period_us;
@@ -133,7 +136,7 @@ int sitl_main(int argc, char** argv) {
                1e6 / static_cast<double>(cfg.app.period_us), stack.trajectory->length_m(),
                stack.trajectory->duration_s(), cfg.tracking_s);
 
-  ecu_program::EcuTask ecu_task(*stack.ecu, link.a(), nullptr, cfg.app.period_us, cfg.shutdown_max_us, log,
+  ecu_program::EcuTask ecu_task(*stack.ecu, link.a(), cfg.app.period_us, cfg.shutdown_max_us, log,
                                 "ztrack-ecu");
   if (duration_s > 0) ecu_task.set_deadline(static_cast<std::int64_t>(duration_s * 1e6));
   SitlTask task(ecu_task, vehicle, link.b());

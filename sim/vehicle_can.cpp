@@ -22,7 +22,7 @@ namespace {
 
 class VehicleTask final : public ztrack::platform::PeriodicTask {
  public:
-  VehicleTask(ztrack::sim::VehicleCanNode& node, ztrack::platform::SocketCanBus& bus, std::int64_t period_us)
+  VehicleTask(ztrack::sim::VehicleCanNode& node, ztrack::hal::CanBus& bus, std::int64_t period_us)
       : node_(node), bus_(bus), period_us_(period_us) {}
   const char* name() const override { return "ztrack-sim vehicle"; }
   std::int64_t period_us() const override { return period_us_; }
@@ -44,7 +44,7 @@ class VehicleTask final : public ztrack::platform::PeriodicTask {
 
  private:
   ztrack::sim::VehicleCanNode& node_;
-  ztrack::platform::SocketCanBus& bus_;
+  ztrack::hal::CanBus& bus_;
   std::int64_t period_us_;
   ztrack::sim::VehiclePhase last_phase_{ztrack::sim::VehiclePhase::WaitReady};
   ztrack::hal::BusState last_bus_{ztrack::hal::BusState::Ok};

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  ecu_program::EcuTask task(*stack.ecu, bus, &bus, cfg.app.period_us, cfg.shutdown_max_us, log, kProgram);
+  ecu_program::EcuTask task(*stack.ecu, bus, cfg.app.period_us, cfg.shutdown_max_us, log, kProgram);
   if (a.duration_s > 0) task.set_deadline(static_cast<std::int64_t>(a.duration_s * 1e6));
   platform::FixedRateLoop loop(task);
   task.set_loop(&loop);

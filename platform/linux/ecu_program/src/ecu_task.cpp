@@ -37,11 +37,10 @@ std::FILE* open_step_log(const std::string& path, std::string& error) {
   return log;
 }
 
-EcuTask::EcuTask(Ecu& ecu, hal::CanBus& bus, platform::SocketCanBus* scan, std::int64_t period_us,
-                 std::int64_t shutdown_max_us, std::FILE* log, const char* who)
+EcuTask::EcuTask(Ecu& ecu, hal::CanBus& bus, std::int64_t period_us, std::int64_t shutdown_max_us, std::FILE* log,
+                 const char* who)
     : ecu_(ecu),
       bus_(bus),
-      scan_(scan),
       period_us_(period_us),
       shutdown_max_us_(shutdown_max_us),
       log_(log),
@@ -54,14 +53,14 @@ bool EcuTask::in_control() const {
 
 bool EcuTask::step(std::int64_t now_us) {
   if (t_first_us_ < 0) t_first_us_ = now_us;
-  if (scan_ != nullptr) {
-    const hal::BusState before = scan_->state();
-    scan_->service(now_us);
-    if (scan_->state() != before) note_bus(now_us, before);
+  {
+    const hal::BusState before = bus_.state();
+    bus_.service(now_us);
+    if (bus_.state() != before) note_bus(now_us, before);
   }
   std::size_t n_rx = 0;
   while (n_rx < kMaxRx && bus_.poll(rx_[n_rx])) ++n_rx;
-  if (scan_ != nullptr && scan_->state() != last_bus_) note_bus(now_us, last_bus_);
+  if (bus_.state() != last_bus_) note_bus(now_us, last_bus_);
 
   handle_stop(now_us);
 
@@ -125,19 +124,17 @@ void EcuTask::print_summary(std::FILE* out) const {
                who_, visited_, faults_, ecu::to_string(ecu_.state()), ecu::to_string(ecu_.reason()), final_error_m_,
                max_error_m_, d.steps, d.controller_steps, d.rx_frames, d.rx_rejected, d.rx_unknown, tx_ok_,
                tx_failed_);
-  if (scan_ != nullptr) {
-    const auto& c = scan_->counters();
-    std::fprintf(out, "; bus %s, down events %llu, reopens %llu, kernel rx drops %llu",
-                 platform::to_string(scan_->state()), static_cast<unsigned long long>(c.down_events),
-                 static_cast<unsigned long long>(c.reopens), static_cast<unsigned long long>(c.rx_kernel_drops));
-  }
+  const hal::BusStatistics c = bus_.statistics();
+  std::fprintf(out, "; bus %s, down events %llu, reopens %llu, rx drops %llu", platform::to_string(bus_.state()),
+               static_cast<unsigned long long>(c.down_events), static_cast<unsigned long long>(c.reopens),
+               static_cast<unsigned long long>(c.rx_dropped));
   std::fprintf(out, "\n");
 }
 
 void EcuTask::note_bus(std::int64_t now_us, hal::BusState before) {
   std::fprintf(stderr, "%s: t=%.3f s: bus %s -> %s%s%s\n", who_, rel(now_us), platform::to_string(before),
-               platform::to_string(scan_->state()), scan_->last_error()[0] ? ": " : "", scan_->last_error());
-  last_bus_ = scan_->state();
+               platform::to_string(bus_.state()), bus_.last_error()[0] ? ": " : "", bus_.last_error());
+  last_bus_ = bus_.state();
 }
 
 void EcuTask::track(std::int64_t now_us) {

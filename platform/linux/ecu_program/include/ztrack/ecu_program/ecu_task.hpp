@@ -1,7 +1,7 @@
 // The ECU activity of a fixed-rate loop (platform::PeriodicTask), one activation per
 // control period: service the bus, drain the received frames, pass the bus state and the
 // loop's overrun count to the application, EcuApp::step, send what it returns, log the
-// step, report every supervisor transition, and handle the stop: on SIGINT/SIGTERM
+// step, report every supervisor transition and bus-state change, and handle the stop: on SIGINT/SIGTERM
 // (platform::stop_requested) or after the deadline it sets the application's local
 // safe-stop input (EcuApp::request_safe_stop(SHUTDOWN)) and ends the loop once the
 // vehicle is no longer under control, or after the shutdown bound. ztrack-ecu runs it on
@@ -16,7 +16,6 @@
 #include "ztrack/ecu_program/ecu_stack.hpp"
 #include "ztrack/hal/can_bus.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
-#include "ztrack/platform/linux/socket_can_bus.hpp"
 
 namespace ztrack {
 namespace ecu_program {
@@ -30,10 +29,10 @@ class EcuTask final : public platform::PeriodicTask {
   /// Frames drained per activation at most.
   static constexpr std::size_t kMaxRx = 64;
 
-  /// `who` prefixes the task's stderr lines ("ztrack-ecu"); `scan` (may be null) is the
-  /// SocketCAN backend behind `bus`, for its service() and counters; `log` may be null.
-  EcuTask(Ecu& ecu, hal::CanBus& bus, platform::SocketCanBus* scan, std::int64_t period_us,
-          std::int64_t shutdown_max_us, std::FILE* log, const char* who);
+  /// `who` prefixes the task's stderr lines ("ztrack-ecu"); `bus` is any hal::CanBus
+  /// (SocketCAN in ztrack-ecu, the loopback in ztrack-sim sitl); `log` may be null.
+  EcuTask(Ecu& ecu, hal::CanBus& bus, std::int64_t period_us, std::int64_t shutdown_max_us, std::FILE* log,
+          const char* who);
 
   const char* name() const override { return who_; }
   std::int64_t period_us() const override { return period_us_; }
@@ -58,7 +57,6 @@ class EcuTask final : public platform::PeriodicTask {
 
   Ecu& ecu_;
   hal::CanBus& bus_;
-  platform::SocketCanBus* scan_;
   std::int64_t period_us_;
   std::int64_t shutdown_max_us_;
   std::FILE* log_;
