@@ -5,12 +5,14 @@
 // without a kernel.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 
 #include "vehicle_can_node.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu_program/ecu_stack.hpp"
+#include "ztrack/ecu_program/ecu_task.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/sim/ecu_config_from_scenario.hpp"
 #include "ztrack/sim/reference_build.hpp"
@@ -198,4 +200,51 @@ TEST(VehicleCanClosedLoop, VehicleDropsCommandsWithBadCrc) {
   CHECK(r.link->a().send(f) == Status::Ok);
   CHECK(r.vehicle.tick(0, r.link->b()));
   CHECK_EQUAL(1U, r.vehicle.counters().rx_bad_crc);
+}
+
+// The ECU program's loop activity (ztrack_ecu_program's EcuTask, what ztrack-ecu and
+// ztrack-sim sitl run) driven in virtual time against the vehicle: it engages, logs one
+// CSV row per step, and at its deadline stops through SAFE_STOP (SHUTDOWN) to standstill
+// and INIT, then ends the loop; the summary names the states it went through.
+TEST(VehicleCanClosedLoop, EcuTaskStopsThroughTheSafeStopAtItsDeadline) {
+  Rig r;
+  r.setup(25.0, sim::VehicleCanOptions{});
+  std::FILE* log = std::tmpfile();
+  CHECK(log != nullptr);
+  CHECK(ecu_program::set_ecu_filters(r.link->a()) == Status::Ok);
+  ecu_program::EcuTask task(*r.ecu, r.link->a(), 10000, 5000000, log, "test-ecu");
+  task.set_deadline(8000000);  // 8 s after the first activation
+  std::int64_t t_end = -1;
+  bool saw_tracking = false;
+  int steps = 0;
+  for (std::int64_t t = 0; t < 20000000 && t_end < 0; t += 1000) {
+    if (!r.vehicle_done) r.vehicle_done = !r.vehicle.tick(t, r.link->b());
+    const std::int64_t te = (t + 1000 - 4321) / 10000 * 10000 + 4321;  // activations at 4.321 ms + k 10 ms
+    if (te > t && te <= t + 1000) {
+      ++steps;
+      if (!task.step(te)) t_end = te;
+      saw_tracking = saw_tracking || r.ecu->state() == ecu::SupervisorState::Tracking;
+    }
+  }
+  CHECK(saw_tracking);
+  CHECK(t_end >= 8000000);
+  CHECK_TEXT(t_end < 8000000 + 5000000, "the stop took the whole shutdown bound");
+  CHECK(r.ecu->state() == ecu::SupervisorState::Init);
+  CHECK(r.ecu->reason() == ecu::Reason::Shutdown);
+  CHECK(r.vehicle.plant_state().v_m_s <= 0.05);
+  CHECK_FALSE(task.in_control());
+  // one CSV row per step after the header
+  std::rewind(log);
+  int lines = 0;
+  for (int ch = std::fgetc(log); ch != EOF; ch = std::fgetc(log)) lines += ch == '\n' ? 1 : 0;
+  CHECK_EQUAL(steps, lines);  // open_step_log's header is not written to a tmpfile
+  std::fclose(log);
+  std::FILE* sum = std::tmpfile();
+  task.print_summary(sum);
+  std::rewind(sum);
+  char buf[1024] = {};
+  CHECK(std::fgets(buf, sizeof buf, sum) != nullptr);
+  std::fclose(sum);
+  STRCMP_CONTAINS("test-ecu summary: states READY>TRACKING>SAFE_STOP>INIT; faults 0", buf);
+  STRCMP_CONTAINS("rx drops 0", buf);
 }
