@@ -60,11 +60,19 @@ bool plan_path(const PlanRequest& req, Path& path, std::string& error) {
 }  // namespace
 
 int parse_plan_command_line(int argc, const char* const* argv, PlanCommand& cmd) {
-  // "-.5" is a number, but CLI11 would take it for the short option "-."
+  // A waypoint value starting with '-' is one CLI11 takes for a short option unless a digit
+  // follows: "-.5" is written "-0.5" for it; "-inf", "-x" (the program has no short option
+  // but -h) are bad waypoint values.
   std::vector<std::string> args(argv, argv + argc);
-  for (std::string& a : args) {
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string& a = args[i];
+    if (a.size() < 2 || a[0] != '-' || a[1] == '-' || (a[1] >= '0' && a[1] <= '9') || a == "-h") continue;
     double x = 0.0;
-    if (a.size() > 1 && a[0] == '-' && a[1] == '.' && ztrack::cli::parse_finite(a, x)) a.insert(1, "0");
+    if (a[1] == '.' && ztrack::cli::parse_finite(a, x)) {
+      a.insert(1, "0");
+    } else {
+      return ztrack::cli::usage_error("ztrack-plan", "waypoint value '" + a + "': not a finite number");
+    }
   }
   std::vector<const char*> av;
   for (const std::string& a : args) av.push_back(a.c_str());
