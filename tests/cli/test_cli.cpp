@@ -96,6 +96,12 @@ TEST(CliParse, EqualsFormAndNegativeValues) {
   CHECK_EQUAL(2, run_cli(app, {"--rate", "-5"}));  // the value of --rate, refused by its range
 }
 
+TEST(CliParse, AnOptionGivenTwiceKeepsTheLastValue) {
+  CHECK_EQUAL(-1, run_cli(app, {"--rate", "50", "--rate", "100", "--name", "a", "--name", "b"}));
+  DOUBLES_EQUAL(100.0, rate, 0.0);
+  STRCMP_EQUAL("b", name.c_str());
+}
+
 TEST(CliParse, EveryBadNumberExitsTwo) {
   for (const char* bad : {"nan", "inf", "1e300", "0", "10001", "1e999", "abc", "100Hz", ""}) {
     CLI::App a{"t", "prog"};

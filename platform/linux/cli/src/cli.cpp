@@ -65,9 +65,16 @@ int usage_error(const char* program, const std::string& message) {
 
 namespace {
 
-void allow_extras_everywhere(CLI::App& app) {
+/// Extras are collected (and refused by first_extra with the project's message); an option
+/// of one value given twice keeps the last, as the hand-written parsers did.
+void prepare(CLI::App& app) {
   app.allow_extras();
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) allow_extras_everywhere(*sub);
+  for (CLI::Option* opt : app.get_options()) {
+    if (opt->get_type_size_max() == 1 && opt->get_items_expected_max() == 1) {
+      opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    }
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) prepare(*sub);
 }
 
 /// The first argument nobody took, with the (sub)command it was given to; "" if none.
@@ -96,7 +103,7 @@ std::string mismatch_message(const CLI::ArgumentMismatch& e) {
 }  // namespace
 
 int parse(CLI::App& app, int argc, const char* const* argv, const char* program) {
-  allow_extras_everywhere(app);
+  prepare(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
