@@ -94,3 +94,11 @@ add_test(NAME sim.cli.sitl_refuses_different_runs
     -DRC=2 "-DEXPECT=describe different runs" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
 set_tests_properties(sim.cli.paper_ecu_config_agrees sim.cli.ecu_config_disagrees sim.cli.sitl_refuses_different_runs
   PROPERTIES LABELS "cli;sim" TIMEOUT 60)
+
+# ztrack-sim sitl in real time, 1 s of tracking: the ECU program's task engages the
+# simulated vehicle over the loopback bus, stops through the safe stop, exit 0.
+add_test(NAME sim.cli.sitl_engages_and_stops
+  COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
+    "-DARGS=sitl;--config;${PROJECT_SOURCE_DIR}/config/ecu/paper.json;--scenario;${PROJECT_SOURCE_DIR}/scenarios/paper.json;--duration;1"
+    -DRC=0 "-DEXPECT=READY -> TRACKING" "-DEXPECT2=TRACKING -> SAFE_STOP (reason SHUTDOWN" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+set_tests_properties(sim.cli.sitl_engages_and_stops PROPERTIES LABELS "cli;sim" TIMEOUT 60)
