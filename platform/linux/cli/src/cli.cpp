@@ -42,7 +42,8 @@ CLI::Option* add_number(CLI::App& app, const std::string& flag, double& out, Ran
         if (!in_range) throw CLI::ValidationError(flag + " must be " + range.text + " (got '" + value + "')");
         out = x;
       },
-      description);
+      description)
+      ->type_name("NUMBER");
 }
 
 CLI::Option* add_unsigned(CLI::App& app, const std::string& flag, std::uint64_t& out, bool& given,
@@ -55,7 +56,8 @@ CLI::Option* add_unsigned(CLI::App& app, const std::string& flag, std::uint64_t&
         }
         given = true;
       },
-      description);
+      description)
+      ->type_name("UINT");
 }
 
 int usage_error(const char* program, const std::string& message) {
