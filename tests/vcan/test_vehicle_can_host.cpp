@@ -1,17 +1,20 @@
-// The ECU application and the simulated CAN vehicle (sim/vehicle_can_node.*) on an
-// in-memory loopback bus in virtual time: the frame path, phase lock, reference-time
-// mapping, timeouts and the SIGTERM stop switch, deterministically and without a kernel.
+// The ECU application as ztrack-ecu builds it (ztrack_ecu_program's EcuStack from the ECU
+// configuration of the scenario) and the simulated CAN vehicle (sim/vehicle_can_node.*)
+// on an in-memory loopback bus in virtual time: the frame path, phase lock,
+// reference-time mapping, timeouts and the SIGTERM stop switch, deterministically and
+// without a kernel.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 
-#include "ecu_scenario_config.hpp"
 #include "vehicle_can_node.hpp"
-#include "ztrack/app/tracking_controller_instances.hpp"
 #include "ztrack/can/messages.hpp"
-#include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/ecu_program/ecu_stack.hpp"
+#include "ztrack/ecu_program/ecu_task.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/sim/ecu_config_from_scenario.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -20,8 +23,7 @@
 
 using namespace ztrack;
 using Traj = sim::SimTrajectory;
-using Ctl = app::TrackingController<double, Traj>;
-using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
+using Ecu = ecu_program::Ecu;
 
 namespace {
 
@@ -33,8 +35,8 @@ constexpr std::uint32_t kVehicleStateId = can::gen::VehicleState<double>::kMsg.i
 struct Rig {
   sim::Scenario s;
   std::unique_ptr<Traj> traj = std::make_unique<Traj>();
-  std::unique_ptr<Ctl> ctl = std::make_unique<Ctl>();
-  std::unique_ptr<Ecu> ecu;
+  ecu_program::EcuStack stack;
+  Ecu* ecu{nullptr};
   std::unique_ptr<hal::LoopbackLink<256>> link = std::make_unique<hal::LoopbackLink<256>>();
   sim::VehicleCanNode vehicle;
   bool stopping{false};
@@ -52,10 +54,11 @@ struct Rig {
     CHECK_TEXT(sim::load_scenario(kPaper, s, err), err.c_str());
     s.duration_s = duration_s;
     CHECK_TEXT(sim::build_reference(s, *traj, err), err.c_str());
-    CHECK(ctl->configure(s.app) == Status::Ok);
-    ecu = std::make_unique<Ecu>(*ctl);
-    CHECK(ecu->configure(platform::ecu_config_for(s, *traj, 0.0)) == Status::Ok);
-    CHECK(ecu->load_trajectory(*traj, static_cast<std::int64_t>(std::llround(duration_s * 1e6))) == Status::Ok);
+    config::EcuProgramConfig cfg;
+    CHECK_TEXT(sim::ecu_config_from_scenario(s, "", cfg, err), err.c_str());
+    STRCMP_EQUAL("", sim::disagreement(s, cfg).c_str());
+    CHECK_TEXT(ecu_program::build_ecu_stack(cfg, stack, err), err.c_str());
+    ecu = stack.ecu.get();
     sim::VehicleCanOptions vo = vo_in;
     vo.ecu_period_us = s.app.period_us;
     vo.publish_period_us = s.app.period_us;
@@ -197,4 +200,51 @@ TEST(VehicleCanClosedLoop, VehicleDropsCommandsWithBadCrc) {
   CHECK(r.link->a().send(f) == Status::Ok);
   CHECK(r.vehicle.tick(0, r.link->b()));
   CHECK_EQUAL(1U, r.vehicle.counters().rx_bad_crc);
+}
+
+// The ECU program's loop activity (ztrack_ecu_program's EcuTask, what ztrack-ecu and
+// ztrack-sim sitl run) driven in virtual time against the vehicle: it engages, logs one
+// CSV row per step, and at its deadline stops through SAFE_STOP (SHUTDOWN) to standstill
+// and INIT, then ends the loop; the summary names the states it went through.
+TEST(VehicleCanClosedLoop, EcuTaskStopsThroughTheSafeStopAtItsDeadline) {
+  Rig r;
+  r.setup(25.0, sim::VehicleCanOptions{});
+  std::FILE* log = std::tmpfile();
+  CHECK(log != nullptr);
+  CHECK(ecu_program::set_ecu_filters(r.link->a()) == Status::Ok);
+  ecu_program::EcuTask task(*r.ecu, r.link->a(), 10000, 5000000, log, "test-ecu");
+  task.set_deadline(8000000);  // 8 s after the first activation
+  std::int64_t t_end = -1;
+  bool saw_tracking = false;
+  int steps = 0;
+  for (std::int64_t t = 0; t < 20000000 && t_end < 0; t += 1000) {
+    if (!r.vehicle_done) r.vehicle_done = !r.vehicle.tick(t, r.link->b());
+    const std::int64_t te = (t + 1000 - 4321) / 10000 * 10000 + 4321;  // activations at 4.321 ms + k 10 ms
+    if (te > t && te <= t + 1000) {
+      ++steps;
+      if (!task.step(te)) t_end = te;
+      saw_tracking = saw_tracking || r.ecu->state() == ecu::SupervisorState::Tracking;
+    }
+  }
+  CHECK(saw_tracking);
+  CHECK(t_end >= 8000000);
+  CHECK_TEXT(t_end < 8000000 + 5000000, "the stop took the whole shutdown bound");
+  CHECK(r.ecu->state() == ecu::SupervisorState::Init);
+  CHECK(r.ecu->reason() == ecu::Reason::Shutdown);
+  CHECK(r.vehicle.plant_state().v_m_s <= 0.05);
+  CHECK_FALSE(task.in_control());
+  // one CSV row per step after the header
+  std::rewind(log);
+  int lines = 0;
+  for (int ch = std::fgetc(log); ch != EOF; ch = std::fgetc(log)) lines += ch == '\n' ? 1 : 0;
+  CHECK_EQUAL(steps, lines);  // open_step_log's header is not written to a tmpfile
+  std::fclose(log);
+  std::FILE* sum = std::tmpfile();
+  task.print_summary(sum);
+  std::rewind(sum);
+  char buf[1024] = {};
+  CHECK(std::fgets(buf, sizeof buf, sum) != nullptr);
+  std::fclose(sum);
+  STRCMP_CONTAINS("test-ecu summary: states READY>TRACKING>SAFE_STOP>INIT; faults 0", buf);
+  STRCMP_CONTAINS("rx drops 0", buf);
 }
