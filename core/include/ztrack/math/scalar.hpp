@@ -8,6 +8,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "ztrack/status.hpp"
+
 namespace ztrack {
 
 /// Math primitives for one scalar type; the generic version covers IEEE float types.
@@ -34,6 +36,12 @@ struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value>> {
   static constexpr S pi() { return static_cast<S>(3.14159265358979323846264338327950288L); }
   static constexpr S epsilon() { return std::numeric_limits<S>::epsilon(); }
   static constexpr S max() { return std::numeric_limits<S>::max(); }
+  /// Arithmetic errors since clear_arith_status(): IEEE types report them in the values
+  /// (inf, NaN, which isfinite() sees), so always Ok; a fixed-point type reports its sticky
+  /// overflow flags here (math/fixed.hpp).
+  static Status arith_status() { return Status::Ok; }
+  /// Resets what arith_status() reports (nothing to do for IEEE types).
+  static void clear_arith_status() {}
 };
 
 /// A compile-time constant of type S written as a decimal literal: ztrack::c<S>(0.5).
@@ -60,6 +68,11 @@ template <class S> S asin(S x) { return ScalarTraits<S>::asin(x); }
 template <class S> S fmod(S x, S y) { return ScalarTraits<S>::fmod(x, y); }
 template <class S> bool isfinite(S x) { return ScalarTraits<S>::isfinite(x); }
 template <class S> constexpr S pi() { return ScalarTraits<S>::pi(); }
+/// Overflow / division-by-zero / domain errors of S's arithmetic since the last clear (Ok for
+/// float and double); the application checks it once per step.
+template <class S> Status arith_status() { return ScalarTraits<S>::arith_status(); }
+/// Clears the errors arith_status() reports (at the start of a step).
+template <class S> void clear_arith_status() { ScalarTraits<S>::clear_arith_status(); }
 template <class S> constexpr S two_pi() { return c<S>(2) * ScalarTraits<S>::pi(); }
 template <class S> constexpr S epsilon() { return ScalarTraits<S>::epsilon(); }
 template <class S> constexpr S min(S a, S b) { return b < a ? b : a; }
