@@ -153,25 +153,24 @@ inline Status clothoid_integral(Q32 k0_per_m, Q32 sigma_per_m2, Q32 s_m, Q32& j_
 
 namespace detail {
 
-/// Coefficients 1*3*...*(4n-1) and 1*3*...*(4n+1), n = 0..6, of the asymptotic f and g (A&S 7.3.27-28).
-constexpr std::int64_t kFresnelF[7] = {1, 3, 105, 10395, 2027025, 654729075, 316234143225};
-constexpr std::int64_t kFresnelG[7] = {1, 15, 945, 135135, 34459425, 13749310575, 7905853580625};
+/// Ratios of consecutive coefficients of the asymptotic f and g (A&S 7.3.27-28):
+/// 1*3*...*(4m-1) / 1*3*...*(4m-5) = (4m-3)(4m-1) and 1*3*...*(4m+1) / 1*3*...*(4m-3) = (4m-1)(4m+1),
+/// m = 1..6, so the sums are evaluated in Horner form without forming a large coefficient times a
+/// tiny power of w (whose rounding the coefficient would amplify).
+constexpr std::int64_t kFresnelFRatio[6] = {3, 35, 99, 195, 323, 483};
+constexpr std::int64_t kFresnelGRatio[6] = {15, 63, 143, 255, 399, 575};
 
-/// sum_n (-1)^n coef[n] w^n, w in Q2.62 with w <= (1/(36 pi))^2: every term < 2.3e-4 (no overflow).
-constexpr std::int64_t asymptotic_sum(const std::int64_t (&coef)[7], std::int64_t w) {
-  std::int64_t sum = kOneQ62;
-  std::int64_t wn = kOneQ62;
-  for (int n = 1; n < 7; ++n) {
-    wn = mulq(wn, w, 62);
-    const std::int64_t term = coef[n] * wn;  // coef[n] w^n <= 3 w < 2^-12: fits int64
-    sum += (n & 1) ? -term : term;
-  }
-  return sum;
+/// 1 - r1 w (1 - r2 w (1 - ... (1 - r6 w))) = sum_m (-1)^m c_m w^m, w in Q2.62, w <= (1/(36 pi))^2:
+/// r_m w <= 575 w < 0.05 (the integer product cannot overflow); ~12 roundings of 2^-63.
+constexpr std::int64_t asymptotic_sum(const std::int64_t (&ratio)[6], std::int64_t w) {
+  std::int64_t v = kOneQ62;
+  for (int m = 5; m >= 0; --m) v = kOneQ62 - mulq(ratio[m] * w, v, 62);
+  return v;
 }
 
 /// C(x), S(x) in Q2.62 for x >= 6 (raw): C = 1/2 + f sin(pi x^2/2) - g cos, S = 1/2 - f cos - g sin,
 /// f = (1/(pi x)) sum (-1)^n (4n-1)!! w^n, g = (1/(pi^2 x^3)) sum (-1)^n (4n+1)!! w^n, w = (pi x^2)^-2;
-/// truncation after n = 6: < 7e-15 at x = 6. The phase uses x^2 mod 4 from the exact 128-bit square.
+/// truncation after m = 6 (first omitted terms) < 3e-16 at x = 6. The phase uses x^2 mod 4 from the exact 128-bit square.
 constexpr void fresnel_asymptotic(std::int64_t x_raw, std::int64_t& c62, std::int64_t& s62) {
   std::uint64_t q = 0u;  // 1/x in Q2.62 = 2^94 / raw
   wide::div_round(wide::U128{std::uint64_t{1} << 30, 0u}, static_cast<std::uint64_t>(x_raw), q);
@@ -179,8 +178,8 @@ constexpr void fresnel_asymptotic(std::int64_t x_raw, std::int64_t& c62, std::in
   const std::int64_t q2 = mulq(qi, qi, 62);
   const std::int64_t u = mulq(q2, k::kInvPiQ62, 62);  // 1/(pi x^2)
   const std::int64_t w = mulq(u, u, 62);
-  const std::int64_t f = mulq(mulq(qi, k::kInvPiQ62, 62), asymptotic_sum(kFresnelF, w), 62);
-  const std::int64_t g = mulq(mulq(mulq(q2, qi, 62), k::kInvPi2Q62, 62), asymptotic_sum(kFresnelG, w), 62);
+  const std::int64_t f = mulq(mulq(qi, k::kInvPiQ62, 62), asymptotic_sum(kFresnelFRatio, w), 62);
+  const std::int64_t g = mulq(mulq(mulq(q2, qi, 62), k::kInvPi2Q62, 62), asymptotic_sum(kFresnelGRatio, w), 62);
   const wide::U128 x2 = wide::mul_u64(static_cast<std::uint64_t>(x_raw), static_cast<std::uint64_t>(x_raw));
   const std::uint64_t turn = ((x2.hi & 3u) << 62) | (x2.lo >> 2);  // (x^2 mod 4) / 4 turns, Q0.64
   std::int64_t sn = 0, cs = 0;
