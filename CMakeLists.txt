@@ -33,7 +33,11 @@ if(ZTRACK_BUILD_HOST_TOOLS)
 endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   enable_testing()  # the firmware's own tests (run in QEMU), no CppUTest there
-  add_subdirectory(platform/cortex-m)
+  if(ZTRACK_FW_BOARD STREQUAL "mps2-an385")
+    add_subdirectory(platform/cortex-m/m3)  # Cortex-M3, fixed point (toolchain/arm-none-eabi-cortex-m3.cmake)
+  else()
+    add_subdirectory(platform/cortex-m)
+  endif()
 endif()
 
 if(ZTRACK_BUILD_TESTS)

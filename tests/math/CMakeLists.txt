@@ -7,4 +7,5 @@ ztrack_add_cpputest(test_math_fixed SOURCES test_fixed_arith.cpp test_fixed_eige
   LIBS ztrack_core LABELS fixed)
 ztrack_add_cpputest(test_math_fixed_primitives SOURCES test_fixed_primitives.cpp
   LIBS ztrack_core LABELS fixed TIMEOUT 300)
-include(${CMAKE_CURRENT_SOURCE_DIR}/fixed_hash.cmake OPTIONAL)
+ztrack_add_cpputest(test_math_fixed_hash SOURCES test_fixed_hash.cpp LIBS ztrack_core LABELS fixed)
+target_include_directories(test_math_fixed_hash PRIVATE ${PROJECT_SOURCE_DIR}/platform/cortex-m/m3/include)

@@ -20,18 +20,18 @@ namespace detail {
 constexpr std::int64_t kOneQ62 = std::int64_t{1} << 62;
 
 /// round(a * b / 2^f), ties away from zero; the caller guarantees |result| < 2^63.
-constexpr std::int64_t mulq(std::int64_t a, std::int64_t b, int f) {
+ZTRACK_FX_INLINE constexpr std::int64_t mulq(std::int64_t a, std::int64_t b, int f) {
   const wide::U128 p = wide::shr_round(wide::mul_u64(wide::mag(a), wide::mag(b)), f);
   return wide::with_sign(p.lo, (a < 0) != (b < 0));
 }
 /// round(v / 2^n), ties away from zero, 1 <= n <= 62.
-constexpr std::int64_t shr_round_i64(std::int64_t v, int n) {
+ZTRACK_FX_INLINE constexpr std::int64_t shr_round_i64(std::int64_t v, int n) {
   const std::uint64_t m = wide::mag(v);
   const std::uint64_t r = (m >> n) + ((m >> (n - 1)) & 1u);
   return wide::with_sign(r, v < 0);
 }
 /// floor(v / 2^n) without shifting a negative value (~v = -v - 1 >= 0), 0 <= n <= 63.
-constexpr std::int64_t asr(std::int64_t v, int n) { return v >= 0 ? (v >> n) : ~((~v) >> n); }
+ZTRACK_FX_INLINE constexpr std::int64_t asr(std::int64_t v, int n) { return v >= 0 ? (v >> n) : ~((~v) >> n); }
 /// round(2^62 / d) for the series' reciprocal tables (evaluated at compile time).
 constexpr std::int64_t recip_q62(std::int64_t d) { return (kOneQ62 + d / 2) / d; }
 

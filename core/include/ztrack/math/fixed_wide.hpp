@@ -8,6 +8,10 @@
 
 #include <cstdint>
 
+/// Forces inlining of the small helpers: with the shift counts constant after inlining, a Q62
+/// product is ~25 Cortex-M3 instructions instead of a call with a 128-bit value on the stack.
+#define ZTRACK_FX_INLINE [[gnu::always_inline]] inline
+
 namespace ztrack {
 namespace fixed {
 namespace wide {
@@ -21,7 +25,7 @@ struct U128 {
 constexpr std::uint64_t kLow32 = 0xFFFFFFFFull;
 
 /// Full product a*b (exact). Cost: 4 UMULL + ~8 adds on a Cortex-M3.
-constexpr U128 mul_u64(std::uint64_t a, std::uint64_t b) {
+ZTRACK_FX_INLINE constexpr U128 mul_u64(std::uint64_t a, std::uint64_t b) {
   const std::uint64_t a0 = a & kLow32, a1 = a >> 32, b0 = b & kLow32, b1 = b >> 32;
   const std::uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
   const std::uint64_t mid = (p00 >> 32) + (p01 & kLow32) + (p10 & kLow32);  // < 3 * 2^32
@@ -32,25 +36,25 @@ constexpr U128 mul_u64(std::uint64_t a, std::uint64_t b) {
 }
 
 /// a + b modulo 2^128.
-constexpr U128 add(U128 a, U128 b) {
+ZTRACK_FX_INLINE constexpr U128 add(U128 a, U128 b) {
   U128 r;
   r.lo = a.lo + b.lo;
   r.hi = a.hi + b.hi + (r.lo < a.lo ? 1u : 0u);
   return r;
 }
 /// a - b modulo 2^128.
-constexpr U128 sub(U128 a, U128 b) {
+ZTRACK_FX_INLINE constexpr U128 sub(U128 a, U128 b) {
   U128 r;
   r.lo = a.lo - b.lo;
   r.hi = a.hi - b.hi - (a.lo < b.lo ? 1u : 0u);
   return r;
 }
 /// -a modulo 2^128 (two's complement negation).
-constexpr U128 neg(U128 a) { return sub(U128{}, a); }
-constexpr bool less(U128 a, U128 b) { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
-constexpr bool is_zero(U128 a) { return a.hi == 0u && a.lo == 0u; }
+ZTRACK_FX_INLINE constexpr U128 neg(U128 a) { return sub(U128{}, a); }
+ZTRACK_FX_INLINE constexpr bool less(U128 a, U128 b) { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
+ZTRACK_FX_INLINE constexpr bool is_zero(U128 a) { return a.hi == 0u && a.lo == 0u; }
 /// a >> n (logical), 0 <= n < 128.
-constexpr U128 shr(U128 a, int n) {
+ZTRACK_FX_INLINE constexpr U128 shr(U128 a, int n) {
   U128 r;
   if (n == 0) return a;
   if (n >= 64) {
@@ -62,7 +66,7 @@ constexpr U128 shr(U128 a, int n) {
   return r;
 }
 /// a << n modulo 2^128, 0 <= n < 128.
-constexpr U128 shl(U128 a, int n) {
+ZTRACK_FX_INLINE constexpr U128 shl(U128 a, int n) {
   U128 r;
   if (n == 0) return a;
   if (n >= 64) {
@@ -75,7 +79,7 @@ constexpr U128 shl(U128 a, int n) {
 }
 
 /// round(a / 2^n) half up, 1 <= n < 128 (exact: a carry out of the rounding add is kept).
-constexpr U128 shr_round(U128 a, int n) {
+ZTRACK_FX_INLINE constexpr U128 shr_round(U128 a, int n) {
   const U128 s = add(a, shl(U128{0u, 1u}, n - 1));
   U128 r = shr(s, n);
   if (less(s, a)) r = add(r, shl(U128{0u, 1u}, 128 - n));  // the sum carried out of 128 bits
@@ -83,11 +87,11 @@ constexpr U128 shr_round(U128 a, int n) {
 }
 
 /// |v| as an unsigned value (defined for INT64_MIN: 2^63).
-constexpr std::uint64_t mag(std::int64_t v) {
+ZTRACK_FX_INLINE constexpr std::uint64_t mag(std::int64_t v) {
   return v < 0 ? ~static_cast<std::uint64_t>(v) + 1u : static_cast<std::uint64_t>(v);
 }
 /// The int64 with sign `negative` and magnitude m <= 2^63 - 1 (the caller checks the range).
-constexpr std::int64_t with_sign(std::uint64_t m, bool negative) {
+ZTRACK_FX_INLINE constexpr std::int64_t with_sign(std::uint64_t m, bool negative) {
   const std::int64_t v = static_cast<std::int64_t>(m);
   return negative ? -v : v;
 }
@@ -170,14 +174,14 @@ constexpr bool isqrt_round(U128 n, std::uint64_t& out) {
 // ---- signed 128-bit values as two's complement U128 ---------------------------------------
 
 /// Exact signed product a*b as two's complement 128-bit.
-constexpr U128 mul_i64(std::int64_t a, std::int64_t b) {
+ZTRACK_FX_INLINE constexpr U128 mul_i64(std::int64_t a, std::int64_t b) {
   const U128 p = mul_u64(mag(a), mag(b));
   return ((a < 0) != (b < 0)) ? neg(p) : p;
 }
 /// Sign of a two's complement 128-bit value.
-constexpr bool is_negative(U128 a) { return (a.hi >> 63) != 0u; }
+ZTRACK_FX_INLINE constexpr bool is_negative(U128 a) { return (a.hi >> 63) != 0u; }
 /// Sign-extended int64 as 128-bit.
-constexpr U128 from_i64(std::int64_t v) {
+ZTRACK_FX_INLINE constexpr U128 from_i64(std::int64_t v) {
   U128 r;
   r.lo = static_cast<std::uint64_t>(v);
   r.hi = v < 0 ? ~std::uint64_t{0} : 0u;

@@ -1,0 +1,52 @@
+# cmake -DNM=arm-none-eabi-nm "-DOBJECTS=a.o;b.o" [-DELF=image.elf] -P check_no_float.cmake
+# Fails if an object of the fixed-point code references (nm -u), or the linked image contains
+# (nm), a floating-point helper: the AEABI soft-float routines (__aeabi_f*, __aeabi_d*, the
+# conversions __aeabi_*2*), libgcc's generic soft-float names (__adddf3, __floatsidf, ...) or a
+# libm function (sin, sinf, sqrt, ...). On a Cortex-M3 without FPU any floating-point operation
+# compiles to one of these, so their absence proves the code is integer-only.
+if(NOT NM OR NOT OBJECTS)
+  message(FATAL_ERROR "check_no_float.cmake: -DNM and -DOBJECTS are required")
+endif()
+set(rule "__aeabi_f[a-z0-9_]*|__aeabi_d[a-z0-9_]*|__aeabi_[a-z0-9_]*2[a-z0-9_]*")
+string(APPEND rule "|__(add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord|pow)(s|d|t|x)f[0-9]")
+string(APPEND rule "|__float[a-z]*(s|d|t|x)f|__fix[a-z]*(s|d|t|x)f[a-z]*|__extend[a-z]*|__trunc[a-z]*f2")
+string(APPEND rule "|(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|sqrt|cbrt|hypot|fmod|exp|exp2|expm1|log|log2|log10|log1p|pow|floor|ceil|round|lround|trunc|fabs|fmin|fmax|copysign|ldexp|frexp|modf)[fl]?")
+
+function(zt_check_symbols what syms)
+  set(bad)
+  foreach(s IN LISTS syms)
+    if(s MATCHES "^(${rule})$")
+      list(APPEND bad ${s})
+    endif()
+  endforeach()
+  if(bad)
+    list(REMOVE_DUPLICATES bad)
+    message(FATAL_ERROR "${what} uses floating-point helper(s): ${bad}")
+  endif()
+endfunction()
+
+function(zt_nm out_var)
+  execute_process(COMMAND ${NM} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${NM} ${ARGN} failed: ${err}")
+  endif()
+  # keep the symbol names (last field of each line)
+  string(REGEX MATCHALL "[A-Za-z_][A-Za-z0-9_.$]*\n" names "${text}")
+  string(REPLACE "\n" "" names "${names}")
+  set(${out_var} "${names}" PARENT_SCOPE)
+endfunction()
+
+set(n 0)
+foreach(obj IN LISTS OBJECTS)
+  zt_nm(syms -u ${obj})
+  zt_check_symbols("${obj}" "${syms}")
+  math(EXPR n "${n} + 1")
+endforeach()
+if(ELF)
+  zt_nm(syms ${ELF})
+  zt_check_symbols("${ELF}" "${syms}")
+endif()
+if(ELF)
+  set(ELF " and ${ELF}")
+endif()
+message(STATUS "no floating-point helper in ${n} object(s)${ELF}")
