@@ -49,18 +49,18 @@ struct SplitMix64 {
 
 enum Primitive : int {
   kAddSub, kMul, kDiv, kSin, kCos, kTan, kAtan2, kAsin, kAcos, kSqrt, kHypot, kFloorFmod,
-  kFresnel, kClothoid, kPrimitiveCount
+  kFresnel, kClothoid, kClothoidOnePiece, kPrimitiveCount
 };
 constexpr const char* kPrimitiveName[kPrimitiveCount] = {
     "add_sub", "mul", "div", "sin", "cos", "tan", "atan2", "asin", "acos", "sqrt", "hypot",
-    "floor_fmod", "fresnel", "clothoid"};
+    "floor_fmod", "fresnel", "clothoid", "clothoid_1p"};
 /// Calls per primitive (clothoid: fewer, each integrates up to ~50 pieces).
 constexpr int kCalls = 256;
 constexpr int kClothoidCalls = 48;
 
 /// The recorded combined hash (FNV-1a of the per-primitive hashes in order): host x86-64 value;
 /// the Cortex-M3 image and aarch64 must reproduce it bit for bit.
-constexpr std::uint64_t kExpectedHash = 0xC99143D645C4F333ull;
+constexpr std::uint64_t kExpectedHash = 0x698702B27CFE6445ull;
 
 /// Per-primitive hashes and their combination.
 struct VectorHashes {
@@ -87,7 +87,7 @@ VectorHashes run_fixed_vectors(T& timer) {
     SplitMix64 rng{0x5EED0000ull + static_cast<std::uint64_t>(p)};
     Fnv64 f;
     fx::clear_flags();
-    const int calls = p == kClothoid ? kClothoidCalls : kCalls;
+    const int calls = p == kClothoid ? kClothoidCalls : kCalls;  // clothoid_1p: N = 1 piece each
     for (int i = 0; i < calls; ++i) {
       switch (p) {
         case kAddSub: {
@@ -185,9 +185,13 @@ VectorHashes run_fixed_vectors(T& timer) {
           f.add(s);
           break;
         }
-        default: {  // kClothoid: the planner's range, |k0| <= 0.3 1/m, |sigma| <= 0.1 1/m^2, s <= 40 m
-          const Fixed k0 = R(rng.within(3 * one / 10)), sg = R(rng.within(one / 10));
-          const Fixed s = R(static_cast<std::int64_t>(rng.next() % static_cast<std::uint64_t>(40 * one)));
+        default: {
+          // kClothoid: the planner's range, |k0| <= 0.3 1/m, |sigma| <= 0.1 1/m^2, s <= 40 m;
+          // kClothoidOnePiece: |k0| <= 0.2, |sigma| <= 0.05, s <= 1 m, one piece (the cost of a piece).
+          const bool one_piece = p == kClothoidOnePiece;
+          const Fixed k0 = R(rng.within(one_piece ? one / 5 : 3 * one / 10));
+          const Fixed sg = R(rng.within(one_piece ? one / 20 : one / 10));
+          const Fixed s = R(static_cast<std::int64_t>(rng.next() % static_cast<std::uint64_t>((one_piece ? 1 : 40) * one)));
           Fixed jr, ji;
           timer.start(p);
           const ztrack::Status st = fx::clothoid_integral(k0, sg, s, jr, ji);
