@@ -198,6 +198,21 @@ TEST(FixedArith, MinMaxClampAndComparisons) {
   CHECK(raw(1) > Fixed{});
 }
 
+TEST(FixedArith, MicrosecondsConvertExactly) {
+  // One hour: 3.6e9 us (beyond Fixed(int) range) is exactly 3600 s.
+  LONGS_EQUAL(3600LL * kOne, fx::from_microseconds(3600000000LL).raw());
+  LONGS_EQUAL(-3600LL * kOne, fx::from_microseconds(-3600000000LL).raw());
+  // 10 ms: round(0.01 2^32) = round(42949672.96) = 42949673.
+  LONGS_EQUAL(42949673LL, fx::from_microseconds(10000).raw());
+  LONGS_EQUAL(4295LL, fx::from_microseconds(1).raw());  // 4294.967296 -> 4295
+  LONGS_EQUAL(10000, fx::to_microseconds(fx::from_microseconds(10000)));
+  LONGS_EQUAL(3600000000LL, fx::to_microseconds(Fixed(3600)));
+  LONGS_EQUAL(-1, fx::to_microseconds(raw(-4295)));  // -1.0000076 us
+  LONGS_EQUAL(0u, fx::flags());
+  CHECK_FALSE(fx::from_microseconds(std::numeric_limits<std::int64_t>::max()).finite());
+  LONGS_EQUAL(fx::kOverflow, fx::flags());
+}
+
 TEST(FixedArith, IeeeTraitsReportOk) {
   CHECK(Status::Ok == ztrack::m::arith_status<double>());
   CHECK(Status::Ok == ztrack::m::arith_status<float>());

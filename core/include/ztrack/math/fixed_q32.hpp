@@ -84,10 +84,10 @@ class Q32 {
   /// Not +-inf (|raw| <= 2^63 - 2).
   constexpr bool finite() const { return raw_ < kInfRaw && raw_ > -kInfRaw; }
 
-  /// Value as double (exact for |raw| < 2^53, else rounded); host and test use only.
+  /// Value as double (exact for |raw| < 2^53, else rounded); host and test use only. There is
+  /// deliberately no conversion operator: static_cast<std::int64_t>(x) or double(x) would then
+  /// compile through floating point (soft-float on a Cortex-M3) without anyone noticing.
   constexpr double to_double() const { return static_cast<double>(raw_) / 4294967296.0; }
-  explicit constexpr operator double() const { return to_double(); }
-  explicit constexpr operator float() const { return static_cast<float>(to_double()); }
   /// Integer part, truncated toward zero.
   constexpr std::int64_t trunc_int() const {
     const std::uint64_t m = wide::mag(raw_) >> kFracBits;
@@ -196,6 +196,29 @@ class Q32 {
 
   std::int64_t raw_{0};
 };
+
+/// Seconds of an integer time in microseconds (the HAL clock), round(us 2^32 / 10^6) exactly by a
+/// 128/64 division (~1,400 M3 instructions); saturates beyond +-2^31 s. Not Fixed(us) * c(1e-6):
+/// Fixed(us) overflows after 2^31 us (36 min) and c<Fixed>(1e-6) = 4295 ulp is 7.7e-6 too large.
+inline Q32 from_microseconds(std::int64_t us) {
+  const std::uint64_t m = wide::mag(us);
+  std::uint64_t q = 0u;
+  if (!wide::div_round(wide::U128{m >> 32, m << 32}, 1000000u, q) || q > static_cast<std::uint64_t>(Q32::kMaxRaw)) {
+    raise(kOverflow);
+    return us < 0 ? -Q32::inf() : Q32::inf();
+  }
+  return Q32::from_raw(wide::with_sign(q, us < 0));
+}
+/// Microseconds of a time in seconds, round(raw 10^6 / 2^32) (ties away from zero), exact;
+/// +-inf gives +-INT64_MAX and raises kOverflow.
+inline std::int64_t to_microseconds(Q32 s) {
+  if (!s.finite()) {
+    raise(kOverflow);
+    return s.raw() < 0 ? -Q32::kInfRaw : Q32::kInfRaw;
+  }
+  const wide::U128 p = wide::shr_round(wide::mul_u64(wide::mag(s.raw()), 1000000u), 32);  // < 2^51
+  return wide::with_sign(p.lo, s.raw() < 0);
+}
 
 }  // namespace fixed
 
