@@ -231,6 +231,12 @@ TEST(FixedArith, WideMulDivSqrtMatchInt128) {
     const u128 nn = to_u128(n);
     CHECK(q == static_cast<std::uint64_t>(nn / d));
     CHECK(r == static_cast<std::uint64_t>(nn % d));
+    // Short quotients (the pre-shift path): n.hi = 0 or small, any size relation to d.
+    const wide::U128 n2{(rng.next() & 1u) ? 0u : (rng.next() % d) >> (rng.next() & 63u),
+                        rng.next() >> (rng.next() & 63u)};
+    CHECK_TRUE(wide::div_u128_u64(n2, d, q, r));
+    CHECK(q == static_cast<std::uint64_t>(to_u128(n2) / d));
+    CHECK(r == static_cast<std::uint64_t>(to_u128(n2) % d));
     std::uint64_t s = 0;
     const wide::U128 m{rng.next() >> 1, rng.next()};
     CHECK_TRUE(wide::isqrt_round(m, s));

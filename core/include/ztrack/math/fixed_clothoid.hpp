@@ -104,8 +104,8 @@ constexpr bool integrate(int N, std::int64_t s_raw, const Phase& phase, std::int
 
 /// ceil(raw / 2^32) of a raw value >= 0, as a piece count, or kClothoidMaxPieces + 1 if larger.
 constexpr int ceil_pieces(Q32 v) {
-  if (!v.finite()) return kClothoidMaxPieces + 1;
-  const std::int64_t c = (v.raw() + (Q32::kOneRaw - 1)) / Q32::kOneRaw;
+  if (!v.finite() || v.raw() > (std::int64_t{kClothoidMaxPieces} << 32)) return kClothoidMaxPieces + 1;
+  const std::int64_t c = (v.raw() + (Q32::kOneRaw - 1)) / Q32::kOneRaw;  // v >= 0: no overflow here
   return c > kClothoidMaxPieces ? kClothoidMaxPieces + 1 : static_cast<int>(c);
 }
 

@@ -96,14 +96,34 @@ ZTRACK_FX_INLINE constexpr std::int64_t with_sign(std::uint64_t m, bool negative
   return negative ? -v : v;
 }
 
+/// Number of significant bits of v (0 for 0).
+ZTRACK_FX_INLINE constexpr int bit_length(std::uint64_t v) { return v == 0u ? 0 : 64 - __builtin_clzll(v); }
+
 /// q = n / d, r = n % d for n.hi < d (then q fits 64 bits); false (q, r untouched) otherwise.
-/// Restoring shift-and-subtract, 64 iterations (~12 instructions each on a Cortex-M3).
+/// Restoring shift-and-subtract, one step per quotient bit: the leading quotient bits that must
+/// be zero (bit_length(n) - bit_length(d) + 1 bits remain) are skipped by a pre-shift, so a
+/// quotient of ~33 bits (operands of similar size) costs ~33 steps of ~20 Cortex-M3 instructions.
 constexpr bool div_u128_u64(U128 n, std::uint64_t d, std::uint64_t& q, std::uint64_t& r) {
   if (d == 0u || n.hi >= d) return false;
+  const int nbits = n.hi != 0u ? 64 + bit_length(n.hi) : bit_length(n.lo);
+  int qbits = nbits - bit_length(d) + 1;
+  if (qbits <= 0) {  // n < d
+    q = 0u;
+    r = n.lo;
+    return true;
+  }
+  if (qbits > 64) qbits = 64;
+  // Skip k = 64 - qbits steps: (rem:lo) <<= k keeps rem = floor(n / 2^(64-k)) < d (it has
+  // fewer bits than d), and the skipped quotient bits are all zero.
   std::uint64_t rem = n.hi;
   std::uint64_t lo = n.lo;
+  const int k = 64 - qbits;
+  if (k > 0) {
+    rem = (rem << k) | (lo >> (64 - k));
+    lo <<= k;
+  }
   std::uint64_t quo = 0u;
-  for (int i = 0; i < 64; ++i) {
+  for (int i = 0; i < qbits; ++i) {
     const bool carry = (rem >> 63) != 0u;
     rem = (rem << 1) | (lo >> 63);
     lo <<= 1;
@@ -133,15 +153,13 @@ constexpr bool div_round(U128 n, std::uint64_t d, std::uint64_t& q) {
 }
 
 /// floor(sqrt(n)) and the remainder n - floor(sqrt(n))^2 (digit by digit, two bits per step,
-/// 64 steps of 128-bit add/compare/shift: ~2,500 instructions on a Cortex-M3).
+/// bit_length(n) / 2 steps of 128-bit add/compare/shift, ~35 Cortex-M3 instructions each).
 constexpr std::uint64_t isqrt_floor(U128 n, U128& rem) {
   U128 op = n;
   U128 res{};
-  U128 one{std::uint64_t{1} << 62, 0u};  // 2^126
-  while (less(op, one)) {
-    one = shr(one, 2);
-    if (is_zero(one)) break;
-  }
+  // Start at the highest power of 4 <= n (none for n = 0): bit_length(n) / 2 steps.
+  const int nbits = n.hi != 0u ? 64 + bit_length(n.hi) : bit_length(n.lo);
+  U128 one = nbits == 0 ? U128{} : shl(U128{0u, 1u}, ((nbits - 1) / 2) * 2);
   while (!is_zero(one)) {
     const U128 t = add(res, one);
     if (!less(op, t)) {
