@@ -114,7 +114,7 @@ constexpr int ceil_pieces(Q32 v) {
 /// Local displacement J = int_0^s exp(i (k0 u + sigma u^2/2)) du of a curve leaving the origin
 /// with heading 0 (eq:fresnel_integrals), integer-only. s <= 0 gives J = 0. Returns OutOfRange
 /// (J = 0, kDomain raised) when more than kClothoidMaxPieces pieces would be needed, NotFinite
-/// (kOverflow) for a non-finite input or result. Cost ~1.7e4 Cortex-M3 instructions per piece.
+/// (kOverflow) for a non-finite input or result. Cost ~8.6e3 Cortex-M3 instructions per piece.
 inline Status clothoid_integral(Q32 k0_per_m, Q32 sigma_per_m2, Q32 s_m, Q32& j_re, Q32& j_im) {
   j_re = Q32{};
   j_im = Q32{};

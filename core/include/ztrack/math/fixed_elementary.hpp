@@ -237,7 +237,7 @@ constexpr Q32 acos(Q32 x) {
 }
 
 /// sqrt x, correctly rounded (integer square root of raw * 2^32, 128 bits): |error| <= 2^-33.
-/// x < 0: 0 and kDomain; +inf: +inf and kOverflow. Cost ~2,500 instructions on a Cortex-M3.
+/// x < 0: 0 and kDomain; +inf: +inf and kOverflow. Cost ~1,700 instructions on a Cortex-M3.
 constexpr Q32 sqrt(Q32 x) {
   if (x.raw() < 0) {
     raise(kDomain);

@@ -131,8 +131,8 @@ class Q32 {
     return from_raw(wide::with_sign(p.lo, negative));
   }
   /// Quotient rounded to nearest, ties away from zero; b == 0 gives +-inf (0/0: +inf) and
-  /// raises kDivByZero; saturates outside the range. Cost: a 64-step shift-and-subtract
-  /// division, ~800 instructions on a Cortex-M3 (no library call).
+  /// raises kDivByZero; saturates outside the range. Cost: shift-and-subtract over the quotient's
+  /// significant bits, ~700 instructions on a Cortex-M3 for operands of similar size (no library call).
   friend constexpr Q32 operator/(Q32 a, Q32 b) {
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
     if (!a.finite() || !b.finite()) return nonfinite(negative);
@@ -198,7 +198,7 @@ class Q32 {
 };
 
 /// Seconds of an integer time in microseconds (the HAL clock), round(us 2^32 / 10^6) exactly by a
-/// 128/64 division (~1,400 M3 instructions); saturates beyond +-2^31 s. Not Fixed(us) * c(1e-6):
+/// 128/64 division (~1,000 M3 instructions); saturates beyond +-2^31 s. Not Fixed(us) * c(1e-6):
 /// Fixed(us) overflows after 2^31 us (36 min) and c<Fixed>(1e-6) = 4295 ulp is 7.7e-6 too large.
 inline Q32 from_microseconds(std::int64_t us) {
   const std::uint64_t m = wide::mag(us);
