@@ -9,3 +9,25 @@ ztrack_add_cpputest(test_math_fixed_primitives SOURCES test_fixed_primitives.cpp
   LIBS ztrack_core LABELS fixed TIMEOUT 300)
 ztrack_add_cpputest(test_math_fixed_hash SOURCES test_fixed_hash.cpp LIBS ztrack_core LABELS fixed)
 target_include_directories(test_math_fixed_hash PRIVATE ${PROJECT_SOURCE_DIR}/platform/cortex-m/m3/include)
+
+# The fixed-point headers compile with -fno-exceptions -fno-rtti (the core's rule).
+ztrack_add_freestanding_check(ztrack_fixed_freestanding_check SOURCE fixed_freestanding_check.cpp
+  LIBS ztrack_core)
+
+# Host-side guard: the Cortex-M3 image's fixed-point translation unit, compiled for a Cortex-M3
+# without FPU, references no floating-point helper (the cortex-m3 preset checks the image too).
+find_program(ZTRACK_ARM_CXX arm-none-eabi-g++)
+find_program(ZTRACK_ARM_NM arm-none-eabi-nm)
+if(ZTRACK_ARM_CXX AND ZTRACK_ARM_NM AND NOT CMAKE_CROSSCOMPILING)
+  set(_m3 ${PROJECT_SOURCE_DIR}/platform/cortex-m/m3)
+  add_test(NAME core.fixed_cortex_m3_no_float
+    COMMAND ${CMAKE_COMMAND} -DCXX=${ZTRACK_ARM_CXX} -DNM=${ZTRACK_ARM_NM}
+      -DSRC=${_m3}/src/fixed_vectors.cpp -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fixed_vectors_m3.o
+      "-DINC=${PROJECT_SOURCE_DIR}/core/include;${_m3}/include;${PROJECT_SOURCE_DIR}/platform/cortex-m/include"
+      "-DSYS_INC=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+      "-DWARNINGS=${ZTRACK_WARNING_FLAGS}" -DCHECK=${_m3}/check_no_float.cmake
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/fixed_m3_check.cmake)
+  set_tests_properties(core.fixed_cortex_m3_no_float PROPERTIES LABELS "unit;fixed" TIMEOUT 300)
+else()
+  message(WARNING "core.fixed_cortex_m3_no_float NOT registered: arm-none-eabi-g++/nm not found")
+endif()

@@ -18,8 +18,8 @@ constexpr bool isinf(Q32 x) { return !x.finite(); }
 
 namespace Eigen {
 
-/// Eigen's description of the Q31.32 Scalar: real, signed, not integer; costs in Cortex-M3
-/// instructions relative to an add (a product is ~30, a quotient ~800).
+/// Eigen's description of the Q31.32 Scalar: real, signed, not integer; costs relative to a
+/// read, after the Cortex-M3 figures (an add ~18 instructions, a product ~80, a quotient ~700).
 template <>
 struct NumTraits<ztrack::fixed::Q32> : GenericNumTraits<ztrack::fixed::Q32> {
   using Q = ztrack::fixed::Q32;
@@ -34,7 +34,7 @@ struct NumTraits<ztrack::fixed::Q32> : GenericNumTraits<ztrack::fixed::Q32> {
     RequireInitialization = 0,
     ReadCost = 1,
     AddCost = 2,
-    MulCost = 15
+    MulCost = 9
   };
   /// One ulp, 2^-32.
   static inline Real epsilon() { return Q::epsilon(); }
