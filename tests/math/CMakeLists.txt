@@ -28,6 +28,20 @@ if(ZTRACK_ARM_CXX AND ZTRACK_ARM_NM AND NOT CMAKE_CROSSCOMPILING)
       "-DWARNINGS=${ZTRACK_WARNING_FLAGS}" -DCHECK=${_m3}/check_no_float.cmake
       -P ${CMAKE_CURRENT_SOURCE_DIR}/fixed_m3_check.cmake)
   set_tests_properties(core.fixed_cortex_m3_no_float PROPERTIES LABELS "unit;fixed" TIMEOUT 300)
+  # The whole application step for Fixed (every controller, CcTrajectory<Fixed, 64>) likewise.
+  add_test(NAME core.fixed_app_cortex_m3_no_float
+    COMMAND ${CMAKE_COMMAND} -DCXX=${ZTRACK_ARM_CXX} -DNM=${ZTRACK_ARM_NM}
+      -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/fixed_app_m3_probe.cpp -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fixed_app_m3.o
+      "-DINC=${PROJECT_SOURCE_DIR}/core/include"
+      "-DSYS_INC=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+      "-DWARNINGS=${ZTRACK_WARNING_FLAGS}" -DCHECK=${_m3}/check_no_float.cmake
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/fixed_m3_check.cmake)
+  set_tests_properties(core.fixed_app_cortex_m3_no_float PROPERTIES LABELS "unit;fixed" TIMEOUT 300)
 else()
   message(WARNING "core.fixed_cortex_m3_no_float NOT registered: arm-none-eabi-g++/nm not found")
 endif()
+
+# The paper's closed loop with ControlApp<Fixed> against a double plant (state before the
+# closed-loop integration; uses the app's public configure/start/step like tests/app).
+ztrack_add_cpputest(test_math_fixed_closed_loop SOURCES test_fixed_closed_loop.cpp
+  LIBS ztrack_core LABELS fixed TIMEOUT 120)
