@@ -80,6 +80,7 @@ class Q32 {
     q.raw_ = r;
     return q;
   }
+  /// The raw bits: value * 2^32.
   constexpr std::int64_t raw() const { return raw_; }
   /// Not +-inf (|raw| <= 2^63 - 2).
   constexpr bool finite() const { return raw_ < kInfRaw && raw_ > -kInfRaw; }
@@ -94,8 +95,11 @@ class Q32 {
     return raw_ < 0 ? -static_cast<std::int64_t>(m) : static_cast<std::int64_t>(m);
   }
 
+  /// +inf, the saturation value of an overflow.
   static constexpr Q32 inf() { return from_raw(kInfRaw); }
+  /// Largest finite value, (2^63 - 2) / 2^32 = 2.147e9.
   static constexpr Q32 max_finite() { return from_raw(kMaxRaw); }
+  /// One ulp, 2^-32 = 2.3e-10.
   static constexpr Q32 epsilon() { return from_raw(1); }
 
   // ---- arithmetic ------------------------------------------------------------------------
@@ -120,6 +124,7 @@ class Q32 {
     if (!a.finite()) return nonfinite(a.raw_ > 0);
     return from_raw(-a.raw_);
   }
+  /// Unary plus (identity).
   friend constexpr Q32 operator+(Q32 a) { return a; }
   /// Product rounded to nearest, ties away from zero; saturates outside the range.
   /// Cost: 4 UMULL and ~25 other instructions on a Cortex-M3.
@@ -147,11 +152,13 @@ class Q32 {
       return overflow(negative);
     return from_raw(wide::with_sign(q, negative));
   }
+  /// Compound assignments: the binary operators above, same rounding and saturation.
   constexpr Q32& operator+=(Q32 b) { return *this = *this + b; }
   constexpr Q32& operator-=(Q32 b) { return *this = *this - b; }
   constexpr Q32& operator*=(Q32 b) { return *this = *this * b; }
   constexpr Q32& operator/=(Q32 b) { return *this = *this / b; }
 
+  /// Comparisons of the raw values (exact; -inf < every finite value < +inf; no NaN).
   friend constexpr bool operator==(Q32 a, Q32 b) { return a.raw_ == b.raw_; }
   friend constexpr bool operator!=(Q32 a, Q32 b) { return a.raw_ != b.raw_; }
   friend constexpr bool operator<(Q32 a, Q32 b) { return a.raw_ < b.raw_; }
@@ -171,12 +178,14 @@ class Q32 {
   /// Result of an operation on a non-finite operand: +-inf, kOverflow raised again.
   static Q32 nonfinite(bool negative) { return overflow(negative); }
 
+  /// n 2^32, or +-inf (kOverflow) for |n| >= 2^31.
   static constexpr std::int64_t from_int(long long n) {
     constexpr long long lim = 2147483648LL;  // 2^31
     if (n >= lim) return overflow(false).raw_;
     if (n <= -lim) return overflow(true).raw_;
     return static_cast<std::int64_t>(n) * kOneRaw;
   }
+  /// round(v 2^32) ties away from zero, +-inf (kOverflow) out of range, 0 (kDomain) for NaN.
   static constexpr std::int64_t from_float(long double v) {
     if (v != v) {
       raise_domain();

@@ -22,6 +22,7 @@ struct U128 {
   std::uint64_t lo{0};
 };
 
+/// The low 32 bits of a 64-bit word.
 constexpr std::uint64_t kLow32 = 0xFFFFFFFFull;
 
 /// Full product a*b (exact). Cost: 4 UMULL + ~8 adds on a Cortex-M3.
@@ -51,7 +52,9 @@ ZTRACK_FX_INLINE constexpr U128 sub(U128 a, U128 b) {
 }
 /// -a modulo 2^128 (two's complement negation).
 ZTRACK_FX_INLINE constexpr U128 neg(U128 a) { return sub(U128{}, a); }
+/// a < b (unsigned).
 ZTRACK_FX_INLINE constexpr bool less(U128 a, U128 b) { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
+/// a == 0.
 ZTRACK_FX_INLINE constexpr bool is_zero(U128 a) { return a.hi == 0u && a.lo == 0u; }
 /// a >> n (logical), 0 <= n < 128.
 ZTRACK_FX_INLINE constexpr U128 shr(U128 a, int n) {
