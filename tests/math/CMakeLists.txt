@@ -45,3 +45,11 @@ endif()
 # closed-loop integration; uses the app's public configure/start/step like tests/app).
 ztrack_add_cpputest(test_math_fixed_closed_loop SOURCES test_fixed_closed_loop.cpp
   LIBS ztrack_core LABELS fixed TIMEOUT 120)
+
+# The Cortex-M3 closed-loop probe's controller and plant, run on this target: recorded command
+# hash (bit identity with the M3 image, fw.m3.loop) and the issue's figures.
+set(_m3_loop ${PROJECT_SOURCE_DIR}/platform/cortex-m/m3)
+ztrack_add_cpputest(test_math_fixed_loop SOURCES test_fixed_loop_hash.cpp
+  ${_m3_loop}/src/loop_control.cpp ${_m3_loop}/src/loop_plant.cpp LIBS ztrack_core LABELS fixed TIMEOUT 120)
+target_include_directories(test_math_fixed_loop PRIVATE ${_m3_loop}/include)
+set_source_files_properties(${_m3_loop}/src/loop_plant.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

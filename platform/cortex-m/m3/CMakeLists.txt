@@ -83,3 +83,54 @@ set(ZTRACK_FW_RAM_BUDGET 16384 CACHE STRING "firmware RAM budget (data+bss+stack
 add_test(NAME fw.m3.size_budget COMMAND ${Python3_EXECUTABLE} ${ZT_CM}/check_size.py
   ${CMAKE_SIZE} $<TARGET_FILE:ztrack-fw-m3-fixed> ${ZTRACK_FW_FLASH_BUDGET} ${ZTRACK_FW_RAM_BUDGET})
 set_tests_properties(fw.m3.size_budget PROPERTIES LABELS firmware TIMEOUT 30)
+
+# ---- The paper's closed loop on the M3 (probe before the integration, include/ztrack_fw_m3/loop.hpp) ----
+# Controller TU (planning, trajectory, ControlApp in Fixed): nm-checked like the vectors.
+add_library(ztrack_fw_m3_loop_control OBJECT src/loop_control.cpp)
+target_include_directories(ztrack_fw_m3_loop_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
+target_link_libraries(ztrack_fw_m3_loop_control PRIVATE ztrack_core)
+ztrack_warnings(ztrack_fw_m3_loop_control)
+# Plant TU (double, soft-float on the M3): not checked, by design. No FMA contraction, so that
+# its double arithmetic gives the same bits on every target (aarch64 would fuse a*b+c).
+add_library(ztrack_fw_m3_loop_plant OBJECT src/loop_plant.cpp)
+target_compile_options(ztrack_fw_m3_loop_plant PRIVATE -ffp-contract=off)
+target_include_directories(ztrack_fw_m3_loop_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
+target_link_libraries(ztrack_fw_m3_loop_plant PRIVATE ztrack_core)
+ztrack_warnings(ztrack_fw_m3_loop_plant)
+add_executable(ztrack-fw-m3-loop src/loop_main.cpp $<TARGET_OBJECTS:ztrack_fw_m3_loop_control>
+  $<TARGET_OBJECTS:ztrack_fw_m3_loop_plant> $<TARGET_OBJECTS:ztrack_fw_m3_runtime>)
+set_target_properties(ztrack-fw-m3-loop PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${ZTRACK_FW_M3_LINKER_SCRIPT})
+target_include_directories(ztrack-fw-m3-loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
+target_link_libraries(ztrack-fw-m3-loop PRIVATE ztrack_core)
+# 8 KiB of stack: the loop uses 6.8 KiB (planning in Fixed), more than the default 6 KiB.
+target_link_options(ztrack-fw-m3-loop PRIVATE -T${ZTRACK_FW_M3_LINKER_SCRIPT} -Wl,--defsym=ZTRACK_STACK_SIZE=0x2000
+  -Wl,-Map=$<TARGET_FILE_DIR:ztrack-fw-m3-loop>/ztrack-fw-m3-loop.map -Wl,--print-memory-usage)
+ztrack_warnings(ztrack-fw-m3-loop)
+add_custom_command(TARGET ztrack-fw-m3-loop POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DNM=${ZTRACK_ARM_NM} "-DOBJECTS=$<TARGET_OBJECTS:ztrack_fw_m3_loop_control>"
+    -P ${check_no_float}
+  COMMAND ${CMAKE_SIZE} $<TARGET_FILE:ztrack-fw-m3-loop>
+  COMMAND_EXPAND_LISTS VERBATIM)
+add_test(NAME fw.m3.loop COMMAND ${ZTRACK_FW_M3_RUN} $<TARGET_FILE:ztrack-fw-m3-loop>)
+set_tests_properties(fw.m3.loop PROPERTIES LABELS "firmware;fixed" TIMEOUT 600
+  ENVIRONMENT "ZT_QEMU_TIMEOUT=580" FAIL_REGULAR_EXPRESSION "FAULT|ASSERT|MISMATCH"
+  PASS_REGULAR_EXPRESSION "hash loop_commands 0x[0-9a-f]+ matches the recorded host hash")
+
+set(loop_host_exe ${CMAKE_CURRENT_BINARY_DIR}/ztrack-fixed-loop-host)
+set(loop_host_srcs ${PROJECT_SOURCE_DIR}/tests/math/fixed_loop_host.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/loop_control.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/loop_plant.cpp)
+add_custom_command(OUTPUT ${loop_host_exe}
+  COMMAND ${ZTRACK_HOST_CXX} -std=c++17 -O2 -ffp-contract=off -MD -MF ${loop_host_exe}.d
+    "-D$<JOIN:$<TARGET_PROPERTY:ztrack_core,INTERFACE_COMPILE_DEFINITIONS>,;-D>"
+    -I${PROJECT_SOURCE_DIR}/core/include -I${CMAKE_CURRENT_SOURCE_DIR}/include
+    "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+    ${loop_host_srcs} -o ${loop_host_exe}
+  DEPENDS ${loop_host_srcs} DEPFILE ${loop_host_exe}.d
+  COMMENT "Host reference build of the M3 closed loop (${ZTRACK_HOST_CXX})"
+  COMMAND_EXPAND_LISTS VERBATIM)
+add_custom_target(ztrack-fixed-loop-host ALL DEPENDS ${loop_host_exe})
+add_test(NAME fw.m3.loop_matches_host
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_hashes.py ${loop_host_exe}
+    -- ${ZTRACK_FW_M3_RUN} $<TARGET_FILE:ztrack-fw-m3-loop>)
+set_tests_properties(fw.m3.loop_matches_host PROPERTIES LABELS "firmware;fixed" TIMEOUT 600
+  ENVIRONMENT "ZT_QEMU_TIMEOUT=580")

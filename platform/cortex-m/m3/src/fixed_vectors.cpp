@@ -1,37 +1,14 @@
 // The fixed-point translation unit of the Cortex-M3 image: the bit-identity vectors
-// (ztrack_fw_m3/fixed_vectors.hpp) timed call by call (CMSDK timer 0, instructions under -icount). The nm check of the build
-// (check_no_float.cmake) reads this object: it must reference no floating-point helper.
+// (ztrack_fw_m3/fixed_vectors.hpp) timed call by call (CMSDK timer 0, instructions under
+// -icount). The nm check of the build (check_no_float.cmake) reads this object: it must
+// reference no floating-point helper.
 #include "ztrack_fw_m3/m3_vectors.hpp"
 
-#include "ztrack_fw/systick.hpp"
 #include "ztrack_fw_m3/fixed_vectors.hpp"
+#include "ztrack_fw_m3/timer32.hpp"
 
 namespace ztrack_fw_m3 {
 namespace {
-
-namespace systick = ztrack_fw::systick;
-
-/// CMSDK APB timer 0 of the MPS2 (0x40000000, clocked like SysTick at 25 MHz) as a free-running
-/// 32-bit down-counter: SysTick's 24 bits wrap after 655,360 instructions under -icount shift=10,
-/// less than one Fresnel or clothoid evaluation; 32 bits last 167 million.
-namespace timer32 {
-inline volatile std::uint32_t& reg(std::uintptr_t off) {
-  return *reinterpret_cast<volatile std::uint32_t*>(0x40000000u + off);
-}
-inline void start() {
-  reg(0x0) = 0u;           // CTRL: stop
-  reg(0x8) = 0xFFFFFFFFu;  // RELOAD
-  reg(0x4) = 0xFFFFFFFFu;  // VALUE
-  reg(0x0) = 1u;           // CTRL: enable, no interrupt
-}
-inline std::uint32_t now() { return reg(0x4); }
-inline std::uint32_t elapsed(std::uint32_t before, std::uint32_t after) { return before - after; }
-/// Ticks to instructions (25.6 ticks per instruction, rounded), in 64 bits.
-inline std::uint32_t to_instructions(std::uint32_t ticks) {
-  return static_cast<std::uint32_t>((std::uint64_t{ticks} * 10u + systick::kTicksPerInstructionX10 / 2u) /
-                                    systick::kTicksPerInstructionX10);
-}
-}  // namespace timer32
 
 /// Timer probe: ticks of every call, per primitive, kept for the median.
 struct CallTimer {
