@@ -41,7 +41,7 @@ else()
   message(WARNING "core.fixed_cortex_m3_no_float NOT registered: arm-none-eabi-g++/nm not found")
 endif()
 
-# The paper's closed loop with ControlApp<Fixed> against a double plant (state before the
+# The paper's closed loop with TrackingController<Fixed> against a double plant (state before the
 # closed-loop integration; uses the app's public configure/start/step like tests/app).
 ztrack_add_cpputest(test_math_fixed_closed_loop SOURCES test_fixed_closed_loop.cpp
   LIBS ztrack_core LABELS fixed TIMEOUT 120)

@@ -5,7 +5,7 @@
 // integration; uses the app's public configure/start/step like tests/app/cortex_m_app.cpp.
 #include <cstdint>
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/math/fixed.hpp"
 #include "ztrack/math/fixed_clothoid.hpp"
 #include "ztrack/math/fixed_eigen.hpp"
@@ -14,7 +14,7 @@
 using Ref = ztrack::trajectory::CcTrajectory<ztrack::Fixed, 64>;
 
 Ref g_ref;
-ztrack::app::ControlApp<ztrack::Fixed, Ref> g_app;
+ztrack::app::TrackingController<ztrack::Fixed, Ref> g_app;
 
 ztrack::Fixed zt_fixed_app_step_all(std::int64_t t_us, ztrack::Fixed x_m);
 /// One configure/start/step per controller type; returns the sum of the commands.
@@ -25,11 +25,11 @@ ztrack::Fixed zt_fixed_app_step_all(std::int64_t t_us, ztrack::Fixed x_m) {
       ztrack::app::ControllerType::ZeroErrorEps, ztrack::app::ControllerType::PlainEps,
       ztrack::app::ControllerType::PurePursuit, ztrack::app::ControllerType::Stanley};
   for (ztrack::app::ControllerType t : all) {
-    ztrack::app::ControlAppParams<Fixed> p;
+    ztrack::app::ControllerParams<Fixed> p;
     p.controller = t;
     if (g_app.configure(p) != ztrack::Status::Ok) continue;
     g_app.start(g_ref, 0);
-    const ztrack::app::AppOutput<Fixed> o =
+    const ztrack::app::ControllerOutput<Fixed> o =
         g_app.step(t_us, ztrack::app::Measurement<Fixed>{x_m, Fixed{}, Fixed{}, Fixed(1), Fixed{}});
     sum += o.cmd.accel_m_s2 + o.cmd.steer_rate_rad_s + o.cmd.steer_rad;
   }

@@ -1,6 +1,6 @@
 // The paper's closed loop with the Q31.32 controller (issue 14, state before the integration):
 // the CC path is planned in double (docs/fixed-point.md: planning stays in double), its segments
-// are quantised to Fixed, CcTrajectory<Fixed> and ControlApp<Fixed> (zero-error eps-tracker,
+// are quantised to Fixed, CcTrajectory<Fixed> and TrackingController<Fixed> (zero-error eps-tracker,
 // midpoint discretisation, 100 Hz) run unchanged against a double kinematic bicycle (RK4 at
 // 1 kHz), next to the same loop in double. Pinned: every fixed step Ok with no fixed-point flag,
 // steady-state error <= 1 mm and settle time (< 1 cm) within 5 % of double's (the issue's
@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/math/fixed.hpp"
 #include "ztrack/math/fixed_clothoid.hpp"
 #include "ztrack/math/fixed_eigen.hpp"
@@ -49,7 +49,7 @@ template <class S>
 struct Workspace {
   ztrack::planner::CcPath<S, kSegments> path;
   ztrack::trajectory::CcTrajectory<S, kSegments> trajectory;
-  ztrack::app::ControlApp<S, ztrack::trajectory::CcTrajectory<S, kSegments>> app;
+  ztrack::app::TrackingController<S, ztrack::trajectory::CcTrajectory<S, kSegments>> app;
 };
 
 ztrack::planner::CcPlanner<double> g_planner;
@@ -83,7 +83,7 @@ LoopFigures run_loop(Workspace<S>& ws) {
   }
   fx::clear_flags();
   CHECK(ws.trajectory.build(ws.path, from_d<S>(5.0)) == Status::Ok);
-  ztrack::app::ControlAppParams<S> p{};
+  ztrack::app::ControllerParams<S> p{};
   p.controller = ztrack::app::ControllerType::ZeroErrorEps;
   p.period_us = 10000;
   p.eps.eps_m = from_d<S>(5.0);
@@ -107,7 +107,7 @@ LoopFigures run_loop(Workspace<S>& ws) {
     m.v_m_s = from_d<S>(x(Idx::v_m_s));
     m.steer_rad = from_d<S>(x(Idx::phi_rad));
     fx::clear_flags();
-    const ztrack::app::AppOutput<S> out = ws.app.step(t_us, m);
+    const ztrack::app::ControllerOutput<S> out = ws.app.step(t_us, m);
     f.flags_union |= fx::flags();
     if (out.status == Status::Ok) ++f.steps_ok; else ++f.steps_not_ok;
     const double e = to_d(out.diag.error_m);

@@ -85,7 +85,7 @@ add_test(NAME fw.m3.size_budget COMMAND ${Python3_EXECUTABLE} ${ZT_CM}/check_siz
 set_tests_properties(fw.m3.size_budget PROPERTIES LABELS firmware TIMEOUT 30)
 
 # ---- The paper's closed loop on the M3 (probe before the integration, include/ztrack_fw_m3/loop.hpp) ----
-# Controller TU (planning, trajectory, ControlApp in Fixed): nm-checked like the vectors.
+# Controller TU (planning, trajectory, TrackingController in Fixed): nm-checked like the vectors.
 add_library(ztrack_fw_m3_loop_control OBJECT src/loop_control.cpp)
 target_include_directories(ztrack_fw_m3_loop_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
 target_link_libraries(ztrack_fw_m3_loop_control PRIVATE ztrack_core)

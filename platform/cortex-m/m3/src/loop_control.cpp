@@ -3,7 +3,7 @@
 // floating-point helper in this object.
 #include "ztrack_fw_m3/loop.hpp"
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/math/fixed.hpp"
 #include "ztrack/math/fixed_clothoid.hpp"
 #include "ztrack/math/fixed_eigen.hpp"
@@ -21,7 +21,7 @@ using Trajectory = ztrack::trajectory::CcTrajectory<Fixed, kSegments>;
 ztrack::planner::CcPlanner<Fixed> g_planner;
 ztrack::planner::CcPath<Fixed, kSegments> g_path;
 Trajectory g_trajectory;
-ztrack::app::ControlApp<Fixed, Trajectory> g_app;
+ztrack::app::TrackingController<Fixed, Trajectory> g_app;
 
 }  // namespace
 
@@ -39,7 +39,7 @@ int loop_setup(int& segments) {
   if (st == ztrack::Status::Ok) st = g_trajectory.build(g_path, Fixed(5));
   segments = static_cast<int>(g_path.size());
   if (st != ztrack::Status::Ok) return static_cast<int>(st);
-  ztrack::app::ControlAppParams<Fixed> p{};
+  ztrack::app::ControllerParams<Fixed> p{};
   p.controller = ztrack::app::ControllerType::ZeroErrorEps;
   p.period_us = 10000;
   p.eps.eps_m = Fixed(5);
@@ -58,7 +58,7 @@ LoopCommand loop_step(std::int64_t t_us, const LoopMeasurement& m) {
   meas.psi_rad = Fixed::from_raw(m.psi_raw);
   meas.v_m_s = Fixed::from_raw(m.v_raw);
   meas.steer_rad = Fixed::from_raw(m.steer_raw);
-  const ztrack::app::AppOutput<Fixed> out = g_app.step(t_us, meas);
+  const ztrack::app::ControllerOutput<Fixed> out = g_app.step(t_us, meas);
   LoopCommand cmd{};
   cmd.accel_raw = out.cmd.accel_m_s2.raw();
   cmd.steer_rate_raw = out.cmd.steer_rate_rad_s.raw();

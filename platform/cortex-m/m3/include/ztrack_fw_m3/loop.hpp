@@ -1,6 +1,6 @@
 // The paper's closed loop on the Cortex-M3 (issue 14 probe, before the integration): the
 // controller translation unit (src/loop_control.cpp: CC-Dubins planning, CcTrajectory and
-// ControlApp, all in the Q31.32 Scalar, nm-checked: no floating point) and the plant translation
+// TrackingController, all in the Q31.32 Scalar, nm-checked: no floating point) and the plant translation
 // unit (src/loop_plant.cpp: kinematic bicycle, RK4 in double, soft-float on the M3) talk through
 // raw Q31.32 integers only, so no floating-point value crosses into the controller's object.
 #pragma once
@@ -23,7 +23,7 @@ struct LoopCommand {
 /// Plans the paper's CC path in Fixed, builds the 5 m/s trajectory and starts the zero-error
 /// eps app (midpoint, 100 Hz); returns the first non-Ok Status as an int (0 = Ok) and the segment count.
 int loop_setup(int& segments);
-/// One ControlApp<Fixed>::step at t_us (clears and reports the fixed-point flags).
+/// One TrackingController<Fixed>::step at t_us (clears and reports the fixed-point flags).
 LoopCommand loop_step(std::int64_t t_us, const LoopMeasurement& m);
 
 /// Plant at the paper's start state (-5, -8, 0.3 rad, 1 m/s, steering 0).
