@@ -20,12 +20,13 @@ RefPose reference(const zp::Segment<double>& seg, double s) {
   const long double k0 = seg.type == zp::SegmentType::Line ? 0.0L : seg.kappa_start_per_m;
   const long double sg = seg.type == zp::SegmentType::Clothoid ? seg.sigma_per_m2 : 0.0L;
   const long double p0 = seg.start.psi_rad;
-  auto psi = [&](long double u) { return p0 + k0 * u + 0.5L * sg * u * u; };
+  const long double d = seg.direction;  // dx/du = d cos psi, dpsi/du = d kappa (segment.hpp)
+  auto psi = [&](long double u) { return p0 + d * (k0 * u + 0.5L * sg * u * u); };
   const long double turn = std::fabs(k0) * s + 0.5L * std::fabs(sg) * s * s;
   const int panels = 50 + static_cast<int>(turn * 20.0L);
   RefPose r{};
-  r.x = seg.start.x_m + ztrack_test::integrate([&](long double u) { return std::cos(psi(u)); }, 0.0L, s, panels);
-  r.y = seg.start.y_m + ztrack_test::integrate([&](long double u) { return std::sin(psi(u)); }, 0.0L, s, panels);
+  r.x = seg.start.x_m + d * ztrack_test::integrate([&](long double u) { return std::cos(psi(u)); }, 0.0L, s, panels);
+  r.y = seg.start.y_m + d * ztrack_test::integrate([&](long double u) { return std::sin(psi(u)); }, 0.0L, s, panels);
   r.psi = psi(s);
   return r;
 }
@@ -84,6 +85,37 @@ TEST(SegmentEval, GeneralClothoids) {
   CHECK_TRUE(worst_error(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 50.0, -0.5, 1e-4)) < 1e-12);
   CHECK_TRUE(worst_error(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 40.0, 0.3, -0.015)) < 1e-12);
   CHECK_TRUE(worst_error(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 30.0, 0.1, 0.02)) < 1e-12);
+}
+
+// Reverse segments (direction -1): dx/du = -cos psi, dy/du = -sin psi, dpsi/du = -kappa.
+zp::Segment<double> reversed(zp::Segment<double> s) {
+  s.direction = -1;
+  return s;
+}
+
+TEST(SegmentEval, ReverseSegments) {
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Line, 1.0, -2.0, 0.7, 25.0, 0.0, 0.0))) < 1e-13);
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Arc, 3.0, 4.0, -2.0, 30.0, -0.2, 0.0))) < 1e-13);
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Arc, 0.0, 0.0, 1.0, 10.0, 1e-7, 0.0))) < 1e-13);
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 4.0, 0.0, 0.05))) < 1e-13);
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Clothoid, 2.0, 1.0, 0.3, 4.0, 0.2, -0.05))) < 1e-13);
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 20.0, -0.3, 0.04))) < 1e-12);
+  CHECK_TRUE(worst_error(reversed(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 50.0, 0.5, 1e-4))) < 1e-12);
+  // Backing along a forward segment from its end (steering curvature at the end, sharpness
+  // negated) retraces it: ends at its start pose.
+  const zp::Segment<double> f = make(zp::SegmentType::Clothoid, 2.0, 1.0, 0.3, 6.0, 0.1, 0.03);
+  zp::Segment<double> b = reversed(make(zp::SegmentType::Clothoid, 0.0, 0.0, 0.0, 6.0, 0.1 + 0.03 * 6.0, -0.03));
+  b.start = zp::end_pose(f);
+  const Pose2<double> back = zp::end_pose(b);
+  DOUBLES_EQUAL(2.0, back.x_m, 1e-14);
+  DOUBLES_EQUAL(1.0, back.y_m, 1e-14);
+  DOUBLES_EQUAL(0.3, back.psi_rad, 1e-14);
+  // The steering curvature does not depend on the direction.
+  DOUBLES_EQUAL(zp::kappa_at(f, 2.0), zp::kappa_at(reversed(f), 2.0), 0.0);
+  zp::Segment<double> bad = f;
+  bad.direction = 0;
+  CHECK_TRUE(zp::segment_status(bad) == ztrack::Status::InvalidArgument);
+  CHECK_TRUE(zp::segment_status(b) == ztrack::Status::Ok);
 }
 
 TEST(SegmentEval, TinySharpnessIsRobust) {

@@ -6,6 +6,11 @@
 //     psi(s)   = start.psi_rad + kappa_start_per_m * s + sigma_per_m2 * s^2 / 2
 // which is the extended Dubins model (eq:extended_dubins) with d/dt = v d/ds.
 // Line: kappa_start = sigma = 0. Arc: sigma = 0. Clothoid: sigma != 0.
+// Direction of travel d = `direction` (+1 forward, the default, -1 reverse; steering_functions'
+// delta_s = d length): u in [0, length_m] is the distance travelled, kappa is the steering
+// curvature tan(phi)/L and sigma its derivative in u, so that
+//     dx/du = d cos(psi), dy/du = d sin(psi), dpsi/du = d (kappa_start + sigma u),
+// i.e. psi(u) = start.psi_rad + d (kappa_start u + sigma u^2 / 2). For d = +1 this is the above.
 #pragma once
 
 #include <array>
@@ -33,6 +38,7 @@ struct Segment {
   S length_m{};              ///< arc length, >= 0
   S kappa_start_per_m{};     ///< signed curvature at s = 0 (left positive)
   S sigma_per_m2{};          ///< signed sharpness dkappa/ds (eq:extended_dubins sigma, per metre)
+  std::int8_t direction{1};  ///< +1 forward, -1 reverse (dx/du = direction cos psi)
 };
 
 /// Fixed-capacity sequence of segments; capacity N is a compile-time constant and

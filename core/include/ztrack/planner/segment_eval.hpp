@@ -13,6 +13,8 @@
 //                         g(w) is used instead, so that no large phases or differences of nearly
 //                         equal Fresnel values appear (near-circular clothoids with small sigma).
 // The type decides which fields are used: Line ignores kappa and sigma, Arc ignores sigma.
+// Reverse segments (direction -1: dx/du = -cos psi, dpsi/du = -kappa, segment.hpp) move by
+// -conj(J) in the start frame and turn by -(k0 s + sigma s^2/2); forward ones are unchanged.
 // s is clamped to [0, length_m]; a non-finite s evaluates at s = 0.
 #pragma once
 
@@ -139,13 +141,15 @@ void clothoid_integral(S k0_per_m, S sigma_per_m2, S s_m, S& j_re, S& j_im) {
   }
 }
 
-/// Ok if the segment is usable: finite fields, length >= 0 (eq:extended_dubins); else InvalidArgument.
+/// Ok if the segment is usable: finite fields, length >= 0, direction +-1 (eq:extended_dubins);
+/// else InvalidArgument.
 template <class S>
 Status segment_status(const Segment<S>& seg) {
   const bool finite = m::isfinite(seg.start.x_m) && m::isfinite(seg.start.y_m) &&
                       m::isfinite(seg.start.psi_rad) && m::isfinite(seg.length_m) &&
                       m::isfinite(seg.kappa_start_per_m) && m::isfinite(seg.sigma_per_m2);
   if (!finite || seg.length_m < S(0)) return Status::InvalidArgument;
+  if (seg.direction != 1 && seg.direction != -1) return Status::InvalidArgument;
   return Status::Ok;
 }
 
@@ -181,8 +185,9 @@ Pose2<S> apply_local_displacement(const Pose2<S>& start, S k0, S sigma, S s, S j
   return p;
 }
 
-/// Pose at arc length s: psi = psi0 + k0 s + sigma s^2 / 2 (eq:extended_dubins), position by the
-/// closed-form clothoid integral (eq:fresnel_integrals); heading is not wrapped.
+/// Pose after travelling s: psi = psi0 + d (k0 s + sigma s^2 / 2) (eq:extended_dubins, d the
+/// direction), position by the closed-form clothoid integral (eq:fresnel_integrals); heading is
+/// not wrapped.
 template <class S>
 Pose2<S> pose_at(const Segment<S>& seg, S s_m) {
   const S s = clamp_arc_length(seg, s_m);
@@ -196,6 +201,10 @@ Pose2<S> pose_at(const Segment<S>& seg, S s_m) {
   }
   S j_re, j_im;
   clothoid_integral(k0, sg, s, j_re, j_im);
+  if (seg.direction < 0) {
+    // Reverse: displacement -conj(J), heading psi0 - (k0 s + sigma s^2/2).
+    return apply_local_displacement(seg.start, -k0, -sg, s, -j_re, j_im);
+  }
   return apply_local_displacement(seg.start, k0, sg, s, j_re, j_im);
 }
 
