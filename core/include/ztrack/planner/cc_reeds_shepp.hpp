@@ -1,0 +1,659 @@
+// CC-Reeds-Shepp paths (Fraichard & Scheuer 2004): shortest continuous-curvature paths between
+// two poses, forward and reverse, with zero curvature at the start, the goal and every cusp,
+// built of the same CC turns (cc_turn.hpp) on the same CC circles (cc_circle.hpp) as CC-Dubins.
+//
+// Direction convention (segment.hpp): a piece travelled in direction d (+1 forward, -1 reverse)
+// obeys dx/du = d cos psi, dy/du = d sin psi, dpsi/du = d kappa with u the distance travelled and
+// kappa the steering curvature. A reverse turn with steering side s (+1 left) is the forward turn
+// of side -s seen from heading psi + pi, so its CC circle lies at r (d sin mu, s cos mu) in the
+// frame of the pose that starts it and at r (-d sin mu, s cos mu) in the frame of the pose that
+// ends it, and it changes the heading by d s delta (delta >= 0 the deflection).
+//
+// Joints. Two turns (d1, s1), (d2, s2) meeting at a pose q of heading theta (curvature 0 there)
+// have centres Omega_2 - Omega_1 = R(theta) w, w = r (sin mu (d1 + d2), cos mu (s2 - s1)):
+// |w| = 2 r for a tangent joint (same direction, opposite steering), 2 r cos mu for a cusp
+// (opposite direction and steering), 2 r sin mu for the same side in the same direction; a line of
+// signed length lambda (= d_line * length) between them adds (lambda, 0) to w.
+//
+// Families (steering_functions' CC00_Reeds_Shepp_State_Space considers the same words; here they
+// come out of three constructions, each for every direction and steering pattern):
+//   line chains   T S T with any directions: TST, TcST, TScT, TcScT (and TT, TcT when the line is
+//                 empty); TcT(pi/2)ST, TST(pi/2)cT, TcT(pi/2)ST(pi/2)cT, where a middle turn
+//                 beside the line has deflection pi/2 (the CC analogue of Reeds-Shepp's C_{pi/2}:
+//                 the line is parallel to the centre line of the cusp joint). All joint offsets
+//                 are constant in the frame of the line, so Omega_goal - Omega_start =
+//                 R(theta_line) (C + (lambda, 0)): one asin gives theta_line (two branches) and
+//                 lambda follows; the line's sign must match its direction.
+//   middle circle TTT, TcTcT, TcTT, TTcT: the middle centre is an intersection of the circles of
+//                 joint radius (2 r or 2 r cos mu) around the start and goal centres.
+//   two middles   TTcTT (isosceles trapezoid of centres, equal middle deflections) and TcTTcT
+//                 (centres point-symmetric about the midpoint).
+//   S, E and the forward CC-Dubins path and the reverse one (the time reversal of the CC-Dubins
+//                 path from goal to start), so a CC-Reeds-Shepp path is never longer than either.
+// The shortest candidate is emitted and its closed-form end checked against the goal; if it misses
+// (degenerate geometry), the candidates are verified in turn, then once more without snapping
+// deflections. Unlike steering_functions no turn reverses inside itself (its "irregular" turns put
+// cusps at kappa_max), so the steering is at rest at every cusp.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "ztrack/math/pose.hpp"
+#include "ztrack/math/scalar.hpp"
+#include "ztrack/planner/cc_circle.hpp"
+#include "ztrack/planner/cc_dubins.hpp"
+#include "ztrack/planner/cc_turn.hpp"
+#include "ztrack/planner/segment.hpp"
+#include "ztrack/planner/segment_eval.hpp"
+#include "ztrack/status.hpp"
+
+namespace ztrack {
+namespace planner {
+
+/// Word of a CC-Reeds-Shepp path (c = cusp), as in steering_functions' CC00-Reeds-Shepp.
+enum class CcRsFamily : std::uint8_t {
+  E, S, T, TT, TcT, TcTcT, TcTT, TTcT, TST, TSTcT, TcTST, TcTSTcT, TTcTT, TcTTcT, TTT, TcST, TScT, TcScT
+};
+
+/// Stable name of a family ("TcTST", ...).
+constexpr const char* to_string(CcRsFamily f) {
+  switch (f) {
+    case CcRsFamily::E: return "E";
+    case CcRsFamily::S: return "S";
+    case CcRsFamily::T: return "T";
+    case CcRsFamily::TT: return "TT";
+    case CcRsFamily::TcT: return "TcT";
+    case CcRsFamily::TcTcT: return "TcTcT";
+    case CcRsFamily::TcTT: return "TcTT";
+    case CcRsFamily::TTcT: return "TTcT";
+    case CcRsFamily::TST: return "TST";
+    case CcRsFamily::TSTcT: return "TSTcT";
+    case CcRsFamily::TcTST: return "TcTST";
+    case CcRsFamily::TcTSTcT: return "TcTSTcT";
+    case CcRsFamily::TTcTT: return "TTcTT";
+    case CcRsFamily::TcTTcT: return "TcTTcT";
+    case CcRsFamily::TTT: return "TTT";
+    case CcRsFamily::TcST: return "TcST";
+    case CcRsFamily::TScT: return "TScT";
+    case CcRsFamily::TcScT: return "TcScT";
+  }
+  return "?";
+}
+
+/// One piece of a CC-Reeds-Shepp path: a CC turn or a line, travelled in direction `dir`.
+template <class S>
+struct CcRsPiece {
+  bool is_line{false};
+  std::int8_t dir{1};          ///< +1 forward, -1 reverse
+  TurnDir steer{TurnDir::Left};
+  S delta_rad{};               ///< turn deflection in [0, 2 pi) (heading change dir * steer * delta)
+  CcTurn<S> turn{};            ///< its shape (straight / elementary / full)
+  S line_m{};                  ///< line length (>= 0)
+};
+
+/// A CC-Reeds-Shepp candidate: up to five pieces (four turns and a line).
+template <class S>
+struct CcRsSolution {
+  static constexpr std::size_t kMaxPieces = 5;
+  CcRsFamily family{CcRsFamily::E};
+  std::uint8_t pieces{0};
+  CcRsPiece<S> piece[kMaxPieces]{};
+  S length_m{};                ///< total length travelled (sum over both directions)
+  std::uint8_t cusps{0};       ///< number of changes of direction
+};
+
+/// Shortest-CC-Reeds-Shepp planner (forward and reverse, zero curvature at start, goal and every
+/// cusp) with the CC circle precomputed once per limits.
+template <class S>
+class CcRsPlanner {
+ public:
+  /// Maximum number of segments one plan() appends (four full turns and a line).
+  static constexpr std::size_t kMaxSegmentsPerLeg = 13;
+
+  /// Precomputes the CC circle for the limits (eq:fresnel_integrals); InvalidArgument on bad
+  /// limits (planner then not ready).
+  Status configure(const CcLimits<S>& limits) {
+    ready_ = false;
+    const Status st = dubins_.configure(limits);
+    if (st != Status::Ok) return st;
+    cc_ = dubins_.circle();
+    (void)cc_turn(cc_, S(0), turn0_);
+    (void)cc_turn(cc_, m::pi<S>() * c<S>(0.5), turn_half_pi_);
+    elem_lb_ = cc_.delta_min_rad * c<S>(0.5) <= m::pi<S>() - c<S>(2) * cc_.mu_rad ? turn0_.length_m : S(0);
+    ready_ = true;
+    return Status::Ok;
+  }
+
+  /// The CC circle of the configured limits (eq:fresnel_integrals).
+  const CcCircle<S>& circle() const { return cc_; }
+
+  /// True after a successful configure().
+  bool ready() const { return ready_; }
+
+  /// Shortest valid CC-Reeds-Shepp candidate from start to goal, without emitting segments;
+  /// NotReady / InvalidArgument / Infeasible. Cost: a few microseconds.
+  Status solve(const Pose2<S>& start, const Pose2<S>& goal, CcRsSolution<S>& out) const {
+    CcPath<S, kMaxSegmentsPerLeg> tmp;
+    return plan_impl(start, goal, tmp, &out);
+  }
+
+  /// APPENDS the segments (with their directions) of the shortest CC-Reeds-Shepp path from start
+  /// to goal (zero curvature at both ends and every cusp; eq:extended_dubins); CapacityExceeded if
+  /// it does not fit (out unchanged); InvalidArgument for non-finite poses or coordinates whose
+  /// rounding exceeds r/1000. Cost: a few microseconds.
+  template <std::size_t N>
+  Status plan(const Pose2<S>& start, const Pose2<S>& goal, CcPath<S, N>& out) const {
+    CcPath<S, kMaxSegmentsPerLeg> tmp;
+    const Status st = plan_impl(start, goal, tmp, nullptr);
+    if (st != Status::Ok) return st;
+    if (out.size() + tmp.size() > N) return Status::CapacityExceeded;
+    for (std::size_t i = 0; i < tmp.size(); ++i) (void)out.push(tmp[i]);
+    return Status::Ok;
+  }
+
+ private:
+  using Path = CcPath<S, kMaxSegmentsPerLeg>;
+
+  struct Frame {
+    S gx, gy, gpsi;   // goal in the start frame
+    S tol_p, tol_a;   // position / angle tolerances for degenerate geometry
+    Pose2<S> start, goal;
+    S tol_res, tol_res_a;
+  };
+
+  struct Circ {
+    S x, y;
+    int d, s;  // direction and steering side of the turn on it
+  };
+
+  // Candidate sink: pass 0 keeps the shortest; pass 1 verifies every candidate that would improve
+  // on the best verified one.
+  struct Sink {
+    bool verify{false};
+    bool have{false};
+    CcRsSolution<S> best{};
+    Path* tmp{nullptr};
+  };
+
+  static S sgn(int v) { return v > 0 ? S(1) : S(-1); }
+
+  static S defl(S a, S tol) {
+    S d = detail::wrap_2pi_small(a);
+    if (d > m::two_pi<S>() - tol || d < tol) d = S(0);
+    return d;
+  }
+
+  CcTurn<S> turn_of(S delta) const {
+    if (delta == S(0)) return turn0_;
+    CcTurn<S> t;
+    (void)cc_turn(cc_, delta, t);
+    return t;
+  }
+
+  S turn_lb(S delta) const {
+    if (delta == S(0)) return turn0_.length_m;
+    if (delta >= cc_.delta_min_rad) {
+      return c<S>(2) * cc_.clothoid_length_m + (delta - cc_.delta_min_rad) / cc_.kappa_max_per_m;
+    }
+    return elem_lb_;
+  }
+
+  // Joint offset w (eq. in the header) in units of r for turns (d1, s1) -> (d2, s2).
+  void joint(int d1, int s1, int d2, int s2, S& wx, S& wy) const {
+    wx = cc_.r_m * cc_.sin_mu * static_cast<S>(d1 + d2);
+    wy = cc_.r_m * cc_.cos_mu * static_cast<S>(s2 - s1);
+  }
+
+  Circ start_circle(int d, int s) const {
+    return Circ{sgn(d) * cc_.r_m * cc_.sin_mu, sgn(s) * cc_.r_m * cc_.cos_mu, d, s};
+  }
+
+  Circ goal_circle(const Frame& f, int d, int s) const {
+    const S lx = -sgn(d) * cc_.r_m * cc_.sin_mu;
+    const S ly = sgn(s) * cc_.r_m * cc_.cos_mu;
+    const S cg = m::cos(f.gpsi);
+    const S sg = m::sin(f.gpsi);
+    return Circ{f.gx + cg * lx - sg * ly, f.gy + sg * lx + cg * ly, d, s};
+  }
+
+  static CcRsPiece<S> turn_piece(int d, int s, S delta) {
+    CcRsPiece<S> p;
+    p.is_line = false;
+    p.dir = static_cast<std::int8_t>(d);
+    p.steer = s > 0 ? TurnDir::Left : TurnDir::Right;
+    p.delta_rad = delta;
+    return p;
+  }
+
+  static CcRsPiece<S> line_piece(int d, S len) {
+    CcRsPiece<S> p;
+    p.is_line = true;
+    p.dir = static_cast<std::int8_t>(d);
+    p.line_m = len;
+    return p;
+  }
+
+  // Fills the turn shapes, length and cusps of s (pieces and deflections set), prunes by the
+  // lower bound, and hands it to the sink.
+  void offer(const Frame& f, Sink& k, CcRsSolution<S>& s) const {
+    S lb = S(0);
+    for (std::uint8_t i = 0; i < s.pieces; ++i) {
+      lb += s.piece[i].is_line ? s.piece[i].line_m : turn_lb(s.piece[i].delta_rad);
+    }
+    if (!m::isfinite(lb)) return;
+    if (k.have && lb >= k.best.length_m) return;
+    S len = S(0);
+    for (std::uint8_t i = 0; i < s.pieces; ++i) {
+      CcRsPiece<S>& p = s.piece[i];
+      if (p.is_line) {
+        len += p.line_m;
+      } else {
+        p.turn = turn_of(p.delta_rad);
+        len += p.turn.length_m;
+      }
+    }
+    s.length_m = len;
+    if (!m::isfinite(len) || (k.have && len >= k.best.length_m)) return;
+    s.cusps = 0;
+    int prev = 0;
+    for (std::uint8_t i = 0; i < s.pieces; ++i) {
+      const CcRsPiece<S>& p = s.piece[i];
+      const bool empty = p.is_line ? !(p.line_m > S(0)) : !(p.turn.length_m > S(0));
+      if (empty) continue;
+      if (prev != 0 && p.dir != prev) ++s.cusps;
+      prev = p.dir;
+    }
+    if (k.verify && !verify(s, f, *k.tmp)) return;
+    k.best = s;
+    k.have = true;
+  }
+
+  // Candidate whose pieces are turns on the circles ci[0..n-1] joined without lines; the joint
+  // headings follow from the centres (theta = angle(Omega_2 - Omega_1) - angle(w)).
+  void centres_chain(const Frame& f, Sink& k, CcRsFamily fam, const Circ* ci, int n) const {
+    CcRsSolution<S> s;
+    s.family = fam;
+    s.pieces = static_cast<std::uint8_t>(n);
+    S prev_heading = S(0);
+    for (int j = 0; j + 1 < n; ++j) {
+      S wx, wy;
+      joint(ci[j].d, ci[j].s, ci[j + 1].d, ci[j + 1].s, wx, wy);
+      const S vx = ci[j + 1].x - ci[j].x;
+      const S vy = ci[j + 1].y - ci[j].y;
+      // theta = atan2(v) - atan2(w), as one atan2 of v rotated by -angle(w).
+      const S th = m::atan2(vy * wx - vx * wy, vx * wx + vy * wy);
+      s.piece[j] = turn_piece(ci[j].d, ci[j].s, defl(sgn(ci[j].d * ci[j].s) * (th - prev_heading), f.tol_a));
+      prev_heading = th;
+    }
+    s.piece[n - 1] = turn_piece(ci[n - 1].d, ci[n - 1].s,
+                                defl(sgn(ci[n - 1].d * ci[n - 1].s) * (f.gpsi - prev_heading), f.tol_a));
+    offer(f, k, s);
+  }
+
+  // Line chain: turns (d[i], s[i]), i < n, a line between turn `la` and la + 1, middle turns of
+  // deflection pi/2; free_dir: the line may run either way (else it runs as turn la).
+  void line_chain(const Frame& f, Sink& k, CcRsFamily fam, const int* d, const int* s, int n, int la) const {
+    const S hp = m::pi<S>() * c<S>(0.5);
+    // Joint headings relative to the line heading.
+    S phi[3] = {S(0), S(0), S(0)};
+    for (int j = 0; j + 1 < n; ++j) {
+      S a = S(0);
+      if (j < la) {
+        for (int i = j + 1; i <= la; ++i) a -= sgn(d[i] * s[i]) * hp;
+      } else {
+        for (int i = la + 1; i <= j; ++i) a += sgn(d[i] * s[i]) * hp;
+      }
+      phi[j] = a;
+    }
+    S cx = S(0), cy = S(0);
+    for (int j = 0; j + 1 < n; ++j) {
+      S wx, wy;
+      joint(d[j], s[j], d[j + 1], s[j + 1], wx, wy);
+      const S cp = m::cos(phi[j]);
+      const S sp = m::sin(phi[j]);
+      cx += cp * wx - sp * wy;
+      cy += sp * wx + cp * wy;
+    }
+    const Circ c1 = start_circle(d[0], s[0]);
+    const Circ c2 = goal_circle(f, d[n - 1], s[n - 1]);
+    const S vx = c2.x - c1.x;
+    const S vy = c2.y - c1.y;
+    const S dist = m::hypot(vx, vy);
+    if (!(dist > f.tol_p) || m::abs(cy) > dist + f.tol_p) return;
+    const S al = m::atan2(vy, vx);
+    const S sb = m::clamp(cy / dist, S(-1), S(1));
+    const S be = m::asin(sb);
+    const S cb = m::sqrt(m::max(S(1) - sb * sb, S(0)));
+    const bool free_dir = n == 2;
+    for (int br = 0; br < 2; ++br) {
+      // alpha - theta_line = be (br 0) or pi - be (br 1).
+      const S th = br == 0 ? al - be : al - m::pi<S>() + be;
+      S lam = (br == 0 ? dist * cb : -dist * cb) - cx;
+      int dl = free_dir ? (lam >= S(0) ? 1 : -1) : d[la];
+      if (m::abs(lam) <= f.tol_p) lam = S(0);
+      if (sgn(dl) * lam < S(0)) continue;
+      CcRsSolution<S> sol;
+      sol.family = fam;
+      std::uint8_t np = 0;
+      for (int i = 0; i < n; ++i) {
+        S delta;
+        if (i == 0) {
+          delta = defl(sgn(d[0] * s[0]) * (th + phi[0]), f.tol_a);
+        } else if (i == n - 1) {
+          delta = defl(sgn(d[i] * s[i]) * (f.gpsi - th - phi[n - 2]), f.tol_a);
+        } else {
+          delta = hp;
+        }
+        sol.piece[np++] = turn_piece(d[i], s[i], delta);
+        if (i == la && lam != S(0)) sol.piece[np++] = line_piece(dl, m::abs(lam));
+      }
+      sol.pieces = np;
+      if (free_dir) {
+        // Name the two-turn word by its cusps.
+        const bool c_in = lam != S(0) && dl != d[0];
+        const bool c_out = lam != S(0) && dl != d[1];
+        if (lam == S(0)) {
+          sol.family = d[0] == d[1] ? CcRsFamily::TT : CcRsFamily::TcT;
+        } else if (c_in && c_out) {
+          sol.family = CcRsFamily::TcScT;
+        } else if (c_in) {
+          sol.family = CcRsFamily::TcST;
+        } else if (c_out) {
+          sol.family = CcRsFamily::TScT;
+        } else {
+          sol.family = CcRsFamily::TST;
+        }
+      }
+      offer(f, k, sol);
+    }
+  }
+
+  // Middle-circle families: Omega_m at the joint radii from both end centres (two sides).
+  void middle_circle(const Frame& f, Sink& k, CcRsFamily fam, int d1, int s1, int dm, int d3) const {
+    Circ ci[3];
+    ci[0] = start_circle(d1, s1);
+    ci[2] = goal_circle(f, d3, s1);
+    const S r = cc_.r_m;
+    const S ra = dm == d1 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
+    const S rb = dm == d3 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
+    const S vx = ci[2].x - ci[0].x;
+    const S vy = ci[2].y - ci[0].y;
+    const S dist = m::hypot(vx, vy);
+    if (!(dist > f.tol_p) || dist > ra + rb + f.tol_p || dist < m::abs(ra - rb) - f.tol_p) return;
+    const S a = (ra * ra - rb * rb + dist * dist) / (c<S>(2) * dist);
+    const S h = m::sqrt(m::max(ra * ra - a * a, S(0)));
+    const S ux = vx / dist, uy = vy / dist;
+    for (int side = -1; side <= 1; side += 2) {
+      const S hs = static_cast<S>(side) * h;
+      ci[1] = Circ{ci[0].x + a * ux - hs * uy, ci[0].y + a * uy + hs * ux, dm, -s1};
+      centres_chain(f, k, fam, ci, 3);
+      if (h == S(0)) break;
+    }
+  }
+
+  // TTcTT: trapezoid Omega_a = Omega_1 + R(alpha)(ex, ey), Omega_b = Omega_2 + R(alpha)(-ex, ey),
+  // |(ex, ey)| = 2 r, |Omega_b - Omega_a| = 2 r cos mu.
+  void ttctt(const Frame& f, Sink& k, int d, int s) const {
+    Circ ci[4];
+    ci[0] = start_circle(d, s);
+    ci[3] = goal_circle(f, -d, -s);
+    const S r = cc_.r_m;
+    const S vx = ci[3].x - ci[0].x;
+    const S vy = ci[3].y - ci[0].y;
+    const S dist = m::hypot(vx, vy);
+    if (!(dist > f.tol_p)) return;
+    const S ux = vx / dist, uy = vy / dist;
+    const S two_r = c<S>(2) * r;
+    for (int pm = -1; pm <= 1; pm += 2) {
+      const S ex = (dist + static_cast<S>(pm) * two_r * cc_.cos_mu) * c<S>(0.5);
+      if (m::abs(ex) > two_r) continue;
+      const S ey0 = m::sqrt(m::max(two_r * two_r - ex * ex, S(0)));
+      for (int side = -1; side <= 1; side += 2) {
+        const S ey = static_cast<S>(side) * ey0;
+        ci[1] = Circ{ci[0].x + ex * ux - ey * uy, ci[0].y + ex * uy + ey * ux, d, -s};
+        ci[2] = Circ{ci[3].x - ex * ux - ey * uy, ci[3].y - ex * uy + ey * ux, -d, s};
+        centres_chain(f, k, CcRsFamily::TTcTT, ci, 4);
+      }
+    }
+  }
+
+  // TcTTcT: Omega_a = Omega_1 + R(alpha)(ex, ey), Omega_b = Omega_2 - R(alpha)(ex, ey),
+  // |(ex, ey)| = 2 r cos mu, |Omega_b - Omega_a| = 2 r.
+  void tcttct(const Frame& f, Sink& k, int d, int s) const {
+    Circ ci[4];
+    ci[0] = start_circle(d, s);
+    ci[3] = goal_circle(f, d, -s);
+    const S r = cc_.r_m;
+    const S vx = ci[3].x - ci[0].x;
+    const S vy = ci[3].y - ci[0].y;
+    const S dist = m::hypot(vx, vy);
+    if (!(dist > f.tol_p)) return;
+    const S ux = vx / dist, uy = vy / dist;
+    const S rc = c<S>(2) * r * cc_.cos_mu;
+    const S ex = (dist * dist + c<S>(4) * rc * rc - c<S>(4) * r * r) / (c<S>(4) * dist);
+    if (m::abs(ex) > rc) return;
+    const S ey0 = m::sqrt(m::max(rc * rc - ex * ex, S(0)));
+    for (int side = -1; side <= 1; side += 2) {
+      const S ey = static_cast<S>(side) * ey0;
+      ci[1] = Circ{ci[0].x + ex * ux - ey * uy, ci[0].y + ex * uy + ey * ux, -d, -s};
+      ci[2] = Circ{ci[3].x - ex * ux + ey * uy, ci[3].y - ex * uy - ey * ux, -d, s};
+      centres_chain(f, k, CcRsFamily::TcTTcT, ci, 4);
+    }
+  }
+
+  // A CC-Dubins solution as pieces; reversed: the time reversal (goal -> start solution driven
+  // backwards from start to goal: order reversed, directions negated).
+  void offer_dubins(const Frame& f, Sink& k, const CcDubinsSolution<S>& ds, bool reversed) const {
+    CcRsSolution<S> s;
+    CcRsPiece<S> p[4];
+    std::uint8_t n = 0;
+    if (ds.turns == 0) {
+      if (ds.line_m > S(0)) p[n++] = line_piece(1, ds.line_m);
+    }
+    for (std::uint8_t i = 0; i < ds.turns; ++i) {
+      p[n++] = turn_piece(1, ds.dir[i] == TurnDir::Left ? 1 : -1, ds.delta_rad[i]);
+      if (ds.turns == 2 && i == 0 && ds.line_m > S(0)) p[n++] = line_piece(1, ds.line_m);
+    }
+    for (std::uint8_t i = 0; i < n; ++i) {
+      s.piece[i] = reversed ? p[n - 1 - i] : p[i];
+      if (reversed) s.piece[i].dir = -1;
+    }
+    s.pieces = n;
+    switch (ds.family) {
+      case CcDubinsFamily::S: s.family = n == 0 ? CcRsFamily::E : CcRsFamily::S; break;
+      case CcDubinsFamily::L:
+      case CcDubinsFamily::R: s.family = CcRsFamily::T; break;
+      case CcDubinsFamily::LRL:
+      case CcDubinsFamily::RLR:
+      case CcDubinsFamily::LLL:
+      case CcDubinsFamily::RRR: s.family = CcRsFamily::TTT; break;
+      default: s.family = CcRsFamily::TST; break;
+    }
+    offer(f, k, s);
+  }
+
+  void candidates(const Frame& f, Sink& k) const {
+    // E / S: goal on the line through the start.
+    if (m::abs(f.gy) <= f.tol_p && m::abs(f.gpsi) <= f.tol_a) {
+      CcRsSolution<S> s;
+      if (m::abs(f.gx) <= f.tol_p) {
+        s.family = CcRsFamily::E;
+        s.pieces = 0;
+      } else {
+        s.family = CcRsFamily::S;
+        s.pieces = 1;
+        s.piece[0] = line_piece(f.gx > S(0) ? 1 : -1, m::abs(f.gx));
+      }
+      offer(f, k, s);
+    }
+    for (int d1 = -1; d1 <= 1; d1 += 2) {
+      for (int s1 = -1; s1 <= 1; s1 += 2) {
+        // T S T with every direction and side of the last turn and the line.
+        for (int d2 = -1; d2 <= 1; d2 += 2) {
+          for (int s2 = -1; s2 <= 1; s2 += 2) {
+            const int dd[2] = {d1, d2}, ss[2] = {s1, s2};
+            line_chain(f, k, CcRsFamily::TST, dd, ss, 2, 0);
+          }
+        }
+        for (int s2 = -1; s2 <= 1; s2 += 2) {
+          {  // T c T(pi/2) S T
+            const int dd[3] = {d1, -d1, -d1}, ss[3] = {s1, -s1, s2};
+            line_chain(f, k, CcRsFamily::TcTST, dd, ss, 3, 1);
+          }
+          {  // T S T(pi/2) c T
+            const int dd[3] = {d1, d1, -d1}, ss[3] = {s1, s2, -s2};
+            line_chain(f, k, CcRsFamily::TSTcT, dd, ss, 3, 0);
+          }
+          {  // T c T(pi/2) S T(pi/2) c T
+            const int dd[4] = {d1, -d1, -d1, d1}, ss[4] = {s1, -s1, s2, -s2};
+            line_chain(f, k, CcRsFamily::TcTSTcT, dd, ss, 4, 1);
+          }
+        }
+        middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1);
+        middle_circle(f, k, CcRsFamily::TcTcT, d1, s1, -d1, d1);
+        middle_circle(f, k, CcRsFamily::TcTT, d1, s1, -d1, -d1);
+        middle_circle(f, k, CcRsFamily::TTcT, d1, s1, d1, -d1);
+        ttctt(f, k, d1, s1);
+        tcttct(f, k, d1, s1);
+      }
+    }
+    CcDubinsSolution<S> ds;
+    if (dubins_.solve(f.start, f.goal, ds) == Status::Ok) offer_dubins(f, k, ds, false);
+    if (dubins_.solve(f.goal, f.start, ds) == Status::Ok) offer_dubins(f, k, ds, true);
+  }
+
+  // Segments of turn t (side s, direction d) from p; returns the end pose.
+  static Pose2<S> emit_turn(const CcTurn<S>& t, int d, int s, Pose2<S> p, Path& tmp) {
+    const S sg = sgn(s);
+    const S kap = t.kind == CcTurnKind::Full ? t.kappa_peak_per_m : t.sigma_per_m2 * t.clothoid_length_m;
+    Segment<S> seg;
+    seg.direction = static_cast<std::int8_t>(d);
+    seg.type = SegmentType::Clothoid;
+    seg.start = p;
+    seg.length_m = t.clothoid_length_m;
+    seg.kappa_start_per_m = S(0);
+    seg.sigma_per_m2 = sg * t.sigma_per_m2;
+    (void)tmp.push(seg);
+    p = end_pose(seg);
+    if (t.arc_length_m > S(0)) {
+      Segment<S> arc;
+      arc.direction = static_cast<std::int8_t>(d);
+      arc.type = SegmentType::Arc;
+      arc.start = p;
+      arc.length_m = t.arc_length_m;
+      arc.kappa_start_per_m = sg * kap;
+      (void)tmp.push(arc);
+      p = end_pose(arc);
+    }
+    seg.start = p;
+    seg.kappa_start_per_m = sg * kap;
+    seg.sigma_per_m2 = -sg * t.sigma_per_m2;
+    (void)tmp.push(seg);
+    return end_pose(seg);
+  }
+
+  // Emits s from start into tmp (consecutive lines of one direction merged); returns the end pose.
+  static Pose2<S> emit(const CcRsSolution<S>& s, const Pose2<S>& start, Path& tmp) {
+    tmp.clear();
+    Pose2<S> p = start;
+    auto push_line = [&](S len, int d) {
+      if (!(len > S(0))) return;
+      if (!tmp.empty() && tmp[tmp.size() - 1].type == SegmentType::Line &&
+          tmp[tmp.size() - 1].direction == d) {
+        Segment<S>& last = tmp[tmp.size() - 1];
+        last.length_m += len;
+        p = end_pose(last);
+        return;
+      }
+      Segment<S> seg;
+      seg.type = SegmentType::Line;
+      seg.direction = static_cast<std::int8_t>(d);
+      seg.start = p;
+      seg.length_m = len;
+      (void)tmp.push(seg);
+      p = end_pose(seg);
+    };
+    for (std::uint8_t i = 0; i < s.pieces; ++i) {
+      const CcRsPiece<S>& pc = s.piece[i];
+      if (pc.is_line) {
+        push_line(pc.line_m, pc.dir);
+      } else if (pc.turn.kind == CcTurnKind::Straight) {
+        push_line(pc.turn.length_m, pc.dir);
+      } else {
+        p = emit_turn(pc.turn, pc.dir, pc.steer == TurnDir::Left ? 1 : -1, p, tmp);
+      }
+    }
+    return p;
+  }
+
+  bool verify(const CcRsSolution<S>& cand, const Frame& f, Path& tmp) const {
+    const Pose2<S> e = emit(cand, f.start, tmp);
+    const S ex = e.x_m - f.goal.x_m;
+    const S ey = e.y_m - f.goal.y_m;
+    const S ea = m::wrap_pi(e.psi_rad - f.goal.psi_rad);
+    return m::sqrt(ex * ex + ey * ey) <= f.tol_res && m::abs(ea) <= f.tol_res_a;
+  }
+
+  Status plan_impl(const Pose2<S>& start, const Pose2<S>& goal, Path& tmp, CcRsSolution<S>* sol) const {
+    if (!ready_) return Status::NotReady;
+    if (!m::isfinite(start.x_m) || !m::isfinite(start.y_m) || !m::isfinite(start.psi_rad) ||
+        !m::isfinite(goal.x_m) || !m::isfinite(goal.y_m) || !m::isfinite(goal.psi_rad)) {
+      return Status::InvalidArgument;
+    }
+    const S eps = m::epsilon<S>();
+    const S c0 = m::cos(start.psi_rad);
+    const S s0 = m::sin(start.psi_rad);
+    const S dx = goal.x_m - start.x_m;
+    const S dy = goal.y_m - start.y_m;
+    Frame f;
+    f.start = start;
+    f.goal = goal;
+    f.gx = c0 * dx + s0 * dy;
+    f.gy = -s0 * dx + c0 * dy;
+    f.gpsi = m::wrap_pi(goal.psi_rad - start.psi_rad);
+    const S dist = m::sqrt(dx * dx + dy * dy);
+    const S absmax = m::max(m::max(m::abs(start.x_m), m::abs(start.y_m)),
+                            m::max(m::abs(goal.x_m), m::abs(goal.y_m)));
+    const S scale = S(1) + dist + cc_.r_m + absmax;
+    if (!m::isfinite(scale) || eps * scale > c<S>(1e-3) * cc_.r_m) return Status::InvalidArgument;
+    const S psi_mag = m::abs(start.psi_rad) + m::abs(goal.psi_rad);
+    f.tol_p = c<S>(64) * eps * scale;
+    f.tol_a = c<S>(4) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
+    f.tol_res = c<S>(1024) * eps * (scale + psi_mag * (dist + c<S>(4) * cc_.r_m));
+    f.tol_res_a = c<S>(1024) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
+    {
+      Sink k;
+      k.tmp = &tmp;
+      candidates(f, k);
+      if (k.have && verify(k.best, f, tmp)) {
+        if (sol != nullptr) *sol = k.best;
+        return Status::Ok;
+      }
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) f.tol_a = S(0);
+      Sink k;
+      k.tmp = &tmp;
+      k.verify = true;
+      candidates(f, k);
+      if (k.have) {
+        (void)emit(k.best, start, tmp);
+        if (sol != nullptr) *sol = k.best;
+        return Status::Ok;
+      }
+    }
+    tmp.clear();
+    return Status::Infeasible;
+  }
+
+  CcPlanner<S> dubins_{};
+  CcCircle<S> cc_{};
+  CcTurn<S> turn0_{};
+  CcTurn<S> turn_half_pi_{};
+  S elem_lb_{};
+  bool ready_{false};
+};
+
+}  // namespace planner
+}  // namespace ztrack
