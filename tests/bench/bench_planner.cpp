@@ -1,5 +1,6 @@
-// Google Benchmark: one CC-Dubins query over a precomputed set of random queries
-// (cycled), and one CcTrajectory evaluation at random times, for double and float.
+// Google Benchmark: one CC-Dubins query and one CC-Reeds-Shepp query over the same precomputed
+// set of random queries (cycled), and one CcTrajectory evaluation at random times, for double
+// and float.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 
 #include "pose_helpers.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
+#include "ztrack/planner/cc_reeds_shepp.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
 namespace {
@@ -34,6 +36,25 @@ std::vector<Query<S>> make_queries(double kappa_max) {
 template <class S>
 void BM_CcDubinsQuery(benchmark::State& state) {
   ztrack::planner::CcPlanner<S> planner;
+  if (planner.configure({S(0.2), S(0.05)}) != ztrack::Status::Ok) {
+    state.SkipWithError("configure failed");
+    return;
+  }
+  const std::vector<Query<S>> q = make_queries<S>(0.2);
+  ztrack::planner::CcPath<S, kCap> path;
+  std::size_t i = 0, failures = 0;
+  for (auto _ : state) {
+    path.clear();
+    const Query<S>& e = q[i++ & (kQueries - 1)];
+    if (planner.plan(e.a, e.b, path) != ztrack::Status::Ok) ++failures;
+    benchmark::DoNotOptimize(path);
+  }
+  state.counters["failures"] = double(failures);
+}
+
+template <class S>
+void BM_CcReedsSheppQuery(benchmark::State& state) {
+  ztrack::planner::CcRsPlanner<S> planner;
   if (planner.configure({S(0.2), S(0.05)}) != ztrack::Status::Ok) {
     state.SkipWithError("configure failed");
     return;
@@ -81,6 +102,8 @@ void BM_TrajectoryEvaluate(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_CcDubinsQuery, double);
 BENCHMARK_TEMPLATE(BM_CcDubinsQuery, float);
+BENCHMARK_TEMPLATE(BM_CcReedsSheppQuery, double);
+BENCHMARK_TEMPLATE(BM_CcReedsSheppQuery, float);
 BENCHMARK_TEMPLATE(BM_TrajectoryEvaluate, double);
 BENCHMARK_TEMPLATE(BM_TrajectoryEvaluate, float);
 

@@ -42,7 +42,7 @@
 #include "ztrack/math/pose.hpp"
 #include "ztrack/math/scalar.hpp"
 #include "ztrack/planner/cc_circle.hpp"
-#include "ztrack/planner/cc_dubins.hpp"
+#include "ztrack/planner/cc_dubins.hpp"  // CcLimits
 #include "ztrack/planner/cc_turn.hpp"
 #include "ztrack/planner/segment.hpp"
 #include "ztrack/planner/segment_eval.hpp"
@@ -115,9 +115,8 @@ class CcRsPlanner {
   /// limits (planner then not ready).
   Status configure(const CcLimits<S>& limits) {
     ready_ = false;
-    const Status st = dubins_.configure(limits);
+    const Status st = make_cc_circle(limits.kappa_max_per_m, limits.sigma_max_per_m2, cc_);
     if (st != Status::Ok) return st;
-    cc_ = dubins_.circle();
     (void)cc_turn(cc_, S(0), turn0_);
     (void)cc_turn(cc_, m::pi<S>() * c<S>(0.5), turn_half_pi_);
     elem_lb_ = cc_.delta_min_rad * c<S>(0.5) <= m::pi<S>() - c<S>(2) * cc_.mu_rad ? turn0_.length_m : S(0);
@@ -155,17 +154,60 @@ class CcRsPlanner {
  private:
   using Path = CcPath<S, kMaxSegmentsPerLeg>;
 
+  struct Circ {
+    S x, y;
+    int d, s;  // direction and steering side of the turn on it
+  };
+
+  // Start-to-goal centre vector of one (start circle, goal circle) pair.
+  struct Pair {
+    S vx, vy, dist, angle;
+  };
+
   struct Frame {
     S gx, gy, gpsi;   // goal in the start frame
     S tol_p, tol_a;   // position / angle tolerances for degenerate geometry
     Pose2<S> start, goal;
     S tol_res, tol_res_a;
+    Circ sc[4], gc[4];  // start / goal circles, index idx(d, s)
+    Pair pair[4][4];    // [start idx][goal idx]
   };
 
-  struct Circ {
-    S x, y;
-    int d, s;  // direction and steering side of the turn on it
-  };
+  static int idx(int d, int s) { return (d > 0 ? 2 : 0) + (s > 0 ? 1 : 0); }
+
+  // Circles of both poses and their 16 centre vectors, once per query.
+  void prepare(Frame& f) const {
+    const S cg = m::cos(f.gpsi);
+    const S sg = m::sin(f.gpsi);
+    const S rs = cc_.r_m * cc_.sin_mu;
+    const S rc = cc_.r_m * cc_.cos_mu;
+    for (int d = -1; d <= 1; d += 2) {
+      for (int s = -1; s <= 1; s += 2) {
+        f.sc[idx(d, s)] = Circ{sgn(d) * rs, sgn(s) * rc, d, s};
+        const S lx = -sgn(d) * rs;
+        const S ly = sgn(s) * rc;
+        f.gc[idx(d, s)] = Circ{f.gx + cg * lx - sg * ly, f.gy + sg * lx + cg * ly, d, s};
+      }
+    }
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        Pair& p = f.pair[i][j];
+        p.vx = f.gc[j].x - f.sc[i].x;
+        p.vy = f.gc[j].y - f.sc[i].y;
+        p.dist = m::sqrt(p.vx * p.vx + p.vy * p.vy);
+        p.angle = m::atan2(p.vy, p.vx);
+      }
+    }
+  }
+
+  // (x, y) rotated by q quarter turns (exact).
+  static void quarter(int q, S& x, S& y) {
+    const int k = ((q % 4) + 4) % 4;
+    const S ox = x, oy = y;
+    if (k == 1) { x = -oy; y = ox; }
+    else if (k == 2) { x = -ox; y = -oy; }
+    else if (k == 3) { x = oy; y = -ox; }
+  }
 
   // Candidate sink: pass 0 keeps the shortest; pass 1 verifies every candidate that would improve
   // on the best verified one.
@@ -186,6 +228,7 @@ class CcRsPlanner {
 
   CcTurn<S> turn_of(S delta) const {
     if (delta == S(0)) return turn0_;
+    if (delta == m::pi<S>() * c<S>(0.5)) return turn_half_pi_;
     CcTurn<S> t;
     (void)cc_turn(cc_, delta, t);
     return t;
@@ -203,18 +246,6 @@ class CcRsPlanner {
   void joint(int d1, int s1, int d2, int s2, S& wx, S& wy) const {
     wx = cc_.r_m * cc_.sin_mu * static_cast<S>(d1 + d2);
     wy = cc_.r_m * cc_.cos_mu * static_cast<S>(s2 - s1);
-  }
-
-  Circ start_circle(int d, int s) const {
-    return Circ{sgn(d) * cc_.r_m * cc_.sin_mu, sgn(s) * cc_.r_m * cc_.cos_mu, d, s};
-  }
-
-  Circ goal_circle(const Frame& f, int d, int s) const {
-    const S lx = -sgn(d) * cc_.r_m * cc_.sin_mu;
-    const S ly = sgn(s) * cc_.r_m * cc_.cos_mu;
-    const S cg = m::cos(f.gpsi);
-    const S sg = m::sin(f.gpsi);
-    return Circ{f.gx + cg * lx - sg * ly, f.gy + sg * lx + cg * ly, d, s};
   }
 
   static CcRsPiece<S> turn_piece(int d, int s, S delta) {
@@ -272,10 +303,9 @@ class CcRsPlanner {
   // Candidate whose pieces are turns on the circles ci[0..n-1] joined without lines; the joint
   // headings follow from the centres (theta = angle(Omega_2 - Omega_1) - angle(w)).
   void centres_chain(const Frame& f, Sink& k, CcRsFamily fam, const Circ* ci, int n) const {
-    CcRsSolution<S> s;
-    s.family = fam;
-    s.pieces = static_cast<std::uint8_t>(n);
+    S delta[4];
     S prev_heading = S(0);
+    S lb = S(0);
     for (int j = 0; j + 1 < n; ++j) {
       S wx, wy;
       joint(ci[j].d, ci[j].s, ci[j + 1].d, ci[j + 1].s, wx, wy);
@@ -283,11 +313,18 @@ class CcRsPlanner {
       const S vy = ci[j + 1].y - ci[j].y;
       // theta = atan2(v) - atan2(w), as one atan2 of v rotated by -angle(w).
       const S th = m::atan2(vy * wx - vx * wy, vx * wx + vy * wy);
-      s.piece[j] = turn_piece(ci[j].d, ci[j].s, defl(sgn(ci[j].d * ci[j].s) * (th - prev_heading), f.tol_a));
+      delta[j] = defl(sgn(ci[j].d * ci[j].s) * (th - prev_heading), f.tol_a);
+      lb += turn_lb(delta[j]);
+      if (k.have && lb >= k.best.length_m) return;
       prev_heading = th;
     }
-    s.piece[n - 1] = turn_piece(ci[n - 1].d, ci[n - 1].s,
-                                defl(sgn(ci[n - 1].d * ci[n - 1].s) * (f.gpsi - prev_heading), f.tol_a));
+    delta[n - 1] = defl(sgn(ci[n - 1].d * ci[n - 1].s) * (f.gpsi - prev_heading), f.tol_a);
+    lb += turn_lb(delta[n - 1]);
+    if (k.have && lb >= k.best.length_m) return;
+    CcRsSolution<S> s;
+    s.family = fam;
+    s.pieces = static_cast<std::uint8_t>(n);
+    for (int j = 0; j < n; ++j) s.piece[j] = turn_piece(ci[j].d, ci[j].s, delta[j]);
     offer(f, k, s);
   }
 
@@ -295,37 +332,36 @@ class CcRsPlanner {
   // deflection pi/2; free_dir: the line may run either way (else it runs as turn la).
   void line_chain(const Frame& f, Sink& k, CcRsFamily fam, const int* d, const int* s, int n, int la) const {
     const S hp = m::pi<S>() * c<S>(0.5);
-    // Joint headings relative to the line heading.
+    // Joint headings relative to the line heading, in quarter turns (middle turns are pi/2).
+    int q[3] = {0, 0, 0};
     S phi[3] = {S(0), S(0), S(0)};
     for (int j = 0; j + 1 < n; ++j) {
-      S a = S(0);
+      int a = 0;
       if (j < la) {
-        for (int i = j + 1; i <= la; ++i) a -= sgn(d[i] * s[i]) * hp;
+        for (int i = j + 1; i <= la; ++i) a -= d[i] * s[i];
       } else {
-        for (int i = la + 1; i <= j; ++i) a += sgn(d[i] * s[i]) * hp;
+        for (int i = la + 1; i <= j; ++i) a += d[i] * s[i];
       }
-      phi[j] = a;
+      q[j] = a;
+      phi[j] = static_cast<S>(a) * hp;
     }
     S cx = S(0), cy = S(0);
     for (int j = 0; j + 1 < n; ++j) {
       S wx, wy;
       joint(d[j], s[j], d[j + 1], s[j + 1], wx, wy);
-      const S cp = m::cos(phi[j]);
-      const S sp = m::sin(phi[j]);
-      cx += cp * wx - sp * wy;
-      cy += sp * wx + cp * wy;
+      quarter(q[j], wx, wy);
+      cx += wx;
+      cy += wy;
     }
-    const Circ c1 = start_circle(d[0], s[0]);
-    const Circ c2 = goal_circle(f, d[n - 1], s[n - 1]);
-    const S vx = c2.x - c1.x;
-    const S vy = c2.y - c1.y;
-    const S dist = m::hypot(vx, vy);
+    const Pair& pr = f.pair[idx(d[0], s[0])][idx(d[n - 1], s[n - 1])];
+    const S dist = pr.dist;
     if (!(dist > f.tol_p) || m::abs(cy) > dist + f.tol_p) return;
-    const S al = m::atan2(vy, vx);
+    const S al = pr.angle;
     const S sb = m::clamp(cy / dist, S(-1), S(1));
     const S be = m::asin(sb);
     const S cb = m::sqrt(m::max(S(1) - sb * sb, S(0)));
     const bool free_dir = n == 2;
+    const S mid_lb = static_cast<S>(n - 2) * turn_half_pi_.length_m;  // the pi/2 turns
     for (int br = 0; br < 2; ++br) {
       // alpha - theta_line = be (br 0) or pi - be (br 1).
       const S th = br == 0 ? al - be : al - m::pi<S>() + be;
@@ -333,20 +369,18 @@ class CcRsPlanner {
       int dl = free_dir ? (lam >= S(0) ? 1 : -1) : d[la];
       if (m::abs(lam) <= f.tol_p) lam = S(0);
       if (sgn(dl) * lam < S(0)) continue;
+      const S lam_abs = m::abs(lam);
+      if (k.have && lam_abs + mid_lb >= k.best.length_m) continue;
+      const S d_first = defl(sgn(d[0] * s[0]) * (th + phi[0]), f.tol_a);
+      const S d_last = defl(sgn(d[n - 1] * s[n - 1]) * (f.gpsi - th - phi[n - 2]), f.tol_a);
+      if (k.have && lam_abs + mid_lb + turn_lb(d_first) + turn_lb(d_last) >= k.best.length_m) continue;
       CcRsSolution<S> sol;
       sol.family = fam;
       std::uint8_t np = 0;
       for (int i = 0; i < n; ++i) {
-        S delta;
-        if (i == 0) {
-          delta = defl(sgn(d[0] * s[0]) * (th + phi[0]), f.tol_a);
-        } else if (i == n - 1) {
-          delta = defl(sgn(d[i] * s[i]) * (f.gpsi - th - phi[n - 2]), f.tol_a);
-        } else {
-          delta = hp;
-        }
+        const S delta = i == 0 ? d_first : (i == n - 1 ? d_last : hp);
         sol.piece[np++] = turn_piece(d[i], s[i], delta);
-        if (i == la && lam != S(0)) sol.piece[np++] = line_piece(dl, m::abs(lam));
+        if (i == la && lam != S(0)) sol.piece[np++] = line_piece(dl, lam_abs);
       }
       sol.pieces = np;
       if (free_dir) {
@@ -370,23 +404,29 @@ class CcRsPlanner {
   }
 
   // Middle-circle families: Omega_m at the joint radii from both end centres (two sides).
-  void middle_circle(const Frame& f, Sink& k, CcRsFamily fam, int d1, int s1, int dm, int d3) const {
+  // sm = -s1 (T T with opposite sides: joint radius 2 r, or 2 r cos mu across a cusp) or
+  // sm = s1 (three turns of one side in one direction, CC-Dubins' LLL: joint radius 2 r sin mu).
+  void middle_circle(const Frame& f, Sink& k, CcRsFamily fam, int d1, int s1, int dm, int d3, int sm) const {
     Circ ci[3];
-    ci[0] = start_circle(d1, s1);
-    ci[2] = goal_circle(f, d3, s1);
+    ci[0] = f.sc[idx(d1, s1)];
+    ci[2] = f.gc[idx(d3, s1)];
     const S r = cc_.r_m;
-    const S ra = dm == d1 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
-    const S rb = dm == d3 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
-    const S vx = ci[2].x - ci[0].x;
-    const S vy = ci[2].y - ci[0].y;
-    const S dist = m::hypot(vx, vy);
+    S ra, rb;
+    if (sm == s1) {
+      ra = rb = c<S>(2) * r * cc_.sin_mu;
+    } else {
+      ra = dm == d1 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
+      rb = dm == d3 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
+    }
+    const Pair& pr = f.pair[idx(d1, s1)][idx(d3, s1)];
+    const S vx = pr.vx, vy = pr.vy, dist = pr.dist;
     if (!(dist > f.tol_p) || dist > ra + rb + f.tol_p || dist < m::abs(ra - rb) - f.tol_p) return;
     const S a = (ra * ra - rb * rb + dist * dist) / (c<S>(2) * dist);
     const S h = m::sqrt(m::max(ra * ra - a * a, S(0)));
     const S ux = vx / dist, uy = vy / dist;
     for (int side = -1; side <= 1; side += 2) {
       const S hs = static_cast<S>(side) * h;
-      ci[1] = Circ{ci[0].x + a * ux - hs * uy, ci[0].y + a * uy + hs * ux, dm, -s1};
+      ci[1] = Circ{ci[0].x + a * ux - hs * uy, ci[0].y + a * uy + hs * ux, dm, sm};
       centres_chain(f, k, fam, ci, 3);
       if (h == S(0)) break;
     }
@@ -396,12 +436,11 @@ class CcRsPlanner {
   // |(ex, ey)| = 2 r, |Omega_b - Omega_a| = 2 r cos mu.
   void ttctt(const Frame& f, Sink& k, int d, int s) const {
     Circ ci[4];
-    ci[0] = start_circle(d, s);
-    ci[3] = goal_circle(f, -d, -s);
+    ci[0] = f.sc[idx(d, s)];
+    ci[3] = f.gc[idx(-d, -s)];
     const S r = cc_.r_m;
-    const S vx = ci[3].x - ci[0].x;
-    const S vy = ci[3].y - ci[0].y;
-    const S dist = m::hypot(vx, vy);
+    const Pair& pr = f.pair[idx(d, s)][idx(-d, -s)];
+    const S vx = pr.vx, vy = pr.vy, dist = pr.dist;
     if (!(dist > f.tol_p)) return;
     const S ux = vx / dist, uy = vy / dist;
     const S two_r = c<S>(2) * r;
@@ -422,12 +461,11 @@ class CcRsPlanner {
   // |(ex, ey)| = 2 r cos mu, |Omega_b - Omega_a| = 2 r.
   void tcttct(const Frame& f, Sink& k, int d, int s) const {
     Circ ci[4];
-    ci[0] = start_circle(d, s);
-    ci[3] = goal_circle(f, d, -s);
+    ci[0] = f.sc[idx(d, s)];
+    ci[3] = f.gc[idx(d, -s)];
     const S r = cc_.r_m;
-    const S vx = ci[3].x - ci[0].x;
-    const S vy = ci[3].y - ci[0].y;
-    const S dist = m::hypot(vx, vy);
+    const Pair& pr = f.pair[idx(d, s)][idx(d, -s)];
+    const S vx = pr.vx, vy = pr.vy, dist = pr.dist;
     if (!(dist > f.tol_p)) return;
     const S ux = vx / dist, uy = vy / dist;
     const S rc = c<S>(2) * r * cc_.cos_mu;
@@ -440,37 +478,6 @@ class CcRsPlanner {
       ci[2] = Circ{ci[3].x - ex * ux + ey * uy, ci[3].y - ex * uy - ey * ux, -d, s};
       centres_chain(f, k, CcRsFamily::TcTTcT, ci, 4);
     }
-  }
-
-  // A CC-Dubins solution as pieces; reversed: the time reversal (goal -> start solution driven
-  // backwards from start to goal: order reversed, directions negated).
-  void offer_dubins(const Frame& f, Sink& k, const CcDubinsSolution<S>& ds, bool reversed) const {
-    CcRsSolution<S> s;
-    CcRsPiece<S> p[4];
-    std::uint8_t n = 0;
-    if (ds.turns == 0) {
-      if (ds.line_m > S(0)) p[n++] = line_piece(1, ds.line_m);
-    }
-    for (std::uint8_t i = 0; i < ds.turns; ++i) {
-      p[n++] = turn_piece(1, ds.dir[i] == TurnDir::Left ? 1 : -1, ds.delta_rad[i]);
-      if (ds.turns == 2 && i == 0 && ds.line_m > S(0)) p[n++] = line_piece(1, ds.line_m);
-    }
-    for (std::uint8_t i = 0; i < n; ++i) {
-      s.piece[i] = reversed ? p[n - 1 - i] : p[i];
-      if (reversed) s.piece[i].dir = -1;
-    }
-    s.pieces = n;
-    switch (ds.family) {
-      case CcDubinsFamily::S: s.family = n == 0 ? CcRsFamily::E : CcRsFamily::S; break;
-      case CcDubinsFamily::L:
-      case CcDubinsFamily::R: s.family = CcRsFamily::T; break;
-      case CcDubinsFamily::LRL:
-      case CcDubinsFamily::RLR:
-      case CcDubinsFamily::LLL:
-      case CcDubinsFamily::RRR: s.family = CcRsFamily::TTT; break;
-      default: s.family = CcRsFamily::TST; break;
-    }
-    offer(f, k, s);
   }
 
   void candidates(const Frame& f, Sink& k) const {
@@ -486,6 +493,18 @@ class CcRsPlanner {
         s.piece[0] = line_piece(f.gx > S(0) ? 1 : -1, m::abs(f.gx));
       }
       offer(f, k, s);
+    }
+    // T: the goal ends a single turn from the start (start and goal circle coincide).
+    for (int d1 = -1; d1 <= 1; d1 += 2) {
+      for (int s1 = -1; s1 <= 1; s1 += 2) {
+        if (f.pair[idx(d1, s1)][idx(d1, s1)].dist <= f.tol_p) {
+          CcRsSolution<S> s;
+          s.family = CcRsFamily::T;
+          s.pieces = 1;
+          s.piece[0] = turn_piece(d1, s1, defl(sgn(d1 * s1) * f.gpsi, f.tol_a));
+          offer(f, k, s);
+        }
+      }
     }
     for (int d1 = -1; d1 <= 1; d1 += 2) {
       for (int s1 = -1; s1 <= 1; s1 += 2) {
@@ -510,17 +529,15 @@ class CcRsPlanner {
             line_chain(f, k, CcRsFamily::TcTSTcT, dd, ss, 4, 1);
           }
         }
-        middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1);
-        middle_circle(f, k, CcRsFamily::TcTcT, d1, s1, -d1, d1);
-        middle_circle(f, k, CcRsFamily::TcTT, d1, s1, -d1, -d1);
-        middle_circle(f, k, CcRsFamily::TTcT, d1, s1, d1, -d1);
+        middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1, -s1);
+        middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1, s1);
+        middle_circle(f, k, CcRsFamily::TcTcT, d1, s1, -d1, d1, -s1);
+        middle_circle(f, k, CcRsFamily::TcTT, d1, s1, -d1, -d1, -s1);
+        middle_circle(f, k, CcRsFamily::TTcT, d1, s1, d1, -d1, -s1);
         ttctt(f, k, d1, s1);
         tcttct(f, k, d1, s1);
       }
     }
-    CcDubinsSolution<S> ds;
-    if (dubins_.solve(f.start, f.goal, ds) == Status::Ok) offer_dubins(f, k, ds, false);
-    if (dubins_.solve(f.goal, f.start, ds) == Status::Ok) offer_dubins(f, k, ds, true);
   }
 
   // Segments of turn t (side s, direction d) from p; returns the end pose.
@@ -622,6 +639,7 @@ class CcRsPlanner {
     f.tol_a = c<S>(4) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
     f.tol_res = c<S>(1024) * eps * (scale + psi_mag * (dist + c<S>(4) * cc_.r_m));
     f.tol_res_a = c<S>(1024) * eps * (S(1) + (dist + absmax) / cc_.r_m + psi_mag);
+    prepare(f);
     {
       Sink k;
       k.tmp = &tmp;
@@ -647,7 +665,6 @@ class CcRsPlanner {
     return Status::Infeasible;
   }
 
-  CcPlanner<S> dubins_{};
   CcCircle<S> cc_{};
   CcTurn<S> turn0_{};
   CcTurn<S> turn_half_pi_{};
