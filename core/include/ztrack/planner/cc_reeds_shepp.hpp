@@ -119,6 +119,9 @@ class CcRsPlanner {
     if (st != Status::Ok) return st;
     (void)cc_turn(cc_, S(0), turn0_);
     (void)cc_turn(cc_, m::pi<S>() * c<S>(0.5), turn_half_pi_);
+    // Two turns are at least this long (shortest turn: straight, elementary bound or full).
+    min_turn_lb2_ = c<S>(2) * m::min(m::min(turn0_.length_m, elem_lb_), c<S>(2) * cc_.clothoid_length_m);
+    make_chains();
     elem_lb_ = cc_.delta_min_rad * c<S>(0.5) <= m::pi<S>() - c<S>(2) * cc_.mu_rad ? turn0_.length_m : S(0);
     ready_ = true;
     return Status::Ok;
@@ -161,7 +164,16 @@ class CcRsPlanner {
 
   // Start-to-goal centre vector of one (start circle, goal circle) pair.
   struct Pair {
-    S vx, vy, dist, angle;
+    S vx, vy, dist;
+    mutable S angle;          // atan2(vy, vx), computed on first use
+    mutable bool has_angle;
+    S get_angle() const {
+      if (!has_angle) {
+        angle = m::atan2(vy, vx);
+        has_angle = true;
+      }
+      return angle;
+    }
   };
 
   struct Frame {
@@ -195,7 +207,7 @@ class CcRsPlanner {
         p.vx = f.gc[j].x - f.sc[i].x;
         p.vy = f.gc[j].y - f.sc[i].y;
         p.dist = m::sqrt(p.vx * p.vx + p.vy * p.vy);
-        p.angle = m::atan2(p.vy, p.vx);
+        p.has_angle = false;
       }
     }
   }
@@ -329,53 +341,121 @@ class CcRsPlanner {
   }
 
   // Line chain: turns (d[i], s[i]), i < n, a line between turn `la` and la + 1, middle turns of
-  // deflection pi/2; free_dir: the line may run either way (else it runs as turn la).
-  void line_chain(const Frame& f, Sink& k, CcRsFamily fam, const int* d, const int* s, int n, int la) const {
+  // deflection pi/2; with two turns the line may run either way (else it runs as turn la). The
+  // joint offsets are constant in the line frame: (cx, cy), precomputed in configure().
+  struct LineChain {
+    CcRsFamily fam;
+    int n, la;
+    int d[4], s[4];
+    S cx, cy;                 // sum of the joint offsets in the line frame
+    S phi_first, phi_last;    // headings of the first and last joint relative to the line
+    S mid_lb;                 // length of the pi/2 middle turns
+  };
+  static constexpr int kLineChains = 40;
+
+  LineChain make_chain(CcRsFamily fam, const int* d, const int* s, int n, int la) const {
     const S hp = m::pi<S>() * c<S>(0.5);
-    // Joint headings relative to the line heading, in quarter turns (middle turns are pi/2).
-    int q[3] = {0, 0, 0};
-    S phi[3] = {S(0), S(0), S(0)};
+    LineChain lc{};
+    lc.fam = fam;
+    lc.n = n;
+    lc.la = la;
+    for (int i = 0; i < n; ++i) {
+      lc.d[i] = d[i];
+      lc.s[i] = s[i];
+    }
     for (int j = 0; j + 1 < n; ++j) {
+      // Joint heading relative to the line, in quarter turns (the middle turns are pi/2).
       int a = 0;
       if (j < la) {
         for (int i = j + 1; i <= la; ++i) a -= d[i] * s[i];
       } else {
         for (int i = la + 1; i <= j; ++i) a += d[i] * s[i];
       }
-      q[j] = a;
-      phi[j] = static_cast<S>(a) * hp;
-    }
-    S cx = S(0), cy = S(0);
-    for (int j = 0; j + 1 < n; ++j) {
+      if (j == 0) lc.phi_first = static_cast<S>(a) * hp;
+      if (j == n - 2) lc.phi_last = static_cast<S>(a) * hp;
       S wx, wy;
       joint(d[j], s[j], d[j + 1], s[j + 1], wx, wy);
-      quarter(q[j], wx, wy);
-      cx += wx;
-      cy += wy;
+      quarter(a, wx, wy);
+      lc.cx += wx;
+      lc.cy += wy;
     }
+    lc.mid_lb = static_cast<S>(n - 2) * turn_half_pi_.length_m;
+    return lc;
+  }
+
+  // The 40 line chains, two-turn ones first (they usually give the bound that prunes the rest).
+  void make_chains() {
+    int nc = 0;
+    for (int d1 = -1; d1 <= 1; d1 += 2) {
+      for (int s1 = -1; s1 <= 1; s1 += 2) {
+        for (int d2 = -1; d2 <= 1; d2 += 2) {
+          for (int s2 = -1; s2 <= 1; s2 += 2) {
+            const int dd[2] = {d1, d2}, ss[2] = {s1, s2};
+            chains_[nc++] = make_chain(CcRsFamily::TST, dd, ss, 2, 0);
+          }
+        }
+      }
+    }
+    for (int d1 = -1; d1 <= 1; d1 += 2) {
+      for (int s1 = -1; s1 <= 1; s1 += 2) {
+        for (int s2 = -1; s2 <= 1; s2 += 2) {
+          {  // T c T(pi/2) S T
+            const int dd[3] = {d1, -d1, -d1}, ss[3] = {s1, -s1, s2};
+            chains_[nc++] = make_chain(CcRsFamily::TcTST, dd, ss, 3, 1);
+          }
+          {  // T S T(pi/2) c T
+            const int dd[3] = {d1, d1, -d1}, ss[3] = {s1, s2, -s2};
+            chains_[nc++] = make_chain(CcRsFamily::TSTcT, dd, ss, 3, 0);
+          }
+          {  // T c T(pi/2) S T(pi/2) c T
+            const int dd[4] = {d1, -d1, -d1, d1}, ss[4] = {s1, -s1, s2, -s2};
+            chains_[nc++] = make_chain(CcRsFamily::TcTSTcT, dd, ss, 4, 1);
+          }
+        }
+      }
+    }
+  }
+
+  // Omega_goal - Omega_start = R(theta_line) (cx + lambda, cy): theta_line from one asin (two
+  // branches), lambda must have the sign of the line's direction.
+  void line_chain(const Frame& f, Sink& k, const LineChain& lc) const {
+    const int* d = lc.d;
+    const int* s = lc.s;
+    const int n = lc.n;
+    const int la = lc.la;
+    const S cx = lc.cx, cy = lc.cy;
     const Pair& pr = f.pair[idx(d[0], s[0])][idx(d[n - 1], s[n - 1])];
     const S dist = pr.dist;
     if (!(dist > f.tol_p) || m::abs(cy) > dist + f.tol_p) return;
-    const S al = pr.angle;
-    const S sb = m::clamp(cy / dist, S(-1), S(1));
-    const S be = m::asin(sb);
-    const S cb = m::sqrt(m::max(S(1) - sb * sb, S(0)));
+    const S cb = m::sqrt(m::max(dist * dist - cy * cy, S(0)));  // dist * cos(beta)
     const bool free_dir = n == 2;
-    const S mid_lb = static_cast<S>(n - 2) * turn_half_pi_.length_m;  // the pi/2 turns
+    const S mid_lb = lc.mid_lb;
+    const S hp = m::pi<S>() * c<S>(0.5);
+    // Line lengths of both branches first: most chains are pruned before any trigonometry.
+    S lams[2] = {cb - cx, -cb - cx};
+    bool live[2] = {false, false};
     for (int br = 0; br < 2; ++br) {
+      S& lam = lams[br];
+      const int dl = free_dir ? (lam >= S(0) ? 1 : -1) : d[la];
+      if (m::abs(lam) <= f.tol_p) lam = S(0);
+      live[br] = sgn(dl) * lam >= S(0) && !(k.have && m::abs(lam) + mid_lb + min_turn_lb2_ >= k.best.length_m);
+    }
+    if (!live[0] && !live[1]) return;
+    const S al = pr.get_angle();
+    const S be = m::asin(m::clamp(cy / dist, S(-1), S(1)));
+    for (int br = 0; br < 2; ++br) {
+      if (!live[br]) continue;
       // alpha - theta_line = be (br 0) or pi - be (br 1).
       const S th = br == 0 ? al - be : al - m::pi<S>() + be;
-      S lam = (br == 0 ? dist * cb : -dist * cb) - cx;
-      int dl = free_dir ? (lam >= S(0) ? 1 : -1) : d[la];
-      if (m::abs(lam) <= f.tol_p) lam = S(0);
-      if (sgn(dl) * lam < S(0)) continue;
+      const S lam = lams[br];
+      const int dl = free_dir ? (lam >= S(0) ? 1 : -1) : d[la];
       const S lam_abs = m::abs(lam);
       if (k.have && lam_abs + mid_lb >= k.best.length_m) continue;
-      const S d_first = defl(sgn(d[0] * s[0]) * (th + phi[0]), f.tol_a);
-      const S d_last = defl(sgn(d[n - 1] * s[n - 1]) * (f.gpsi - th - phi[n - 2]), f.tol_a);
+      const S d_first = defl(sgn(d[0] * s[0]) * (th + lc.phi_first), f.tol_a);
+      const S d_last = defl(sgn(d[n - 1] * s[n - 1]) * (f.gpsi - th - lc.phi_last), f.tol_a);
       if (k.have && lam_abs + mid_lb + turn_lb(d_first) + turn_lb(d_last) >= k.best.length_m) continue;
       CcRsSolution<S> sol;
-      sol.family = fam;
+      sol.family = lc.fam;
       std::uint8_t np = 0;
       for (int i = 0; i < n; ++i) {
         const S delta = i == 0 ? d_first : (i == n - 1 ? d_last : hp);
@@ -506,29 +586,9 @@ class CcRsPlanner {
         }
       }
     }
+    for (int i = 0; i < kLineChains; ++i) line_chain(f, k, chains_[i]);
     for (int d1 = -1; d1 <= 1; d1 += 2) {
       for (int s1 = -1; s1 <= 1; s1 += 2) {
-        // T S T with every direction and side of the last turn and the line.
-        for (int d2 = -1; d2 <= 1; d2 += 2) {
-          for (int s2 = -1; s2 <= 1; s2 += 2) {
-            const int dd[2] = {d1, d2}, ss[2] = {s1, s2};
-            line_chain(f, k, CcRsFamily::TST, dd, ss, 2, 0);
-          }
-        }
-        for (int s2 = -1; s2 <= 1; s2 += 2) {
-          {  // T c T(pi/2) S T
-            const int dd[3] = {d1, -d1, -d1}, ss[3] = {s1, -s1, s2};
-            line_chain(f, k, CcRsFamily::TcTST, dd, ss, 3, 1);
-          }
-          {  // T S T(pi/2) c T
-            const int dd[3] = {d1, d1, -d1}, ss[3] = {s1, s2, -s2};
-            line_chain(f, k, CcRsFamily::TSTcT, dd, ss, 3, 0);
-          }
-          {  // T c T(pi/2) S T(pi/2) c T
-            const int dd[4] = {d1, -d1, -d1, d1}, ss[4] = {s1, -s1, s2, -s2};
-            line_chain(f, k, CcRsFamily::TcTSTcT, dd, ss, 4, 1);
-          }
-        }
         middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1, -s1);
         middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1, s1);
         middle_circle(f, k, CcRsFamily::TcTcT, d1, s1, -d1, d1, -s1);
@@ -668,6 +728,8 @@ class CcRsPlanner {
   CcCircle<S> cc_{};
   CcTurn<S> turn0_{};
   CcTurn<S> turn_half_pi_{};
+  LineChain chains_[kLineChains]{};
+  S min_turn_lb2_{};
   S elem_lb_{};
   bool ready_{false};
 };
