@@ -119,10 +119,16 @@ class CcRsPlanner {
     if (st != Status::Ok) return st;
     (void)cc_turn(cc_, S(0), turn0_);
     (void)cc_turn(cc_, m::pi<S>() * c<S>(0.5), turn_half_pi_);
-    // Two turns are at least this long (shortest turn: straight, elementary bound or full).
-    min_turn_lb2_ = c<S>(2) * m::min(m::min(turn0_.length_m, elem_lb_), c<S>(2) * cc_.clothoid_length_m);
-    make_chains();
+    // Lower bound of an elementary turn (as in CcPlanner): its chord 2 r sin(delta/2 + mu) >=
+    // 2 r sin(mu) while delta/2 <= pi - 2 mu.
     elem_lb_ = cc_.delta_min_rad * c<S>(0.5) <= m::pi<S>() - c<S>(2) * cc_.mu_rad ? turn0_.length_m : S(0);
+    // Two turns are at least this long (shortest turn: straight, elementary bound or full).
+    min_turn_ = m::min(m::min(turn0_.length_m, elem_lb_), c<S>(2) * cc_.clothoid_length_m);
+    min_turn_lb2_ = c<S>(2) * min_turn_;
+    make_chains();
+    // Local displacements of the two clothoids of a full left forward turn.
+    clothoid_integral(S(0), cc_.sigma_max_per_m2, cc_.clothoid_length_m, j_up_re_, j_up_im_);
+    clothoid_integral(cc_.kappa_max_per_m, -cc_.sigma_max_per_m2, cc_.clothoid_length_m, j_dn_re_, j_dn_im_);
     ready_ = true;
     return Status::Ok;
   }
@@ -165,15 +171,6 @@ class CcRsPlanner {
   // Start-to-goal centre vector of one (start circle, goal circle) pair.
   struct Pair {
     S vx, vy, dist;
-    mutable S angle;          // atan2(vy, vx), computed on first use
-    mutable bool has_angle;
-    S get_angle() const {
-      if (!has_angle) {
-        angle = m::atan2(vy, vx);
-        has_angle = true;
-      }
-      return angle;
-    }
   };
 
   struct Frame {
@@ -181,6 +178,7 @@ class CcRsPlanner {
     S tol_p, tol_a;   // position / angle tolerances for degenerate geometry
     Pose2<S> start, goal;
     S tol_res, tol_res_a;
+    S cg, sg;           // cos / sin of the goal heading
     Circ sc[4], gc[4];  // start / goal circles, index idx(d, s)
     Pair pair[4][4];    // [start idx][goal idx]
   };
@@ -191,6 +189,8 @@ class CcRsPlanner {
   void prepare(Frame& f) const {
     const S cg = m::cos(f.gpsi);
     const S sg = m::sin(f.gpsi);
+    f.cg = cg;
+    f.sg = sg;
     const S rs = cc_.r_m * cc_.sin_mu;
     const S rc = cc_.r_m * cc_.cos_mu;
     for (int d = -1; d <= 1; d += 2) {
@@ -207,7 +207,6 @@ class CcRsPlanner {
         p.vx = f.gc[j].x - f.sc[i].x;
         p.vy = f.gc[j].y - f.sc[i].y;
         p.dist = m::sqrt(p.vx * p.vx + p.vy * p.vy);
-        p.has_angle = false;
       }
     }
   }
@@ -253,6 +252,26 @@ class CcRsPlanner {
     }
     return elem_lb_;
   }
+
+  // Lower bound of the deflection in [0, 2 pi) whose cosine and sine are c and sn, from
+  // sin x <= x on each quadrant; none near 2 pi, where deflections are snapped to 0.
+  S defl_lb(S cs, S sn, S tol) const {
+    const S hp = m::pi<S>() * c<S>(0.5);
+    if (sn >= S(0)) return cs >= S(0) ? sn : hp - cs;
+    if (cs <= S(0)) return m::pi<S>() - sn;
+    return -sn <= c<S>(2) * tol ? S(0) : c<S>(3) * hp + cs;
+  }
+
+  // Lower bound of the length of any CC turn of deflection >= delta (nondecreasing in delta).
+  S turn_lb_mono(S delta) const {
+    if (delta >= cc_.delta_min_rad) {
+      return c<S>(2) * cc_.clothoid_length_m + (delta - cc_.delta_min_rad) / cc_.kappa_max_per_m;
+    }
+    return min_turn_;
+  }
+
+  // Deflection (snapped) and its length lower bound of the rotation (cs, sn).
+  S defl_of(S cs, S sn, S tol) const { return defl(m::atan2(sn, cs), tol); }
 
   // Joint offset w (eq. in the header) in units of r for turns (d1, s1) -> (d2, s2).
   void joint(int d1, int s1, int d2, int s2, S& wx, S& wy) const {
@@ -315,28 +334,36 @@ class CcRsPlanner {
   // Candidate whose pieces are turns on the circles ci[0..n-1] joined without lines; the joint
   // headings follow from the centres (theta = angle(Omega_2 - Omega_1) - angle(w)).
   void centres_chain(const Frame& f, Sink& k, CcRsFamily fam, const Circ* ci, int n) const {
-    S delta[4];
-    S prev_heading = S(0);
-    S lb = S(0);
+    // Joint headings as unit vectors, h_j = R(-angle(w)) (Omega_{j+1} - Omega_j) / |.|; h before
+    // the first joint is the start heading (1, 0), after the last the goal heading.
+    S hx[5], hy[5];
+    hx[0] = S(1);
+    hy[0] = S(0);
     for (int j = 0; j + 1 < n; ++j) {
       S wx, wy;
       joint(ci[j].d, ci[j].s, ci[j + 1].d, ci[j + 1].s, wx, wy);
       const S vx = ci[j + 1].x - ci[j].x;
       const S vy = ci[j + 1].y - ci[j].y;
-      // theta = atan2(v) - atan2(w), as one atan2 of v rotated by -angle(w).
-      const S th = m::atan2(vy * wx - vx * wy, vx * wx + vy * wy);
-      delta[j] = defl(sgn(ci[j].d * ci[j].s) * (th - prev_heading), f.tol_a);
-      lb += turn_lb(delta[j]);
-      if (k.have && lb >= k.best.length_m) return;
-      prev_heading = th;
+      const S nn = m::sqrt((vx * vx + vy * vy) * (wx * wx + wy * wy));
+      if (!(nn > S(0))) return;
+      hx[j + 1] = (vx * wx + vy * wy) / nn;
+      hy[j + 1] = (vy * wx - vx * wy) / nn;
     }
-    delta[n - 1] = defl(sgn(ci[n - 1].d * ci[n - 1].s) * (f.gpsi - prev_heading), f.tol_a);
-    lb += turn_lb(delta[n - 1]);
+    hx[n] = f.cg;
+    hy[n] = f.sg;
+    // Rotation of each turn (cosine, sine in its own sense) and a lower bound before any atan2.
+    S cs[4], sn[4];
+    S lb = S(0);
+    for (int i = 0; i < n; ++i) {
+      cs[i] = hx[i] * hx[i + 1] + hy[i] * hy[i + 1];
+      sn[i] = sgn(ci[i].d * ci[i].s) * (hx[i] * hy[i + 1] - hy[i] * hx[i + 1]);
+      lb += turn_lb_mono(defl_lb(cs[i], sn[i], f.tol_a));
+    }
     if (k.have && lb >= k.best.length_m) return;
     CcRsSolution<S> s;
     s.family = fam;
     s.pieces = static_cast<std::uint8_t>(n);
-    for (int j = 0; j < n; ++j) s.piece[j] = turn_piece(ci[j].d, ci[j].s, delta[j]);
+    for (int j = 0; j < n; ++j) s.piece[j] = turn_piece(ci[j].d, ci[j].s, defl_of(cs[j], sn[j], f.tol_a));
     offer(f, k, s);
   }
 
@@ -348,13 +375,12 @@ class CcRsPlanner {
     int n, la;
     int d[4], s[4];
     S cx, cy;                 // sum of the joint offsets in the line frame
-    S phi_first, phi_last;    // headings of the first and last joint relative to the line
+    int q_first, q_last;      // headings of the first and last joint relative to the line (pi/2)
     S mid_lb;                 // length of the pi/2 middle turns
   };
   static constexpr int kLineChains = 40;
 
   LineChain make_chain(CcRsFamily fam, const int* d, const int* s, int n, int la) const {
-    const S hp = m::pi<S>() * c<S>(0.5);
     LineChain lc{};
     lc.fam = fam;
     lc.n = n;
@@ -371,8 +397,8 @@ class CcRsPlanner {
       } else {
         for (int i = la + 1; i <= j; ++i) a += d[i] * s[i];
       }
-      if (j == 0) lc.phi_first = static_cast<S>(a) * hp;
-      if (j == n - 2) lc.phi_last = static_cast<S>(a) * hp;
+      if (j == 0) lc.q_first = a;
+      if (j == n - 2) lc.q_last = a;
       S wx, wy;
       joint(d[j], s[j], d[j + 1], s[j + 1], wx, wy);
       quarter(a, wx, wy);
@@ -441,18 +467,38 @@ class CcRsPlanner {
       live[br] = sgn(dl) * lam >= S(0) && !(k.have && m::abs(lam) + mid_lb + min_turn_lb2_ >= k.best.length_m);
     }
     if (!live[0] && !live[1]) return;
-    const S al = pr.get_angle();
-    const S be = m::asin(m::clamp(cy / dist, S(-1), S(1)));
+    // Unit vectors: centre line v / |v|, then the line heading e^{i theta_line} = v e^{-i beta}
+    // (branch 0) or -v e^{i beta} (branch 1), sin(beta) = cy / dist.
+    const S ux = pr.vx / dist, uy = pr.vy / dist;
+    const S sbn = m::clamp(cy / dist, S(-1), S(1)), cbn = cb / dist;
     for (int br = 0; br < 2; ++br) {
       if (!live[br]) continue;
-      // alpha - theta_line = be (br 0) or pi - be (br 1).
-      const S th = br == 0 ? al - be : al - m::pi<S>() + be;
+      S lx, ly;
+      if (br == 0) {
+        lx = ux * cbn + uy * sbn;
+        ly = uy * cbn - ux * sbn;
+      } else {
+        lx = -(ux * cbn - uy * sbn);
+        ly = -(uy * cbn + ux * sbn);
+      }
       const S lam = lams[br];
       const int dl = free_dir ? (lam >= S(0) ? 1 : -1) : d[la];
       const S lam_abs = m::abs(lam);
       if (k.have && lam_abs + mid_lb >= k.best.length_m) continue;
-      const S d_first = defl(sgn(d[0] * s[0]) * (th + lc.phi_first), f.tol_a);
-      const S d_last = defl(sgn(d[n - 1] * s[n - 1]) * (f.gpsi - th - lc.phi_last), f.tol_a);
+      // First turn: from the start heading (1, 0) to the first joint; last: from the last joint
+      // to the goal heading.
+      S ax = lx, ay = ly, bx = lx, by = ly;
+      quarter(lc.q_first, ax, ay);
+      quarter(lc.q_last, bx, by);
+      const S c_first = ax, s_first = sgn(d[0] * s[0]) * ay;
+      const S c_last = bx * f.cg + by * f.sg;
+      const S s_last = sgn(d[n - 1] * s[n - 1]) * (bx * f.sg - by * f.cg);
+      if (k.have && lam_abs + mid_lb + turn_lb_mono(defl_lb(c_first, s_first, f.tol_a)) +
+                            turn_lb_mono(defl_lb(c_last, s_last, f.tol_a)) >= k.best.length_m) {
+        continue;
+      }
+      const S d_first = defl_of(c_first, s_first, f.tol_a);
+      const S d_last = defl_of(c_last, s_last, f.tol_a);
       if (k.have && lam_abs + mid_lb + turn_lb(d_first) + turn_lb(d_last) >= k.best.length_m) continue;
       CcRsSolution<S> sol;
       sol.family = lc.fam;
@@ -601,7 +647,16 @@ class CcRsPlanner {
   }
 
   // Segments of turn t (side s, direction d) from p; returns the end pose.
-  static Pose2<S> emit_turn(const CcTurn<S>& t, int d, int s, Pose2<S> p, Path& tmp) {
+  // End of a clothoid of a full turn from its precomputed left forward displacement (jr, ji):
+  // right turns conjugate it, reverse ones move by -conj (as pose_at does).
+  static Pose2<S> full_clothoid_end(const Segment<S>& seg, S jr, S ji, S sg) {
+    const S k0 = seg.kappa_start_per_m, sig = seg.sigma_per_m2, len = seg.length_m;
+    if (seg.direction < 0) return apply_local_displacement(seg.start, -k0, -sig, len, -jr, sg * ji);
+    return apply_local_displacement(seg.start, k0, sig, len, jr, sg * ji);
+  }
+
+  Pose2<S> emit_turn(const CcTurn<S>& t, int d, int s, Pose2<S> p, Path& tmp) const {
+    const bool full = t.kind == CcTurnKind::Full;
     const S sg = sgn(s);
     const S kap = t.kind == CcTurnKind::Full ? t.kappa_peak_per_m : t.sigma_per_m2 * t.clothoid_length_m;
     Segment<S> seg;
@@ -612,7 +667,7 @@ class CcRsPlanner {
     seg.kappa_start_per_m = S(0);
     seg.sigma_per_m2 = sg * t.sigma_per_m2;
     (void)tmp.push(seg);
-    p = end_pose(seg);
+    p = full ? full_clothoid_end(seg, j_up_re_, j_up_im_, sg) : end_pose(seg);
     if (t.arc_length_m > S(0)) {
       Segment<S> arc;
       arc.direction = static_cast<std::int8_t>(d);
@@ -627,11 +682,11 @@ class CcRsPlanner {
     seg.kappa_start_per_m = sg * kap;
     seg.sigma_per_m2 = -sg * t.sigma_per_m2;
     (void)tmp.push(seg);
-    return end_pose(seg);
+    return full ? full_clothoid_end(seg, j_dn_re_, j_dn_im_, sg) : end_pose(seg);
   }
 
   // Emits s from start into tmp (consecutive lines of one direction merged); returns the end pose.
-  static Pose2<S> emit(const CcRsSolution<S>& s, const Pose2<S>& start, Path& tmp) {
+  Pose2<S> emit(const CcRsSolution<S>& s, const Pose2<S>& start, Path& tmp) const {
     tmp.clear();
     Pose2<S> p = start;
     auto push_line = [&](S len, int d) {
@@ -729,7 +784,8 @@ class CcRsPlanner {
   CcTurn<S> turn0_{};
   CcTurn<S> turn_half_pi_{};
   LineChain chains_[kLineChains]{};
-  S min_turn_lb2_{};
+  S min_turn_{}, min_turn_lb2_{};
+  S j_up_re_{}, j_up_im_{}, j_dn_re_{}, j_dn_im_{};
   S elem_lb_{};
   bool ready_{false};
 };
