@@ -22,18 +22,27 @@
 //                 beside the line has deflection pi/2 (the CC analogue of Reeds-Shepp's C_{pi/2}:
 //                 the line is parallel to the centre line of the cusp joint). All joint offsets
 //                 are constant in the frame of the line, so Omega_goal - Omega_start =
-//                 R(theta_line) (C + (lambda, 0)): one asin gives theta_line (two branches) and
-//                 lambda follows; the line's sign must match its direction.
+//                 R(theta_line) (C + (lambda, 0)): theta_line has two branches (sin beta =
+//                 C_y / |Omega_goal - Omega_start|) and lambda follows; the line's sign must match
+//                 its direction.
 //   middle circle TTT, TcTcT, TcTT, TTcT: the middle centre is an intersection of the circles of
-//                 joint radius (2 r or 2 r cos mu) around the start and goal centres.
+//                 joint radius (2 r or 2 r cos mu) around the start and goal centres; also three
+//                 turns of one side (radius 2 r sin mu, CC-Dubins' LLL) in either direction.
 //   two middles   TTcTT (isosceles trapezoid of centres, equal middle deflections) and TcTTcT
-//                 (centres point-symmetric about the midpoint).
-//   S, E and the forward CC-Dubins path and the reverse one (the time reversal of the CC-Dubins
-//                 path from goal to start), so a CC-Reeds-Shepp path is never longer than either.
+//                 (centres point-symmetric about the midpoint), both branches of each.
+//   E, S, T       start = goal, goal on the line through the start, goal at the end of one turn.
+// The candidate set contains every CC-Dubins candidate (forward) and its time reversal, so a
+// CC-Reeds-Shepp path is never longer than the forward CC-Dubins path.
+// Pruning: joint headings are unit vectors (no trigonometry); a turn's deflection is bounded
+// below from its cosine and sine (sin x <= x on each quadrant) and a candidate whose lower bound
+// reaches the best length so far is dropped before any atan2, cc_turn or Fresnel evaluation.
 // The shortest candidate is emitted and its closed-form end checked against the goal; if it misses
 // (degenerate geometry), the candidates are verified in turn, then once more without snapping
 // deflections. Unlike steering_functions no turn reverses inside itself (its "irregular" turns put
 // cusps at kappa_max), so the steering is at rest at every cusp.
+// Cost: 40 line chains (two branches each), 40 middle-circle and 24 two-middle candidates per
+// query, most pruned before any trigonometry; about 5 us
+// (double, x86-64 -O2); no heap, fixed capacity (kMaxSegmentsPerLeg segments per leg).
 #pragma once
 
 #include <cstddef>
@@ -139,8 +148,9 @@ class CcRsPlanner {
   /// True after a successful configure().
   bool ready() const { return ready_; }
 
-  /// Shortest valid CC-Reeds-Shepp candidate from start to goal, without emitting segments;
-  /// NotReady / InvalidArgument / Infeasible. Cost: a few microseconds.
+  /// Shortest valid CC-Reeds-Shepp candidate from start to goal (zero curvature at start, goal and
+  /// every cusp; eq:extended_dubins with direction), its segments emitted into a local path and
+  /// verified but not returned; NotReady / InvalidArgument / Infeasible. Cost: a few microseconds.
   Status solve(const Pose2<S>& start, const Pose2<S>& goal, CcRsSolution<S>& out) const {
     CcPath<S, kMaxSegmentsPerLeg> tmp;
     return plan_impl(start, goal, tmp, &out);
