@@ -289,6 +289,44 @@ TEST(CcReedsShepp, RandomQueriesKappa02Sigma005) { random_queries(0.2, 0.05, 12,
 
 TEST(CcReedsShepp, RandomQueriesKappa1Sigma1) { random_queries(1.0, 1.0, 34, 10000); }
 
+// Degenerate geometry: goals on a grid of half turning radii around a start away from the
+// origin, headings in multiples of pi/4, each also offset by 1e-12 ... 1e-4 (aligned, coincident
+// and tangent circles, the cases a tolerance-based implementation snaps and misses).
+void grid_queries(double kappa, double sigma) {
+  const CcLimits<double> lim{kappa, sigma};
+  CcRsPlanner<double> rs;
+  CcPlanner<double> dub;
+  CHECK_TRUE(rs.configure(lim) == Status::Ok);
+  CHECK_TRUE(dub.configure(lim) == Status::Ok);
+  Stats st;
+  CcPath<double, kCap> path;
+  const Pose2<double> a{100.0, -50.0, 0.3};
+  const double offs[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-4};
+  for (int ix = -8; ix <= 8; ++ix) {
+    for (int iy = -8; iy <= 8; ++iy) {
+      for (int ih = 0; ih < 8; ++ih) {
+        for (double o : offs) {
+          const double gx = ix * 0.5 / kappa, gy = iy * 0.5 / kappa + o, gh = ih * M_PI / 4.0 + o;
+          const Pose2<double> b{a.x_m + std::cos(a.psi_rad) * gx - std::sin(a.psi_rad) * gy,
+                                a.y_m + std::sin(a.psi_rad) * gx + std::cos(a.psi_rad) * gy, a.psi_rad + gh};
+          (void)run_query(rs, dub, lim, a, b, st, path);
+        }
+      }
+    }
+  }
+  char name[96];
+  std::snprintf(name, sizeof name, "degenerate grid, kappa_max %g, sigma_max %g", kappa, sigma);
+  print_stats(name, st);
+  LONGS_EQUAL(0, st.failures);
+  LONGS_EQUAL(0, st.violations);
+  LONGS_EQUAL(0, st.longer_than_dubins);
+}
+
+TEST(CcReedsShepp, DegenerateGridKappa02Sigma005) { grid_queries(0.2, 0.05); }
+
+// delta_min = kappa^2 / sigma = 25 rad: no elementary turn bound, loops in CC turns.
+TEST(CcReedsShepp, DegenerateGridKappa05Sigma001) { grid_queries(0.5, 0.01); }
+
 TEST(CcReedsShepp, FloatQueries) {
   const CcLimits<float> lim{0.2f, 0.05f};
   CcRsPlanner<float> rs;
