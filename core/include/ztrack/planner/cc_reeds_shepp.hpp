@@ -241,12 +241,14 @@ class CcRsPlanner {
 
   static S sgn(int v) { return v > 0 ? S(1) : S(-1); }
 
+  // Angle wrapped to [0, 2 pi), snapped to 0 within tol of 0 or 2 pi (roundoff of a zero turn).
   static S defl(S a, S tol) {
     S d = detail::wrap_2pi_small(a);
     if (d > m::two_pi<S>() - tol || d < tol) d = S(0);
     return d;
   }
 
+  // Shortest CC turn of deflection delta (cc_turn), the two precomputed ones without evaluation.
   CcTurn<S> turn_of(S delta) const {
     if (delta == S(0)) return turn0_;
     if (delta == m::pi<S>() * c<S>(0.5)) return turn_half_pi_;
@@ -255,6 +257,7 @@ class CcRsPlanner {
     return t;
   }
 
+  // Lower bound of the length of the CC turn of deflection delta (exact for full turns).
   S turn_lb(S delta) const {
     if (delta == S(0)) return turn0_.length_m;
     if (delta >= cc_.delta_min_rad) {
@@ -280,15 +283,16 @@ class CcRsPlanner {
     return min_turn_;
   }
 
-  // Deflection (snapped) and its length lower bound of the rotation (cs, sn).
+  // Deflection in [0, 2 pi) of the rotation with cosine cs and sine sn, snapped to 0 within tol.
   S defl_of(S cs, S sn, S tol) const { return defl(m::atan2(sn, cs), tol); }
 
-  // Joint offset w (eq. in the header) in units of r for turns (d1, s1) -> (d2, s2).
+  // Joint offset w (header) in metres for turns (d1, s1) -> (d2, s2), in the joint pose's frame.
   void joint(int d1, int s1, int d2, int s2, S& wx, S& wy) const {
     wx = cc_.r_m * cc_.sin_mu * static_cast<S>(d1 + d2);
     wy = cc_.r_m * cc_.cos_mu * static_cast<S>(s2 - s1);
   }
 
+  // A turn piece (direction d, side s, deflection delta); its shape is filled in by offer().
   static CcRsPiece<S> turn_piece(int d, int s, S delta) {
     CcRsPiece<S> p;
     p.is_line = false;
@@ -298,6 +302,7 @@ class CcRsPlanner {
     return p;
   }
 
+  // A line piece of length len >= 0 travelled in direction d.
   static CcRsPiece<S> line_piece(int d, S len) {
     CcRsPiece<S> p;
     p.is_line = true;
@@ -390,6 +395,7 @@ class CcRsPlanner {
   };
   static constexpr int kLineChains = 40;
 
+  // The constants of one line chain (directions d, sides s, n turns, line after turn la).
   LineChain make_chain(CcRsFamily fam, const int* d, const int* s, int n, int la) const {
     LineChain lc{};
     lc.fam = fam;
@@ -616,6 +622,7 @@ class CcRsPlanner {
     }
   }
 
+  // Every candidate of every family for the query in f, handed to the sink.
   void candidates(const Frame& f, Sink& k) const {
     // E / S: goal on the line through the start.
     if (m::abs(f.gy) <= f.tol_p && m::abs(f.gpsi) <= f.tol_a) {
@@ -665,6 +672,7 @@ class CcRsPlanner {
     return apply_local_displacement(seg.start, k0, sig, len, jr, sg * ji);
   }
 
+  // Segments of CC turn t (direction d, side s) from p into tmp; returns the end pose.
   Pose2<S> emit_turn(const CcTurn<S>& t, int d, int s, Pose2<S> p, Path& tmp) const {
     const bool full = t.kind == CcTurnKind::Full;
     const S sg = sgn(s);
@@ -729,6 +737,7 @@ class CcRsPlanner {
     return p;
   }
 
+  // Emits cand into tmp and checks that its closed-form end reaches the goal.
   bool verify(const CcRsSolution<S>& cand, const Frame& f, Path& tmp) const {
     const Pose2<S> e = emit(cand, f.start, tmp);
     const S ex = e.x_m - f.goal.x_m;
@@ -737,6 +746,7 @@ class CcRsPlanner {
     return m::sqrt(ex * ex + ey * ey) <= f.tol_res && m::abs(ea) <= f.tol_res_a;
   }
 
+  // Tolerances as in CcPlanner, the candidates, the shortest verified one emitted into tmp.
   Status plan_impl(const Pose2<S>& start, const Pose2<S>& goal, Path& tmp, CcRsSolution<S>* sol) const {
     if (!ready_) return Status::NotReady;
     if (!m::isfinite(start.x_m) || !m::isfinite(start.y_m) || !m::isfinite(start.psi_rad) ||
