@@ -415,6 +415,38 @@ TEST(CcReedsShepp, TimeReversalGivesTheSameLength) {
   CHECK_TRUE(worst < 1e-9);
 }
 
+TEST(CcReedsShepp, WaypointsChainLegsWithCusps) {
+  // A three-point turn then a reverse into a bay: every waypoint passed with its heading and zero
+  // curvature, legs chained (each starts where the previous one ended, heading unwrapped).
+  const CcLimits<double> lim{0.2, 0.05};
+  CcRsPlanner<double> rs;
+  CHECK_TRUE(rs.configure(lim) == Status::Ok);
+  const Pose2<double> wp[4] = {{0, 0, 0}, {0, 8, M_PI}, {-12, 6, M_PI}, {-18, 12, -M_PI / 2}};
+  CcPath<double, kCap> path;
+  CHECK_TRUE(rs.plan_waypoints(wp, 4, path) == Status::Ok);
+  Stats st;
+  // The whole route as one path: the independent integration must pass through every waypoint.
+  Integrated p{wp[0].x_m, wp[0].y_m, wp[0].psi_rad};
+  int reached = 1;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    p = integrate_segment(path[i], p);
+    const Pose2<double>& w = wp[reached];
+    if (reached < 4 && std::hypot(double(p.x - w.x_m), double(p.y - w.y_m)) < kPosTol_m &&
+        angle_err(p.psi, w.psi_rad) < kHeadTol_rad) {
+      CHECK_TRUE(std::fabs(kappa_end(path[i])) <= kKappaTol);
+      ++reached;
+    }
+  }
+  LONGS_EQUAL(4, reached);
+  CHECK_TRUE(check_path(path, wp[0], wp[3], lim, st));
+  CHECK_TRUE(cusp_count(path) >= 2);
+  CHECK_TRUE(rs.plan_waypoints(wp, 1, path) == Status::InvalidArgument);
+  LONGS_EQUAL(0, int(path.size()));
+  CcPath<double, 4> small;
+  CHECK_TRUE(rs.plan_waypoints(wp, 4, small) == Status::CapacityExceeded);
+  LONGS_EQUAL(0, int(small.size()));
+}
+
 TEST(CcReedsShepp, ErrorsAreReported) {
   CcRsPlanner<double> rs;
   CcPath<double, kCap> path;

@@ -170,6 +170,33 @@ class CcRsPlanner {
     return Status::Ok;
   }
 
+  /// Clears out, then plans consecutive legs waypoints[i] -> waypoints[i+1], each a CC-Reeds-Shepp
+  /// path (zero curvature at every waypoint, so a leg may start in either direction); headings
+  /// are kept continuous (unwrapped) across legs. n < 2 or null -> InvalidArgument; NotReady; on
+  /// any error out is left empty. Cost: one plan() per leg.
+  template <std::size_t N>
+  Status plan_waypoints(const Pose2<S>* waypoints, std::size_t n, CcPath<S, N>& out) const {
+    out.clear();
+    if (waypoints == nullptr || n < 2) return Status::InvalidArgument;
+    if (!ready_) return Status::NotReady;
+    Pose2<S> leg_start = waypoints[0];
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const Status st = plan(leg_start, waypoints[i + 1], out);
+      if (st != Status::Ok) {
+        out.clear();
+        return st;
+      }
+      // The next leg starts exactly on the waypoint (plan() verified the residual), with the
+      // heading of the path's end so that headings stay continuous.
+      const S end_psi = out.empty() ? leg_start.psi_rad : end_pose(out[out.size() - 1]).psi_rad;
+      Pose2<S> next = waypoints[i + 1];
+      const S turns = m::floor((end_psi - next.psi_rad) / m::two_pi<S>() + c<S>(0.5));
+      next.psi_rad = next.psi_rad + turns * m::two_pi<S>();
+      leg_start = next;
+    }
+    return Status::Ok;
+  }
+
  private:
   using Path = CcPath<S, kMaxSegmentsPerLeg>;
 
