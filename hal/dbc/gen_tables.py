@@ -127,6 +127,10 @@ def main(argv):
         for k, v in vals:
             w("  k%s = %d," % (camel(v), k))
         w("};")
+        w("/// The same value table as data (value, DBC name), in value order, for full-table checks.")
+        w("constexpr std::size_t k%sCount = %d;" % (ename, len(vals)))
+        w("constexpr std::array<ValueName, k%sCount> k%sTable{{%s}};" % (
+            ename, ename, ", ".join('{%d, "%s"}' % (k, v) for k, v in vals)))
         w("")
     w("/// Number of messages in the protocol.")
     w("constexpr std::size_t kMessageCount = %d;" % len(frames))

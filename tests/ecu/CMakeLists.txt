@@ -1,5 +1,6 @@
 ztrack_add_cpputest(test_ecu
   SOURCES test_supervisor.cpp test_actuator_limiter.cpp test_ecu_app.cpp test_ecu_closed_loop.cpp
+    test_ecu_input_stage.cpp
   LIBS ztrack_hal ztrack_core
   LABELS ecu)
 
@@ -11,8 +12,10 @@ ztrack_add_freestanding_check(ztrack_ecu_freestanding_check SOURCE freestanding_
 set(_zt_inc ${PROJECT_SOURCE_DIR}/core/include/ztrack)
 ztrack_add_header_rules_test(test_ecu_protocol_header_rules
   HEADERS ${_zt_inc}/can/crc8.hpp ${_zt_inc}/can/signal.hpp ${_zt_inc}/can/message_spec.hpp
-    ${_zt_inc}/can/messages.hpp ${_zt_inc}/can/messages_generated.hpp ${_zt_inc}/can/rx_check.hpp
+    ${_zt_inc}/can/messages.hpp ${_zt_inc}/can/messages_generated.hpp ${_zt_inc}/can/rx_check.hpp ${_zt_inc}/can/rx_table.hpp
     ${_zt_inc}/ecu/supervisor.hpp ${_zt_inc}/ecu/actuator_limiter.hpp ${_zt_inc}/ecu/ecu_app.hpp
+    ${_zt_inc}/ecu/ecu_inputs.hpp ${_zt_inc}/ecu/pose_pairing.hpp ${_zt_inc}/ecu/dbc_enums.hpp
+    ${_zt_inc}/ecu/command_encoder.hpp ${_zt_inc}/ecu/output_judge.hpp
     ${PROJECT_SOURCE_DIR}/hal/include/ztrack/hal/loopback_bus.hpp
   LABELS unit ecu)
 

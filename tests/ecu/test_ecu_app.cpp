@@ -230,6 +230,24 @@ struct Rig {
   void run(int n) {
     for (int i = 0; i < n; ++i) period();
   }
+  /// One period whose POSE_XY/POSE_HEADING frames carry a receive timestamp lag_us before the step.
+  void period_with_pose_stamp_lag(std::int64_t lag_us) {
+    t += kT;
+    veh.send_inputs(t);
+    zc::Frame rx[64];
+    std::size_t n = 0;
+    while (n < 64 && link.a().poll(rx[n])) {
+      if (rx[n].id == g::PoseXy<double>::kMsg.id || rx[n].id == g::PoseHeading<double>::kMsg.id) {
+        rx[n].timestamp_us = t - lag_us;
+      }
+      ++n;
+    }
+    zc::Frame tx[8];
+    last_n_tx = app.step(t, rx, n, tx, tx_capacity);
+    for (std::size_t k = 0; k < last_n_tx; ++k) link.a().send(tx[k]);
+    veh.receive();
+    veh.move(1e-6 * static_cast<double>(kT));
+  }
   void engage() {
     run(10);
     CHECK(app.state() == SupervisorState::Ready);
@@ -346,6 +364,31 @@ TEST(EcuApp, StalePoseSafeStopWithinThreePeriods) {
   CHECK_EQUAL(2, r.veh.status.reason);  // POSE_TIMEOUT
   CHECK_FALSE(r.veh.status.pose_ok);
   CHECK_TRUE(r.veh.status.vs_ok);
+}
+
+TEST(EcuApp, PoseFreshnessUsesTheFramesReceiveTimestamp) {
+  Rig<double> r;
+  r.engage();
+  r.run(5);
+  const std::int64_t timeout = g::PoseXy<double>::kMsg.rx_timeout_us;
+  // Received timeout - 1 ms before the step: still fresh, the ECU keeps tracking.
+  for (int i = 0; i < 5; ++i) r.period_with_pose_stamp_lag(timeout - 1000);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK_TRUE(r.app.diagnostics().pose_fresh);
+  // Received more than the timeout before the step: stale in that same step, although the
+  // frames arrived in this period (the step time would have called them fresh).
+  r.period_with_pose_stamp_lag(timeout + 1000);
+  CHECK_FALSE(r.app.diagnostics().pose_fresh);
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.reason() == Reason::PoseTimeout);
+}
+
+TEST(EcuApp, FutureReceiveTimestampCountsAsReceivedAtTheStep) {
+  Rig<double> r;
+  r.engage();
+  for (int i = 0; i < 10; ++i) r.period_with_pose_stamp_lag(-5 * kT);  // stamped 50 ms ahead
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK_TRUE(r.app.diagnostics().pose_fresh);
 }
 
 TEST(EcuApp, BadCrcFrameIsIgnored) {

@@ -18,6 +18,12 @@ struct MessageSpec {
   std::int64_t rx_timeout_us; ///< receiver age limit (0: not received by the ECU)
 };
 
+/// One entry of a DBC value table (VAL_): the raw value and its name.
+struct ValueName {
+  std::int64_t value;
+  const char* name;
+};
+
 /// A message and its signal table, for table-driven tools (codec, logging).
 template <class S>
 struct MessageLayout {

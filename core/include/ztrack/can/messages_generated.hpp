@@ -147,6 +147,9 @@ enum class AccelReqActiveValue : std::uint8_t {
   kInactive = 0,
   kActive = 1,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kAccelReqActiveValueCount = 2;
+constexpr std::array<ValueName, kAccelReqActiveValueCount> kAccelReqActiveValueTable{{{0, "INACTIVE"}, {1, "ACTIVE"}}};
 
 /// Value table (DBC VAL_) of signal EngageReq.
 enum class EngageReqValue : std::uint8_t {
@@ -155,6 +158,9 @@ enum class EngageReqValue : std::uint8_t {
   kDisengage = 2,
   kInvalid = 3,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kEngageReqValueCount = 4;
+constexpr std::array<ValueName, kEngageReqValueCount> kEngageReqValueTable{{{0, "NONE"}, {1, "ENGAGE"}, {2, "DISENGAGE"}, {3, "INVALID"}}};
 
 /// Value table (DBC VAL_) of signal FaultCode.
 enum class FaultCodeValue : std::uint8_t {
@@ -174,24 +180,36 @@ enum class FaultCodeValue : std::uint8_t {
   kLocalStopRequest = 13,
   kShutdown = 14,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kFaultCodeValueCount = 15;
+constexpr std::array<ValueName, kFaultCodeValueCount> kFaultCodeValueTable{{{0, "NONE"}, {1, "DISENGAGE_REQUEST"}, {2, "POSE_TIMEOUT"}, {3, "VEHICLE_STATE_TIMEOUT"}, {4, "ENGAGE_REQUEST_TIMEOUT"}, {5, "LOCALISATION_INVALID"}, {6, "TRACKER_ERROR"}, {7, "COMMAND_NOT_FINITE"}, {8, "BUS_OFF"}, {9, "SAFE_STOP_TIMEOUT"}, {10, "INVALID_CONFIG"}, {11, "TRAJECTORY_COMPLETE"}, {12, "ENGAGE_REQUEST_INVALID"}, {13, "LOCAL_STOP_REQUEST"}, {14, "SHUTDOWN"}}};
 
 /// Value table (DBC VAL_) of signal PoseValid.
 enum class PoseValidValue : std::uint8_t {
   kInvalid = 0,
   kValid = 1,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kPoseValidValueCount = 2;
+constexpr std::array<ValueName, kPoseValidValueCount> kPoseValidValueTable{{{0, "INVALID"}, {1, "VALID"}}};
 
 /// Value table (DBC VAL_) of signal StandstillReq.
 enum class StandstillReqValue : std::uint8_t {
   kRelease = 0,
   kHold = 1,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kStandstillReqValueCount = 2;
+constexpr std::array<ValueName, kStandstillReqValueCount> kStandstillReqValueTable{{{0, "RELEASE"}, {1, "HOLD"}}};
 
 /// Value table (DBC VAL_) of signal SteerReqActive.
 enum class SteerReqActiveValue : std::uint8_t {
   kInactive = 0,
   kActive = 1,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kSteerReqActiveValueCount = 2;
+constexpr std::array<ValueName, kSteerReqActiveValueCount> kSteerReqActiveValueTable{{{0, "INACTIVE"}, {1, "ACTIVE"}}};
 
 /// Value table (DBC VAL_) of signal SupervisorState.
 enum class SupervisorStateValue : std::uint8_t {
@@ -201,6 +219,9 @@ enum class SupervisorStateValue : std::uint8_t {
   kSafeStop = 3,
   kFault = 4,
 };
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kSupervisorStateValueCount = 5;
+constexpr std::array<ValueName, kSupervisorStateValueCount> kSupervisorStateValueTable{{{0, "INIT"}, {1, "READY"}, {2, "TRACKING"}, {3, "SAFE_STOP"}, {4, "FAULT"}}};
 
 /// Number of messages in the protocol.
 constexpr std::size_t kMessageCount = 7;

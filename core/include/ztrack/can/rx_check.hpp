@@ -14,6 +14,19 @@
 namespace ztrack {
 namespace can {
 
+/// The freshness rule, written once: true if an event that happened (have) at t_us is at most
+/// timeout_us old at now_us; an event stamped in the future (now_us < t_us) is not fresh.
+constexpr bool within_timeout(bool have, std::int64_t t_us, std::int64_t now_us, std::int64_t timeout_us) {
+  return have && now_us >= t_us && (now_us - t_us) <= timeout_us;
+}
+
+/// The time frame f was received: its backend timestamp when it has one that is not after now_us
+/// (a clock step or a foreign clock must not make a frame younger than the step), else now_us.
+constexpr std::int64_t receive_time_us(const Frame& f, std::int64_t now_us) {
+  return (f.timestamp_us != kNoTimestamp && f.timestamp_us >= 0 && f.timestamp_us <= now_us) ? f.timestamp_us
+                                                                                               : now_us;
+}
+
 /// Parameters of the receive checks of one message.
 struct RxCheckConfig {
   std::uint32_t id{0};
@@ -55,7 +68,7 @@ class RxChecker {
     }
     const std::uint8_t ctr = alive_counter(f);
     // After a timeout (or at start) the first good frame sets the counter reference.
-    const bool resume = !have_counter_ || now_us < last_rx_us_ || (now_us - last_rx_us_) > cfg_.timeout_us;
+    const bool resume = !within_timeout(have_counter_, last_rx_us_, now_us, cfg_.timeout_us);
     if (resume) {
       consecutive_counter_errors_ = 0;
       good_run_ = 0;
@@ -106,7 +119,7 @@ class RxChecker {
 
  private:
   bool age_exceeded(std::int64_t now_us) const {
-    return !have_accepted_ || now_us < last_accept_us_ || (now_us - last_accept_us_) > cfg_.timeout_us;
+    return !within_timeout(have_accepted_, last_accept_us_, now_us, cfg_.timeout_us);
   }
 
   RxCheckConfig cfg_{};

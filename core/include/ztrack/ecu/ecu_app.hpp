@@ -21,8 +21,12 @@
 #include "ztrack/can/frame.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/can/rx_check.hpp"
-#include "ztrack/can/signal.hpp"
 #include "ztrack/ecu/actuator_limiter.hpp"
+#include "ztrack/ecu/command_encoder.hpp"
+#include "ztrack/ecu/dbc_enums.hpp"
+#include "ztrack/ecu/ecu_inputs.hpp"
+#include "ztrack/ecu/output_judge.hpp"
+#include "ztrack/ecu/pose_pairing.hpp"
 #include "ztrack/ecu/supervisor.hpp"
 #include "ztrack/math/scalar.hpp"
 #include "ztrack/status.hpp"
@@ -30,40 +34,13 @@
 namespace ztrack {
 namespace ecu {
 
-namespace detail {
-/// True if every SupervisorState, Reason and EngageRequest value equals the DBC value table entry.
-constexpr bool enums_match_dbc() {
-  using SV = can::gen::SupervisorStateValue;
-  using FC = can::gen::FaultCodeValue;
-  using EV = can::gen::EngageReqValue;
-  const SupervisorState st[] = {SupervisorState::Init, SupervisorState::Ready, SupervisorState::Tracking,
-                                SupervisorState::SafeStop, SupervisorState::Fault};
-  const SV sv[] = {SV::kInit, SV::kReady, SV::kTracking, SV::kSafeStop, SV::kFault};
-  for (int i = 0; i < 5; ++i) {
-    if (static_cast<int>(st[i]) != static_cast<int>(sv[i])) return false;
-  }
-  const Reason rs[] = {Reason::None, Reason::DisengageRequest, Reason::PoseTimeout, Reason::VehicleStateTimeout,
-                       Reason::EngageRequestTimeout, Reason::LocalisationInvalid, Reason::TrackerError,
-                       Reason::CommandNotFinite, Reason::BusOff, Reason::SafeStopTimeout, Reason::InvalidConfig,
-                       Reason::TrajectoryComplete, Reason::EngageRequestInvalid, Reason::LocalStopRequest,
-                       Reason::Shutdown};
-  const FC fc[] = {FC::kNone, FC::kDisengageRequest, FC::kPoseTimeout, FC::kVehicleStateTimeout,
-                   FC::kEngageRequestTimeout, FC::kLocalisationInvalid, FC::kTrackerError, FC::kCommandNotFinite,
-                   FC::kBusOff, FC::kSafeStopTimeout, FC::kInvalidConfig, FC::kTrajectoryComplete,
-                   FC::kEngageRequestInvalid, FC::kLocalStopRequest, FC::kShutdown};
-  for (int i = 0; i < 15; ++i) {
-    if (static_cast<int>(rs[i]) != static_cast<int>(fc[i])) return false;
-  }
-  const EngageRequest er[] = {EngageRequest::None, EngageRequest::Engage, EngageRequest::Disengage,
-                              EngageRequest::Invalid};
-  const EV ev[] = {EV::kNone, EV::kEngage, EV::kDisengage, EV::kInvalid};
-  for (int i = 0; i < 4; ++i) {
-    if (static_cast<int>(er[i]) != static_cast<int>(ev[i])) return false;
-  }
-  return true;
-}
-static_assert(enums_match_dbc(), "supervisor enums must match the DBC value tables");
-}  // namespace detail
+/// The stages of EcuApp::step, in order (for a StageProbe).
+enum class EcuStage : std::uint8_t { Begin, Receive, Inputs, Supervise, Control, Limit, Transmit };
+
+/// A probe that ignores the stage marks (the default: no cost).
+struct NoStageProbe {
+  void mark(EcuStage) {}
+};
 
 /// ECU application parameters.
 template <class S>
@@ -100,17 +77,13 @@ struct EcuDiagnostics {
   bool standstill_req{false};
 };
 
-/// The ECU application over controller type Controller, reference type Ref and measurement type Meas.
-template <class S, class Controller, class Ref, class Meas>
+
+/// The ECU application over controller type Controller, reference type Ref and measurement type
+/// Meas; Probe (default: none) gets Probe::mark(EcuStage) after each stage of step().
+template <class S, class Controller, class Ref, class Meas, class Probe = NoStageProbe>
 class EcuApp {
  public:
-  using StCmd = can::gen::SteeringCmd<S>;
-  using AcCmd = can::gen::AccelCmd<S>;
-  using CtlStatus = can::gen::ControllerStatus<S>;
   using PoseXy = can::gen::PoseXy<S>;
-  using PoseHd = can::gen::PoseHeading<S>;
-  using VehState = can::gen::VehicleState<S>;
-  using Engage = can::gen::EngageRequest<S>;
 
   /// Frames step() writes at most per call.
   static constexpr std::size_t kMaxTxPerStep = 3;
@@ -133,12 +106,8 @@ class EcuApp {
     limiter_.configure(cfg.limits);
     limiter_.reset(S(0), S(0));
     if (sup_.configure(cfg.supervisor) != Status::Ok) return Status::InvalidArgument;
-    const std::uint8_t n = cfg.max_consecutive_counter_errors;
-    const std::uint8_t r = cfg.resync_frames;
-    rx_pose_xy_ = can::RxChecker(can::rx_config_for(PoseXy::kMsg, n, r));
-    rx_pose_hd_ = can::RxChecker(can::rx_config_for(PoseHd::kMsg, n, r));
-    rx_vehicle_ = can::RxChecker(can::rx_config_for(VehState::kMsg, n, r));
-    rx_engage_ = can::RxChecker(can::rx_config_for(Engage::kMsg, n, r));
+    rx_.configure(cfg.max_consecutive_counter_errors, cfg.resync_frames);
+    judge_.configure(cfg.tracking_error_limit_m, cfg.max_outside_region_steps);
     dt_s_ = static_cast<S>(cfg.period_us) * c<S>(1e-6);
     configured_ = true;
     return Status::Ok;
@@ -184,97 +153,18 @@ class EcuApp {
   /// returns how many were written (STEERING_CMD, ACCEL_CMD, then CONTROLLER_STATUS when due).
   std::size_t step(std::int64_t now_us, const can::Frame* rx, std::size_t n_rx, can::Frame* tx,
                    std::size_t tx_capacity) {
+    probe_.mark(EcuStage::Begin);
     ++diag_.steps;
-    if (rx != nullptr) {
-      for (std::size_t i = 0; i < n_rx; ++i) consume(rx[i], now_us);
-    }
-    // Pose: a matched XY/heading pair, both accepted, decoded and fresh; the pair is as old as
-    // its older frame (not the time it was looked at, which would stretch the timeout).
-    if (good_xy_.fresh(rx_pose_xy_, now_us) && good_hd_.fresh(rx_pose_hd_, now_us) && xy_epoch_ == hd_epoch_) {
-      meas_.x_m = xy_x_;
-      meas_.y_m = xy_y_;
-      meas_.psi_rad = hd_psi_;
-      loc_valid_ = hd_valid_;
-      last_pair_us_ = good_xy_.t_us < good_hd_.t_us ? good_xy_.t_us : good_hd_.t_us;
-      have_pair_ = true;
-    }
-    const bool pose_fresh = have_pair_ && now_us >= last_pair_us_ &&
-                            (now_us - last_pair_us_) <= PoseXy::kMsg.rx_timeout_us && rx_pose_xy_.stream_valid() &&
-                            rx_pose_hd_.stream_valid();
-    const bool vs_fresh = good_vs_.fresh(rx_vehicle_, now_us);
-    const bool en_fresh = good_en_.fresh(rx_engage_, now_us);
-    diag_.pose_fresh = pose_fresh;
-    diag_.vehicle_state_fresh = vs_fresh;
-    diag_.engage_fresh = en_fresh;
-
-    SupervisorInputs<S> in;
-    in.config_valid = configured_;
-    in.trajectory_loaded = ref_ != nullptr;
-    in.pose_fresh = pose_fresh;
-    in.vehicle_state_fresh = vs_fresh;
-    in.engage_fresh = en_fresh;
-    in.localisation_valid = loc_valid_;
-    in.bus_off = bus_off_;
-    in.engage_req = engage_req_;
-    in.local_stop = local_stop_;
-    in.v_m_s = meas_.v_m_s;
-    in.trajectory_complete = sup_.state() == SupervisorState::Tracking && duration_us_ > 0 &&
-                             (now_us - t0_us_) >= duration_us_;
-    sup_.step(now_us, in);
-
-    if (sup_.entered_tracking()) {
-      t0_us_ = now_us;
-      outside_steps_ = 0;
-      limiter_.reset(meas_.steer_rad, S(0));
-      if (ctl_.start(*ref_, now_us) != Status::Ok) sup_.trip(now_us, Reason::TrackerError);
-    }
-
-    LimitedCommand<S> cmd{};
-    bool steer_active = false;
-    bool accel_active = false;
-    bool standstill_req = false;
-    if (sup_.state() == SupervisorState::Tracking) {
-      const auto out = ctl_.step(now_us, meas_);
-      ++diag_.controller_steps;
-      diag_.controller_status = out.status;
-      diag_.tracking_error_m = m::isfinite(out.diag.error_m) ? out.diag.error_m : S(0);
-      const Reason r = judge(out.status, out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2,
-                             out.diag.error_m);
-      if (r == Reason::None) {
-        cmd = limiter_.apply(out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2, dt_s_);
-        steer_active = true;
-        accel_active = true;
-      } else {
-        sup_.trip(now_us, r);  // no command is computed from this output
-      }
-    }
-    if (sup_.state() == SupervisorState::SafeStop || (sup_.state() == SupervisorState::Fault && sup_.in_control())) {
-      const S hold = limiter_.last_steer_rad();
-      cmd = limiter_.apply(hold, S(0), -cfg_.supervisor.safe_stop_decel_m_s2, dt_s_);
-      steer_active = sup_.state() == SupervisorState::SafeStop;
-      accel_active = true;
-      standstill_req = sup_.standstill_reached() || sup_.state() == SupervisorState::Fault;
-    } else if (!sup_.in_control()) {
-      limiter_.reset(vs_fresh ? meas_.steer_rad : S(0), S(0));
-      cmd.steer_rad = limiter_.last_steer_rad();
-      cmd.steer_rate_rad_s = S(0);
-      cmd.accel_m_s2 = S(0);
-    }
-    diag_.cmd = cmd;
-    diag_.steer_active = steer_active;
-    diag_.accel_active = accel_active;
-    diag_.standstill_req = standstill_req;
-
-    std::size_t n_tx = 0;
-    can::Frame f = encode_steering(cmd, steer_active);
-    n_tx += emit(f, tx, n_tx, tx_capacity);
-    f = encode_accel(cmd, accel_active, standstill_req);
-    n_tx += emit(f, tx, n_tx, tx_capacity);
-    if (++status_step_ >= cfg_.status_every_n_steps || !configured_) {
-      status_step_ = 0;
-      f = encode_status(pose_fresh, vs_fresh, en_fresh);
-      n_tx += emit(f, tx, n_tx, tx_capacity);
-    }
+    receive(now_us, rx, n_rx);
+    probe_.mark(EcuStage::Receive);
+    const InputsFresh fresh = assess_inputs(now_us);
+    probe_.mark(EcuStage::Inputs);
+    supervise(now_us, fresh);
+    probe_.mark(EcuStage::Supervise);
+    const Actuation act = actuate(now_us, fresh);
+    probe_.mark(EcuStage::Limit);
+    const std::size_t n_tx = transmit(act, fresh, tx, tx_capacity);
+    probe_.mark(EcuStage::Transmit);
     return n_tx;
   }
 
@@ -285,142 +175,148 @@ class EcuApp {
   /// Counters and last values of the application.
   const EcuDiagnostics<S>& diagnostics() const { return diag_; }
   /// Receive-check state of POSE_XY, POSE_HEADING, VEHICLE_STATE and ENGAGE_REQUEST.
-  const can::RxChecker& rx_pose_xy() const { return rx_pose_xy_; }
-  const can::RxChecker& rx_pose_heading() const { return rx_pose_hd_; }
-  const can::RxChecker& rx_vehicle_state() const { return rx_vehicle_; }
-  const can::RxChecker& rx_engage() const { return rx_engage_; }
+  const can::RxChecker& rx_pose_xy() const { return rx_.checker(kRxPoseXy); }
+  const can::RxChecker& rx_pose_heading() const { return rx_.checker(kRxPoseHeading); }
+  const can::RxChecker& rx_vehicle_state() const { return rx_.checker(kRxVehicleState); }
+  const can::RxChecker& rx_engage() const { return rx_.checker(kRxEngageRequest); }
   /// The last fresh measurement handed to the controller.
   const Meas& measurement() const { return meas_; }
   /// Service reset: leaves a latched FAULT for INIT.
   void reset_fault() { sup_.reset(); }
+  /// The stage probe (e.g. an instruction counter on the MCU).
+  Probe& probe() { return probe_; }
 
  private:
-  /// Time of the last frame of one input that passed the checks AND decoded inside its DBC
-  /// ranges: a checked but undecodable frame must not keep the input fresh.
-  struct GoodData {
-    bool have{false};
-    std::int64_t t_us{0};
-    void mark(std::int64_t now_us) {
-      have = true;
-      t_us = now_us;
-    }
-    bool fresh(const can::RxChecker& chk, std::int64_t now_us) const {
-      return have && chk.stream_valid() && now_us >= t_us && (now_us - t_us) <= chk.config().timeout_us;
-    }
+  /// Freshness of the three inputs after the receive stage.
+  struct InputsFresh {
+    bool pose{false};
+    bool vehicle_state{false};
+    bool engage{false};
+  };
+  /// The step's command and the flags of its frames.
+  struct Actuation {
+    LimitedCommand<S> cmd{};
+    bool steer_active{false};
+    bool accel_active{false};
+    bool standstill_req{false};
   };
 
-  /// Reason to stop tracking because of this controller output (None: usable).
-  Reason judge(Status st, S steer, S rate, S accel, S error_m) {
-    if (!(m::isfinite(steer) && m::isfinite(rate) && m::isfinite(accel))) return Reason::CommandNotFinite;
-    if (st == Status::OutsideProvenRegion) {
-      if (++outside_steps_ > cfg_.max_outside_region_steps) return Reason::TrackerError;
+  /// Stage 1: every received frame through its table row (checks, then decoder).
+  void receive(std::int64_t now_us, const can::Frame* rx, std::size_t n_rx) {
+    if (rx != nullptr) {
+      for (std::size_t i = 0; i < n_rx; ++i) rx_.consume(rx[i], now_us);
+    }
+    const can::RxCounters& n = rx_.counters();
+    diag_.rx_frames = n.frames;
+    diag_.rx_rejected = n.rejected;
+    diag_.rx_decode_errors = n.decode_errors;
+    diag_.rx_unknown = n.unknown;
+  }
+
+  /// Stage 2: pose pairing, input freshness, the measurement.
+  InputsFresh assess_inputs(std::int64_t now_us) {
+    const EcuRxValues<S>& v = rx_.values();
+    pairing_.update(rx_.fresh(kRxPoseXy, now_us), v.pose_xy, rx_.received_us(kRxPoseXy),
+                    rx_.fresh(kRxPoseHeading, now_us), v.pose_heading, rx_.received_us(kRxPoseHeading));
+    InputsFresh f;
+    f.pose = pairing_.fresh(now_us, PoseXy::kMsg.rx_timeout_us,
+                            rx_pose_xy().stream_valid() && rx_pose_heading().stream_valid());
+    f.vehicle_state = rx_.fresh(kRxVehicleState, now_us);
+    f.engage = rx_.fresh(kRxEngageRequest, now_us);
+    meas_.x_m = pairing_.x_m();
+    meas_.y_m = pairing_.y_m();
+    meas_.psi_rad = pairing_.psi_rad();
+    meas_.v_m_s = v.vehicle.v_m_s;
+    meas_.steer_rad = v.vehicle.steer_rad;
+    diag_.pose_fresh = f.pose;
+    diag_.vehicle_state_fresh = f.vehicle_state;
+    diag_.engage_fresh = f.engage;
+    return f;
+  }
+
+  /// Stage 3: the supervisor; starts the controller on engagement.
+  void supervise(std::int64_t now_us, const InputsFresh& fresh) {
+    SupervisorInputs<S> in;
+    in.config_valid = configured_;
+    in.trajectory_loaded = ref_ != nullptr;
+    in.pose_fresh = fresh.pose;
+    in.vehicle_state_fresh = fresh.vehicle_state;
+    in.engage_fresh = fresh.engage;
+    in.localisation_valid = pairing_.localisation_valid();
+    in.bus_off = bus_off_;
+    in.engage_req = rx_.values().engage;
+    in.local_stop = local_stop_;
+    in.v_m_s = meas_.v_m_s;
+    in.trajectory_complete = sup_.state() == SupervisorState::Tracking && duration_us_ > 0 &&
+                             (now_us - t0_us_) >= duration_us_;
+    sup_.step(now_us, in);
+    if (sup_.entered_tracking()) {
+      t0_us_ = now_us;
+      judge_.reset();
+      limiter_.reset(meas_.steer_rad, S(0));
+      if (ctl_.start(*ref_, now_us) != Status::Ok) sup_.trip(now_us, Reason::TrackerError);
+    }
+  }
+
+  /// Stages 4-5: the controller while TRACKING, its judgement, and the limited command of the
+  /// state (tracking, braking to standstill, or idle following the measured steering).
+  Actuation actuate(std::int64_t now_us, const InputsFresh& fresh) {
+    Actuation a;
+    if (sup_.state() == SupervisorState::Tracking) {
+      const auto out = ctl_.step(now_us, meas_);
+      probe_.mark(EcuStage::Control);
+      ++diag_.controller_steps;
+      diag_.controller_status = out.status;
+      diag_.tracking_error_m = m::isfinite(out.diag.error_m) ? out.diag.error_m : S(0);
+      const Reason r = judge_.judge(out.status, out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2,
+                                    out.diag.error_m);
+      if (r == Reason::None) {
+        a.cmd = limiter_.apply(out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2, dt_s_);
+        a.steer_active = true;
+        a.accel_active = true;
+      } else {
+        sup_.trip(now_us, r);  // no command is computed from this output
+      }
     } else {
-      outside_steps_ = 0;
-      if (st != Status::Ok && st != Status::SpeedTooLowForSteering) return Reason::TrackerError;
+      probe_.mark(EcuStage::Control);
     }
-    if (!m::isfinite(error_m) || error_m > cfg_.tracking_error_limit_m) return Reason::TrackerError;
-    return Reason::None;
-  }
-
-  void consume(const can::Frame& f, std::int64_t now_us) {
-    ++diag_.rx_frames;
-    if (f.extended) {
-      ++diag_.rx_unknown;
-      return;
+    if (sup_.state() == SupervisorState::SafeStop || (sup_.state() == SupervisorState::Fault && sup_.in_control())) {
+      a.cmd = limiter_.apply(limiter_.last_steer_rad(), S(0), -cfg_.supervisor.safe_stop_decel_m_s2, dt_s_);
+      a.steer_active = sup_.state() == SupervisorState::SafeStop;
+      a.accel_active = true;
+      a.standstill_req = sup_.standstill_reached() || sup_.state() == SupervisorState::Fault;
+    } else if (!sup_.in_control()) {
+      limiter_.reset(fresh.vehicle_state ? meas_.steer_rad : S(0), S(0));
+      a.cmd.steer_rad = limiter_.last_steer_rad();
+      a.cmd.steer_rate_rad_s = S(0);
+      a.cmd.accel_m_s2 = S(0);
     }
-    switch (f.id) {
-      case PoseXy::kMsg.id: {
-        if (!accept(rx_pose_xy_, f, now_us)) return;
-        const auto x = can::decode(PoseXy::kPoseX, f.data);
-        const auto y = can::decode(PoseXy::kPoseY, f.data);
-        const auto e = can::decode_raw(PoseXy::kPoseEpoch, f.data);
-        if (!x.ok() || !y.ok() || !e.ok()) { ++diag_.rx_decode_errors; return; }
-        xy_x_ = x.value;
-        xy_y_ = y.value;
-        xy_epoch_ = e.value;
-        good_xy_.mark(now_us);
-        return;
-      }
-      case PoseHd::kMsg.id: {
-        if (!accept(rx_pose_hd_, f, now_us)) return;
-        const auto h = can::decode(PoseHd::kPoseHeading, f.data);
-        const auto e = can::decode_raw(PoseHd::kPoseEpoch, f.data);
-        const auto v = can::decode_raw(PoseHd::kPoseValid, f.data);
-        if (!h.ok() || !e.ok() || !v.ok()) { ++diag_.rx_decode_errors; return; }
-        hd_psi_ = h.value;
-        hd_epoch_ = e.value;
-        hd_valid_ = v.value == static_cast<std::int64_t>(can::gen::PoseValidValue::kValid);
-        good_hd_.mark(now_us);
-        return;
-      }
-      case VehState::kMsg.id: {
-        if (!accept(rx_vehicle_, f, now_us)) return;
-        const auto v = can::decode(VehState::kVehicleSpeed, f.data);
-        const auto d = can::decode(VehState::kSteerAngle, f.data);
-        if (!v.ok() || !d.ok()) { ++diag_.rx_decode_errors; return; }
-        meas_.v_m_s = v.value;
-        meas_.steer_rad = d.value;
-        good_vs_.mark(now_us);
-        return;
-      }
-      case Engage::kMsg.id: {
-        if (!accept(rx_engage_, f, now_us)) return;
-        const auto r = can::decode_raw(Engage::kEngageReq, f.data);
-        if (!r.ok()) { ++diag_.rx_decode_errors; return; }
-        engage_req_ = static_cast<EngageRequest>(r.value);
-        good_en_.mark(now_us);
-        return;
-      }
-      default: ++diag_.rx_unknown; return;
+    diag_.cmd = a.cmd;
+    diag_.steer_active = a.steer_active;
+    diag_.accel_active = a.accel_active;
+    diag_.standstill_req = a.standstill_req;
+    return a;
+  }
+
+  /// Stage 6: STEERING_CMD, ACCEL_CMD and (when due) CONTROLLER_STATUS into tx.
+  std::size_t transmit(const Actuation& a, const InputsFresh& fresh, can::Frame* tx, std::size_t cap) {
+    std::size_t n = 0;
+    n += emit(enc_.steering(a.cmd, a.steer_active), tx, n, cap);
+    n += emit(enc_.accel(a.cmd, a.accel_active, a.standstill_req), tx, n, cap);
+    if (++status_step_ >= cfg_.status_every_n_steps || !configured_) {
+      status_step_ = 0;
+      StatusReport<S> r;
+      r.state = configured_ ? sup_.state() : SupervisorState::Fault;
+      r.reason = configured_ ? sup_.reason() : Reason::InvalidConfig;
+      r.tracking_error_m = diag_.tracking_error_m;
+      r.overruns = overruns_;
+      r.pose_ok = fresh.pose;
+      r.vehicle_state_ok = fresh.vehicle_state;
+      r.engage_request_ok = fresh.engage;
+      n += emit(enc_.status(r), tx, n, cap);
     }
-  }
-
-  bool accept(can::RxChecker& chk, const can::Frame& f, std::int64_t now_us) {
-    if (chk.check(f, now_us) == can::RxVerdict::Accepted) return true;
-    ++diag_.rx_rejected;
-    return false;
-  }
-
-  void count(Status s) {
-    if (s != Status::Ok) ++diag_.encode_saturations;
-  }
-
-  can::Frame encode_steering(const LimitedCommand<S>& c, bool active) {
-    can::Frame f = can::blank_frame(StCmd::kMsg);
-    count(can::encode_raw(StCmd::kSteerReqActive, active ? 1 : 0, f.data));
-    count(can::encode(StCmd::kSteerAngleCmd, c.steer_rad, f.data));
-    count(can::encode(StCmd::kSteerRateCmd, c.steer_rate_rad_s, f.data));
-    can::seal(f, ctr_steer_);
-    ctr_steer_ = can::next_counter(ctr_steer_);
-    return f;
-  }
-
-  can::Frame encode_accel(const LimitedCommand<S>& c, bool active, bool standstill) {
-    can::Frame f = can::blank_frame(AcCmd::kMsg);
-    count(can::encode_raw(AcCmd::kAccelReqActive, active ? 1 : 0, f.data));
-    count(can::encode_raw(AcCmd::kStandstillReq, standstill ? 1 : 0, f.data));
-    count(can::encode(AcCmd::kAccelReq, c.accel_m_s2, f.data));
-    can::seal(f, ctr_accel_);
-    ctr_accel_ = can::next_counter(ctr_accel_);
-    return f;
-  }
-
-  can::Frame encode_status(bool pose_ok, bool vs_ok, bool en_ok) {
-    can::Frame f = can::blank_frame(CtlStatus::kMsg);
-    const SupervisorState st = configured_ ? sup_.state() : SupervisorState::Fault;
-    const Reason rs = configured_ ? sup_.reason() : Reason::InvalidConfig;
-    count(can::encode_raw(CtlStatus::kSupervisorState, static_cast<std::int64_t>(st), f.data));
-    count(can::encode_raw(CtlStatus::kFaultCode, static_cast<std::int64_t>(rs), f.data));
-    // Saturation at 65.535 m is the documented behaviour of TRACKING_ERROR, not counted.
-    can::encode(CtlStatus::kTrackingError, m::clamp(diag_.tracking_error_m, S(0), CtlStatus::kTrackingError.max),
-                f.data);
-    can::encode_raw(CtlStatus::kOverrunCount, static_cast<std::int64_t>(overruns_), f.data);
-    count(can::encode_raw(CtlStatus::kPoseOk, pose_ok ? 1 : 0, f.data));
-    count(can::encode_raw(CtlStatus::kVehicleStateOk, vs_ok ? 1 : 0, f.data));
-    count(can::encode_raw(CtlStatus::kEngageRequestOk, en_ok ? 1 : 0, f.data));
-    can::seal(f, ctr_status_);
-    ctr_status_ = can::next_counter(ctr_status_);
-    return f;
+    diag_.encode_saturations = enc_.saturations();
+    return n;
   }
 
   std::size_t emit(const can::Frame& f, can::Frame* tx, std::size_t n, std::size_t cap) {
@@ -435,40 +331,23 @@ class EcuApp {
   Controller& ctl_;
   EcuConfig<S> cfg_{};
   bool configured_{false};
+  EcuRxTable<S> rx_{};
+  PosePairing<S> pairing_{};
   Supervisor<S> sup_{};
+  OutputJudge<S> judge_{};
   ActuatorLimiter<S> limiter_{};
-  can::RxChecker rx_pose_xy_{};
-  can::RxChecker rx_pose_hd_{};
-  can::RxChecker rx_vehicle_{};
-  can::RxChecker rx_engage_{};
+  CommandEncoder<S> enc_{};
   const Ref* ref_{nullptr};
   std::int64_t duration_us_{0};
   std::int64_t t0_us_{0};
   S dt_s_{c<S>(0.01)};
   Meas meas_{};
-  S xy_x_{};
-  S xy_y_{};
-  S hd_psi_{};
-  GoodData good_xy_{};
-  GoodData good_hd_{};
-  GoodData good_vs_{};
-  GoodData good_en_{};
-  std::int64_t xy_epoch_{-1};
-  std::int64_t hd_epoch_{-2};
-  bool hd_valid_{false};
-  bool loc_valid_{false};
-  bool have_pair_{false};
-  std::int64_t last_pair_us_{0};
-  EngageRequest engage_req_{EngageRequest::None};
   Reason local_stop_{Reason::None};
   bool bus_off_{false};
   std::uint32_t overruns_{0};
-  std::uint16_t outside_steps_{0};
   std::uint32_t status_step_{0};
-  std::uint8_t ctr_steer_{0};
-  std::uint8_t ctr_accel_{0};
-  std::uint8_t ctr_status_{0};
   EcuDiagnostics<S> diag_{};
+  Probe probe_{};
 };
 
 }  // namespace ecu

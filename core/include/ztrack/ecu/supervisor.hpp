@@ -89,6 +89,17 @@ constexpr bool is_fault(Reason r) {
 /// The driver's engage request (ENGAGE_REQUEST.ENGAGE_REQ).
 enum class EngageRequest : std::uint8_t { None = 0, Engage = 1, Disengage = 2, Invalid = 3 };
 
+/// Stable upper-case name of an engage request, as in the DBC value table.
+constexpr const char* to_string(EngageRequest r) {
+  switch (r) {
+    case EngageRequest::None: return "NONE";
+    case EngageRequest::Engage: return "ENGAGE";
+    case EngageRequest::Disengage: return "DISENGAGE";
+    case EngageRequest::Invalid: return "INVALID";
+  }
+  return "UNKNOWN";
+}
+
 /// Supervisor parameters.
 template <class S>
 struct SupervisorConfig {
