@@ -16,10 +16,6 @@ namespace {
 using StCmd = can::gen::SteeringCmd<double>;
 using AcCmd = can::gen::AccelCmd<double>;
 using CtlSt = can::gen::ControllerStatus<double>;
-using PoseXy = can::gen::PoseXy<double>;
-using PoseHd = can::gen::PoseHeading<double>;
-using VehSt = can::gen::VehicleState<double>;
-using Engage = can::gen::EngageRequest<double>;
 
 constexpr int kStateReady = static_cast<int>(can::gen::SupervisorStateValue::kReady);
 constexpr int kStateTracking = static_cast<int>(can::gen::SupervisorStateValue::kTracking);
@@ -62,6 +58,14 @@ bool VehicleCanNode::configure(const Scenario& s, const SimTrajectory& ref, cons
     error = "vehicle: plant parameters out of range";
     return false;
   }
+  vehicle::VehicleNodeConfig<double> nc;
+  nc.cmd_timeout_us = o.cmd_timeout_us;
+  nc.fallback_brake_m_s2 = o.fallback_brake_m_s2;
+  node_ = vehicle::VehicleNode<double>{};
+  if (node_.configure(nc) != Status::Ok) {
+    error = "vehicle: option out of range";
+    return false;
+  }
   plant_.reset(s.initial);
   noise_ = GaussianNoise(s.noise.seed);
   s_ = &s;
@@ -84,21 +88,9 @@ Status VehicleCanNode::set_filters(hal::CanBus& bus) const {
 
 void VehicleCanNode::handle(const can::Frame& f, std::int64_t now_us) {
   ++counters_.rx;
-  if (f.extended || f.len != 8) return;
-  if (f.id != StCmd::kMsg.id && f.id != AcCmd::kMsg.id && f.id != CtlSt::kMsg.id) return;
-  if (!can::crc_ok(f)) {
-    ++counters_.rx_bad_crc;
-    return;
-  }
-  if (f.id == StCmd::kMsg.id) {
-    const auto act = can::decode_raw(StCmd::kSteerReqActive, f.data);
-    const auto ang = can::decode(StCmd::kSteerAngleCmd, f.data);
-    const auto rate = can::decode(StCmd::kSteerRateCmd, f.data);
-    if (!act.ok() || !ang.ok() || !rate.ok()) return;
-    steer_active_ = act.value == 1;
-    steer_cmd_ = ang.value;
-    steer_rate_ = rate.value;
-    steer_rx_us_ = now_us;
+  const std::size_t row = node_.receive(f, now_us);
+  counters_.rx_bad_crc = node_.rx_crc_errors();
+  if (row == vehicle::kRxSteeringCmd) {
     // Phase lock: the ECU sent this at its activation, between the last tick and now.
     if (lock_pending_ && started_) {
       const std::int64_t P = o_.publish_period_us;
@@ -112,87 +104,41 @@ void VehicleCanNode::handle(const can::Frame& f, std::int64_t now_us) {
       const std::int64_t tick_us = std::max<std::int64_t>(now_us - last_tick_us_, 500);
       locked_cycles_ = (delta >= -tick_us && delta <= tick_us) ? locked_cycles_ + 1U : 0U;
     }
-  } else if (f.id == AcCmd::kMsg.id) {
-    const auto act = can::decode_raw(AcCmd::kAccelReqActive, f.data);
-    const auto hold = can::decode_raw(AcCmd::kStandstillReq, f.data);
-    const auto acc = can::decode(AcCmd::kAccelReq, f.data);
-    if (!act.ok() || !hold.ok() || !acc.ok()) return;
-    accel_active_ = act.value == 1;
-    standstill_ = hold.value == 1;
-    accel_ = acc.value;
-    accel_rx_us_ = now_us;
-  } else {
-    const auto st = can::decode_raw(CtlSt::kSupervisorState, f.data);
-    const auto fc = can::decode_raw(CtlSt::kFaultCode, f.data);
-    if (!st.ok() || !fc.ok()) return;
-    ecu_state_ = static_cast<int>(st.value);
-    ecu_fault_ = static_cast<int>(fc.value);
+  } else if (row == vehicle::kRxControllerStatus) {
+    ecu_state_ = node_.received().status.state;
+    ecu_fault_ = node_.received().status.fault;
     if (ecu_state_ == kStateReady) saw_ready_ = true;
     if (ecu_state_ == kStateTracking) tracking_seen_now_ = true;
   }
 }
 
 app::ActuatorCommand<double> VehicleCanNode::effective_command(std::int64_t now_us) {
+  const vehicle::VehicleCommand<double> v = node_.command(now_us, plant_.state().v_m_s);
+  if (v.fallback_braking) ++counters_.stale_command_ticks;
   app::ActuatorCommand<double> c;
-  const bool steer_fresh = steer_rx_us_ >= 0 && now_us - steer_rx_us_ <= o_.cmd_timeout_us;
-  const bool accel_fresh = accel_rx_us_ >= 0 && now_us - accel_rx_us_ <= o_.cmd_timeout_us;
   c.steer_rad = plant_.state().steer_rad;
-  c.steer_rate_rad_s = (steer_fresh && steer_active_) ? steer_rate_ : 0.0;
-  if (accel_fresh && accel_active_) {
-    c.accel_m_s2 = standstill_ && plant_.state().v_m_s <= 0.05 ? -o_.fallback_brake_m_s2 : accel_;
-  } else if (accel_fresh) {
-    c.accel_m_s2 = 0.0;  // no request: coast
-  } else {
-    c.accel_m_s2 = -o_.fallback_brake_m_s2;  // commands lost: the vehicle brakes by itself
-    ++counters_.stale_command_ticks;
-  }
+  c.steer_rate_rad_s = v.steer_rate_rad_s;
+  c.accel_m_s2 = v.accel_m_s2;
   return c;
-}
-
-void VehicleCanNode::send(hal::CanBus& bus, can::Frame& f, std::uint8_t& counter) {
-  can::seal(f, counter);
-  counter = can::next_counter(counter);
-  if (bus.send(f) == Status::Ok) {
-    ++counters_.tx;
-  } else {
-    ++counters_.tx_failed;
-  }
 }
 
 void VehicleCanNode::publish(std::int64_t now_us, hal::CanBus& bus) {
   const app::Measurement<double> meas = measure(plant_.state(), s_->noise, noise_);
   const double t_track_s = engaged_ ? static_cast<double>(now_us - t0_us_) * 1e-6 : 0.0;
-  if (pub_count_ % 2U == 0U) {  // ENGAGE_REQUEST every 20 ms
-    can::Frame f = can::blank_frame(Engage::kMsg);
-    const bool engage = phase_ == VehiclePhase::Engaging || phase_ == VehiclePhase::Tracking;
-    can::encode_raw(Engage::kEngageReq,
-                    static_cast<std::int64_t>(engage ? can::gen::EngageReqValue::kEngage : can::gen::EngageReqValue::kNone),
-                    f.data);
-    send(bus, f, ctr_engage_);
+  vehicle::PublishRequest req;
+  const bool engage = phase_ == VehiclePhase::Engaging || phase_ == VehiclePhase::Tracking;
+  req.engage = engage ? can::gen::EngageReqValue::kEngage : can::gen::EngageReqValue::kNone;
+  req.vehicle_state = !(o_.stop_state_at_s >= 0 && engaged_ && t_track_s >= o_.stop_state_at_s);
+  const vehicle::SensedState<double> sensed{meas.x_m, meas.y_m, meas.psi_rad, meas.v_m_s, meas.steer_rad};
+  can::Frame frames[vehicle::VehicleNode<double>::kMaxTxPerPublication];
+  const std::size_t n = node_.publish(sensed, req, frames, vehicle::VehicleNode<double>::kMaxTxPerPublication);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (bus.send(frames[i]) == Status::Ok) {
+      ++counters_.tx;
+    } else {
+      ++counters_.tx_failed;
+    }
   }
-  const bool state_stopped = o_.stop_state_at_s >= 0 && engaged_ && t_track_s >= o_.stop_state_at_s;
-  if (!state_stopped) {
-    can::Frame f = can::blank_frame(VehSt::kMsg);
-    can::encode(VehSt::kVehicleSpeed, meas.v_m_s, f.data);
-    can::encode(VehSt::kSteerAngle, meas.steer_rad, f.data);
-    send(bus, f, ctr_state_);
-  }
-  {
-    can::Frame f = can::blank_frame(PoseXy::kMsg);
-    can::encode_raw(PoseXy::kPoseEpoch, epoch_, f.data);
-    can::encode(PoseXy::kPoseX, meas.x_m, f.data);
-    can::encode(PoseXy::kPoseY, meas.y_m, f.data);
-    send(bus, f, ctr_xy_);
-  }
-  {
-    can::Frame f = can::blank_frame(PoseHd::kMsg);
-    can::encode_raw(PoseHd::kPoseEpoch, epoch_, f.data);
-    can::encode(PoseHd::kPoseHeading, m::wrap_pi(meas.psi_rad), f.data);
-    can::encode_raw(PoseHd::kPoseValid, static_cast<std::int64_t>(can::gen::PoseValidValue::kValid), f.data);
-    send(bus, f, ctr_hd_);
-  }
-  epoch_ = static_cast<std::uint8_t>((epoch_ + 1U) % 16U);
-  ++pub_count_;
   ++counters_.publications;
   last_pub_us_ = now_us;
   if (phase_ == VehiclePhase::Tracking) log_row(now_us);
@@ -210,8 +156,9 @@ void VehicleCanNode::log_row(std::int64_t pub_us) {
   r.psi_rad = ps.psi_rad;
   r.v_m_s = ps.v_m_s;
   r.steer_rad = ps.steer_rad;
-  r.steer_rate_rad_s = steer_active_ ? steer_rate_ : 0.0;
-  r.accel_m_s2 = accel_active_ ? accel_ : 0.0;
+  const vehicle::VehicleRxValues<double>& cmd = node_.received();
+  r.steer_rate_rad_s = cmd.steering.active ? cmd.steering.rate_rad_s : 0.0;
+  r.accel_m_s2 = cmd.accel.active ? cmd.accel.accel_m_s2 : 0.0;
   ReferenceDerivatives<double> d;
   r.status = ref_->evaluate(r.t_s, d);
   r.x_ref_m = d.p_m.x();

@@ -1,6 +1,8 @@
-// The simulated vehicle as a CAN node: publishes ENGAGE_REQUEST, VEHICLE_STATE and
-// POSE_XY/POSE_HEADING with alive counters and CRCs, consumes STEERING_CMD, ACCEL_CMD and
-// CONTROLLER_STATUS, and integrates the plant in real time between ticks. Bus-agnostic
+// The simulated vehicle as a CAN node: the core's vehicle::VehicleNode (publishes
+// ENGAGE_REQUEST, VEHICLE_STATE and POSE_XY/POSE_HEADING with alive counters and CRCs,
+// checks and decodes STEERING_CMD, ACCEL_CMD and CONTROLLER_STATUS into the effective
+// actuator command) driven in real time: this file ticks it, integrates the plant
+// between ticks, phase-locks the publications and logs. Bus-agnostic
 // (any hal::CanBus): `ztrack-sim vehicle` runs it on SocketCAN, `ztrack-ecu --no-can`
 // on an in-memory loopback. Host code.
 //
@@ -20,6 +22,7 @@
 
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/hal/can_bus.hpp"
+#include "ztrack/vehicle/vehicle_node.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/run.hpp"
@@ -77,7 +80,6 @@ class VehicleCanNode {
  private:
   void handle(const can::Frame& f, std::int64_t now_us);
   void publish(std::int64_t now_us, hal::CanBus& bus);
-  void send(hal::CanBus& bus, can::Frame& f, std::uint8_t& counter);
   app::ActuatorCommand<double> effective_command(std::int64_t now_us);
   void log_row(std::int64_t pub_us);
   void finish(const std::string& why);
@@ -98,12 +100,7 @@ class VehicleCanNode {
   std::int64_t settle_start_us_{0};
   bool lock_pending_{true};
   std::uint32_t locked_cycles_{0};  ///< consecutive publications within one tick of the lock target
-  std::uint32_t pub_count_{0};
-  std::uint8_t ctr_engage_{0}, ctr_state_{0}, ctr_xy_{0}, ctr_hd_{0}, epoch_{0};
-  // latest commands
-  bool steer_active_{false}, accel_active_{false}, standstill_{false};
-  double steer_rate_{0.0}, steer_cmd_{0.0}, accel_{0.0};
-  std::int64_t steer_rx_us_{-1}, accel_rx_us_{-1};
+  vehicle::VehicleNode<double> node_{};
   int ecu_state_{-1}, ecu_fault_{-1};
   bool saw_ready_{false};
   bool tracking_seen_now_{false};

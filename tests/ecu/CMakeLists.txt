@@ -1,6 +1,6 @@
 ztrack_add_cpputest(test_ecu
   SOURCES test_supervisor.cpp test_actuator_limiter.cpp test_ecu_app.cpp test_ecu_closed_loop.cpp
-    test_ecu_input_stage.cpp
+    test_ecu_input_stage.cpp test_vehicle_node.cpp
   LIBS ztrack_hal ztrack_core
   LABELS ecu)
 
@@ -15,7 +15,7 @@ ztrack_add_header_rules_test(test_ecu_protocol_header_rules
     ${_zt_inc}/can/messages.hpp ${_zt_inc}/can/messages_generated.hpp ${_zt_inc}/can/rx_check.hpp ${_zt_inc}/can/rx_table.hpp
     ${_zt_inc}/ecu/supervisor.hpp ${_zt_inc}/ecu/actuator_limiter.hpp ${_zt_inc}/ecu/ecu_app.hpp
     ${_zt_inc}/ecu/ecu_inputs.hpp ${_zt_inc}/ecu/pose_pairing.hpp ${_zt_inc}/ecu/dbc_enums.hpp
-    ${_zt_inc}/ecu/command_encoder.hpp ${_zt_inc}/ecu/output_judge.hpp
+    ${_zt_inc}/ecu/command_encoder.hpp ${_zt_inc}/ecu/output_judge.hpp ${_zt_inc}/vehicle/vehicle_node.hpp
     ${PROJECT_SOURCE_DIR}/hal/include/ztrack/hal/loopback_bus.hpp
   LABELS unit ecu)
 

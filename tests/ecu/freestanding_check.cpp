@@ -1,5 +1,5 @@
 // Compile-only check: the protocol and ECU headers build without exceptions and RTTI
-// (host: -fno-exceptions -fno-rtti; Cortex-M4F: tests/ecu/check_cortex_m_build.cmake),
+// and the vehicle node (host: -fno-exceptions -fno-rtti; Cortex-M4F: tests/ecu/check_cortex_m_build.cmake),
 // instantiated for float and double with a minimal controller.
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include "ztrack/ecu/actuator_limiter.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/ecu/supervisor.hpp"
+#include "ztrack/vehicle/vehicle_node.hpp"
 
 namespace zt_fw {
 
@@ -43,6 +44,15 @@ ztrack::ecu::EcuApp<float, Ctl<float>, Ref, Meas<float>> g_app_f{g_ctl_f};
 /// One ECU step in float (the Cortex-M4F instantiation).
 std::size_t ecu_step_float(std::int64_t t_us, const ztrack::can::Frame* rx, std::size_t n, ztrack::can::Frame* tx) {
   return g_app_f.step(t_us, rx, n, tx, 3);
+}
+
+ztrack::vehicle::VehicleNode<float> g_vehicle_f;
+
+/// The vehicle node in float: one publication, one received frame, the effective command.
+float vehicle_float(std::int64_t t_us, const ztrack::can::Frame& rx, ztrack::can::Frame* tx) {
+  g_vehicle_f.receive(rx, t_us);
+  g_vehicle_f.publish(ztrack::vehicle::SensedState<float>{}, ztrack::vehicle::PublishRequest{}, tx, 4);
+  return g_vehicle_f.command(t_us, 0.0f).accel_m_s2;
 }
 
 #ifndef ZT_FLOAT_ONLY
