@@ -102,3 +102,47 @@ add_test(NAME fw.paper_matches_host
     --tol final_x_m=0.0005 --tol final_y_m=0.0005 --tol final_psi_rad=0.0001
     -- ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-paper>)
 set_tests_properties(fw.paper_matches_host PROPERTIES LABELS firmware TIMEOUT 300)
+
+# ---- ztrack-fw-ecu: the whole ECU step (EcuApp frames in, frames out) against the simulated
+# vehicle and plant through the loopback bus (ztrack_fw/ecu_loop.hpp, src/ecu_main.cpp);
+# ztrack-fw-ecu-stale stops the POSE frames mid-run. Host reference: tests/firmware/ecu_host.cpp.
+foreach(img ztrack-fw-ecu ztrack-fw-ecu-stale)
+  ztrack_add_firmware(${img} SOURCES src/ecu_main.cpp LIBS ztrack_core ztrack_hal
+    DEFINITIONS $<$<STREQUAL:${img},ztrack-fw-ecu-stale>:ZTRACK_FW_ECU_STALE_POSE=1>)
+endforeach()
+set(ecu_host_src ${PROJECT_SOURCE_DIR}/tests/firmware/ecu_host.cpp)
+set(ecu_host_exe ${CMAKE_CURRENT_BINARY_DIR}/ztrack-fw-ecu-host)
+add_custom_command(OUTPUT ${ecu_host_exe}
+  COMMAND ${ZTRACK_HOST_CXX} -std=c++17 -O2 -MD -MF ${ecu_host_exe}.d
+    "-D$<JOIN:$<TARGET_PROPERTY:ztrack_core,INTERFACE_COMPILE_DEFINITIONS>,;-D>"
+    -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/hal/include -I${CMAKE_CURRENT_SOURCE_DIR}/include
+    "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+    ${ecu_host_src} -o ${ecu_host_exe}
+  DEPENDS ${ecu_host_src} DEPFILE ${ecu_host_exe}.d
+  COMMENT "Host reference build of the ECU loop (${ZTRACK_HOST_CXX})" COMMAND_EXPAND_LISTS VERBATIM)
+foreach(mode run stale-pose)
+  set(ecu_ref_${mode} ${CMAKE_CURRENT_BINARY_DIR}/ecu_host_reference_${mode}.txt)
+  add_custom_command(OUTPUT ${ecu_ref_${mode}} COMMAND ${ecu_host_exe} ${mode} --out ${ecu_ref_${mode}}
+    DEPENDS ${ecu_host_exe} COMMENT "Host reference figures of the ECU loop (${mode})" VERBATIM)
+endforeach()
+add_custom_target(ztrack-fw-ecu-host-reference ALL DEPENDS ${ecu_ref_run} ${ecu_ref_stale-pose})
+# Same tolerances as fw.paper_matches_host (newlib vs glibc float libm, a few ulps of 200 m),
+# and two counts of VEHICLE_SPEED (1 mm/s) on the final speed: the speed loop acts on the
+# quantised speed, so a libm ulp can move it by a count. The supervisor's and the receive
+# checks' outcome must be identical.
+set(ecu_exact --exact status --exact segments --exact engaged_at_us --exact steps --exact steps_failed
+  --exact final_state --exact final_reason --exact rx_rejected --exact rx_decode_errors --exact tx_dropped
+  --exact encode_saturations --exact fallback_steps --exact stop_state --exact stop_reason --exact standstill)
+add_test(NAME fw.ecu_matches_host
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_figures.py ${ecu_ref_run} ${ecu_exact}
+    --tol path_length_m=0.0005 --tol steps_ok=2 --tol steps_degraded=2
+    --tol final_error_m=0.0001 --tol steady_max_error_m=0.0001 --tol max_error_m=0.001
+    --tol final_x_m=0.0005 --tol final_y_m=0.0005 --tol final_psi_rad=0.0001 --tol final_v_m_s=0.002
+    -- ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-ecu>)
+add_test(NAME fw.ecu_stale_pose_safe_stop
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_figures.py ${ecu_ref_stale-pose} ${ecu_exact}
+    --exact pose_stopped_at_us --exact safe_stop_after_us --exact stale_pose_verdict
+    --tol final_x_m=0.005 --tol final_y_m=0.005 --tol final_v_m_s=0.001
+    -- ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-ecu-stale>)
+set_tests_properties(fw.ecu_matches_host fw.ecu_stale_pose_safe_stop PROPERTIES LABELS "firmware;ecu" TIMEOUT 300)
+set_tests_properties(fw.ecu_stale_pose_safe_stop PROPERTIES PASS_REGULAR_EXPRESSION "stale_pose_verdict=PASS")

@@ -15,3 +15,14 @@ ztrack_add_cpputest(test_firmware SOURCES test_paper_loop.cpp test_fmt.cpp LIBS 
 add_test(NAME fw_host.paper_program COMMAND ztrack-fw-paper-host float-dplant)
 set_tests_properties(fw_host.paper_program PROPERTIES LABELS "unit;firmware" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "steps_failed=0" FAIL_REGULAR_EXPRESSION "\nstatus=[^o]")
+
+# The ECU-in-the-loop run of ztrack-fw-ecu (ztrack_fw/ecu_loop.hpp) on the host.
+add_executable(ztrack-fw-ecu-host ecu_host.cpp)
+target_link_libraries(ztrack-fw-ecu-host PRIVATE ztrack_fw_headers ztrack_hal)
+ztrack_warnings(ztrack-fw-ecu-host)
+add_test(NAME fw_host.ecu_program COMMAND ztrack-fw-ecu-host run)
+add_test(NAME fw_host.ecu_stale_pose COMMAND ztrack-fw-ecu-host stale-pose)
+set_tests_properties(fw_host.ecu_program PROPERTIES LABELS "unit;firmware;ecu" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "steps_failed=0" FAIL_REGULAR_EXPRESSION "\nstatus=[^o]")
+set_tests_properties(fw_host.ecu_stale_pose PROPERTIES LABELS "unit;firmware;ecu" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "stale_pose_verdict=PASS")
