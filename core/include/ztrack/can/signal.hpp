@@ -54,22 +54,64 @@ constexpr std::uint64_t bit_mask(std::uint8_t length) {
   return length >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << length) - 1U);
 }
 
-/// Raw integer of a signal: extracted bits, sign-extended if the signal is signed.
+/// Raw integer of a signal: extracted bits, sign-extended if the signal is signed. Reads only the
+/// bytes the signal covers, in 32-bit arithmetic when its bits fit one 32-bit window (every ztrack
+/// signal; a 32-bit MCU then needs no 64-bit shifts): ~10 instructions per byte.
 template <class S>
 constexpr std::int64_t get_raw(const SignalSpec<S>& s, const std::array<std::uint8_t, 8>& data) {
-  const std::uint64_t bits = (payload_word(data) >> s.start_bit) & bit_mask(s.length);
+  const unsigned first = s.start_bit / 8U;
+  const unsigned last = (s.start_bit + s.length - 1U) / 8U;
+  const unsigned sh = s.start_bit % 8U;
+  if (sh + s.length <= 32U) {
+    std::uint32_t w = 0;
+    for (unsigned i = last + 1U; i-- > first;) w = (w << 8U) | data[i];
+    const std::uint32_t mask = s.length >= 32U ? ~std::uint32_t{0} : ((std::uint32_t{1} << s.length) - 1U);
+    const std::uint32_t bits = (w >> sh) & mask;
+    if (s.is_signed && ((bits >> (s.length - 1U)) & 1U) != 0U) {
+      return static_cast<std::int64_t>(bits) - (std::int64_t{1} << s.length);
+    }
+    return static_cast<std::int64_t>(bits);
+  }
+  std::uint64_t w = 0;
+  for (unsigned i = last + 1U; i-- > first;) w = (w << 8U) | data[i];
+  const std::uint64_t bits = (w >> sh) & bit_mask(s.length);
   if (s.is_signed && ((bits >> (s.length - 1U)) & 1U) != 0U) {
     return static_cast<std::int64_t>(bits | ~bit_mask(s.length));
   }
   return static_cast<std::int64_t>(bits);
 }
 
-/// Writes the low `length` bits of raw into the signal's position (other bits untouched).
+/// Writes the low `length` bits of raw into the signal's position (other bits untouched); touches
+/// only the bytes the signal covers (32-bit arithmetic when it fits, as get_raw).
 template <class S>
 constexpr void put_raw(const SignalSpec<S>& s, std::int64_t raw, std::array<std::uint8_t, 8>& data) {
-  const std::uint64_t m = bit_mask(s.length) << s.start_bit;
-  const std::uint64_t v = (static_cast<std::uint64_t>(raw) << s.start_bit) & m;
-  store_payload_word((payload_word(data) & ~m) | v, data);
+  const unsigned first = s.start_bit / 8U;
+  const unsigned last = (s.start_bit + s.length - 1U) / 8U;
+  const unsigned sh = s.start_bit % 8U;
+  if (sh + s.length <= 32U) {
+    const std::uint32_t mask = (s.length >= 32U ? ~std::uint32_t{0} : ((std::uint32_t{1} << s.length) - 1U)) << sh;
+    const std::uint32_t v = (static_cast<std::uint32_t>(static_cast<std::uint64_t>(raw) & 0xFFFFFFFFU) << sh) & mask;
+    for (unsigned i = first; i <= last; ++i) {
+      const unsigned k = 8U * (i - first);
+      const auto mb = static_cast<std::uint8_t>(mask >> k);
+      data[i] = static_cast<std::uint8_t>((data[i] & ~mb) | (static_cast<std::uint8_t>(v >> k) & mb));
+    }
+    return;
+  }
+  const std::uint64_t mask = bit_mask(s.length) << sh;
+  const std::uint64_t v = (static_cast<std::uint64_t>(raw) << sh) & mask;
+  for (unsigned i = first; i <= last; ++i) {
+    const unsigned k = 8U * (i - first);
+    const auto mb = static_cast<std::uint8_t>(mask >> k);
+    data[i] = static_cast<std::uint8_t>((data[i] & ~mb) | (static_cast<std::uint8_t>(v >> k) & mb));
+  }
+}
+
+/// True if every raw value of the signal, and one count beyond, fits a 32-bit integer (then the
+/// codec converts through int32: a hardware conversion on a 32-bit FPU instead of a 64-bit library call).
+template <class S>
+constexpr bool raw_fits_int32(const SignalSpec<S>& s) {
+  return s.raw_min > -2147483647LL && s.raw_max < 2147483646LL;
 }
 
 /// Encodes an integer (enum, flag, counter) raw value, saturated to [raw_min, raw_max];
@@ -105,11 +147,22 @@ Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data)
     raw = s.raw_max;
     st = Status::OutOfRange;
   } else {
-    // Clamped in S before the cast: near a 63-bit raw_max, S(raw_max) rounds up to 2^63 and the
-    // rounded value would not fit std::int64_t (UB).
-    const S r = m::floor(x + half);
-    raw = r >= static_cast<S>(s.raw_max) ? s.raw_max
-                                          : (r <= static_cast<S>(s.raw_min) ? s.raw_min : static_cast<std::int64_t>(r));
+    if (raw_fits_int32(s)) {
+      // floor(x + 1/2) through int32: y lies in [raw_min, raw_max + 1] here, so the cast is defined,
+      // and trunc(y) - 1 for a negative non-integer y is the floor (float(i) is exact: below 2^24
+      // i is representable, above it y is an integer and i == y).
+      const S y = x + half;
+      std::int32_t i = static_cast<std::int32_t>(y);
+      if (static_cast<S>(i) > y) --i;
+      raw = i > s.raw_max ? s.raw_max : (i < s.raw_min ? s.raw_min : i);
+    } else {
+      // Clamped in S before the cast: near a 63-bit raw_max, S(raw_max) rounds up to 2^63 and the
+      // rounded value would not fit std::int64_t (UB).
+      const S r = m::floor(x + half);
+      raw = r >= static_cast<S>(s.raw_max)
+                ? s.raw_max
+                : (r <= static_cast<S>(s.raw_min) ? s.raw_min : static_cast<std::int64_t>(r));
+    }
   }
   put_raw(s, raw, data);
   return st;
@@ -121,7 +174,11 @@ template <class S>
 Result<S> decode(const SignalSpec<S>& s, const std::array<std::uint8_t, 8>& data) {
   if (!spec_valid(s)) return {S(0), Status::InvalidArgument};
   const std::int64_t raw = get_raw(s, data);
-  const S phys = static_cast<S>(raw) * s.factor + s.offset;
+  // Through int32 when the signal's raw values fit (same value, hardware conversion on the MCU).
+  const S raw_s = raw_fits_int32(s) && raw >= -2147483647LL && raw <= 2147483647LL
+                      ? static_cast<S>(static_cast<std::int32_t>(raw))
+                      : static_cast<S>(raw);
+  const S phys = raw_s * s.factor + s.offset;
   const bool in_range = raw >= s.raw_min && raw <= s.raw_max;
   return {phys, in_range ? Status::Ok : Status::OutOfRange};
 }
