@@ -5,10 +5,11 @@ add_library(ztrack_platform_linux STATIC
   src/linux_clock.cpp
   src/latency_histogram.cpp
   src/fixed_rate_loop.cpp
-  src/process_cli.cpp)
+  src/process_cli.cpp
+  src/ecu_app_instances.cpp)  # EcuApp/ControlApp/CcTrajectory instances (ztrack/ecu/ecu_app_instances.hpp)
 add_library(ztrack::platform_linux ALIAS ztrack_platform_linux)
 target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)
+target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal ztrack_core)
 ztrack_warnings(ztrack_platform_linux)
 
 # ztrack-ecu: the ECU process. Scenario loading and planning come from the simulator's

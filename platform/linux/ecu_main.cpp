@@ -26,6 +26,7 @@
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
+#include "ztrack/ecu/ecu_app_instances.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -33,8 +34,9 @@ namespace {
 
 using namespace ztrack;
 using Traj = sim::SimTrajectory;
-using Ctl = app::ControlApp<double, Traj>;
-using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
+using Ctl = ecu::InstanceController<double>;
+using Ecu = ecu::InstanceEcuApp<double>;
+static_assert(sim::kPathCapacity == ecu::kInstancePathCapacity, "the ECU uses the compiled instances");
 
 const char* const kUsage =
     "usage: ztrack-ecu --can IFACE --scenario FILE [--rate HZ] [--log CSV] [--duration S] [--error-limit M]\n"

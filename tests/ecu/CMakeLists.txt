@@ -16,6 +16,7 @@ ztrack_add_header_rules_test(test_ecu_protocol_header_rules
     ${_zt_inc}/ecu/supervisor.hpp ${_zt_inc}/ecu/actuator_limiter.hpp ${_zt_inc}/ecu/ecu_app.hpp
     ${_zt_inc}/ecu/ecu_inputs.hpp ${_zt_inc}/ecu/pose_pairing.hpp ${_zt_inc}/ecu/dbc_enums.hpp
     ${_zt_inc}/ecu/command_encoder.hpp ${_zt_inc}/ecu/output_judge.hpp ${_zt_inc}/vehicle/vehicle_node.hpp
+    ${_zt_inc}/ecu/ecu_app_instances.hpp
     ${PROJECT_SOURCE_DIR}/hal/include/ztrack/hal/loopback_bus.hpp
   LABELS unit ecu)
 

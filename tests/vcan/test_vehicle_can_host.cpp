@@ -12,6 +12,7 @@
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/ecu/ecu_app_instances.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -20,8 +21,9 @@
 
 using namespace ztrack;
 using Traj = sim::SimTrajectory;
-using Ctl = app::ControlApp<double, Traj>;
-using Ecu = ecu::EcuApp<double, Ctl, Traj, app::Measurement<double>>;
+using Ctl = ecu::InstanceController<double>;
+using Ecu = ecu::InstanceEcuApp<double>;
+static_assert(sim::kPathCapacity == ecu::kInstancePathCapacity, "the ECU uses the compiled instances");
 
 namespace {
 
