@@ -170,10 +170,9 @@ S kappa_at(const Segment<S>& seg, S s_m) {
 
 /// Pose reached from `start` along a curve (k0, sigma) of length s whose local displacement J is
 /// given: start + R(psi0) J, psi0 + k0 s + sigma s^2/2 (eq:extended_dubins, eq:fresnel_integrals).
+/// c0, s0: cos and sin of start.psi_rad, given (a caller that keeps them saves two trig calls).
 template <class S>
-Pose2<S> apply_local_displacement(const Pose2<S>& start, S k0, S sigma, S s, S j_re, S j_im) {
-  const S c0 = m::cos(start.psi_rad);
-  const S s0 = m::sin(start.psi_rad);
+Pose2<S> apply_local_displacement(const Pose2<S>& start, S c0, S s0, S k0, S sigma, S s, S j_re, S j_im) {
   Pose2<S> p;
   p.x_m = start.x_m + c0 * j_re - s0 * j_im;
   p.y_m = start.y_m + s0 * j_re + c0 * j_im;
@@ -181,10 +180,17 @@ Pose2<S> apply_local_displacement(const Pose2<S>& start, S k0, S sigma, S s, S j
   return p;
 }
 
+/// apply_local_displacement with cos/sin of start.psi_rad computed here.
+template <class S>
+Pose2<S> apply_local_displacement(const Pose2<S>& start, S k0, S sigma, S s, S j_re, S j_im) {
+  return apply_local_displacement(start, m::cos(start.psi_rad), m::sin(start.psi_rad), k0, sigma, s, j_re, j_im);
+}
+
 /// Pose at arc length s: psi = psi0 + k0 s + sigma s^2 / 2 (eq:extended_dubins), position by the
 /// closed-form clothoid integral (eq:fresnel_integrals); heading is not wrapped.
+/// c0, s0: cos and sin of seg.start.psi_rad, given (CcTrajectory keeps them per segment).
 template <class S>
-Pose2<S> pose_at(const Segment<S>& seg, S s_m) {
+Pose2<S> pose_at(const Segment<S>& seg, S s_m, S c0, S s0) {
   const S s = clamp_arc_length(seg, s_m);
   S k0 = seg.kappa_start_per_m;
   S sg = seg.sigma_per_m2;
@@ -196,7 +202,13 @@ Pose2<S> pose_at(const Segment<S>& seg, S s_m) {
   }
   S j_re, j_im;
   clothoid_integral(k0, sg, s, j_re, j_im);
-  return apply_local_displacement(seg.start, k0, sg, s, j_re, j_im);
+  return apply_local_displacement(seg.start, c0, s0, k0, sg, s, j_re, j_im);
+}
+
+/// pose_at with cos/sin of the segment's start heading computed here.
+template <class S>
+Pose2<S> pose_at(const Segment<S>& seg, S s_m) {
+  return pose_at(seg, s_m, m::cos(seg.start.psi_rad), m::sin(seg.start.psi_rad));
 }
 
 /// Pose at the end of the segment, pose_at(seg, length_m) (eq:extended_dubins, eq:fresnel_integrals).

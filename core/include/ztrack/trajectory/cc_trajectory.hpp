@@ -81,11 +81,15 @@ class CcTrajectory {
     for (std::size_t i = 0; i < path.size(); ++i) {
       t_start_s_[i] = s_m / speed_m_s;
       s_start_m_[i] = s_m;
+      cos_start_[i] = m::cos(path[i].start.psi_rad);
+      sin_start_[i] = m::sin(path[i].start.psi_rad);
       s_m += path[i].length_m;
     }
     length_m_ = s_m;
     duration_s_ = s_m / speed_m_s;
     end_pose_ = end;
+    cos_end_ = m::cos(end.psi_rad);
+    sin_end_ = m::sin(end.psi_rad);
     ready_ = true;
     return Status::Ok;
   }
@@ -113,14 +117,14 @@ class CcTrajectory {
     const S v = speed_m_s_;
     if (t_s < S(0)) {
       const Pose2<S>& p0 = path_[0].start;
-      fill_line(p0, v * t_s, out);
+      fill_line(p0, cos_start_[0], sin_start_[0], v * t_s, out);
       out.s_m = v * t_s;
       out.segment_index = 0;
       out.phase = TrajectoryPhase::BeforeStart;
       return Status::Ok;
     }
     if (!(t_s < duration_s_)) {
-      fill_line(end_pose_, v * (t_s - duration_s_), out);
+      fill_line(end_pose_, cos_end_, sin_end_, v * (t_s - duration_s_), out);
       out.s_m = length_m_ + v * (t_s - duration_s_);
       out.segment_index = path_.size();
       out.phase = TrajectoryPhase::RunOut;
@@ -129,7 +133,7 @@ class CcTrajectory {
     const std::size_t i = find_segment(t_s);
     const planner::Segment<S>& seg = path_[i];
     const S s_loc = m::clamp(v * (t_s - t_start_s_[i]), S(0), seg.length_m);
-    const Pose2<S> pose = planner::pose_at(seg, s_loc);
+    const Pose2<S> pose = planner::pose_at(seg, s_loc, cos_start_[i], sin_start_[i]);
     // The segment type decides which fields count (segment_eval.hpp): lines have
     // kappa = sigma = 0, arcs sigma = 0.
     const S kappa = planner::kappa_at(seg, s_loc);
@@ -184,9 +188,8 @@ class CcTrajectory {
   }
 
   /// Straight line through `p` with heading p.psi, at signed distance ds_m (eq:straight_cctraj).
-  void fill_line(const Pose2<S>& p, S ds_m, TrajectorySample<S>& out) const {
-    const S c = m::cos(p.psi_rad);
-    const S sn = m::sin(p.psi_rad);
+  /// c, sn: cos and sin of p.psi_rad (kept by build()).
+  void fill_line(const Pose2<S>& p, S c, S sn, S ds_m, TrajectorySample<S>& out) const {
     Pose2<S> q = p;
     q.x_m = p.x_m + ds_m * c;
     q.y_m = p.y_m + ds_m * sn;
@@ -213,7 +216,11 @@ class CcTrajectory {
   planner::CcPath<S, N> path_{};
   std::array<S, N> t_start_s_{};
   std::array<S, N> s_start_m_{};
+  std::array<S, N> cos_start_{};  ///< cos of each segment's start heading (pose_at without trig per call)
+  std::array<S, N> sin_start_{};  ///< sin of each segment's start heading
   Pose2<S> end_pose_{};
+  S cos_end_{S(1)};  ///< cos and sin of end_pose_.psi_rad (the run-out line)
+  S sin_end_{S(0)};
   S speed_m_s_{S(0)};
   S length_m_{S(0)};
   S duration_s_{S(0)};
