@@ -39,6 +39,7 @@
 #include "ztrack/model/rk4.hpp"
 #include "ztrack/math/vec.hpp"
 #include "ztrack/reference/reference.hpp"
+#include "ztrack/reference/reference_cache.hpp"
 #include "ztrack/status.hpp"
 
 namespace ztrack {
@@ -95,6 +96,7 @@ class ControlApp {
   Status start(const Ref& ref, std::int64_t t0_us) {
     if (!configured_) return Status::NotReady;
     ref_ = &ref;
+    ref_cache_.reset(&ref);
     t0_us_ = t0_us;
     hint_valid_ = false;
     last_steer_rad_ = S(0);
@@ -165,8 +167,8 @@ class ControlApp {
 
   /// The configured eps tracker's unicycle inputs at (t_s, x) (eq:a_bar_control_input).
   control::TrackerOutput<S> track(S t_s, const control::VehicleState<S>& x) const {
-    return p_.controller == ControllerType::ZeroErrorEps ? zero_error_.step(*ref_, t_s, x)
-                                                         : plain_.step(*ref_, t_s, x);
+    return p_.controller == ControllerType::ZeroErrorEps ? zero_error_.step(ref_cache_, t_s, x)
+                                                         : plain_.step(ref_cache_, t_s, x);
   }
 
   /// True for the statuses under which the tracker's command is usable (possibly degraded).
@@ -191,9 +193,9 @@ class ControlApp {
 
   /// Velocity and acceleration of the point the eps-point tracks at t_s: q_eps_r
   /// (eq:reference_trajectory) for the zero-error tracker, x_r for plain eps-tracking.
-  bool tracked_point_rates(S t_s, Vec2<S>& qd, Vec2<S>& qdd) const {
+  bool tracked_point_rates(S t_s, Vec2<S>& qd, Vec2<S>& qdd) {
     ReferenceDerivatives<S> d;
-    if (ref_->evaluate(t_s, d) != Status::Ok) return false;
+    if (ref_cache_.evaluate_and_keep(t_s, d) != Status::Ok) return false;
     if (p_.controller == ControllerType::PlainEps) {
       qd = d.v_m_s;
       qdd = d.a_m_s2;
@@ -215,10 +217,10 @@ class ControlApp {
   /// (a smooth interval; in float the difference quotient loses digits as T shrinks), Simpson's.
   /// The rates at t and t + T/2 are the trackers' own targets (to at t_s, tm at t_s + T/2,
   /// both Ok); only t + T is evaluated here.
-  bool interval_mean_correction(S t_s, const control::TrackerOutput<S>& to,
-                                const control::TrackerOutput<S>& tm, Vec2<S>& du) const {
+  bool interval_mean_correction(S t1_s, const control::TrackerOutput<S>& to,
+                                const control::TrackerOutput<S>& tm, Vec2<S>& du) {
     Vec2<S> qd1, qdd1;
-    if (!tracked_point_rates(t_s + period_s_, qd1, qdd1)) return false;
+    if (!tracked_point_rates(t1_s, qd1, qdd1)) return false;
     const Vec2<S>& qd0 = to.qd_eps_r_m_s;
     const Vec2<S>& qdd0 = to.qdd_eps_r_m_s2;
     const Vec2<S>& qddm = tm.qdd_eps_r_m_s2;
@@ -253,7 +255,9 @@ class ControlApp {
       // Feed-forward: the exact mean of the tracked point's acceleration over the hold
       // interval replaces its midpoint value (they differ where x_r's jerk jumps).
       Vec2<S> du = Vec2<S>::Zero();
-      if (tm.status == Status::Ok && interval_mean_correction(t_s, to, tm, du)) {
+      // The interval's end t_s + T: when it rounds to the next step's t_s (most steps), that step's
+      // law reuses this evaluation of x_r (ref_cache_).
+      if (tm.status == Status::Ok && interval_mean_correction(t_s + period_s_, to, tm, du)) {
         const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
         tm.a_m_s2 += da(0);
         tm.alpha_rad_s2 += da(1);
@@ -320,6 +324,7 @@ class ControlApp {
   control::PurePursuit<S> pure_pursuit_{};
   control::Stanley<S> stanley_{};
   const Ref* ref_{nullptr};
+  reference::ReferenceCache<S, Ref> ref_cache_{};  ///< x_r at the next sample time, kept by the midpoint step
   std::int64_t t0_us_{0};
   S period_s_{c<S>(0.01)};
   S hint_t_s_{};
