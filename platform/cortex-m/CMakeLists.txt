@@ -146,3 +146,9 @@ add_test(NAME fw.ecu_stale_pose_safe_stop
     -- ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-ecu-stale>)
 set_tests_properties(fw.ecu_matches_host fw.ecu_stale_pose_safe_stop PROPERTIES LABELS "firmware;ecu" TIMEOUT 300)
 set_tests_properties(fw.ecu_stale_pose_safe_stop PROPERTIES PASS_REGULAR_EXPRESSION "stale_pose_verdict=PASS")
+
+# ztrack-fw-profile: instructions per call of the control step's parts (src/profile_main.cpp).
+ztrack_add_firmware(ztrack-fw-profile SOURCES src/profile_main.cpp LIBS ztrack_core)
+add_test(NAME fw.profile COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-profile>)
+set_tests_properties(fw.profile PROPERTIES LABELS firmware TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "instr_control_step_zoh=[0-9]+")
