@@ -18,7 +18,8 @@
 
 #include "ecu_scenario_config.hpp"
 #include "vehicle_can_node.hpp"
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller_instances.hpp"
+#include "ztrack/ecu/ecu_app_instances.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
@@ -26,7 +27,6 @@
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
-#include "ztrack/ecu/ecu_app_instances.hpp"
 #include "ztrack/sim/reference_build.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -34,9 +34,9 @@ namespace {
 
 using namespace ztrack;
 using Traj = sim::SimTrajectory;
-using Ctl = ecu::InstanceController<double>;
-using Ecu = ecu::InstanceEcuApp<double>;
-static_assert(sim::kPathCapacity == ecu::kInstancePathCapacity, "the ECU uses the compiled instances");
+using Ctl = app::HostTrackingController<double>;
+using Ecu = ecu::HostEcuApp<double>;  // compiled once in ztrack_app_instances
+static_assert(sim::kPathCapacity == app::kHostPathCapacity, "the ECU uses the compiled instances");
 
 const char* const kUsage =
     "usage: ztrack-ecu --can IFACE --scenario FILE [--rate HZ] [--log CSV] [--duration S] [--error-limit M]\n"

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   ztrack_fw::print_ecu_figures(fig, [out](const char* line) { std::fputs(line, out); });
   bool ok = st == ztrack::Status::Ok;
   if (mode == "stale-pose") {
-    ok = ok && ztrack_fw::stale_pose_verdict(fig, sc.period_us);
+    ok = ok && ztrack_fw::stale_pose_verdict(fig, sc.controller.period_us);
     std::fprintf(out, "stale_pose_verdict=%s\n", ok ? "PASS" : "FAIL");
   }
   if (out != stdout) std::fclose(out);

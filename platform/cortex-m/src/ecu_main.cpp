@@ -1,5 +1,5 @@
 // ztrack-fw-ecu: the whole ECU step on the Cortex-M4F (ztrack_fw/ecu_loop.hpp): EcuApp in
-// float (receive checks, pose pairing, supervisor, ControlApp, limiter, encode) frames in,
+// float (receive checks, pose pairing, supervisor, TrackingController, limiter, encode) frames in,
 // frames out, against the simulated vehicle (VehicleNode) and a double bicycle plant through
 // the loopback CAN bus, on the paper scenario. Reports the tracking figures and the
 // instructions per ECU step and per stage of EcuApp::step; ztrack-fw-ecu-stale
@@ -126,7 +126,7 @@ extern "C" int ztrack_fw_main() {
   t.str("stack_used_bytes=").u64(ztrack_fw::stack_used_bytes()).str(" of ").u64(ztrack_fw::stack_size_bytes()).ch('\n');
   print(t.c_str());
   if (ZTRACK_FW_ECU_STALE_POSE) {
-    const bool ok = ztrack_fw::stale_pose_verdict(g_fig, sc.period_us);
+    const bool ok = ztrack_fw::stale_pose_verdict(g_fig, sc.controller.period_us);
     print(ok ? "stale_pose_verdict=PASS\n" : "stale_pose_verdict=FAIL\n");
     return ok ? 0 : 1;
   }

@@ -1,7 +1,7 @@
 // ztrack-fw-profile: instructions per call, on the Cortex-M4F, of the parts the control step
 // is made of (SysTick under -icount shift=10, ztrack_fw/systick.hpp): float libm calls, one
 // CC-trajectory sample, flat states + eps-trajectory, one zero-error tracker evaluation, one
-// RK4 step of the bicycle, and ControlApp::step with the midpoint and the sample-and-hold
+// RK4 step of the bicycle, and TrackingController::step with the midpoint and the sample-and-hold
 // law, on the paper's path. Each figure is the mean over the calls listed (inputs varied so
 // the branches of the paper's path are sampled). Where the 7.5 k instructions of the
 // midpoint step go (docs/cross-compilation.md, "ztrack-fw-ecu").
@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <new>
 
-#include "ztrack/app/control_app.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/control/eps_trajectory.hpp"
 #include "ztrack/model/bicycle.hpp"
 #include "ztrack/model/rk4.hpp"
@@ -54,7 +54,7 @@ extern "C" int ztrack_fw_main() {
   ztrack::planner::CcLimits<float> lim{};
   lim.kappa_max_per_m = sc.kappa_max_per_m;
   lim.sigma_max_per_m2 = sc.sigma_max_per_m2;
-  if (ws.planner.configure(lim) != ztrack::Status::Ok || ws.planner.plan_waypoints(sc.waypoints, 3, ws.path) != ztrack::Status::Ok ||
+  if (ws.planner.configure(lim) != ztrack::Status::Ok || ws.planner.plan_waypoints(sc.waypoints, sc.waypoint_count, ws.path) != ztrack::Status::Ok ||
       ws.trajectory.build(ws.path, sc.speed_m_s) != ztrack::Status::Ok) {
     sh::write0("planning failed\n");
     return 1;
@@ -77,9 +77,10 @@ extern "C" int ztrack_fw_main() {
     ws.trajectory.evaluate(dur_s * static_cast<float>(i) / 170.0f, d);
     ztrack::control::FlatStates<float> f;
     ztrack::control::EpsTrajectoryPoint<float> e;
-    ztrack::control::eps_trajectory<float>(d, sc.eps.eps_m, sc.eps.v_min_ref_m_s, f, e);
+    ztrack::control::eps_trajectory<float>(d, sc.controller.eps.eps_m, sc.controller.eps.v_min_ref_m_s, f, e);
     g_sink = e.q_m.x(); }, 170);
-  ztrack::control::EpsTrackerParams<float> ep{sc.eps.eps_m, sc.eps.k_p, sc.eps.k_d, sc.eps.v_min_ref_m_s};
+  const auto& eps = sc.controller.eps;
+  ztrack::control::EpsTrackerParams<float> ep{eps.eps_m, eps.k_p, eps.k_d, eps.v_min_ref_m_s};
   g_tracker.configure(ep);
   measure("tracker_evaluation", [&](int i) {
     ztrack::control::VehicleState<float> x{};
@@ -96,12 +97,8 @@ extern "C" int ztrack_fw_main() {
     const ztrack::model::BicycleModel<float> f{2.5f, 0.1f, 0.2f};
     g_sink = ztrack::model::rk4_step<float, 5>(f, x, 0.005f)(0); }, 100);
   for (int law = 0; law < 2; ++law) {
-    ztrack::app::ControlAppParams<float> p{};
-    p.controller = ztrack::app::ControllerType::ZeroErrorEps;
+    ztrack::app::ControllerParams<float> p = sc.controller;
     p.discretisation = law == 0 ? ztrack::app::Discretisation::Midpoint : ztrack::app::Discretisation::Zoh;
-    p.period_us = sc.period_us;
-    p.eps = sc.eps;
-    p.vehicle = sc.vehicle;
     if (ws.app.configure(p) != ztrack::Status::Ok || ws.app.start(ws.trajectory, 0) != ztrack::Status::Ok) return 1;
     measure(law == 0 ? "control_step_midpoint" : "control_step_zoh", [&](int i) {
       ztrack::app::Measurement<float> mm{};

@@ -1,29 +1,31 @@
 // The paper scenario with the whole ECU step in the loop, written once for the
 // Cortex-M4F firmware (ztrack-fw-ecu) and its host build (tests/firmware/ecu_host.cpp):
-// plan and time the paper's CC path as ztrack-fw-paper does, then run EcuApp (float,
-// receive checks and supervisor active, ControlApp zero-error eps-tracker inside)
-// against the simulated vehicle (VehicleNode) and the kinematic bicycle plant
-// (eq:ackermann_dynamic_state_equations, RK4 sub-steps, double on the MCU like the paper
-// image) through the loopback CAN bus (ztrack_fw/ecu_in_the_loop.hpp).
+// plan and time the paper's CC path as ztrack-fw-paper does (scenarios/paper.json,
+// generated), then run EcuApp (float, receive checks and supervisor active,
+// TrackingController zero-error eps-tracker inside) against the simulated vehicle
+// (VehicleNode) and the core's bicycle plant (loop::BicyclePlant, double on the MCU like
+// the paper image) through the loopback CAN bus (ztrack_fw/ecu_in_the_loop.hpp), in the
+// core's one closed loop (loop::run_closed_loop) with the ECU in the loop as its controller.
 //
-// The plant is held at its initial state until the ECU reports TRACKING (the simulated
-// world starts at engagement, as the host's CAN vehicle does); the run then lasts the
-// scenario's duration. Optionally the vehicle stops sending POSE frames after
-// stop_pose_after_us of tracking: the ECU must then leave TRACKING for SAFE_STOP with
-// POSE_TIMEOUT within the DBC timeout plus a period or two, and brake to standstill.
+// The plant runs from the first period: before engagement the ECU commands nothing and
+// the vehicle coasts (20 ms at the start speed). The vehicle requests ENGAGE once the ECU
+// is READY; the figures cover the scenario's duration from the step that entered TRACKING.
+// Optionally the vehicle stops sending POSE frames stop_pose_after_us after engagement:
+// the ECU must then leave TRACKING for SAFE_STOP with POSE_TIMEOUT within the DBC timeout
+// plus a period or two, and brake the vehicle to standstill.
 // Freestanding like the core: no heap, no OS.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
-#include "ztrack/app/control_app.hpp"
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/can/messages_generated.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/math/scalar.hpp"
-#include "ztrack/model/bicycle.hpp"
-#include "ztrack/model/rk4.hpp"
+#include "ztrack/loop/bicycle_plant.hpp"
+#include "ztrack/loop/closed_loop.hpp"
 #include "ztrack/status.hpp"
 #include "ztrack/vehicle/vehicle_node.hpp"
 #include "ztrack_fw/ecu_in_the_loop.hpp"
@@ -36,7 +38,7 @@ namespace ztrack_fw {
 template <class S, std::size_t N, class Probe = ztrack::ecu::NoStageProbe>
 struct EcuLoopWorkspace {
   using Trajectory = ztrack::trajectory::CcTrajectory<S, N>;
-  using Controller = ztrack::app::ControlApp<S, Trajectory>;
+  using Controller = ztrack::app::TrackingController<S, Trajectory>;
   using Ecu = ztrack::ecu::EcuApp<S, Controller, Trajectory, ztrack::app::Measurement<S>, Probe>;
   PaperWorkspace<S, N> paper{};  ///< planner, path, trajectory and the ECU's controller
   Ecu ecu{paper.app};
@@ -50,14 +52,12 @@ constexpr std::int64_t kStalePoseAfterUs = 20000000;
 /// Options of one run.
 struct EcuLoopOptions {
   std::int64_t stop_pose_after_us{-1};  ///< stop the POSE frames this long after engagement (< 0: never)
-  std::int64_t engage_timeout_us{2000000};  ///< fail if the ECU has not engaged by then
-  std::int64_t settle_us{5000000};          ///< after a SAFE_STOP, run this long at most (to standstill)
+  std::int64_t engage_timeout_us{1000000};  ///< fail if the ECU has not engaged by then (the loop runs this much longer)
 };
 
-/// A hook that does nothing around each ECU step (host build).
+/// A hook that does nothing after each ECU step (host build).
 struct NoEcuStepHook {
-  void before_step() {}
-  void after_step(bool /*tracking*/) {}
+  void after_step(bool /*counted*/) {}
 };
 
 /// What one ECU-in-the-loop run measured (printed by print_ecu_figures).
@@ -110,19 +110,23 @@ ztrack::ecu::EcuConfig<S> paper_ecu_config(const PaperScenario<S>& sc, S start_o
   namespace m = ztrack::m;
   using St = ztrack::can::gen::SteeringCmd<S>;
   using Ac = ztrack::can::gen::AccelCmd<S>;
+  const ztrack::app::VehicleLimits<S>& v = sc.controller.vehicle;
   ztrack::ecu::EcuConfig<S> c;
-  c.period_us = sc.period_us;
-  c.limits.max_steer_rad = m::min(sc.vehicle.max_steer_rad, St::kSteerAngleCmd.max);
-  c.limits.max_steer_rate_rad_s = m::min(sc.vehicle.max_steer_rate_rad_s, St::kSteerRateCmd.max);
-  c.limits.max_accel_m_s2 = m::min(sc.vehicle.max_accel_m_s2, Ac::kAccelReq.max);
-  c.limits.min_accel_m_s2 = m::max(-m::max(sc.vehicle.max_accel_m_s2, sc.vehicle.brake_accel_m_s2), Ac::kAccelReq.min);
-  c.supervisor.safe_stop_decel_m_s2 = sc.vehicle.brake_accel_m_s2;
+  c.period_us = sc.controller.period_us;
+  c.limits.max_steer_rad = m::min(v.max_steer_rad, St::kSteerAngleCmd.max);
+  c.limits.max_steer_rate_rad_s = m::min(v.max_steer_rate_rad_s, St::kSteerRateCmd.max);
+  c.limits.max_accel_m_s2 = m::min(v.max_accel_m_s2, Ac::kAccelReq.max);
+  c.limits.min_accel_m_s2 = m::max(-m::max(v.max_accel_m_s2, v.brake_accel_m_s2), Ac::kAccelReq.min);
+  c.supervisor.safe_stop_decel_m_s2 = v.brake_accel_m_s2;
   c.tracking_error_limit_m = m::max(ztrack::c<S>(2), ztrack::c<S>(2) * start_offset_m + ztrack::c<S>(2));
   return c;
 }
 
-/// Plans, builds, configures and runs the ECU in the loop on `sc`; hook.before_step() and
-/// hook.after_step(tracking) bracket every ECU-in-the-loop step. P: the plant's scalar.
+/// Plans, builds, configures and runs the ECU in the loop on `sc` through the core's closed
+/// loop (loop::run_closed_loop: the ECU-in-the-loop step is its controller, loop::BicyclePlant
+/// in scalar P its plant) for opt.engage_timeout_us + the scenario's duration; the figures
+/// cover the scenario's duration from the step that entered TRACKING. hook.after_step(counted)
+/// follows every step, counted = TRACKING inside that window.
 template <class S, std::size_t N, class Hook, class P, class Probe>
 ztrack::Status run_ecu_loop(const PaperScenario<S>& sc, EcuLoopWorkspace<S, N, Probe>& ws, Hook& hook,
                             const EcuLoopOptions& opt, EcuFigures<S>& fig) {
@@ -135,66 +139,67 @@ ztrack::Status run_ecu_loop(const PaperScenario<S>& sc, EcuLoopWorkspace<S, N, P
   limits.kappa_max_per_m = sc.kappa_max_per_m;
   limits.sigma_max_per_m2 = sc.sigma_max_per_m2;
   Status st = ws.paper.planner.configure(limits);
-  if (st == Status::Ok) st = ws.paper.planner.plan_waypoints(sc.waypoints, 3, ws.paper.path);
+  if (st == Status::Ok) st = ws.paper.planner.plan_waypoints(sc.waypoints, sc.waypoint_count, ws.paper.path);
   if (st == Status::Ok) st = ws.paper.trajectory.build(ws.paper.path, sc.speed_m_s);
-  ztrack::app::ControlAppParams<S> p{};
-  p.controller = ztrack::app::ControllerType::ZeroErrorEps;
-  p.period_us = sc.period_us;
-  p.eps = sc.eps;
-  p.vehicle = sc.vehicle;
-  if (st == Status::Ok) st = ws.paper.app.configure(p);
-  const S dx = sc.start_pose.x_m - sc.waypoints[0].x_m;
-  const S dy = sc.start_pose.y_m - sc.waypoints[0].y_m;
+  if (st == Status::Ok) st = ws.paper.app.configure(sc.controller);
+  const S dx = sc.start.x_m - sc.waypoints[0].x_m;
+  const S dy = sc.start.y_m - sc.waypoints[0].y_m;
   if (st == Status::Ok) st = ws.ecu.configure(paper_ecu_config(sc, m::sqrt(dx * dx + dy * dy)));
   if (st == Status::Ok) st = ws.ecu.load_trajectory(ws.paper.trajectory, 0);
   if (st == Status::Ok) st = ws.vehicle.configure(ztrack::vehicle::VehicleNodeConfig<S>{});
-  if (st != Status::Ok || sc.plant_substeps < 1 || sc.duration_us <= 0) {
+  ztrack::loop::BicyclePlant<P> plant{};
+  if (st == Status::Ok) st = plant.configure(plant_params_as<P>(sc.plant));
+  if (st != Status::Ok || sc.duration_us <= 0 || opt.engage_timeout_us < 0) {
     fig.status = st != Status::Ok ? st : Status::InvalidArgument;
     return fig.status;
   }
   fig.segments = ws.paper.path.size();
   fig.path_length_m = ws.paper.trajectory.length_m();
+  ztrack::loop::BicyclePlantState<P> x0{};
+  x0.x_m = static_cast<P>(sc.start.x_m);
+  x0.y_m = static_cast<P>(sc.start.y_m);
+  x0.psi_rad = static_cast<P>(sc.start.psi_rad);
+  x0.v_m_s = static_cast<P>(sc.start.v_m_s);
+  x0.steer_rad = static_cast<P>(sc.start.steer_rad);
+  plant.reset(x0);
 
-  using Idx = ztrack::model::BicycleIndex;
-  ztrack::model::BicycleStateVec<P> x;
-  x << static_cast<P>(sc.start_pose.x_m), static_cast<P>(sc.start_pose.y_m),
-      static_cast<P>(sc.start_pose.psi_rad), static_cast<P>(sc.start_v_m_s), P(0);
-  const P h_s = static_cast<P>(sc.period_us) * ztrack::c<P>(1e-6) / static_cast<P>(sc.plant_substeps);
-  const P max_steer = static_cast<P>(sc.vehicle.max_steer_rad);
-  ztrack::model::BicycleModel<P> plant{};
-  plant.wheelbase_m = static_cast<P>(sc.vehicle.wheelbase_m);
-
-  bool engaged = false;
+  const std::int64_t T_us = sc.controller.period_us;
+  const ztrack::loop::LoopTiming timing{0, T_us, (opt.engage_timeout_us + sc.duration_us + T_us - 1) / T_us};
   bool left_tracking = false;
-  std::int64_t t_left_us = 0;
   std::int64_t t_last_pose_us = -1;
-  for (std::int64_t t_us = 0;; t_us += sc.period_us) {
-    if (!engaged && t_us > opt.engage_timeout_us) {
-      fig.status = Status::NotReady;  // the ECU never engaged
-      return fig.status;
+  // Sensor: the exact plant state; it also decides, per period, whether the vehicle sends POSE.
+  const auto sensor = [&](const ztrack::loop::BicyclePlantState<P>& x) { return ztrack::loop::exact_measurement<S>(x); };
+  struct PoseSwitch {
+    EcuLoopWorkspace<S, N, Probe>* ws;
+    const EcuLoopOptions* opt;
+    EcuFigures<S>* fig;
+    std::int64_t* t_last_pose_us;
+    /// The ECU-in-the-loop step, with the POSE frames stopped opt.stop_pose_after_us after engagement.
+    EcuLoopOutput<S> step(std::int64_t t_us, const ztrack::app::Measurement<S>& meas) {
+      const bool stop = fig->engaged_at_us >= 0 && opt->stop_pose_after_us >= 0 &&
+                        t_us - fig->engaged_at_us >= opt->stop_pose_after_us;
+      if (stop && fig->pose_stopped_at_us < 0) fig->pose_stopped_at_us = t_us;
+      if (!stop) *t_last_pose_us = t_us;
+      ws->loop.set_pose_publication(!stop);
+      return ws->loop.step(t_us, meas);
     }
-    const bool stop_pose = engaged && opt.stop_pose_after_us >= 0 && t_us - fig.engaged_at_us >= opt.stop_pose_after_us;
-    if (stop_pose && fig.pose_stopped_at_us < 0) fig.pose_stopped_at_us = t_us;
-    ws.loop.set_pose_publication(!stop_pose);
-    if (!stop_pose) t_last_pose_us = t_us;
-
-    ztrack::app::Measurement<S> meas{};
-    meas.x_m = static_cast<S>(x(Idx::x_m));
-    meas.y_m = static_cast<S>(x(Idx::y_m));
-    meas.psi_rad = static_cast<S>(x(Idx::psi_rad));
-    meas.v_m_s = static_cast<S>(x(Idx::v_m_s));
-    meas.steer_rad = static_cast<S>(x(Idx::phi_rad));
-
-    hook.before_step();
-    const EcuLoopOutput<S> out = ws.loop.step(t_us, meas);
+  } controller{&ws, &opt, &fig, &t_last_pose_us};
+  const auto figures = [&](std::int64_t, std::int64_t t_us, const ztrack::loop::BicyclePlantState<P>& x,
+                           const EcuLoopOutput<S>& out) {
     const bool tracking = out.state == SupervisorState::Tracking;
-    hook.after_step(tracking);
-
-    if (!engaged && tracking) {
-      engaged = true;
-      fig.engaged_at_us = t_us;
+    if (fig.engaged_at_us < 0 && tracking) fig.engaged_at_us = t_us;
+    const bool in_window = fig.engaged_at_us >= 0 && t_us - fig.engaged_at_us < sc.duration_us;
+    hook.after_step(in_window && tracking && !left_tracking);
+    if (fig.engaged_at_us >= 0 && t_us - fig.engaged_at_us == sc.duration_us) {
+      fig.final_x_m = static_cast<S>(x.x_m);  // the state after the scenario's duration of tracking
+      fig.final_y_m = static_cast<S>(x.y_m);
+      fig.final_psi_rad = static_cast<S>(m::wrap_pi<P>(x.psi_rad));
+      fig.final_v_m_s = static_cast<S>(x.v_m_s);
+      fig.standstill = x.v_m_s <= P(0.05);
+      fig.final_state = out.state;
+      fig.final_reason = ws.ecu.reason();
     }
-    if (!engaged) continue;  // the world starts at engagement
+    if (!in_window) return;
     if (tracking && !left_tracking) {
       ++fig.steps;
       if (out.status == Status::Ok) {
@@ -212,41 +217,23 @@ ztrack::Status run_ecu_loop(const PaperScenario<S>& sc, EcuLoopWorkspace<S, N, P
       }
     } else if (!left_tracking) {
       left_tracking = true;
-      t_left_us = t_us;
       fig.stop_state = out.state;
       fig.stop_reason = ws.ecu.reason();
       if (fig.pose_stopped_at_us >= 0 && out.state == SupervisorState::SafeStop) {
         fig.safe_stop_after_us = t_us - t_last_pose_us;
       }
     }
-    if (out.fallback_braking && x(Idx::v_m_s) > P(0.05)) ++fig.fallback_steps;
-
-    plant.a_m_s2 = static_cast<P>(out.cmd.accel_m_s2);
-    plant.xi_rad_s = static_cast<P>(out.cmd.steer_rate_rad_s);
-    for (int i = 0; i < sc.plant_substeps; ++i) {
-      x = ztrack::model::rk4_step<P, Idx::size>(plant, x, h_s);
-      x(Idx::phi_rad) = m::clamp<P>(x(Idx::phi_rad), -max_steer, max_steer);
-      if (x(Idx::v_m_s) < P(0) && plant.a_m_s2 <= P(0)) x(Idx::v_m_s) = P(0);  // brakes do not reverse
-    }
-    if (!(m::isfinite(x(Idx::x_m)) && m::isfinite(x(Idx::y_m)) && m::isfinite(x(Idx::psi_rad)) &&
-          m::isfinite(x(Idx::v_m_s)))) {
-      fig.status = Status::NotFinite;
-      return fig.status;
-    }
-    const std::int64_t next_us = t_us + sc.period_us;
-    if (!left_tracking && next_us - fig.engaged_at_us >= sc.duration_us) break;
-    if (left_tracking && (next_us - t_left_us >= opt.settle_us ||
-                          (x(Idx::v_m_s) <= P(0.05) && ws.ecu.state() != SupervisorState::SafeStop))) {
-      break;
-    }
+    if (out.fallback_braking && x.v_m_s > P(0.05)) ++fig.fallback_steps;
+  };
+  st = ztrack::loop::run_closed_loop(timing, controller, plant, sensor, figures);
+  if (st != Status::Ok) {
+    fig.status = st;
+    return fig.status;
   }
-  fig.final_x_m = static_cast<S>(x(Idx::x_m));
-  fig.final_y_m = static_cast<S>(x(Idx::y_m));
-  fig.final_psi_rad = static_cast<S>(m::wrap_pi<P>(x(Idx::psi_rad)));
-  fig.final_v_m_s = static_cast<S>(x(Idx::v_m_s));
-  fig.standstill = x(Idx::v_m_s) <= P(0.05);
-  fig.final_state = ws.ecu.state();
-  fig.final_reason = ws.ecu.reason();
+  if (fig.engaged_at_us < 0 || timing.steps * T_us < fig.engaged_at_us + sc.duration_us + T_us) {
+    fig.status = Status::NotReady;  // the ECU did not engage in time
+    return fig.status;
+  }
   const auto& d = ws.ecu.diagnostics();
   fig.rx_rejected = d.rx_rejected;
   fig.rx_decode_errors = d.rx_decode_errors;
