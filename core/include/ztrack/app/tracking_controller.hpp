@@ -48,6 +48,7 @@
 #include "ztrack/model/bicycle.hpp"
 #include "ztrack/model/rk4.hpp"
 #include "ztrack/reference/reference.hpp"
+#include "ztrack/reference/reference_cache.hpp"
 #include "ztrack/status.hpp"
 
 namespace ztrack {
@@ -108,6 +109,9 @@ class TrackingController {
   control::ZeroErrorTracker<S> zero_error_{};
   control::PlainEpsTracker<S> plain_{};
   const Ref* ref_{nullptr};
+  /// x_r at the interval end t + T, kept by the midpoint step for the next step's law (mutable:
+  /// a cache, the answers are the reference's).
+  mutable reference::ReferenceCache<S, Ref> ref_cache_{};
   std::int64_t t0_us_{0};
   S period_s_{c<S>(0.01)};
   S last_steer_rad_{};
@@ -141,6 +145,7 @@ template <class S, class Ref>
 Status TrackingController<S, Ref>::start(const Ref& ref, std::int64_t t0_us) {
   if (!configured_) return Status::NotReady;
   ref_ = &ref;
+  ref_cache_.reset(&ref);
   t0_us_ = t0_us;
   last_steer_rad_ = S(0);
   return Status::Ok;
@@ -148,8 +153,8 @@ Status TrackingController<S, Ref>::start(const Ref& ref, std::int64_t t0_us) {
 
 template <class S, class Ref>
 control::TrackerOutput<S> TrackingController<S, Ref>::track(S t_s, const control::VehicleState<S>& x) const {
-  return p_.controller == ControllerType::ZeroErrorEps ? zero_error_.step(*ref_, t_s, x)
-                                                       : plain_.step(*ref_, t_s, x);
+  return p_.controller == ControllerType::ZeroErrorEps ? zero_error_.step(ref_cache_, t_s, x)
+                                                       : plain_.step(ref_cache_, t_s, x);
 }
 
 template <class S, class Ref>
@@ -169,7 +174,7 @@ control::VehicleState<S> TrackingController<S, Ref>::predict(const control::Vehi
 template <class S, class Ref>
 bool TrackingController<S, Ref>::tracked_point_rates(S t_s, Vec2<S>& qd, Vec2<S>& qdd) const {
   ReferenceDerivatives<S> d;
-  if (ref_->evaluate(t_s, d) != Status::Ok) return false;
+  if (ref_cache_.evaluate_and_keep(t_s, d) != Status::Ok) return false;
   if (p_.controller == ControllerType::PlainEps) {
     qd = d.v_m_s;
     qdd = d.a_m_s2;
@@ -194,6 +199,8 @@ bool TrackingController<S, Ref>::interval_mean_correction(S t_s, const control::
                                                           const control::TrackerOutput<S>& tm,
                                                           Vec2<S>& du) const {
   Vec2<S> qd1, qdd1;
+  // t + T: when it rounds to the next step's t_s (most steps), that step's law reuses this
+  // evaluation of x_r (ref_cache_).
   if (!tracked_point_rates(t_s + period_s_, qd1, qdd1)) return false;
   const Vec2<S>& qd0 = to.qd_eps_r_m_s;
   const Vec2<S>& qdd0 = to.qdd_eps_r_m_s2;
