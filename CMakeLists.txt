@@ -16,11 +16,25 @@ option(ZTRACK_BUILD_TESTS "Build the CppUTest unit tests" ON)
 option(ZTRACK_BUILD_HOST_TOOLS "Build host programs (simulator, planner CLI, Linux ECU)" ON)
 option(ZTRACK_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
 option(ZTRACK_COVERAGE "Instrument project code for gcov/gcovr" OFF)
+option(ZTRACK_FUZZ "Build the libFuzzer fuzzers of tests/fuzz (clang; every target with ASan + UBSan and fuzzer coverage)" OFF)
 option(ZTRACK_VCAN_TESTS "Register the SocketCAN tests that run inside a QEMU VM (label vcan)" OFF)
 
 if(ZTRACK_COVERAGE)
   add_compile_options(--coverage -fprofile-update=atomic)
   add_link_options(--coverage)
+endif()
+
+if(ZTRACK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ZTRACK_FUZZ needs clang (libFuzzer): configure with preset host-fuzz")
+  endif()
+  # Every project target is instrumented (coverage feedback reaches the libraries); the fuzzers
+  # themselves link -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # clang reports every double literal handed to c<S>(long double) (math/scalar.hpp) as a
+  # promotion; GCC, the project compiler, keeps the warning.
+  list(APPEND ZTRACK_WARNING_FLAGS -Wno-double-promotion)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -114,8 +114,14 @@ TEST(EcuConfigFile, MessagesNameTheField) {
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"can\": {\"interface\": \"\"},").c_str());
   STRCMP_EQUAL("ecu-config: supervisor.resync_frames must be an integer in [1, 15]",
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"supervisor\": {\"resync_frames\": 1.5},").c_str());
-  STRCMP_EQUAL("ecu-config: timeouts.shutdown_s must be in (0, 600]",
+  STRCMP_EQUAL("ecu-config: timeouts.shutdown_s must be in [1e-6, 600]",
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"timeouts\": {\"shutdown_s\": -1},").c_str());
+  // Found by fuzz_ecu_config: a positive time below half a microsecond was accepted and rounded
+  // to 0 us, which the supervisor refuses (margin) and which ends the shutdown wait at once.
+  STRCMP_EQUAL("ecu-config: timeouts.shutdown_s must be in [1e-6, 600]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"timeouts\": {\"shutdown_s\": 1e-9},").c_str());
+  STRCMP_EQUAL("ecu-config: timeouts.safe_stop_margin_s must be in [1e-6, 60]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"timeouts\": {\"safe_stop_margin_s\": 4e-7},").c_str());
   STRCMP_EQUAL("ecu-config: actuators.max_jerk_m_s3 must be in (0, 1000]",
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"actuators\": {\"max_jerk_m_s3\": 0},").c_str());
   EcuProgramConfig c;
@@ -153,6 +159,22 @@ TEST(EcuConfigFile, CommandLimitsComeFromTheDbcRanges) {
   DOUBLES_EQUAL(Ac::kAccelReq.max, e.limits.max_accel_m_s2, 0.0);
   DOUBLES_EQUAL(Ac::kAccelReq.min, e.limits.min_accel_m_s2, 0.0);
   CHECK_TRUE(ecu::validate(e.limits));
+  // Found by fuzz_ecu_config: the SAFE_STOP deceleration was the vehicle's 20 m/s^2 although
+  // ACCEL_REQ stops at -10, and EcuApp::configure refused the accepted file. It is clamped too.
+  DOUBLES_EQUAL(-Ac::kAccelReq.min, e.supervisor.safe_stop_decel_m_s2, 0.0);
+}
+
+TEST(EcuConfigFile, SmallestTimesStayPositiveInMicroseconds) {
+  std::string text = kMinimal;
+  const std::string name_field = "\"name\": \"t\",";
+  text.replace(text.find(name_field), name_field.size(),
+               "\"name\": \"t\", \"timeouts\": {\"safe_stop_margin_s\": 1e-6, \"shutdown_s\": 1e-6},");
+  EcuProgramConfig c;
+  std::string err;
+  CHECK_TEXT(config::parse_ecu_config(text, c, err), err.c_str());
+  CHECK_EQUAL(1, c.safe_stop_margin_us);
+  CHECK_EQUAL(1, c.shutdown_max_us);
+  CHECK_TRUE(ecu::validate(config::ecu_app_config(c).supervisor));
 }
 
 TEST_GROUP(RoutePlanning){};

@@ -90,10 +90,12 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
   if (const nlohmann::json* t = top.object("timeouts", false)) {
     JsonFields f = top.child(*t, "timeouts");
     double margin_s = 2.0, shutdown_s = 5.0;
-    if (f.number("safe_stop_margin_s", margin_s, false, 0.0, 60.0, true, "in (0, 60]")) {
+    // Lower bound 1 us, not (0: a positive value below half a microsecond rounds to 0 us, which
+    // the supervisor (safe_stop_margin_us > 0) and the shutdown wait refuse.
+    if (f.number("safe_stop_margin_s", margin_s, false, 1e-6, 60.0, false, "in [1e-6, 60]")) {
       c.safe_stop_margin_us = seconds_to_us(margin_s);
     }
-    if (f.number("shutdown_s", shutdown_s, false, 0.0, 600.0, true, "in (0, 600]")) {
+    if (f.number("shutdown_s", shutdown_s, false, 1e-6, 600.0, false, "in [1e-6, 600]")) {
       c.shutdown_max_us = seconds_to_us(shutdown_s);
     }
   }
@@ -174,7 +176,9 @@ ecu::EcuConfig<double> ecu_app_config(const EcuProgramConfig& c) {
   e.limits.max_accel_m_s2 = std::fmin(v.max_accel_m_s2, Ac::kAccelReq.max);
   e.limits.min_accel_m_s2 = std::fmax(-std::fmax(v.max_accel_m_s2, v.brake_accel_m_s2), Ac::kAccelReq.min);
   e.limits.max_jerk_m_s3 = c.max_jerk_m_s3;
-  e.supervisor.safe_stop_decel_m_s2 = v.brake_accel_m_s2;
+  // SAFE_STOP brakes at the vehicle's deceleration, inside what ACCEL_REQ can carry (EcuApp refuses
+  // a stop deceleration beyond -min_accel).
+  e.supervisor.safe_stop_decel_m_s2 = std::fmin(v.brake_accel_m_s2, -e.limits.min_accel_m_s2);
   e.supervisor.standstill_speed_m_s = c.standstill_speed_m_s;
   e.supervisor.safe_stop_margin_us = c.safe_stop_margin_us;
   e.tracking_error_limit_m = c.tracking_error_limit_m;
