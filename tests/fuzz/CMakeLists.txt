@@ -33,6 +33,7 @@ ztrack_add_fuzzer(fuzz_ecu_config SOURCES fuzz_ecu_config.cpp
   LIBS ztrack_ecu_config ztrack_app_instances ztrack_core)
 ztrack_add_fuzzer(fuzz_scenario SOURCES fuzz_scenario.cpp
   LIBS ztrack_sim ztrack_core)
+find_package(nlohmann_json 3 REQUIRED)
 ztrack_add_fuzzer(fuzz_planner SOURCES fuzz_planner.cpp LIBS ztrack_core)
 # plan_cli.cpp is compiled into the fuzzer itself (ztrack-plan has no library of its own).
 ztrack_add_fuzzer(fuzz_plan_line SOURCES fuzz_plan_line.cpp ${PROJECT_SOURCE_DIR}/sim/plan/plan_cli.cpp

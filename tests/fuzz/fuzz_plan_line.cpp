@@ -18,6 +18,7 @@
 
 #include "path_check.hpp"
 #include "plan_cli.hpp"
+#include "ztrack/planner/cc_circle.hpp"
 
 namespace {
 
@@ -104,6 +105,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   ZT_FUZZ_CHECK(std::fabs(out["length_m"].get<double>() - path.length_m()) <= 1e-12 * (1.0 + path.length_m()),
                 "length_m %g, segments sum %g", out["length_m"].get<double>(), path.length_m());
-  ztrack_fuzz::check_path(path, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], v[7], true);
+  ztrack::planner::CcCircle<double> cc;
+  ZT_FUZZ_CHECK(ztrack::planner::make_cc_circle(v[6], v[7], cc) == ztrack::Status::Ok, "planned with bad limits");
+  ztrack_fuzz::check_path(path, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], v[7], cc.r_m, true);
   return 0;
 }

@@ -66,7 +66,7 @@ void run(const double* q) {
     return;
   }
   ZT_FUZZ_CHECK(finite, "planned from a non-finite pose");
-  ztrack_fuzz::check_path(path, {q[0], q[1], q[2]}, {q[3], q[4], q[5]}, q[6], q[7], !Planner::kReverse);
+  ztrack_fuzz::check_path(path, {q[0], q[1], q[2]}, {q[3], q[4], q[5]}, q[6], q[7], r, !Planner::kReverse);
 }
 
 template <class S>

@@ -50,15 +50,16 @@ inline double angle_diff(double a, double b) {
   return r;
 }
 
-/// Checks a returned path from start to goal under (kappa_max, sigma_max); forward_only for
-/// CC-Dubins. Tolerances: 1e-7 of the problem's scale in position (RK4 and the planner's
-/// roundoff are ~1e-11 of it), plus the rounding large headings carry.
+/// Checks a returned path from start to goal under (kappa_max, sigma_max), whose CC circle has
+/// radius r_m; forward_only for CC-Dubins. Tolerances: 1e-7 of the problem's scale (coordinates,
+/// r, path length) in position (RK4 and the planner's roundoff are ~1e-11 of it), plus the
+/// rounding large headings carry.
 template <class Path>
 void check_path(const Path& path, const PathPose& start, const PathPose& goal, double kappa_max, double sigma_max,
-                bool forward_only) {
-  ZT_FUZZ_CHECK(path.size() > 0 || (start.x == goal.x && start.y == goal.y), "empty path between distinct points");
+                double r_m, bool forward_only) {
+  // An empty path is right when the goal is the start within the tolerance (checked at the end).
   const double scale = 1.0 + std::max({std::fabs(start.x), std::fabs(start.y), std::fabs(goal.x), std::fabs(goal.y)}) +
-                       1.0 / kappa_max + path.length_m();
+                       1.0 / kappa_max + r_m + path.length_m();
   const double psi_scale = 1.0 + std::fabs(start.psi) + std::fabs(goal.psi);
   const double tol_pos = 1e-7 * scale + 1e-12 * psi_scale * scale;
   const double tol_psi = 1e-7 * psi_scale + 1e-9 * kappa_max * path.length_m();
