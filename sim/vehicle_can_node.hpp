@@ -3,7 +3,7 @@
 // checks and decodes STEERING_CMD, ACCEL_CMD and CONTROLLER_STATUS into the effective
 // actuator command) driven in real time: this file ticks it, integrates the plant
 // between ticks, phase-locks the publications and logs. Bus-agnostic
-// (any hal::CanBus): `ztrack-sim vehicle` runs it on SocketCAN, `ztrack-ecu --no-can`
+// (any hal::CanBus): `ztrack-sim vehicle` runs it on SocketCAN, `ztrack-sim sitl`
 // on an in-memory loopback. Host code.
 //
 // Timing. The plant is frozen at the scenario's initial state until the ECU reports
