@@ -53,7 +53,8 @@ zt_ensure_arm64_cpputest() {
 }
 
 # zt_run_cross_suites: the aarch64 Linux ECU build with its tests under qemu-aarch64
-# (preset aarch64) and the Cortex-M4F firmware in QEMU mps2-an386 (preset cortex-m4f).
+# (preset aarch64), the Cortex-M4F firmware in QEMU mps2-an386 (preset cortex-m4f) and the
+# fixed-point Cortex-M3 firmware in QEMU mps2-an385 (preset cortex-m3).
 # Runs both, times each, returns non-zero if either failed.
 zt_run_cross_suites() {
   local rc=0 t0
@@ -76,6 +77,15 @@ zt_run_cross_suites() {
     rc=1
   fi
   zt_log "cortex-m4f: finished in $(( $(date +%s) - t0 )) s"
+  t0=$(date +%s)
+  zt_log "cortex-m3: fixed-point firmware build and QEMU mps2-an385 tests (preset cortex-m3)"
+  if cmake --preset cortex-m3 >/dev/null && cmake --build --preset cortex-m3; then
+    zt_ctest cortex-m3 --preset cortex-m3 || rc=1
+  else
+    zt_log "cortex-m3: configure or build FAILED"
+    rc=1
+  fi
+  zt_log "cortex-m3: finished in $(( $(date +%s) - t0 )) s"
   return $rc
 }
 
