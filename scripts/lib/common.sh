@@ -12,6 +12,7 @@ ZT_PACKAGES=(
   qemu-system-x86 busybox-static cpio kmod xz-utils
   g++-aarch64-linux-gnu qemu-user
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
+  clang-14 libclang-rt-14-dev
 )
 
 # zt_ensure_packages PKG...: install what is missing. As root: apt-get update once,
@@ -107,6 +108,22 @@ zt_ctest() {
   fi
   rm -f "$log" "$log.rc"
   return "$rc"
+}
+
+# zt_run_fuzz_smoke: builds the libFuzzer targets (preset host-fuzz) and runs their CTest smoke
+# runs (label fuzz: every seed, then a few seconds of fuzzing each; docs/fuzzing.md).
+zt_run_fuzz_smoke() {
+  local rc=0 t0
+  t0=$(date +%s)
+  zt_log "fuzz: build the fuzzers and run the smoke tests (preset host-fuzz, ctest -L fuzz)"
+  if cmake --preset host-fuzz >/dev/null && cmake --build --preset host-fuzz; then
+    zt_ctest fuzz --preset host-fuzz || rc=1
+  else
+    zt_log "fuzz: configure or build FAILED"
+    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("fuzz: no result"); rc=1
+  fi
+  zt_log "fuzz: finished in $(( $(date +%s) - t0 )) s"
+  return $rc
 }
 
 # zt_run_coverage: the host suite built with --coverage (preset host-coverage), then
