@@ -38,3 +38,10 @@ ztrack_add_fuzzer(fuzz_planner SOURCES fuzz_planner.cpp LIBS ztrack_core)
 # plan_cli.cpp is compiled into the fuzzer itself (ztrack-plan has no library of its own).
 ztrack_add_fuzzer(fuzz_plan_line SOURCES fuzz_plan_line.cpp ${PROJECT_SOURCE_DIR}/sim/plan/plan_cli.cpp
   LIBS ztrack_core ztrack_cli nlohmann_json::nlohmann_json INCLUDES ${PROJECT_SOURCE_DIR}/sim/plan)
+
+# The staleness property is live: tightened by 20 ms it fails on the seed in which the pose
+# stream stops during TRACKING (the ECU rightly tracks until the pose is 50 ms old).
+add_test(NAME fuzz.fuzz_ecu_step.oracle_fires
+         COMMAND fuzz_ecu_step ${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_ecu_step/engage_pose_lost)
+set_tests_properties(fuzz.fuzz_ecu_step.oracle_fires PROPERTIES LABELS fuzz TIMEOUT 60
+  ENVIRONMENT ZT_FUZZ_ORACLE_MARGIN_US=20000 PASS_REGULAR_EXPRESSION "PROPERTY VIOLATED.*TRACKING with 0x11[01]")

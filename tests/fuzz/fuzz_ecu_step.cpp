@@ -297,6 +297,16 @@ void check_tx(Harness& h, const Ecu& ecu, const zc::Frame* tx, std::size_t n, st
                 ecu.diagnostics().encode_saturations);
 }
 
+/// ZT_FUZZ_ORACLE_MARGIN_US=n tightens the staleness oracle by n us (the self-test
+/// fuzz.fuzz_ecu_step.oracle_fires shows that the property fails on a seed then); 0 normally.
+std::int64_t oracle_margin_us() {
+  static const std::int64_t m = [] {
+    const char* e = std::getenv("ZT_FUZZ_ORACLE_MARGIN_US");
+    return e != nullptr ? std::atoll(e) : 0LL;
+  }();
+  return m;
+}
+
 /// ZT_FUZZ_TRACE=1 in the environment prints every state change (to inspect a seed or a crash).
 bool trace() {
   static const bool on = std::getenv("ZT_FUZZ_TRACE") != nullptr;
@@ -375,7 +385,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (cur == SupervisorState::Tracking) {
       static constexpr std::int64_t kTimeout[4] = {100000, 50000, 50000, 50000};
       for (int i = 0; i < 4; ++i) {
-        ZT_FUZZ_CHECK(h.newest_valid_us[i] >= 0 && now_us - h.newest_valid_us[i] <= kTimeout[i],
+        ZT_FUZZ_CHECK(h.newest_valid_us[i] >= 0 && now_us - h.newest_valid_us[i] <= kTimeout[i] - oracle_margin_us(),
                       "step %u: TRACKING with 0x%x %lld us old", step, kRxIds[i],
                       static_cast<long long>(now_us - h.newest_valid_us[i]));
       }
