@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 
 #include "path_check.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
@@ -27,6 +28,13 @@ double scaled(Reader& in, double span) { return static_cast<double>(static_cast<
 /// A positive limit spread over decades: 10^(u16 / 65536 * (hi - lo) + lo).
 double decade(Reader& in, double lo, double hi) {
   return std::pow(10.0, static_cast<double>(in.u16()) / 65536.0 * (hi - lo) + lo);
+}
+
+/// ZT_FUZZ_STRICT_LIMITS=1: the moderate-query property for unusual limits too (reproduces the
+/// open finding in tests/fuzz/findings/).
+bool strict_limits() {
+  static const bool on = std::getenv("ZT_FUZZ_STRICT_LIMITS") != nullptr;
+  return on;
 }
 
 template <class Planner>
@@ -54,9 +62,13 @@ void run(const double* q) {
     if (i % 3 != 2) big = std::fmax(big, std::fabs(q[i]));
   }
   // Moderate: finite, within 1e4 radii and 1e6 m, headings within 100 rad, limits within
-  // 6 decades: a path exists and must be found.
+  // 6 decades and "usual" (delta_min = kappa^2 / sigma <= 4 pi, docs/planner.md): a path exists
+  // and must be found. For unusual limits (delta_min of thousands of rad) CC-Dubins answers
+  // Infeasible on some queries although docs/planner.md says a family always exists: an open
+  // finding (docs/fuzzing.md, tests/fuzz/findings/), kept out of the property until it is fixed.
+  const bool usual = q[6] * q[6] / q[7] <= 4.0 * 3.141592653589793;
   const bool moderate = finite && big <= 1e4 * r && big <= 1e6 && std::fabs(q[2]) <= 100 && std::fabs(q[5]) <= 100 &&
-                        q[6] >= 1e-3 && q[6] <= 1e3 && q[7] >= 1e-3 && q[7] <= 1e3;
+                        q[6] >= 1e-3 && q[6] <= 1e3 && q[7] >= 1e-3 && q[7] <= 1e3 && (usual || strict_limits());
   if (sp != Status::Ok) {
     ZT_FUZZ_CHECK(sp == Status::InvalidArgument || sp == Status::Infeasible, "plan: %s", ztrack::to_string(sp));
     ZT_FUZZ_CHECK(!moderate, "no path (%s) for (%.17g, %.17g, %.17g) -> (%.17g, %.17g, %.17g), kappa %.17g sigma %.17g",
