@@ -22,3 +22,18 @@ add_subdirectory(ecu_program)
 add_executable(ztrack-ecu ecu_main.cpp)
 target_link_libraries(ztrack-ecu PRIVATE ztrack_ecu_program ztrack_cli)
 ztrack_warnings(ztrack-ecu)
+
+# Route security backends (docs/protocol.md "Routes"): AES-128-CMAC with mbedTLS behind
+# hal::MessageAuthenticator, and the file-backed freshness counter behind hal::CounterStore.
+# Only when mbedTLS (Debian libmbedtls-dev) is found for the target.
+find_path(ZTRACK_MBEDTLS_INCLUDE mbedtls/cmac.h)
+find_library(ZTRACK_MBEDCRYPTO mbedcrypto)
+if(ZTRACK_MBEDTLS_INCLUDE AND ZTRACK_MBEDCRYPTO)
+  add_library(ztrack_platform_linux_secoc STATIC src/mbedtls_cmac_authenticator.cpp src/file_counter_store.cpp)
+  target_include_directories(ztrack_platform_linux_secoc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(ztrack_platform_linux_secoc SYSTEM PRIVATE ${ZTRACK_MBEDTLS_INCLUDE})
+  target_link_libraries(ztrack_platform_linux_secoc PUBLIC ztrack_hal PRIVATE ${ZTRACK_MBEDCRYPTO})
+  ztrack_warnings(ztrack_platform_linux_secoc)
+else()
+  message(STATUS "mbedTLS not found: ztrack_platform_linux_secoc (route CMAC) not built")
+endif()

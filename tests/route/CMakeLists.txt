@@ -1,0 +1,6 @@
+# Route messages: CRC-32, the codec (core, CppUTest label route), and the SecOC-style
+# authentication with the Linux backends (mbedTLS CMAC, file-backed freshness counter).
+ztrack_add_cpputest(test_route SOURCES test_crc32.cpp test_route_codec.cpp LIBS ztrack_core LABELS route)
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_cpputest(test_route_secoc SOURCES test_secoc.cpp LIBS ztrack_platform_linux_secoc LABELS route platform)
+endif()
