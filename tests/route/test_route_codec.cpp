@@ -2,10 +2,12 @@
 // trips over every waypoint count and the fields' extremes, and each rejection with its
 // code (BAD_LENGTH, BAD_VERSION, BAD_CRC, TOO_MANY_WAYPOINTS, OUT_OF_RANGE incl. the
 // "not available" raw patterns); a rejected message leaves the caller's route untouched.
-#include "CppUTest/TestHarness.h"
-
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <string>
+
+#include "CppUTest/TestHarness.h"
 
 #include "route_samples.hpp"
 #include "ztrack/route/route_codec.hpp"
@@ -220,4 +222,19 @@ TEST(RouteCodec, ResultNamesAreTheDbcNames) {
     STRCMP_EQUAL(names[i], zr::to_string(static_cast<zr::RouteResult>(i)));
   }
   STRCMP_EQUAL("UNKNOWN", zr::to_string(static_cast<zr::RouteResult>(zr::kRouteResultCount)));
+}
+
+TEST(RouteCodec, DbcFragmentValueTableMatchesTheResultNames) {
+  std::ifstream in(ZTRACK_ROUTE_DBC_FRAGMENT);
+  CHECK(in.is_open());
+  std::string line, table;
+  while (std::getline(in, line)) {
+    if (line.rfind("VAL_ 530 ROUTE_RESULT ", 0) == 0) table = line;
+  }
+  std::string want = "VAL_ 530 ROUTE_RESULT";
+  for (std::uint8_t i = 0; i < zr::kRouteResultCount; ++i) {
+    want += " " + std::to_string(i) + " \"" + zr::to_string(static_cast<zr::RouteResult>(i)) + "\"";
+  }
+  want += " ;";
+  STRCMP_EQUAL(want.c_str(), table.c_str());
 }
