@@ -13,3 +13,22 @@ ztrack_add_cortex_m_compile_check(test_isotp_cortex_m4f_build SOURCE ${CMAKE_CUR
 
 ztrack_add_no_alloc_test(test_isotp_no_alloc TARGET test_isotp_no_alloc SOURCE test_isotp_no_alloc.cpp
   LIBS ztrack_core LABELS unit isotp PASS_FAIL_OUTPUT)
+
+# The core's ISO-TP on a raw SocketCAN socket against the kernel's CAN_ISOTP (can-utils
+# isotpsend/isotprecv), inside the VM (vm_isotp.sh). Built always so it cannot rot;
+# registered as isotp.kernel_vm (label vcan) only with ZTRACK_VCAN_TESTS.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(isotp_kernel_peer isotp_kernel_peer.cpp)
+  target_link_libraries(isotp_kernel_peer PRIVATE ztrack_platform_linux ztrack_core)
+  ztrack_warnings(isotp_kernel_peer)
+  if(ZTRACK_VCAN_TESTS)
+    find_program(ZTRACK_ISOTPSEND isotpsend)
+    find_program(ZTRACK_ISOTPRECV isotprecv)
+    add_test(NAME isotp.kernel_vm
+      COMMAND ${PROJECT_SOURCE_DIR}/toolchain/vm/run-in-vm.sh -t 240 -m can-isotp
+        -b $<TARGET_FILE:isotp_kernel_peer> -b ${ZTRACK_ISOTPSEND} -b ${ZTRACK_ISOTPRECV}
+        -f ${CMAKE_CURRENT_SOURCE_DIR}/vm_isotp.sh:/vm_isotp.sh -- sh /vm_isotp.sh)
+    set_tests_properties(isotp.kernel_vm PROPERTIES LABELS "vcan;isotp" TIMEOUT 300
+      FAIL_REGULAR_EXPRESSION "FAIL:" PASS_REGULAR_EXPRESSION "isotp vm: [0-9]+ passed, 0 failed")
+  endif()
+endif()

@@ -114,7 +114,9 @@ class Receiver {
 
   /// True while a complete message waits for release(); message() / message_size() are valid until then.
   bool has_message() const { return have_message_; }
+  /// First byte of the held message (meaningful while has_message()).
   const std::uint8_t* message() const { return buf_.data(); }
+  /// Length of the held message in bytes (0 when none).
   std::size_t message_size() const { return have_message_ ? message_size_ : 0; }
   /// Frees the buffer for the next message (until then further messages are refused: Error::Busy).
   void release() {
@@ -123,8 +125,11 @@ class Receiver {
   }
   /// True while a multi-frame reception is in progress.
   bool receiving() const { return receiving_; }
+  /// Counters since configure(); O(1).
   const RxStatistics& statistics() const { return stats_; }
+  /// The configuration in use.
   const RxConfig& config() const { return cfg_; }
+  /// Longest message accepted, in bytes.
   static constexpr std::size_t capacity() { return Capacity; }
 
  private:

@@ -153,10 +153,13 @@ class Sender {
   /// Stops the transmission where it is (a sender that goes silent mid-message); Idle.
   void abort() { state_ = TxState::Idle; }
 
+  /// Where the transmission is (Done once the last frame was handed out).
   TxState state() const { return state_; }
+  /// Why the transmission Failed (None otherwise).
   Error error() const { return error_; }
   /// Earliest time the next frame may go (valid while Sending).
   std::int64_t next_due_us() const { return due_us_; }
+  /// Longest message it can send, in bytes.
   static constexpr std::size_t capacity() { return Capacity; }
 
  private:
