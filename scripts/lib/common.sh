@@ -8,7 +8,7 @@ ZT_PACKAGES=(
   cmake make g++ pkg-config
   cpputest libeigen3-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev
   python3 python3-matplotlib python3-can python3-canmatrix
-  can-utils gcovr
+  can-utils gcovr libmbedtls-dev
   qemu-system-x86 busybox-static cpio kmod xz-utils
   g++-aarch64-linux-gnu qemu-user
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
