@@ -6,7 +6,8 @@
 // using only each segment's type, direction, length, kappa_start and sigma (not its stored start
 // pose nor the planner's closed forms), then checked: goal within 1e-9 m / 1e-9 rad, every stored
 // segment start on the integrated path, |kappa| <= kappa_max, |sigma| <= sigma_max, curvature
-// continuous at every joint and 0 at start, goal and every cusp, length <= CC-Dubins.
+// continuous at every joint (cusps included: the steering stands still while the vehicle stops) and
+// 0 at start and goal, length <= CC-Dubins and <= the oracle's length + 1e-6 m on every query.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -122,10 +123,9 @@ bool check_path(const CcPath<double, kCap>& path, const Pose2<double>& a, const 
       const double jump = std::fabs(kappa_begin(path[i + 1]) - k1);
       st.max_kappa_jump = std::max(st.max_kappa_jump, jump);
       if (jump > kKappaTol) ok = false;
-      if (path[i + 1].direction != s.direction) {
-        st.max_cusp_kappa = std::max(st.max_cusp_kappa, std::fabs(k1));
-        if (std::fabs(k1) > kKappaTol) ok = false;
-      }
+      // At a cusp the steering stands still: the jump check above holds there too; |kappa| at
+      // the cusp may be up to kappa_max (irregular turns stop at full lock).
+      if (path[i + 1].direction != s.direction) st.max_cusp_kappa = std::max(st.max_cusp_kappa, std::fabs(k1));
     }
     p = integrate_segment(s, p);
   }
@@ -240,8 +240,8 @@ TEST(CcReedsShepp, OracleQueries) {
   const std::vector<OracleRow> rows = load_oracle();
   LONGS_EQUAL(500, int(rows.size()));
   Stats st;
-  int shorter = 0, equal = 0, longer = 0, cusps_same = 0, longer_regular = 0, steering_oracles = 0;
-  double worst_ratio_regular = 0.0;
+  int shorter = 0, equal = 0, longer = 0, cusps_same = 0, steering_oracles = 0, steering_ours = 0;
+  int steering_longer = 0;
   double worst_ratio = 0.0, best_ratio = 1e300, max_excess = -1e300;
   CcPath<double, kCap> path;
   for (const OracleRow& r : rows) {
@@ -257,14 +257,17 @@ TEST(CcReedsShepp, OracleQueries) {
     else if (diff <= 1e-6) ++equal;
     else {
       ++longer;
-      if (!r.steers_at_cusp) {
-        ++longer_regular;
-        std::printf("\n[planner_rs] longer than the oracle by %.6g m: goal (%.17g, %.17g, %.17g), limits %g %g\n",
-                    diff, r.b.x_m, r.b.y_m, r.b.psi_rad, r.kappa, r.sigma);
-      }
+      if (r.steers_at_cusp) ++steering_longer;
+      std::printf("\n[planner_rs] longer than the oracle by %.6g m: goal (%.17g, %.17g, %.17g), limits %g %g\n",
+                  diff, r.b.x_m, r.b.y_m, r.b.psi_rad, r.kappa, r.sigma);
     }
     if (r.steers_at_cusp) ++steering_oracles;
-    if (!r.steers_at_cusp) worst_ratio_regular = std::max(worst_ratio_regular, len / r.length);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      if (path[i + 1].direction != path[i].direction && std::fabs(kappa_end(path[i])) > 1e-9) {
+        ++steering_ours;
+        break;
+      }
+    }
     max_excess = std::max(max_excess, diff);
     worst_ratio = std::max(worst_ratio, len / r.length);
     best_ratio = std::min(best_ratio, len / r.length);
@@ -273,16 +276,16 @@ TEST(CcReedsShepp, OracleQueries) {
   print_stats("oracle (steering_functions CC00-Reeds-Shepp, 500 queries)", st);
   std::printf(
       "[planner_rs] vs oracle: %d shorter, %d equal (1e-6), %d longer; length ratio worst %.9f best %.6f, "
-      "max excess %.3g m; cusp count equal on %d / %d; %d oracle paths steer at a cusp (kappa != 0 there), "
-      "longer than the oracle elsewhere: %d (worst ratio there %.9f)\n",
+      "max excess %.3g m; cusp count equal on %d / %d; paths stopping with kappa != 0 at a cusp: %d oracle "
+      "(%d of them longer here), %d here\n",
       shorter, equal, longer, worst_ratio, best_ratio, max_excess, cusps_same, int(rows.size()), steering_oracles,
-      longer_regular, worst_ratio_regular);
+      steering_longer, steering_ours);
   LONGS_EQUAL(0, st.failures);
   LONGS_EQUAL(0, st.violations);
   LONGS_EQUAL(0, st.longer_than_dubins);
-  // Where the oracle's path stops with the wheels turned (kappa != 0 at a cusp, forbidden here),
-  // a path at rest at every cusp may be longer; everywhere else it is never longer.
-  LONGS_EQUAL(0, longer_regular);
+  // Never longer than the oracle (irregular turns stop at full lock as the oracle's do).
+  LONGS_EQUAL(0, longer);
+  CHECK_TRUE(steering_ours > 0);
 }
 
 TEST(CcReedsShepp, RandomQueriesKappa02Sigma005) { random_queries(0.2, 0.05, 12, 10000); }
@@ -350,11 +353,17 @@ TEST(CcReedsShepp, FloatQueries) {
     worst_pos = std::max(worst_pos, ep);
     worst_head = std::max(worst_head, eh);
     if (ep > 1e-3 || eh > 1e-4) ++bad;
+    // Curvature continuous at every joint, cusps included; zero at start and goal.
+    auto k_begin = [](const ztrack::planner::Segment<float>& g) {
+      return g.type == SegmentType::Line ? 0.0f : g.kappa_start_per_m;
+    };
+    auto k_end = [](const ztrack::planner::Segment<float>& g) {
+      if (g.type == SegmentType::Line) return 0.0f;
+      return g.kappa_start_per_m + (g.type == SegmentType::Clothoid ? g.sigma_per_m2 * g.length_m : 0.0f);
+    };
+    if (p.size() > 0 && (std::fabs(k_begin(p[0])) > 1e-5f || std::fabs(k_end(p[p.size() - 1])) > 1e-5f)) ++bad;
     for (std::size_t j = 0; j + 1 < p.size(); ++j) {
-      if (p[j + 1].direction != p[j].direction && p[j].type != SegmentType::Line) {
-        const float k1 = p[j].kappa_start_per_m + (p[j].type == SegmentType::Clothoid ? p[j].sigma_per_m2 * p[j].length_m : 0.0f);
-        if (std::fabs(k1) > 1e-5f) ++bad;
-      }
+      if (std::fabs(k_end(p[j]) - k_begin(p[j + 1])) > 1e-5f) ++bad;
     }
     CcPath<float, kCap> dp;
     if (dub.plan(a, b, dp) == Status::Ok && p.length_m() > dp.length_m() * (1.0f + 1e-5f)) ++longer;
@@ -366,7 +375,7 @@ TEST(CcReedsShepp, FloatQueries) {
   LONGS_EQUAL(0, longer);
 }
 
-TEST(CcReedsShepp, ReverseIsUsedAndCuspsAreAtRest) {
+TEST(CcReedsShepp, ReverseIsUsed) {
   const CcLimits<double> lim{0.2, 0.05};
   CcRsPlanner<double> rs;
   CcPlanner<double> dub;

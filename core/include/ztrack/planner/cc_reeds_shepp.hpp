@@ -1,6 +1,8 @@
 // CC-Reeds-Shepp paths (Fraichard & Scheuer 2004): shortest continuous-curvature paths between
-// two poses, forward and reverse, with zero curvature at the start, the goal and every cusp,
-// built of the same CC turns (cc_turn.hpp) on the same CC circles (cc_circle.hpp) as CC-Dubins.
+// two poses, forward and reverse, with zero curvature at the start and the goal and the curvature
+// continuous at every joint, cusps included (the steering stands still while the vehicle stops),
+// built of the same CC turns (cc_turn.hpp) on the same CC circles (cc_circle.hpp) as CC-Dubins,
+// plus irregular turns (below).
 //
 // Direction convention (segment.hpp): a piece travelled in direction d (+1 forward, -1 reverse)
 // obeys dx/du = d cos psi, dy/du = d sin psi, dpsi/du = d kappa with u the distance travelled and
@@ -38,10 +40,15 @@
 // reaches the best length so far is dropped before any atan2, cc_turn or Fresnel evaluation.
 // The shortest candidate is emitted and its closed-form end checked against the goal; if it misses
 // (degenerate geometry), the candidates are verified in turn, then once more without snapping
-// deflections. Unlike steering_functions no turn reverses inside itself (its "irregular" turns put
-// cusps at kappa_max), so the steering is at rest at every cusp.
+// deflections.
+// Irregular turns (as steering_functions' CC00-Reeds-Shepp circles): a turn of direction d and
+// deflection delta may instead drive both clothoids (deflection delta_min together) in direction
+// d and its arc, of deflection |wrap_pi(delta - delta_min)|, in direction -d: the vehicle stops
+// twice at full lock (curvature continuous there), the turn starts and ends on the same CC circle
+// with the same headings, so every construction above holds unchanged; it is used where it is
+// shorter (length 2 kappa/sigma + |wrap_pi(delta - delta_min)| / kappa) and adds two cusps.
 // Cost: 40 line chains (two branches each), 40 middle-circle and 24 two-middle candidates per
-// query, most pruned before any trigonometry; about 5 us
+// query, most pruned before any trigonometry; about 8 us CPU
 // (double, x86-64 -O2); no heap, fixed capacity (kMaxSegmentsPerLeg segments per leg).
 #pragma once
 
@@ -98,6 +105,7 @@ struct CcRsPiece {
   TurnDir steer{TurnDir::Left};
   S delta_rad{};               ///< turn deflection in [0, 2 pi) (heading change dir * steer * delta)
   CcTurn<S> turn{};            ///< its shape (straight / elementary / full)
+  bool arc_reversed{false};    ///< irregular turn: its arc is driven in direction -dir (two cusps at kappa_max)
   S line_m{};                  ///< line length (>= 0)
 };
 
@@ -112,8 +120,8 @@ struct CcRsSolution {
   std::uint8_t cusps{0};       ///< number of changes of direction
 };
 
-/// Shortest-CC-Reeds-Shepp planner (forward and reverse, zero curvature at start, goal and every
-/// cusp) with the CC circle precomputed once per limits.
+/// Shortest-CC-Reeds-Shepp planner (forward and reverse, zero curvature at start and goal,
+/// curvature continuous at every joint and cusp) with the CC circle precomputed once per limits.
 template <class S>
 class CcRsPlanner {
  public:
@@ -126,8 +134,8 @@ class CcRsPlanner {
     ready_ = false;
     const Status st = make_cc_circle(limits.kappa_max_per_m, limits.sigma_max_per_m2, cc_);
     if (st != Status::Ok) return st;
-    (void)cc_turn(cc_, S(0), turn0_);
-    (void)cc_turn(cc_, m::pi<S>() * c<S>(0.5), turn_half_pi_);
+    turn0_ = shape(S(0), turn0_rev_);
+    turn_half_pi_ = shape(m::pi<S>() * c<S>(0.5), turn_half_pi_rev_);
     // Lower bound of an elementary turn (as in CcPlanner): its chord 2 r sin(delta/2 + mu) >=
     // 2 r sin(mu) while delta/2 <= pi - 2 mu.
     elem_lb_ = cc_.delta_min_rad * c<S>(0.5) <= m::pi<S>() - c<S>(2) * cc_.mu_rad ? turn0_.length_m : S(0);
@@ -148,8 +156,8 @@ class CcRsPlanner {
   /// True after a successful configure().
   bool ready() const { return ready_; }
 
-  /// Shortest valid CC-Reeds-Shepp candidate from start to goal (zero curvature at start, goal and
-  /// every cusp; eq:extended_dubins with direction), its segments emitted into a local path and
+  /// Shortest valid CC-Reeds-Shepp candidate from start to goal (zero curvature at start and goal,
+  /// continuous at every cusp; eq:extended_dubins with direction), its segments emitted into a local path and
   /// verified but not returned; NotReady / InvalidArgument / Infeasible. Cost: a few microseconds.
   Status solve(const Pose2<S>& start, const Pose2<S>& goal, CcRsSolution<S>& out) const {
     CcPath<S, kMaxSegmentsPerLeg> tmp;
@@ -157,7 +165,7 @@ class CcRsPlanner {
   }
 
   /// APPENDS the segments (with their directions) of the shortest CC-Reeds-Shepp path from start
-  /// to goal (zero curvature at both ends and every cusp; eq:extended_dubins); CapacityExceeded if
+  /// to goal (zero curvature at both ends, continuous at every cusp; eq:extended_dubins); CapacityExceeded if
   /// it does not fit (out unchanged); InvalidArgument for non-finite poses or coordinates whose
   /// rounding exceeds r/1000. Cost: a few microseconds.
   template <std::size_t N>
@@ -275,20 +283,50 @@ class CcRsPlanner {
     return d;
   }
 
-  // Shortest CC turn of deflection delta (cc_turn), the two precomputed ones without evaluation.
-  CcTurn<S> turn_of(S delta) const {
-    if (delta == S(0)) return turn0_;
-    if (delta == m::pi<S>() * c<S>(0.5)) return turn_half_pi_;
-    CcTurn<S> t;
-    (void)cc_turn(cc_, delta, t);
-    return t;
+  // Shortest turn of deflection delta: the regular CC turn (cc_turn) or the irregular one (arc
+  // driven backwards, rev = true) when shorter; the two precomputed ones without evaluation.
+  CcTurn<S> turn_of(S delta, bool& rev) const {
+    if (delta == S(0)) {
+      rev = turn0_rev_;
+      return turn0_;
+    }
+    if (delta == m::pi<S>() * c<S>(0.5)) {
+      rev = turn_half_pi_rev_;
+      return turn_half_pi_;
+    }
+    return shape(delta, rev);
   }
 
-  // Lower bound of the length of the CC turn of deflection delta (exact for full turns).
+  // Regular CC turn of deflection delta in [0, 2 pi) or, when strictly shorter, the irregular
+  // turn (as steering_functions' CC00-Reeds-Shepp circles): both clothoids (deflection delta_min
+  // together) in the turn's direction and the arc of deflection wrap_pi(delta - delta_min) < 0
+  // driven in the opposite direction, so it stops twice at kappa_max (curvature continuous) and
+  // ends on the same CC circle; length 2 kappa/sigma + |wrap_pi(delta - delta_min)| / kappa.
+  CcTurn<S> shape(S delta, bool& rev) const {
+    CcTurn<S> t;
+    (void)cc_turn(cc_, delta, t);
+    rev = false;
+    if (delta == S(0)) return t;  // the straight chord is always shorter
+    const S back = m::wrap_pi(delta - cc_.delta_min_rad);
+    if (!(back < S(0))) return t;
+    const S arc = -back / cc_.kappa_max_per_m;
+    const S len = c<S>(2) * cc_.clothoid_length_m + arc;
+    if (!(len < t.length_m)) return t;
+    CcTurn<S> ir = cc_full_turn(cc_, cc_.delta_min_rad);
+    ir.delta_rad = delta;
+    ir.arc_length_m = arc;
+    ir.length_m = len;
+    rev = true;
+    return ir;
+  }
+
+  // Lower bound of the length of the turn of deflection delta (exact for full turns, regular or
+  // irregular).
   S turn_lb(S delta) const {
     if (delta == S(0)) return turn0_.length_m;
     if (delta >= cc_.delta_min_rad) {
-      return c<S>(2) * cc_.clothoid_length_m + (delta - cc_.delta_min_rad) / cc_.kappa_max_per_m;
+      return c<S>(2) * cc_.clothoid_length_m +
+             m::abs(m::wrap_pi(delta - cc_.delta_min_rad)) / cc_.kappa_max_per_m;
     }
     return elem_lb_;
   }
@@ -302,10 +340,13 @@ class CcRsPlanner {
     return -sn <= c<S>(2) * tol ? S(0) : c<S>(3) * hp + cs;
   }
 
-  // Lower bound of the length of any CC turn of deflection >= delta (nondecreasing in delta).
+  // Lower bound of the length of any turn of deflection in [delta, 2 pi) (nondecreasing in
+  // delta): a full turn's arc deflection min(delta' - delta_min, 2 pi - delta' + delta_min) (the
+  // irregular turn near 2 pi) is at least min(delta - delta_min, delta_min).
   S turn_lb_mono(S delta) const {
     if (delta >= cc_.delta_min_rad) {
-      return c<S>(2) * cc_.clothoid_length_m + (delta - cc_.delta_min_rad) / cc_.kappa_max_per_m;
+      return c<S>(2) * cc_.clothoid_length_m +
+             m::min(delta - cc_.delta_min_rad, cc_.delta_min_rad) / cc_.kappa_max_per_m;
     }
     return min_turn_;
   }
@@ -353,7 +394,7 @@ class CcRsPlanner {
       if (p.is_line) {
         len += p.line_m;
       } else {
-        p.turn = turn_of(p.delta_rad);
+        p.turn = turn_of(p.delta_rad, p.arc_reversed);
         len += p.turn.length_m;
       }
     }
@@ -366,6 +407,7 @@ class CcRsPlanner {
       const bool empty = p.is_line ? !(p.line_m > S(0)) : !(p.turn.length_m > S(0));
       if (empty) continue;
       if (prev != 0 && p.dir != prev) ++s.cusps;
+      if (!p.is_line && p.arc_reversed) s.cusps = static_cast<std::uint8_t>(s.cusps + 2);
       prev = p.dir;
     }
     if (k.verify && !verify(s, f, *k.tmp)) return;
@@ -700,7 +742,8 @@ class CcRsPlanner {
   }
 
   // Segments of CC turn t (direction d, side s) from p into tmp; returns the end pose.
-  Pose2<S> emit_turn(const CcTurn<S>& t, int d, int s, Pose2<S> p, Path& tmp) const {
+  // An irregular turn (rev) drives its arc in direction -d.
+  Pose2<S> emit_turn(const CcTurn<S>& t, int d, int s, bool rev, Pose2<S> p, Path& tmp) const {
     const bool full = t.kind == CcTurnKind::Full;
     const S sg = sgn(s);
     const S kap = t.kind == CcTurnKind::Full ? t.kappa_peak_per_m : t.sigma_per_m2 * t.clothoid_length_m;
@@ -715,7 +758,7 @@ class CcRsPlanner {
     p = full ? full_clothoid_end(seg, j_up_re_, j_up_im_, sg) : end_pose(seg);
     if (t.arc_length_m > S(0)) {
       Segment<S> arc;
-      arc.direction = static_cast<std::int8_t>(d);
+      arc.direction = static_cast<std::int8_t>(rev ? -d : d);
       arc.type = SegmentType::Arc;
       arc.start = p;
       arc.length_m = t.arc_length_m;
@@ -758,7 +801,7 @@ class CcRsPlanner {
       } else if (pc.turn.kind == CcTurnKind::Straight) {
         push_line(pc.turn.length_m, pc.dir);
       } else {
-        p = emit_turn(pc.turn, pc.dir, pc.steer == TurnDir::Left ? 1 : -1, p, tmp);
+        p = emit_turn(pc.turn, pc.dir, pc.steer == TurnDir::Left ? 1 : -1, pc.arc_reversed, p, tmp);
       }
     }
     return p;
@@ -830,6 +873,7 @@ class CcRsPlanner {
   CcCircle<S> cc_{};
   CcTurn<S> turn0_{};
   CcTurn<S> turn_half_pi_{};
+  bool turn0_rev_{false}, turn_half_pi_rev_{false};
   LineChain chains_[kLineChains]{};
   S min_turn_{}, min_turn_lb2_{};
   S j_up_re_{}, j_up_im_{}, j_dn_re_{}, j_dn_im_{};
