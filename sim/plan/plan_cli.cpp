@@ -8,6 +8,7 @@
 #include "ztrack/cli/cli.hpp"
 
 #include "ztrack/planner/cc_dubins.hpp"
+#include "ztrack/planner/cc_reeds_shepp.hpp"
 #include "ztrack/planner/segment.hpp"
 #include "ztrack/status.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
@@ -25,6 +26,7 @@ double num(double x) { return x + 0.0; }
 nlohmann::json segment_json(const ztrack::planner::Segment<double>& seg) {
   nlohmann::json j;
   j["type"] = ztrack::planner::to_string(seg.type);
+  j["direction"] = int(seg.direction);
   j["length_m"] = num(seg.length_m);
   j["kappa_start"] = num(seg.kappa_start_per_m);
   j["sigma"] = num(seg.sigma_per_m2);
@@ -34,9 +36,10 @@ nlohmann::json segment_json(const ztrack::planner::Segment<double>& seg) {
   return j;
 }
 
-/// Plans consecutive legs through the waypoints into `path`.
-bool plan_path(const PlanRequest& req, Path& path, std::string& error) {
-  ztrack::planner::CcPlanner<double> planner;
+/// Plans consecutive legs through the waypoints into `path` with planner P.
+template <class P>
+bool plan_path_with(const PlanRequest& req, Path& path, std::string& error) {
+  P planner;
   ztrack::planner::CcLimits<double> limits{};
   limits.kappa_max_per_m = req.kappa_max_per_m;
   limits.sigma_max_per_m2 = req.sigma_max_per_m2;
@@ -55,6 +58,24 @@ bool plan_path(const PlanRequest& req, Path& path, std::string& error) {
     return false;
   }
   return true;
+}
+
+/// Plans consecutive legs through the waypoints into `path` with the requested planner.
+bool plan_path(const PlanRequest& req, Path& path, std::string& error) {
+  if (req.planner == PlannerKind::CcReedsShepp) {
+    return plan_path_with<ztrack::planner::CcRsPlanner<double>>(req, path, error);
+  }
+  return plan_path_with<ztrack::planner::CcPlanner<double>>(req, path, error);
+}
+
+/// Adds --planner (cc_dubins | cc_reeds_shepp) to app, bound to name.
+void add_planner_option(CLI::App& app, std::string& name) {
+  app.add_option("--planner", name, "cc_dubins (default, forward only) or cc_reeds_shepp (forward and reverse)")
+      ->check(CLI::IsMember({"cc_dubins", "cc_reeds_shepp"}));
+}
+
+PlannerKind planner_of(const std::string& name) {
+  return name == "cc_reeds_shepp" ? PlannerKind::CcReedsShepp : PlannerKind::CcDubins;
 }
 
 }  // namespace
@@ -80,9 +101,13 @@ int parse_plan_command_line(int argc, const char* const* argv, PlanCommand& cmd)
   PlanRequest& req = cmd.request;
   double sample_dt = 0.0;
   std::vector<std::string> numbers;
-  CLI::App app{"Plans CC-Dubins paths through oriented waypoints and prints JSON. K in 1/m, S (sharpness "
+  CLI::App app{"Plans CC-Dubins (default) or CC-Reeds-Shepp paths through oriented waypoints and prints JSON "
+               "(each segment with its direction, +1 forward, -1 reverse). K in 1/m, S (sharpness "
                "dkappa/ds) in 1/m^2, V in m/s (default 1), DT in s; headings in rad.",
                "ztrack-plan"};
+  std::string planner_name = "cc_dubins";
+  std::string batch_planner_name;
+  add_planner_option(app, planner_name);
   const ztrack::cli::Range positive{0.0, 1e300, true, "> 0"};
   auto* kappa = ztrack::cli::add_number(app, "--kappa-max", req.kappa_max_per_m, positive, "curvature limit K (1/m)");
   auto* sigma = ztrack::cli::add_number(app, "--sigma-max", req.sigma_max_per_m2, positive, "sharpness limit S (1/m^2)");
@@ -90,9 +115,11 @@ int parse_plan_command_line(int argc, const char* const* argv, PlanCommand& cmd)
   auto* sample = ztrack::cli::add_number(app, "--sample", sample_dt, positive, "sample the trajectory every DT s");
   app.add_option("waypoints", numbers, "x0 y0 th0 x1 y1 th1 [x y th ...]");
   CLI::App* batch = app.add_subcommand("batch", "stdin lines 'x0 y0 th0 x1 y1 th1 kappa_max sigma_max' -> JSON lines");
+  add_planner_option(*batch, batch_planner_name);
   const int rc = ztrack::cli::parse(app, static_cast<int>(av.size()), av.data(), "ztrack-plan");
   if (rc >= 0) return rc;
   cmd.batch = batch->parsed();
+  req.planner = planner_of(batch_planner_name.empty() ? planner_name : batch_planner_name);
   if (cmd.batch) {
     if (kappa->count() + sigma->count() + sample->count() > 0 || !numbers.empty()) {
       return ztrack::cli::usage_error("ztrack-plan", "batch takes no further arguments");
@@ -130,6 +157,12 @@ bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error) {
   out["segments"] = segs;
   if (!req.sample_dt_s) return true;
 
+  for (const auto& seg : *path) {
+    if (seg.direction < 0) {
+      error = "--sample: the time-indexed trajectory is forward only, and this path has reverse segments";
+      return false;
+    }
+  }
   auto trj = std::make_unique<Trajectory>();
   const ztrack::Status st = trj->build(*path, req.speed_m_s);
   if (st != ztrack::Status::Ok) {
@@ -175,7 +208,7 @@ bool run_plan(const PlanRequest& req, nlohmann::json& out, std::string& error) {
   return true;
 }
 
-nlohmann::json run_batch_line(const std::string& line) {
+nlohmann::json run_batch_line(const std::string& line, PlannerKind planner) {
   static const char* const kNames[8] = {"x0", "y0", "th0", "x1", "y1", "th1", "kappa_max", "sigma_max"};
   std::istringstream in(line);
   std::vector<std::string> fields;
@@ -199,6 +232,7 @@ nlohmann::json run_batch_line(const std::string& line) {
     }
   }
   PlanRequest req;
+  req.planner = planner;
   req.kappa_max_per_m = v[6];
   req.sigma_max_per_m2 = v[7];
   req.waypoints = {ztrack::Pose2<double>{v[0], v[1], v[2]}, ztrack::Pose2<double>{v[3], v[4], v[5]}};
