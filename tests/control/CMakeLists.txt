@@ -11,6 +11,10 @@ ztrack_add_cpputest(test_control_closed_loop SOURCES test_closed_loop.cpp
   LIBS ztrack_core LABELS control TIMEOUT 120)
 ztrack_add_cpputest(test_control_closed_loop_float SOURCES test_closed_loop_float.cpp
   LIBS ztrack_core LABELS control TIMEOUT 120)
+# Reverse references (direction -1): mirror identity, continuous and 100 Hz loops, product
+# controller with the plant in reverse gear.
+ztrack_add_cpputest(test_control_reverse SOURCES test_closed_loop_reverse.cpp
+  LIBS ztrack_core LABELS control TIMEOUT 120)
 
 # No heap in the control loop: a plain program with the shared allocation counter.
 ztrack_add_no_alloc_test(test_control_no_alloc TARGET test_control_no_alloc SOURCE test_no_alloc.cpp

@@ -129,6 +129,9 @@ struct ActuatorCommand {
   S steer_rad{};         ///< steering angle at the end of the period, within +-max_steer
   S steer_rate_rad_s{};  ///< steering rate xi over the period, within +-max_steer_rate
   S accel_m_s2{};        ///< longitudinal acceleration a, within +-max_accel
+  /// Gear (direction of travel) asked for: +1 forward (speed >= 0), -1 reverse (speed <= 0).
+  /// The vehicle engages it only at standstill; a is the signed dv/dt in either gear.
+  std::int8_t gear{1};
 };
 
 /// Diagnostics of one step, for logs and monitors.

@@ -243,9 +243,16 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
     // interval replaces its midpoint value (they differ where x_r's jerk jumps).
     Vec2<S> du = Vec2<S>::Zero();
     if (tm.status == Status::Ok && interval_mean_correction(t_s, to, tm, du)) {
-      const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
-      tm.a_m_s2 += da(0);
-      tm.alpha_rad_s2 += da(1);
+      if (tm.direction < 0) {
+        // Reverse: the correction of the mirrored vehicle (heading + pi), a' = -a.
+        const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad + m::pi<S>(), p_.eps.eps_m) * du;
+        tm.a_m_s2 -= da(0);
+        tm.alpha_rad_s2 += da(1);
+      } else {
+        const Vec2<S> da = control::r_eps_inv<S>(xm.psi_rad, p_.eps.eps_m) * du;
+        tm.a_m_s2 += da(0);
+        tm.alpha_rad_s2 += da(1);
+      }
     }
     const control::BicycleCommand<S> bm = control::map_to_bicycle<S>(tm, xm, bicycle_);
     // Keep the sample-time command if the midpoint evaluation is not usable.
@@ -257,6 +264,7 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
   out.diag.steering_mapped = bc.steering_mapped;
   out.diag.steer_saturated = bc.saturated;
   saturate_command<S>(p_.vehicle, period_s_, x.phi_rad, bc.xi_rad_s, bc.a_m_s2, out);
+  out.cmd.gear = to.direction;
   out.status = !to.in_proven_region ? Status::OutsideProvenRegion : bc.status;
   last_steer_rad_ = out.cmd.steer_rad;
   return out;

@@ -60,6 +60,14 @@ void eps_command(const EpsTrackerParams<S>& p, const VehicleState<S>& x, const V
   }
 }
 
+/// The reversing bicycle seen as a forward one (docs/controller.md, "Reverse"): heading
+/// psi + pi, speed -v, steering -phi, yaw rate unchanged; driving it forward moves the rear
+/// axle exactly as the reversing vehicle, with a' = -a and alpha' = alpha.
+template <class S>
+VehicleState<S> mirrored(const VehicleState<S>& x) {
+  return VehicleState<S>{x.x_m, x.y_m, x.psi_rad + m::pi<S>(), -x.v_m_s, x.omega_rad_s, -x.phi_rad};
+}
+
 /// Zero command with the given reason (the safe output).
 template <class S>
 TrackerOutput<S> refuse(TrackerOutput<S> out, Status why) {
@@ -105,6 +113,9 @@ class EpsTrackerBase {
   /// u_eps = qdd_target - k_p (q_eps - q_target) - k_d (qd_eps - qd_target) (lem:expo-point-control)
   /// for reference ref at time t_s, the target being the tracker's (see the tracker). Errors
   /// (NotReady, NotFinite, ReferenceSpeedTooLow, the reference's own Status) give a = alpha = 0.
+  /// A reverse reference (direction -1) is tracked by the mirrored vehicle (mirrored(), eps-point
+  /// eps behind the rear axle, on the side of travel); a, psi_r, psi_eps_r and v_r are mapped
+  /// back (a = -a', headings + pi, v_r < 0), alpha is unchanged (docs/controller.md, "Reverse").
   template <class Ref>
   TrackerOutput<S> step(const Ref& ref, S t_s, const VehicleState<S>& x) const {
     TrackerOutput<S> out;
@@ -115,16 +126,25 @@ class EpsTrackerBase {
     if (rs != Status::Ok) return refuse<S>(out, rs);
     if (!is_finite<S>(d)) return refuse<S>(out, Status::NotFinite);
     out.x_r_m = d.p_m;
+    const bool rev = d.direction < 0;
+    out.direction = rev ? std::int8_t(-1) : std::int8_t(1);
+    const VehicleState<S> xv = rev ? mirrored<S>(x) : x;
     EpsPointTarget<S> tgt;
     const Status ts = Tracker::eps_target(params_, d, out, tgt);
     if (ts != Status::Ok) return refuse<S>(out, ts);
     out.qd_eps_r_m_s = tgt.qd_m_s;
     out.qdd_eps_r_m_s2 = tgt.qdd_m_s2;
     out.status = Status::Ok;
-    eps_command<S>(params_, x, tgt.q_m, tgt.qd_m_s, tgt.qdd_m_s2, out);
+    eps_command<S>(params_, xv, tgt.q_m, tgt.qd_m_s, tgt.qdd_m_s2, out);
     if (out.status != Status::Ok) return refuse<S>(out, out.status);
     out.in_proven_region =
-        !tgt.heading_bounds_region || m::abs(m::wrap_pi<S>(out.psi_eps_r_rad - x.psi_rad)) < c<S>(0.5) * m::pi<S>();
+        !tgt.heading_bounds_region || m::abs(m::wrap_pi<S>(out.psi_eps_r_rad - xv.psi_rad)) < c<S>(0.5) * m::pi<S>();
+    if (rev) {
+      out.a_m_s2 = -out.a_m_s2;
+      out.psi_r_rad = m::wrap_pi<S>(out.psi_r_rad + m::pi<S>());
+      out.psi_eps_r_rad = m::wrap_pi<S>(out.psi_eps_r_rad + m::pi<S>());
+      out.v_r_m_s = -out.v_r_m_s;
+    }
     return out;
   }
 

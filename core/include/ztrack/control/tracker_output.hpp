@@ -1,6 +1,8 @@
 // What one step of an eps-tracker produces (eq:a_bar_control_input and its inputs).
 #pragma once
 
+#include <cstdint>
+
 #include "ztrack/math/vec.hpp"
 #include "ztrack/status.hpp"
 
@@ -23,6 +25,7 @@ struct TrackerOutput {
   S psi_eps_r_rad{};                           ///< eq:y_eps_r_heading_vel_omega_r
   S v_r_m_s{};                                 ///< eq:reference_trajectory_flat_states
   S omega_r_rad_s{};                           ///< eq:reference_trajectory_flat_states
+  std::int8_t direction{1};                    ///< the reference's direction of travel (+1 / -1)
   bool in_proven_region{false};                ///< |psi_eps_r - psi| < pi/2 (thm:eps-path-tracking)
   Status status{Status::NotReady};             ///< Ok or why no valid command was computed
 };

@@ -31,11 +31,11 @@ struct LoopTiming {
   std::int64_t steps{0};
 };
 
-/// The controller's command (scalar S) as the plant's (scalar P): field by field.
+/// The controller's command (scalar S) as the plant's (scalar P): field by field, gear included.
 template <class P, class S>
 app::ActuatorCommand<P> command_as(const app::ActuatorCommand<S>& c) {
   return app::ActuatorCommand<P>{static_cast<P>(c.steer_rad), static_cast<P>(c.steer_rate_rad_s),
-                                 static_cast<P>(c.accel_m_s2)};
+                                 static_cast<P>(c.accel_m_s2), c.gear};
 }
 
 /// A plant state (rear axle, heading, speed, steering angle) as the exact measurement in scalar S.

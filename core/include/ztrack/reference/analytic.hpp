@@ -130,6 +130,34 @@ class LemniscateReference {
   S omega_rad_s_;
 };
 
+/// Reference Ref driven backwards: the same x_r(t) and derivatives, direction -1 (the vehicle's
+/// heading points against dx_r/dt; docs/controller.md, "Reverse").
+template <class Ref>
+class ReverseReference {
+ public:
+  /// Wraps a copy of the forward reference.
+  explicit ReverseReference(const Ref& forward) : ref_(forward) {}
+
+  /// The wrapped reference's x_r(t) and derivatives with direction = -1; its Status.
+  template <class S>
+  Status evaluate(S t_s, ReferenceDerivatives<S>& out) const {
+    const Status st = ref_.evaluate(t_s, out);
+    out.direction = -1;
+    return st;
+  }
+
+ private:
+  Ref ref_;
+};
+
+/// A line driven backwards at constant velocity (x_r(t) = p0 + v t, heading against v).
+template <class S>
+using ReverseLineReference = ReverseReference<LineReference<S>>;
+
+/// A circle driven backwards at constant angular rate (heading against dx_r/dt).
+template <class S>
+using ReverseCircleReference = ReverseReference<CircleReference<S>>;
+
 /// A fixed point x_r(t) = p (v_r = 0): every tracker needing flat states must refuse it
 /// (NOTES erratum 7).
 template <class S>

@@ -7,7 +7,12 @@
 // third, see NOTES.md erratum 6). Derivatives are right-continuous at joints.
 // Analytic references (line, circle, cosine, lemniscate) and the CC
 // trajectory both satisfy it, so the tracker takes either without adapters.
+// The reference also carries its direction of travel (`direction`, +1 by default): -1 means
+// the vehicle drives x_r backwards, its heading pointing against dx_r/dt (docs/controller.md,
+// "Reverse"); the trackers then run the paper's construction on the mirrored vehicle.
 #pragma once
+
+#include <cstdint>
 
 #include "ztrack/math/vec.hpp"
 #include "ztrack/status.hpp"
@@ -21,6 +26,7 @@ struct ReferenceDerivatives {
   Vec2<S> v_m_s{Vec2<S>::Zero()};      ///< dx_r/dt
   Vec2<S> a_m_s2{Vec2<S>::Zero()};     ///< d2x_r/dt2
   Vec2<S> j_m_s3{Vec2<S>::Zero()};     ///< d3x_r/dt3
+  std::int8_t direction{1};            ///< +1 forward (heading along dx_r/dt), -1 reverse (against it)
 };
 
 }  // namespace ztrack
