@@ -1,5 +1,5 @@
 // loop::BicyclePlant in float and double: configuration checks, the exact circle, the
-// float plant within float rounding of the double one, and NotFinite from advance().
+// float plant within float rounding of the double one, NotFinite from advance(), and the gear.
 #include <cmath>
 #include <limits>
 
@@ -65,4 +65,51 @@ TEST(BicyclePlant, NonFiniteStateIsReported) {
   pl.reset(x0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   CHECK_EQUAL(int(Status::Ok), int(pl.advance(app::ActuatorCommand<double>{nan, nan, nan}, 0.01)));
+}
+
+// Gear input (ActuatorCommand::gear): engaged only at standstill; gear -1 keeps v <= 0, a > 0
+// brakes a reversing vehicle to a stop and it does not roll forward; gear +1 as before.
+TEST(BicyclePlant, ReverseGearEngagedAtStandstillOnly) {
+  loop::BicyclePlant<double> pl;
+  CHECK_EQUAL(int(Status::Ok), int(pl.configure(loop::BicyclePlantParams<double>{})));
+  loop::BicyclePlantState<double> x0{};
+  x0.v_m_s = 1.0;
+  pl.reset(x0);
+  // Moving forward, reverse asked with a < 0: the gear stays +1, the vehicle stops at 0.
+  for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, -2.0, -1}, 0.01);
+  LONGS_EQUAL(1, int(pl.state().gear));
+  DOUBLES_EQUAL(0.0, pl.state().v_m_s, 0.0);
+  // At standstill reverse is engaged: a < 0 now drives backwards, x decreases.
+  for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, -1.0, -1}, 0.01);
+  LONGS_EQUAL(-1, int(pl.state().gear));
+  DOUBLES_EQUAL(-1.0, pl.state().v_m_s, 1e-12);
+  CHECK_TRUE(pl.state().x_m < -0.49);
+  // Forward asked while reversing: the gear stays -1 (a > 0 brakes) until v == 0.
+  pl.advance(app::ActuatorCommand<double>{0, 0, 2.0, 1}, 0.01);
+  LONGS_EQUAL(-1, int(pl.state().gear));
+  CHECK_TRUE(pl.state().v_m_s < 0.0);
+  // Braking in reverse gear stops it and it does not roll forward.
+  for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, 2.0, -1}, 0.01);
+  DOUBLES_EQUAL(0.0, pl.state().v_m_s, 0.0);
+  LONGS_EQUAL(-1, int(pl.state().gear));
+  // At standstill forward is engaged again.
+  pl.advance(app::ActuatorCommand<double>{0, 0, 1.0, 1}, 0.01);
+  LONGS_EQUAL(1, int(pl.state().gear));
+  CHECK_TRUE(pl.state().v_m_s > 0.0);
+  // Reset clips the speed to the gear's side; a gear other than -1 is +1.
+  x0.v_m_s = -2.0;
+  x0.gear = -1;
+  pl.reset(x0);
+  DOUBLES_EQUAL(-2.0, pl.state().v_m_s, 0.0);
+  x0.gear = 3;
+  pl.reset(x0);
+  LONGS_EQUAL(1, int(pl.state().gear));
+  DOUBLES_EQUAL(0.0, pl.state().v_m_s, 0.0);
+  // A non-finite command in reverse brakes toward standstill (a = +max_accel).
+  x0.gear = -1;
+  x0.v_m_s = -1.0;
+  pl.reset(x0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{nan, nan, nan, -1}, 0.01);
+  DOUBLES_EQUAL(0.0, pl.state().v_m_s, 0.0);
 }
