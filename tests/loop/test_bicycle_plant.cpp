@@ -75,15 +75,20 @@ TEST(BicyclePlant, ReverseGearEngagedAtStandstillOnly) {
   loop::BicyclePlantState<double> x0{};
   x0.v_m_s = 1.0;
   pl.reset(x0);
-  // Moving forward, reverse asked with a < 0: the gear stays +1, the vehicle stops at 0.
-  for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, -2.0, -1}, 0.01);
+  // Moving forward, reverse asked with a < 0: the gear stays +1 while moving (a brakes).
+  for (int i = 0; i < 10; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, -2.0, -1}, 0.01);
+  LONGS_EQUAL(1, int(pl.state().gear));
+  DOUBLES_EQUAL(0.8, pl.state().v_m_s, 1e-12);
+  // Braking in forward gear stops it at 0, and it does not roll backwards.
+  for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, -2.0, 1}, 0.01);
   LONGS_EQUAL(1, int(pl.state().gear));
   DOUBLES_EQUAL(0.0, pl.state().v_m_s, 0.0);
+  const double x_stop = pl.state().x_m;
   // At standstill reverse is engaged: a < 0 now drives backwards, x decreases.
   for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{0, 0, -1.0, -1}, 0.01);
   LONGS_EQUAL(-1, int(pl.state().gear));
   DOUBLES_EQUAL(-1.0, pl.state().v_m_s, 1e-12);
-  CHECK_TRUE(pl.state().x_m < -0.49);
+  CHECK_TRUE(pl.state().x_m < x_stop - 0.49);
   // Forward asked while reversing: the gear stays -1 (a > 0 brakes) until v == 0.
   pl.advance(app::ActuatorCommand<double>{0, 0, 2.0, 1}, 0.01);
   LONGS_EQUAL(-1, int(pl.state().gear));

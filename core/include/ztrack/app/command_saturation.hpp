@@ -58,7 +58,7 @@ Status begin_step(bool started, std::int64_t t_us, std::int64_t t0_us, const Mea
 
 /// The safe command into out with status `why`: steering angle held (the measured one, else
 /// last_steer_rad, else 0, within its limit), zero steering rate, braking at brake_accel toward
-/// standstill (a = -brake, or +brake with gear -1 when the measured speed is negative);
+/// standstill (a = -brake, or +brake with gear -1 when the measured speed is finite and negative);
 /// last_steer_rad becomes the held angle.
 template <class S>
 ControllerOutput<S>& safe_command(const VehicleLimits<S>& v, const Measurement<S>& meas, S& last_steer_rad,
@@ -67,7 +67,7 @@ ControllerOutput<S>& safe_command(const VehicleLimits<S>& v, const Measurement<S
   const S held = m::isfinite(meas.steer_rad) ? meas.steer_rad : last_steer_rad;
   out.cmd.steer_rad = m::clamp(m::isfinite(held) ? held : S(0), -lim, lim);
   out.cmd.steer_rate_rad_s = S(0);
-  const bool reversing = meas.v_m_s < S(0);
+  const bool reversing = m::isfinite(meas.v_m_s) && meas.v_m_s < S(0);  // unknown speed: as forward
   out.cmd.accel_m_s2 = reversing ? v.brake_accel_m_s2 : -v.brake_accel_m_s2;
   out.cmd.gear = reversing ? std::int8_t(-1) : std::int8_t(1);
   out.status = why;
