@@ -20,7 +20,7 @@ using CtlSt = can::gen::ControllerStatus<double>;
 constexpr int kStateReady = static_cast<int>(can::gen::SupervisorStateValue::kReady);
 constexpr int kStateTracking = static_cast<int>(can::gen::SupervisorStateValue::kTracking);
 constexpr int kStateSafeStop = static_cast<int>(can::gen::SupervisorStateValue::kSafeStop);
-constexpr std::int64_t kMaxPlantStepUs = 1000;  // RK4 step of the real-time plant
+constexpr std::int64_t kMaxPlantStepUs = 1000;  // RK4 step of the real-time plant (the loop's max step)
 constexpr std::uint32_t kLockedCyclesToEngage = 5;
 
 // CONTROLLER_STATUS values -> the supervisor's names (the DBC tables are the ecu enums' values).
@@ -112,18 +112,22 @@ void VehicleCanNode::handle(const can::Frame& f, std::int64_t now_us) {
   }
 }
 
-app::ActuatorCommand<double> VehicleCanNode::effective_command(std::int64_t now_us) {
-  const vehicle::VehicleCommand<double> v = node_.command(now_us, plant_.state().v_m_s);
-  if (v.fallback_braking) ++counters_.stale_command_ticks;
-  app::ActuatorCommand<double> c;
-  c.steer_rad = plant_.state().steer_rad;
-  c.steer_rate_rad_s = v.steer_rate_rad_s;
-  c.accel_m_s2 = v.accel_m_s2;
-  return c;
+VehicleCanNode::RemoteEcuOutput VehicleCanNode::RemoteEcu::step(std::int64_t t_us,
+                                                                const app::Measurement<double>& meas) {
+  RemoteEcuOutput out;
+  if (t_us >= n_.next_pub_us_) {
+    n_.publish(t_us, meas, bus_);
+    out.published = true;
+  }
+  const vehicle::VehicleCommand<double> v = n_.node_.command(t_us, meas.v_m_s);
+  if (v.fallback_braking) ++n_.counters_.stale_command_ticks;
+  out.cmd.steer_rad = meas.steer_rad;
+  out.cmd.steer_rate_rad_s = v.steer_rate_rad_s;
+  out.cmd.accel_m_s2 = v.accel_m_s2;
+  return out;
 }
 
-void VehicleCanNode::publish(std::int64_t now_us, hal::CanBus& bus) {
-  const app::Measurement<double> meas = measure(plant_.state(), s_->noise, noise_);
+void VehicleCanNode::publish(std::int64_t now_us, const app::Measurement<double>& meas, hal::CanBus& bus) {
   const double t_track_s = engaged_ ? static_cast<double>(now_us - t0_us_) * 1e-6 : 0.0;
   vehicle::PublishRequest req;
   const bool engage = phase_ == VehiclePhase::Engaging || phase_ == VehiclePhase::Tracking;
@@ -141,14 +145,12 @@ void VehicleCanNode::publish(std::int64_t now_us, hal::CanBus& bus) {
   }
   ++counters_.publications;
   last_pub_us_ = now_us;
-  if (phase_ == VehiclePhase::Tracking) log_row(now_us);
   next_pub_us_ += o_.publish_period_us;
   if (next_pub_us_ <= now_us) next_pub_us_ = now_us + o_.publish_period_us;  // overrun: no burst
   lock_pending_ = true;
 }
 
-void VehicleCanNode::log_row(std::int64_t pub_us) {
-  const PlantState& ps = plant_.state();
+void VehicleCanNode::log_row(std::int64_t pub_us, const PlantState& ps) {
   LogRow r;
   r.t_s = static_cast<double>(pub_us - t0_us_) * 1e-6;
   r.x_m = ps.x_m;
@@ -196,7 +198,8 @@ bool VehicleCanNode::tick(std::int64_t now_us, hal::CanBus& bus) {
   if ((phase_ == VehiclePhase::WaitReady || phase_ == VehiclePhase::Engaging) && tracking_seen_now_) {
     engaged_ = true;
     t0_us_ = last_pub_us_;  // the pose the ECU engaged on
-    last_tick_us_ = t0_us_; // the world starts moving there
+    // the world starts moving there, coasting until the first period holds the ECU's command
+    loop_.start(t0_us_, kMaxPlantStepUs);
     phase_ = VehiclePhase::Tracking;
   } else if (phase_ == VehiclePhase::WaitReady && saw_ready_ && locked_cycles_ >= kLockedCyclesToEngage) {
     // engage only once the publications are phase-locked to the ECU: the time mapping
@@ -209,18 +212,7 @@ bool VehicleCanNode::tick(std::int64_t now_us, hal::CanBus& bus) {
     return false;
   }
 
-  // Real-time plant between ticks (frozen until engagement).
-  if (phase_ == VehiclePhase::Tracking || phase_ == VehiclePhase::Settling) {
-    const app::ActuatorCommand<double> c = effective_command(now_us);
-    std::int64_t t = last_tick_us_;
-    while (t < now_us) {
-      const std::int64_t h = std::min(kMaxPlantStepUs, now_us - t);
-      plant_.advance(c, static_cast<double>(h) * 1e-6);
-      t += h;
-    }
-  }
-  last_tick_us_ = now_us;
-
+  // The end of the run, decided on what the ECU reported and the state the last period left.
   if (phase_ == VehiclePhase::Tracking) {
     const double t_s = static_cast<double>(now_us - t0_us_) * 1e-6;
     const bool override_duration = o_.duration_s >= 0;
@@ -246,7 +238,23 @@ bool VehicleCanNode::tick(std::int64_t now_us, hal::CanBus& bus) {
       return false;
     }
   }
-  if (now_us >= next_pub_us_) publish(now_us, bus);
+
+  const auto sensor = [this](const PlantState& x) { return measure(x, s_->noise, noise_); };
+  if (phase_ == VehiclePhase::Tracking || phase_ == VehiclePhase::Settling) {
+    // One period of the closed loop: the plant catches up to now, the remote ECU is the
+    // controller, the log row of each publication while TRACKING is the hook.
+    RemoteEcu ecu(*this, bus);
+    const auto hook = [this](std::int64_t, std::int64_t t_us, const PlantState& x, const RemoteEcuOutput& out) {
+      if (out.published && phase_ == VehiclePhase::Tracking) log_row(t_us, x);
+    };
+    if (loop_.period(now_us, ecu, plant_, sensor, hook) != Status::Ok) {
+      finish("plant state not finite");
+      return false;
+    }
+  } else if (now_us >= next_pub_us_) {
+    publish(now_us, sensor(plant_.state()), bus);  // the world is frozen until engagement
+  }
+  last_tick_us_ = now_us;
   return true;
 }
 

@@ -1,8 +1,14 @@
 // The simulated vehicle as a CAN node: the core's vehicle::VehicleNode (publishes
 // ENGAGE_REQUEST, VEHICLE_STATE and POSE_XY/POSE_HEADING with alive counters and CRCs,
 // checks and decodes STEERING_CMD, ACCEL_CMD and CONTROLLER_STATUS into the effective
-// actuator command) driven in real time: this file ticks it, integrates the plant
-// between ticks, phase-locks the publications and logs. Bus-agnostic
+// actuator command) driven in real time. Each tick while the world runs is one period of
+// the core's closed loop (loop::ClosedLoop::period, core/include/ztrack/loop/closed_loop.hpp):
+// the plant catches up to the tick's time under the command held since the last tick (RK4
+// steps of at most 1 ms), the sensor measures it, the controller is the remote ECU
+// (RemoteEcu: publishes the measurement through the VehicleNode when due and returns the
+// command last received over the bus, with the node's command timeout and fallback
+// braking), and the hook logs. This file adds the phase lock of the publications, the
+// phases of the run and the figures. Bus-agnostic
 // (any hal::CanBus): `ztrack-sim vehicle` runs it on SocketCAN, `ztrack-sim sitl`
 // on an in-memory loopback. Host code.
 //
@@ -22,6 +28,7 @@
 
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/hal/can_bus.hpp"
+#include "ztrack/loop/closed_loop.hpp"
 #include "ztrack/vehicle/vehicle_node.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
@@ -78,16 +85,35 @@ class VehicleCanNode {
   const Counters& counters() const { return counters_; }
 
  private:
+  /// What the remote ECU gives the loop in one period.
+  struct RemoteEcuOutput {
+    app::ActuatorCommand<double> cmd{};  ///< the effective command (VehicleNode::command)
+    bool published{false};               ///< this period's measurement was published
+  };
+  /// The remote ECU as the closed loop's controller: step(t_us, meas) publishes meas when
+  /// a publication is due and returns the command the node last received over the bus
+  /// (the ECU's request while fresh, else coasting or the fallback braking).
+  class RemoteEcu {
+   public:
+    RemoteEcu(VehicleCanNode& n, hal::CanBus& bus) : n_(n), bus_(bus) {}
+    /// One period: publication when due, then the command to hold until the next tick.
+    RemoteEcuOutput step(std::int64_t t_us, const app::Measurement<double>& meas);
+
+   private:
+    VehicleCanNode& n_;
+    hal::CanBus& bus_;
+  };
+
   void handle(const can::Frame& f, std::int64_t now_us);
-  void publish(std::int64_t now_us, hal::CanBus& bus);
-  app::ActuatorCommand<double> effective_command(std::int64_t now_us);
-  void log_row(std::int64_t pub_us);
+  void publish(std::int64_t now_us, const app::Measurement<double>& meas, hal::CanBus& bus);
+  void log_row(std::int64_t pub_us, const PlantState& ps);
   void finish(const std::string& why);
 
   const Scenario* s_{nullptr};
   const SimTrajectory* ref_{nullptr};
   VehicleCanOptions o_{};
   Plant plant_{};
+  loop::ClosedLoop<double> loop_{};  ///< the world's closed loop, started at engagement
   GaussianNoise noise_{1};
   VehiclePhase phase_{VehiclePhase::WaitReady};
   bool engaged_{false};

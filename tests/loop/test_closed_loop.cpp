@@ -1,5 +1,6 @@
 // Pins loop::run_closed_loop: what it calls, in which order, at which t_k, with which
-// state; that it stops on a non-finite plant and refuses a bad timing; and
+// state; that it stops on a non-finite plant and refuses a bad timing; loop::ClosedLoop's
+// periods of varying length (the CAN vehicle's real-time ticks); and
 // loop::BracketedController.
 #include <cstdint>
 #include <vector>
@@ -129,4 +130,50 @@ TEST(ClosedLoop, BracketedControllerCallsTheProbeAroundEveryStep) {
   CHECK_EQUAL(7, probe.before);
   CHECK_EQUAL(7, probe.after);
   CHECK_EQUAL(7u, ctl.t_us.size());
+}
+
+// Periods of varying length, as real-time ticks: each period first catches the plant up
+// to its time under the command held since the last one, in steps of at most the max
+// step; a period earlier than the last is refused without running anything.
+TEST(ClosedLoop, PeriodsOfVaryingLengthHoldTheCommandInMaxSteps) {
+  CountingPlant plant;
+  EchoController ctl;
+  std::vector<std::int64_t> hook_k;
+  const auto sensor = [](const loop::BicyclePlantState<double>& x) { return loop::exact_measurement<float>(x); };
+  const auto hook = [&](std::int64_t k, std::int64_t, const loop::BicyclePlantState<double>&,
+                        const app::ControllerOutput<float>&) { hook_k.push_back(k); };
+  loop::ClosedLoop<double> cl;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(cl.start(0, 0)));
+  app::ActuatorCommand<double> coast;
+  coast.steer_rate_rad_s = -7.0;
+  CHECK_EQUAL(int(Status::Ok), int(cl.start(100, 1000, coast)));
+  // first period 2500 us after start: 1000 + 1000 + 500 under the start's command
+  CHECK_EQUAL(int(Status::Ok), int(cl.period(2600, ctl, plant, sensor, hook)));
+  CHECK_EQUAL(3u, plant.dt_s.size());
+  DOUBLES_EQUAL(0.001, plant.dt_s[0], 0.0);
+  DOUBLES_EQUAL(0.001, plant.dt_s[1], 0.0);
+  DOUBLES_EQUAL(0.0005, plant.dt_s[2], 0.0);
+  DOUBLES_EQUAL(-7.0, plant.steer_rate_cmd[2], 0.0);
+  CHECK_EQUAL(std::int64_t(2600), ctl.t_us[0]);
+  DOUBLES_EQUAL(3.0, double(ctl.x_m[0]), 0.0);  // the sensor saw the state after the catch-up
+  // zero elapsed: no advance, the step still runs
+  CHECK_EQUAL(int(Status::Ok), int(cl.period(2600, ctl, plant, sensor, hook)));
+  CHECK_EQUAL(3u, plant.dt_s.size());
+  // 300 us later: one advance under the command of the last period (steer rate = x = 3)
+  CHECK_EQUAL(int(Status::Ok), int(cl.period(2900, ctl, plant, sensor, hook)));
+  CHECK_EQUAL(4u, plant.dt_s.size());
+  DOUBLES_EQUAL(0.0003, plant.dt_s[3], 1e-18);
+  DOUBLES_EQUAL(3.0, plant.steer_rate_cmd[3], 0.0);
+  CHECK_EQUAL(int(Status::InvalidArgument), int(cl.period(2899, ctl, plant, sensor, hook)));
+  CHECK_EQUAL(3u, ctl.t_us.size());
+  CHECK_EQUAL(4u, plant.dt_s.size());
+  CHECK_EQUAL(std::int64_t(3), cl.periods());
+  CHECK_EQUAL(std::int64_t(2900), cl.time_us());
+  CHECK_EQUAL(3u, hook_k.size());
+  CHECK_EQUAL(std::int64_t(2), hook_k[2]);
+  // hold_until: the end of the last period
+  CHECK_EQUAL(int(Status::Ok), int(cl.hold_until(4000, plant)));
+  CHECK_EQUAL(6u, plant.dt_s.size());
+  CHECK_EQUAL(std::int64_t(4000), cl.time_us());
+  DOUBLES_EQUAL(4.0, plant.steer_rate_cmd[5], 0.0);
 }

@@ -1,18 +1,27 @@
 // The closed loop, written once: a controller at its period against a plant between
-// steps, with a logging hook. Used by ztrack-sim (run, compare, sweep), the firmware's
-// paper loop on the Cortex-M4F and its host build; the CAN vehicle is to follow.
+// steps, with a logging hook. One period is loop::ClosedLoop::period(); its users:
+// ztrack-sim (run, compare, sweep, through run_closed_loop), the firmware's paper loop and
+// ECU loop on the Cortex-M4F and their host builds (run_closed_loop), and the CAN vehicle
+// of ztrack-sim vehicle / sitl (sim/vehicle_can_node.cpp: one period per real-time tick,
+// the remote ECU over the bus as its controller, its log as the hook).
 //
-// Each period k = 0 .. steps-1, at t_k = t0 + k T (integer microseconds):
+// One period at t_k (integer microseconds, non-decreasing; the elapsed time t_k - t_{k-1}
+// may vary from period to period, as a real-time tick's does):
+//   plant.advance(held, ...)               the plant catches up from t_{k-1} to t_k under the
+//                                          command held (ZOH) since t_{k-1}, in steps of at
+//                                          most max_step_us (the loop's sub-steps)
 //   meas = sensor(plant.state());          measurement (exact, or with the host's noise)
 //   out  = controller.step(t_k, meas);     any type with step(t_us, meas): the product,
 //                                          a baseline, an adapter over the ECU and a bus
 //   hook(k, t_k, plant.state(), out);      logging: the state the command was computed on
-//   plant.advance(out.cmd, T);             the command held (ZOH) over [t_k, t_k + T)
-// The plant advances after every step, so after the loop it holds the state at t0 + steps T.
+//   held = out.cmd                         held from t_k until the next period
+// run_closed_loop runs `steps` periods at t_k = t0 + k T (max step T, so one advance per
+// period) and then holds the last command until t0 + steps T: the plant advances after
+// every step, so after the loop it holds the state at t0 + steps T.
 //
 // Freestanding like the core: no heap, no OS, no exceptions; it allocates nothing
 // itself (sensor, controller and hook decide their own cost). Cost per period: one
-// sensor call, one controller step, one hook call and one plant advance.
+// sensor call, one controller step, one hook call and ceil(elapsed / max step) plant advances.
 #pragma once
 
 #include <cstdint>
@@ -66,24 +75,87 @@ class BracketedController {
   Probe& probe_;
 };
 
-/// Runs the loop above; InvalidArgument (nothing run) if period_us <= 0 or steps < 0,
-/// the plant's Status (NotFinite) if it stops being finite (the loop stops there: the
-/// hook has seen steps up to that period), else Ok.
+/// The loop's state between periods: the command the plant holds (ZOH, in the plant's
+/// scalar P), since when, and how many periods have run.
+template <class P>
+class ClosedLoop {
+ public:
+  /// Starts the loop at t0_us (the plant's state is the state at t0), holding `held`
+  /// (default: zero steering rate and acceleration) until the first period; the plant
+  /// advances in steps of at most max_step_us. InvalidArgument (nothing changed) if
+  /// max_step_us <= 0.
+  Status start(std::int64_t t0_us, std::int64_t max_step_us, const app::ActuatorCommand<P>& held = {}) {
+    if (max_step_us <= 0) return Status::InvalidArgument;
+    t_us_ = t0_us;
+    max_step_us_ = max_step_us;
+    held_ = held;
+    k_ = 0;
+    return Status::Ok;
+  }
+
+  /// Advances the plant from the last period (or start) to t_us under the held command, in
+  /// steps of at most max_step_us; InvalidArgument (nothing advanced) if t_us is earlier,
+  /// the plant's Status if it stops being finite (the loop's time stays at the last good
+  /// step), else Ok. Cost: ceil(elapsed / max step) plant advances.
+  template <class Plant>
+  Status hold_until(std::int64_t t_us, Plant& plant) {
+    if (t_us < t_us_) return Status::InvalidArgument;
+    while (t_us_ < t_us) {
+      const std::int64_t h_us = (t_us - t_us_) < max_step_us_ ? (t_us - t_us_) : max_step_us_;
+      const Status st = plant.advance(held_, static_cast<P>(h_us) * c<P>(1e-6));
+      if (st != Status::Ok) return st;
+      t_us_ += h_us;
+    }
+    return Status::Ok;
+  }
+
+  /// One period at t_us (the header's list): the plant catches up to t_us, then sensor,
+  /// controller step, hook, and the step's command is held from t_us. InvalidArgument
+  /// (nothing run) if t_us is earlier than the last period, the plant's Status if it stops
+  /// being finite (sensor, step and hook not run), else Ok.
+  template <class Controller, class Plant, class Sensor, class Hook>
+  Status period(std::int64_t t_us, Controller& controller, Plant& plant, Sensor&& sensor, Hook&& hook) {
+    const Status st = hold_until(t_us, plant);
+    if (st != Status::Ok) return st;
+    const auto meas = sensor(plant.state());
+    const auto out = controller.step(t_us, meas);
+    hook(k_, t_us, plant.state(), out);
+    held_ = command_as<P>(out.cmd);
+    ++k_;
+    return Status::Ok;
+  }
+
+  /// Periods run since start().
+  std::int64_t periods() const { return k_; }
+  /// The time the plant's state is at: the last period's t_us (or start's), or the end of
+  /// the last hold_until().
+  std::int64_t time_us() const { return t_us_; }
+  /// The command held since the last period.
+  const app::ActuatorCommand<P>& held() const { return held_; }
+
+ private:
+  app::ActuatorCommand<P> held_{};
+  std::int64_t t_us_{0};
+  std::int64_t max_step_us_{1};
+  std::int64_t k_{0};
+};
+
+/// Runs `steps` periods of ClosedLoop at t_k = t0 + k T (one plant advance of T per
+/// period), then holds the last command until t0 + steps T; InvalidArgument (nothing run)
+/// if period_us <= 0 or steps < 0, the plant's Status (NotFinite) if it stops being finite
+/// (the loop stops there: the hook has seen steps up to that period), else Ok.
 template <class Controller, class Plant, class Sensor, class Hook>
 Status run_closed_loop(const LoopTiming& timing, Controller& controller, Plant& plant, Sensor&& sensor,
                        Hook&& hook) {
   if (timing.period_us <= 0 || timing.steps < 0) return Status::InvalidArgument;
   using P = decltype(plant.state().x_m);
-  const P T_s = static_cast<P>(timing.period_us) * c<P>(1e-6);
+  ClosedLoop<P> cl;
+  cl.start(timing.t0_us, timing.period_us);
   for (std::int64_t k = 0; k < timing.steps; ++k) {
-    const std::int64_t t_us = timing.t0_us + k * timing.period_us;
-    const auto meas = sensor(plant.state());
-    const auto out = controller.step(t_us, meas);
-    hook(k, t_us, plant.state(), out);
-    const Status st = plant.advance(command_as<P>(out.cmd), T_s);
+    const Status st = cl.period(timing.t0_us + k * timing.period_us, controller, plant, sensor, hook);
     if (st != Status::Ok) return st;
   }
-  return Status::Ok;
+  return cl.hold_until(timing.t0_us + timing.steps * timing.period_us, plant);
 }
 
 }  // namespace loop
