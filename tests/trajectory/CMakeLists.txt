@@ -1,4 +1,6 @@
 ztrack_add_cpputest(test_trajectory SOURCES test_cc_trajectory.cpp LIBS ztrack_core LABELS trajectory)
+ztrack_add_cpputest(test_speed_profile SOURCES test_speed_profile.cpp LIBS ztrack_core
+                    LABELS trajectory TIMEOUT 120)
 ztrack_add_cpputest(test_trajectory_closed_loop SOURCES test_closed_loop.cpp LIBS ztrack_core
                     LABELS trajectory closed_loop TIMEOUT 120)
 
@@ -15,6 +17,7 @@ ztrack_add_freestanding_check(ztrack_trajectory_freestanding_check SOURCE freest
 ztrack_add_header_rules_test(test_trajectory_core_header_rules
   HEADERS ${PROJECT_SOURCE_DIR}/core/include/ztrack/trajectory/cc_trajectory.hpp
           ${PROJECT_SOURCE_DIR}/core/include/ztrack/trajectory/trajectory_sample.hpp
+          ${PROJECT_SOURCE_DIR}/core/include/ztrack/trajectory/speed_profile.hpp
   LABELS unit trajectory)
 
 ztrack_add_cpputest(test_trajectory_random_paths SOURCES test_random_paths.cpp LIBS ztrack_core

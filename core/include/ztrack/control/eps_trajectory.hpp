@@ -27,7 +27,9 @@ struct EpsTrajectoryPoint {
 /// eps-trajectory from x_r and its flat states: q_eps_r = x_r + eps [cos psi_r, sin psi_r]
 /// (eq:eps-trajectory), qd = R_eps_r v_r, qdd = R_eps_r omega_hat_r v_r + R_eps_r a_r
 /// (eq:reference_trajectory), and psi/v/omega of eq:y_eps_r_heading_vel_omega_r.
-/// eps <= 0 -> InvalidArgument, v_eps_r == 0 -> ReferenceSpeedTooLow (out zeroed on error).
+/// eps <= 0 -> InvalidArgument, v_eps_r == 0 -> ReferenceSpeedTooLow (out zeroed on error),
+/// except for flat states from a path (f.from_path): at v_r = 0, q_eps_r rests and its
+/// heading is the limit direction of qd = v (T + eps kappa N), psi_r + atan(eps kappa).
 template <class S>
 Status eps_trajectory(const Vec2<S>& x_r_m, const FlatStates<S>& f, S eps_m,
                       EpsTrajectoryPoint<S>& out) {
@@ -42,6 +44,11 @@ Status eps_trajectory(const Vec2<S>& x_r_m, const FlatStates<S>& f, S eps_m,
                R * Vec2<S>(f.a_r_m_s2, f.alpha_r_rad_s2);
   const S xd = e.qd_m_s(0), yd = e.qd_m_s(1);
   e.v_eps_r_m_s = m::hypot(xd, yd);
+  if (!(e.v_eps_r_m_s > c<S>(0)) && f.from_path) {
+    e.psi_eps_r_rad = m::wrap_pi<S>(f.psi_r_rad + m::atan(eps_m * f.kappa_r_per_m));
+    out = e;
+    return Status::Ok;
+  }
   if (!(e.v_eps_r_m_s > c<S>(0))) return Status::ReferenceSpeedTooLow;
   e.psi_eps_r_rad = m::atan2(yd, xd);
   e.omega_eps_r_rad_s =

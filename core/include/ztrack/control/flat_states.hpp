@@ -18,6 +18,8 @@ struct FlatStates {
   S a_r_m_s2{};
   S omega_r_rad_s{};
   S alpha_r_rad_s2{};
+  bool from_path{false};  ///< taken from the path geometry (defined at v_r = 0)
+  S kappa_r_per_m{};      ///< path curvature (from_path only)
 };
 
 /// True when every component of the reference derivatives is finite.
@@ -28,7 +30,33 @@ bool is_finite(const ReferenceDerivatives<S>& d) {
          m::isfinite(d.j_m_s3(0)) && m::isfinite(d.j_m_s3(1));
 }
 
-/// Flat states of the reference (eq:reference_trajectory_flat_states):
+/// Flat states from a path reference (d.has_path; eq:reference_trajectory_flat_states with
+/// x_r = path(s(t))): psi_r = theta(s), v_r = v, a_r = a, omega_r = kappa v,
+/// alpha_r = sigma v^2 + kappa a; defined at v = 0. NotFinite for non-finite input, and
+/// ReferenceSpeedTooLow for v < 0 (a path reference never reverses); out zeroed on error.
+template <class S>
+Status flat_states_from_path(const ReferenceDerivatives<S>& d, FlatStates<S>& out) {
+  out = FlatStates<S>{};
+  if (!is_finite<S>(d) || !m::isfinite(d.psi_rad) || !m::isfinite(d.kappa_per_m) || !m::isfinite(d.sigma_per_m2) ||
+      !m::isfinite(d.speed_m_s) || !m::isfinite(d.accel_m_s2) || !m::isfinite(d.jerk_m_s3)) {
+    return Status::NotFinite;
+  }
+  if (d.speed_m_s < c<S>(0)) return Status::ReferenceSpeedTooLow;
+  FlatStates<S> f;
+  const S v = d.speed_m_s;
+  f.psi_r_rad = d.psi_rad;
+  f.v_r_m_s = v;
+  f.a_r_m_s2 = d.accel_m_s2;
+  f.omega_r_rad_s = d.kappa_per_m * v;
+  f.alpha_r_rad_s2 = d.sigma_per_m2 * v * v + d.kappa_per_m * d.accel_m_s2;
+  f.from_path = true;
+  f.kappa_r_per_m = d.kappa_per_m;
+  out = f;
+  return Status::Ok;
+}
+
+/// Flat states of the reference (eq:reference_trajectory_flat_states); a path reference
+/// (d.has_path) goes to flat_states_from_path (v_min_ref not applied), otherwise
 /// psi_r = atan2(yd, xd), v_r = |xd_r|, a_r = (xd xdd + yd ydd)/v_r,
 /// omega_r = (xd ydd - yd xdd)/v_r^2, alpha_r = (xd y3 - yd x3)/v_r^2 - 2 a_r omega_r / v_r.
 /// v_r <= v_min_ref -> ReferenceSpeedTooLow (NOTES erratum 7), non-finite input -> NotFinite;
@@ -36,6 +64,7 @@ bool is_finite(const ReferenceDerivatives<S>& d) {
 template <class S>
 Status flat_states(const ReferenceDerivatives<S>& d, S v_min_ref_m_s, FlatStates<S>& out) {
   out = FlatStates<S>{};
+  if (d.has_path) return flat_states_from_path<S>(d, out);
   if (!is_finite<S>(d) || !m::isfinite(v_min_ref_m_s)) return Status::NotFinite;
   const S xd = d.v_m_s(0), yd = d.v_m_s(1);
   const S v = m::hypot(xd, yd);

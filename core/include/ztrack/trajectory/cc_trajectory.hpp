@@ -18,6 +18,15 @@
 // start pose, run backwards at speed v; for t >= duration it runs out on the straight
 // line along the final heading at speed v. Both have kappa = sigma = 0, so ddp and
 // dddp are zero there and v_r = v never drops (NOTES erratum 7).
+//
+// With a speed profile (build(path, ProfileLimits), docs/speed-profile.md) the path is
+// driven by the jerk-limited s(t) of speed_profile.hpp instead: with T = [cos psi, sin psi],
+// N = [-sin psi, cos psi], v = ds/dt, a, j and sigma = dkappa/ds (chain rule)
+//     dp = T v,  ddp = T a + N kappa v^2,  dddp = T (j - kappa^2 v^3) + N (3 kappa v a + sigma v^3)
+// and the samples carry the path geometry (ReferenceDerivatives::has_path) so that the
+// flat states stay defined at v = 0. Before t = 0 the reference rests on the start (or runs
+// in at v_start); after the stop it rests on the end pose (at_goal), or, without
+// stop_at_end, runs out at the last level's speed.
 #pragma once
 
 #include <array>
@@ -30,6 +39,7 @@
 #include "ztrack/planner/segment_eval.hpp"
 #include "ztrack/reference/reference.hpp"
 #include "ztrack/status.hpp"
+#include "ztrack/trajectory/speed_profile.hpp"
 #include "ztrack/trajectory/trajectory_sample.hpp"
 
 namespace ztrack {
@@ -47,6 +57,30 @@ class CcTrajectory {
   /// end and start poses disagree by more than a position/heading tolerance (or whose
   /// closed-form end pose is not finite), or a non-finite end pose of the last segment.
   Status build(const planner::CcPath<S, N>& path, S speed_m_s) {
+    profiled_ = false;
+    return build_path(path, speed_m_s);
+  }
+
+  /// Builds the trajectory with the jerk-limited speed profile of `lim` (speed_profile.hpp):
+  /// the path checks of build() plus the profile's (InvalidArgument / CapacityExceeded).
+  /// Cost: O(n) checks plus the profile's construction.
+  Status build(const planner::CcPath<S, N>& path, const ProfileLimits<S>& lim) {
+    profiled_ = false;
+    const Status st = build_path(path, lim.speed_m_s);
+    if (st != Status::Ok) return st;
+    const Status ps = profile_.build(path, lim);
+    if (ps != Status::Ok) {
+      ready_ = false;
+      return ps;
+    }
+    profiled_ = true;
+    duration_s_ = profile_.duration_s();
+    return Status::Ok;
+  }
+
+ private:
+  /// The path checks and the constant-speed time indexing of build() (eq:trajectory_spacing).
+  Status build_path(const planner::CcPath<S, N>& path, S speed_m_s) {
     ready_ = false;
     if (!m::isfinite(speed_m_s) || !(speed_m_s > S(0))) return Status::InvalidArgument;
     if (path.empty()) return Status::InvalidArgument;
@@ -90,6 +124,8 @@ class CcTrajectory {
     return Status::Ok;
   }
 
+ public:
+
   /// x_r(t) and its first three time derivatives at t_s (eq:extended_dubins with s = v t);
   /// the Reference interface. NotReady before a successful build, NotFinite for a
   /// non-finite t_s; on error `out` holds the start point with zero derivatives.
@@ -110,6 +146,7 @@ class CcTrajectory {
       out.psi_rad = path_[0].start.psi_rad;
       return Status::NotFinite;
     }
+    if (profiled_) return sample_profiled(t_s, out);
     const S v = speed_m_s_;
     if (t_s < S(0)) {
       const Pose2<S>& p0 = path_[0].start;
@@ -141,17 +178,22 @@ class CcTrajectory {
     return Status::Ok;
   }
 
-  /// Total time T = L / v of the planned part, seconds (eq:trajectory_spacing).
+  /// Total time of the planned part, seconds: T = L / v (eq:trajectory_spacing), or the
+  /// profile's time to the end of the path (the stop).
   S duration_s() const { return ready_ ? duration_s_ : S(0); }
   /// Total arc length L of the planned part, metres.
   S length_m() const { return ready_ ? length_m_ : S(0); }
-  /// Constant speed v, m/s.
+  /// Constant speed v (the cruise speed of a profile), m/s.
   S speed_m_s() const { return ready_ ? speed_m_s_ : S(0); }
   /// Number of segments.
   std::size_t size() const { return ready_ ? path_.size() : 0; }
   /// True after a successful build().
   bool ready() const { return ready_; }
-  /// Start time t_i = s_i / v of segment i (i < size()), seconds.
+  /// True when built with a speed profile.
+  bool profiled() const { return ready_ && profiled_; }
+  /// The speed profile (meaningful only if profiled()).
+  const SpeedProfile<S, 4 * N + 4>& profile() const { return profile_; }
+  /// Start time t_i = s_i / v of segment i (i < size()) at constant speed, seconds.
   S segment_start_s(std::size_t i) const { return (ready_ && i < path_.size()) ? t_start_s_[i] : S(0); }
   /// The underlying path.
   const planner::CcPath<S, N>& path() const { return path_; }
@@ -210,7 +252,93 @@ class CcTrajectory {
     out.sigma_per_m2 = sigma;
   }
 
+  /// Last segment i with s_i <= s (0 <= s < L): right-continuous at joints.
+  std::size_t find_segment_s(S s_m) const {
+    std::size_t lo = 0, hi = path_.size();
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (s_start_m_[mid] <= s_m) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  }
+
+  /// sample() with the speed profile: s(t) from the profile (O(log phases)), the segment by
+  /// arc length (O(log n)), the chain-rule derivatives of the file comment.
+  Status sample_profiled(S t_s, TrajectorySample<S>& out) const {
+    const ProfileState<S> ps = profile_.at(t_s);
+    const ProfileLimits<S>& lim = profile_.limits();
+    if (t_s < S(0)) {
+      const Pose2<S>& p0 = path_[0].start;
+      const Pose2<S> q{p0.x_m + ps.s_m * m::cos(p0.psi_rad), p0.y_m + ps.s_m * m::sin(p0.psi_rad), p0.psi_rad};
+      fill_profiled(q, S(0), S(0), ps, out);
+      out.s_m = ps.s_m;
+      out.segment_index = 0;
+      out.phase = TrajectoryPhase::BeforeStart;
+      return Status::Ok;
+    }
+    if (!(t_s < duration_s_)) {
+      const S ds = lim.stop_at_end ? S(0) : ps.s_m - length_m_;
+      const S kappa_end = lim.stop_at_end ? planner::kappa_at(path_[path_.size() - 1], path_[path_.size() - 1].length_m)
+                                          : S(0);
+      const Pose2<S> q{end_pose_.x_m + ds * m::cos(end_pose_.psi_rad), end_pose_.y_m + ds * m::sin(end_pose_.psi_rad),
+                       end_pose_.psi_rad};
+      ProfileState<S> rest = ps;
+      if (lim.stop_at_end) rest = ProfileState<S>{length_m_, S(0), S(0), S(0)};
+      fill_profiled(q, kappa_end, S(0), rest, out);
+      out.d.at_goal = lim.stop_at_end;
+      out.s_m = length_m_ + ds;
+      out.segment_index = path_.size();
+      out.phase = TrajectoryPhase::RunOut;
+      return Status::Ok;
+    }
+    const S s_m = m::clamp(ps.s_m, S(0), length_m_);
+    const std::size_t i = find_segment_s(s_m);
+    const planner::Segment<S>& seg = path_[i];
+    const S s_loc = m::clamp(s_m - s_start_m_[i], S(0), seg.length_m);
+    const Pose2<S> pose = planner::pose_at(seg, s_loc);
+    const S kappa = planner::kappa_at(seg, s_loc);
+    const S sigma = seg.type == planner::SegmentType::Clothoid ? seg.sigma_per_m2 : S(0);
+    fill_profiled(pose, kappa, sigma, ps, out);
+    out.s_m = s_m;
+    out.segment_index = i;
+    out.phase = TrajectoryPhase::OnPath;
+    return Status::Ok;
+  }
+
+  /// Chain-rule derivatives of x_r(t) = path(s(t)) at `pose` for (kappa, sigma) and the
+  /// profile state (v, a, j): the file comment's formulas; sets the path geometry fields.
+  static void fill_profiled(const Pose2<S>& pose, S kappa, S sigma, const ProfileState<S>& ps,
+                            TrajectorySample<S>& out) {
+    const S c0 = m::cos(pose.psi_rad);
+    const S s0 = m::sin(pose.psi_rad);
+    const Vec2<S> t_hat(c0, s0);
+    const Vec2<S> n_hat(-s0, c0);
+    const S v = ps.v_m_s, a = ps.a_m_s2, j = ps.j_m_s3;
+    const S v2 = v * v;
+    const S v3 = v2 * v;
+    out.d.p_m = Vec2<S>(pose.x_m, pose.y_m);
+    out.d.v_m_s = v * t_hat;
+    out.d.a_m_s2 = a * t_hat + (kappa * v2) * n_hat;
+    out.d.j_m_s3 = (j - kappa * kappa * v3) * t_hat + (c<S>(3) * kappa * v * a + sigma * v3) * n_hat;
+    out.d.has_path = true;
+    out.d.psi_rad = pose.psi_rad;
+    out.d.kappa_per_m = kappa;
+    out.d.sigma_per_m2 = sigma;
+    out.d.speed_m_s = v;
+    out.d.accel_m_s2 = a;
+    out.d.jerk_m_s3 = j;
+    out.psi_rad = pose.psi_rad;
+    out.kappa_per_m = kappa;
+    out.sigma_per_m2 = sigma;
+  }
+
   planner::CcPath<S, N> path_{};
+  SpeedProfile<S, 4 * N + 4> profile_{};
+  bool profiled_{false};
   std::array<S, N> t_start_s_{};
   std::array<S, N> s_start_m_{};
   Pose2<S> end_pose_{};
