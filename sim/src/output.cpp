@@ -1,6 +1,7 @@
 // log.csv, summary.json, compare.md, and the plot-script launcher.
 #include "ztrack/sim/output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,13 +23,16 @@ bool write_log_csv(const std::string& path, const std::vector<LogRow>& rows) {
   if (f == nullptr) return false;
   std::fputs(
       "t_s,x_m,y_m,psi_rad,v_m_s,steer_rad,steer_rate_rad_s,accel_m_s2,x_ref_m,y_ref_m,"
-      "q_eps_x_m,q_eps_y_m,q_epsr_x_m,q_epsr_y_m,error_m,in_proven_region,status\n",
+      "q_eps_x_m,q_eps_y_m,q_epsr_x_m,q_epsr_y_m,error_m,in_proven_region,status,v_ref_m_s,a_ref_m_s2,"
+      "kappa_ref_per_m\n",
       f);
   for (const LogRow& r : rows) {
-    std::fprintf(f, "%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%d,%s\n",
+    std::fprintf(f,
+                 "%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%d,%s,%.12g,"
+                 "%.12g,%.12g\n",
                  r.t_s, r.x_m, r.y_m, r.psi_rad, r.v_m_s, r.steer_rad, r.steer_rate_rad_s, r.accel_m_s2,
                  r.x_ref_m, r.y_ref_m, r.q_eps_x_m, r.q_eps_y_m, r.q_epsr_x_m, r.q_epsr_y_m, r.error_m,
-                 r.in_proven_region ? 1 : 0, to_string(r.status));
+                 r.in_proven_region ? 1 : 0, to_string(r.status), r.v_ref_m_s, r.a_ref_m_s2, r.kappa_ref_per_m);
   }
   return std::fclose(f) == 0;
 }
@@ -64,6 +68,21 @@ bool write_summary_json(const std::string& path, const Summary& s, const Scenari
   j["steps_accel_saturated"] = s.steps_accel_saturated;
   j["max_abs_steer_rate_rad_s"] = s.max_abs_steer_rate_rad_s;
   j["max_abs_accel_m_s2"] = s.max_abs_accel_m_s2;
+  j["goal_reached"] = s.goal_reached;
+  if (s.stopped_at_s) {
+    j["stopped_at_s"] = *s.stopped_at_s;
+  } else {
+    j["stopped_at_s"] = nullptr;
+  }
+  j["stop_error_along_m"] = s.stop_error_along_m;
+  j["stop_error_lateral_m"] = s.stop_error_lateral_m;
+  j["stop_error_heading_rad"] = s.stop_error_heading_rad;
+  j["max_error_m"] = s.max_error_m;
+  j["ref_max_accel_m_s2"] = s.ref_max_accel_m_s2;
+  j["ref_min_accel_m_s2"] = s.ref_min_accel_m_s2;
+  j["ref_max_jerk_m_s3"] = s.ref_max_jerk_m_s3;
+  j["ref_max_lat_accel_m_s2"] = s.ref_max_lat_accel_m_s2;
+  j["trajectory_duration_s"] = s.trajectory_duration_s;
   j["noise"] = s.noise;
   j["seed"] = s.seed;
   j["eps_m"] = sc.app.eps.eps_m;
@@ -94,6 +113,26 @@ std::string compare_table_markdown(const std::vector<Summary>& rows) {
     std::snprintf(buf, sizeof buf, "| %s | %.3e | %.3e | %.3e | %s | %.3e |\n", s.controller.c_str(),
                   s.final_error_m, s.max_error_last_5s_m, s.rms_error_m, settle, s.max_error_on_path_last_5s_m);
     o << buf;
+  }
+  // Profiled runs: the stop on the goal (docs/speed-profile.md).
+  bool profiled = false;
+  for (const Summary& s : rows) profiled = profiled || s.profiled;
+  if (profiled) {
+    o << "\nStop on the goal (final rear-axle pose in the final waypoint's frame):\n\n";
+    o << "| controller | goal reached | stopped at (s) | along (m) | lateral (m) | heading (deg) | max error while moving (m) | max error (m) |\n";
+    o << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const Summary& s : rows) {
+      char stopped[32];
+      if (s.stopped_at_s) {
+        std::snprintf(stopped, sizeof stopped, "%.2f", *s.stopped_at_s);
+      } else {
+        std::snprintf(stopped, sizeof stopped, "never");
+      }
+      std::snprintf(buf, sizeof buf, "| %s | %s | %s | %+.3e | %+.3e | %+.3f | %.3e | %.3e |\n", s.controller.c_str(),
+                    s.goal_reached ? "yes" : "no", stopped, s.stop_error_along_m, s.stop_error_lateral_m,
+                    s.stop_error_heading_rad * 180.0 / M_PI, s.max_error_moving_m, s.max_error_m);
+      o << buf;
+    }
   }
   return o.str();
 }

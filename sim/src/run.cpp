@@ -42,7 +42,45 @@ void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum)
   }
 }
 
+void summarise_stop(const std::vector<LogRow>& rows, const Pose2<double>& goal, Summary& sum) {
+  if (rows.empty()) return;
+  sum.max_error_m = 0.0;
+  sum.max_error_moving_m = 0.0;
+  sum.stopped_at_s.reset();
+  for (const LogRow& r : rows) {
+    sum.max_error_m = std::max(sum.max_error_m, r.error_m);
+    if (r.t_s < sum.trajectory_duration_s) sum.max_error_moving_m = std::max(sum.max_error_moving_m, r.error_m);
+    if (!sum.stopped_at_s && r.ref_at_goal && std::fabs(r.v_m_s) < app::kGoalStopSpeed_m_s) sum.stopped_at_s = r.t_s;
+  }
+  const LogRow& e = rows.back();
+  const double c = std::cos(goal.psi_rad), sn = std::sin(goal.psi_rad);
+  const double dx = e.x_m - goal.x_m, dy = e.y_m - goal.y_m;
+  sum.stop_error_along_m = c * dx + sn * dy;
+  sum.stop_error_lateral_m = -sn * dx + c * dy;
+  sum.stop_error_heading_rad = std::remainder(e.psi_rad - goal.psi_rad, 2.0 * M_PI);
+  // The application's own report (the product latches it; the baselines report none).
+  sum.goal_reached = e.goal_reached;
+}
+
 namespace {
+
+/// The reference's extremes on a 1 ms grid over [0, t_end]: acceleration and jerk along the
+/// path (zero at constant speed) and the lateral acceleration v^2 |kappa|.
+void reference_extremes(const SimTrajectory& ref, double t_end_s, Summary& sum) {
+  sum.ref_max_accel_m_s2 = sum.ref_min_accel_m_s2 = sum.ref_max_jerk_m_s3 = sum.ref_max_lat_accel_m_s2 = 0.0;
+  const std::int64_t n = static_cast<std::int64_t>(std::ceil(t_end_s * 1000.0));
+  for (std::int64_t k = 0; k <= n; ++k) {
+    trajectory::TrajectorySample<double> smp;
+    if (ref.sample(static_cast<double>(k) * 1e-3, smp) != Status::Ok) continue;
+    const double v = smp.d.has_path ? smp.d.speed_m_s : smp.d.v_m_s.norm();
+    const double a = smp.d.has_path ? smp.d.accel_m_s2 : 0.0;
+    const double j = smp.d.has_path ? std::fabs(smp.d.jerk_m_s3) : 0.0;
+    sum.ref_max_accel_m_s2 = std::max(sum.ref_max_accel_m_s2, a);
+    sum.ref_min_accel_m_s2 = std::min(sum.ref_min_accel_m_s2, a);
+    sum.ref_max_jerk_m_s3 = std::max(sum.ref_max_jerk_m_s3, j);
+    sum.ref_max_lat_accel_m_s2 = std::max(sum.ref_max_lat_accel_m_s2, v * v * std::fabs(smp.kappa_per_m));
+  }
+}
 
 static_assert(kPathCapacity == app::kHostPathCapacity, "the host controller instances cover the sim's trajectory");
 
@@ -152,8 +190,14 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     r.steer_rate_rad_s = cmd.steer_rate_rad_s;
     r.accel_m_s2 = cmd.accel_m_s2;
     // Reference at t_k (also when the step refused to compute, from the trajectory itself).
-    ReferenceDerivatives<double> d;
-    refd.evaluate(r.t_s, d);
+    trajectory::TrajectorySample<double> smp;
+    refd.sample(r.t_s, smp);
+    const ReferenceDerivatives<double>& d = smp.d;
+    r.v_ref_m_s = d.has_path ? d.speed_m_s : d.v_m_s.norm();
+    r.a_ref_m_s2 = d.has_path ? d.accel_m_s2 : 0.0;
+    r.kappa_ref_per_m = smp.kappa_per_m;
+    r.ref_at_goal = d.at_goal;
+    r.goal_reached = o.diag.goal_reached;
     r.x_ref_m = d.p_m.x();
     r.y_ref_m = d.p_m.y();
     r.q_eps_x_m = static_cast<double>(o.diag.q_eps_m.x());
@@ -183,6 +227,10 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
   sum.overruns = wall.overruns;
   sum.mean_step_us = wall.total_us / static_cast<double>(n);
   summarise(out.rows, sum.path_end_s, sum);
+  sum.profiled = refd.profiled();
+  sum.trajectory_duration_s = refd.duration_s();
+  summarise_stop(out.rows, s.waypoints.back(), sum);
+  reference_extremes(refd, s.duration_s, sum);
   return true;
 }
 
@@ -203,7 +251,7 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     init.x_m = smp.d.p_m.x();
     init.y_m = smp.d.p_m.y();
     init.psi_rad = smp.psi_rad;
-    init.v_m_s = ref->speed_m_s();
+    init.v_m_s = ref->profiled() ? smp.d.speed_m_s : ref->speed_m_s();
     init.steer_rad = std::atan(s.plant.wheelbase_m * smp.kappa_per_m);
     plant.reset(init);
   } else {
@@ -225,7 +273,20 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     pathf->push(f);
   }
   auto reff = std::make_unique<RefF>();
-  const Status st = reff->build(*pathf, static_cast<float>(s.speed_m_s));
+  Status st = Status::Ok;
+  if (s.has_profile) {
+    trajectory::ProfileLimits<float> lf;
+    lf.speed_m_s = static_cast<float>(s.speed_m_s);
+    lf.v_start_m_s = static_cast<float>(s.profile.v_start_m_s);
+    lf.accel_max_m_s2 = static_cast<float>(s.profile.accel_max_m_s2);
+    lf.decel_max_m_s2 = static_cast<float>(s.profile.decel_max_m_s2);
+    lf.jerk_max_m_s3 = static_cast<float>(s.profile.jerk_max_m_s3);
+    lf.lat_accel_max_m_s2 = static_cast<float>(s.profile.lat_accel_max_m_s2);
+    lf.stop_at_end = s.profile.stop_at_end;
+    st = reff->build(*pathf, lf);
+  } else {
+    st = reff->build(*pathf, static_cast<float>(s.speed_m_s));
+  }
   if (st != Status::Ok) {
     error = std::string("scenario: float trajectory could not be built (") + to_string(st) + ")";
     return false;

@@ -55,6 +55,8 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     s.speed_m_s = read.speed_m_s;
     s.kappa_max_per_m = read.kappa_max_per_m;
     s.sigma_max_per_m2 = read.sigma_max_per_m2;
+    s.has_profile = read.has_profile;
+    s.profile = read.profile;
   }
 
   // controller
@@ -127,6 +129,8 @@ config::RouteSpec route_of(const Scenario& s) {
   r.speed_m_s = s.speed_m_s;
   r.kappa_max_per_m = s.kappa_max_per_m;
   r.sigma_max_per_m2 = s.sigma_max_per_m2;
+  r.has_profile = s.has_profile;
+  r.profile = s.profile;
   return r;
 }
 

@@ -2,6 +2,7 @@
 # shipped scenarios (label sim), and tests driving the ztrack-sim binary (label cli).
 ztrack_add_cpputest(test_sim
   SOURCES test_plant.cpp test_scenario.cpp test_closed_loop.cpp test_ecu_config_agreement.cpp
+          test_profile_runs.cpp
   LIBS ztrack_sim
   LABELS sim
   TIMEOUT 600)
@@ -40,6 +41,8 @@ zt_cli_invalid(missing_vehicle "scenario: vehicle is missing")
 zt_cli_invalid(bool_speed "scenario: initial_state.v_m_s must be a number")
 zt_cli_invalid(bad_discretisation "scenario: controller.discretisation must be \"zoh\" or \"midpoint\"")
 zt_cli_invalid(not_json "scenario: not valid JSON")
+zt_cli_invalid(profile_missing_jerk "scenario: trajectory.profile.jerk_max_m_s3 is missing")
+zt_cli_invalid(profile_v_start_range "scenario: trajectory.profile.v_start_m_s must be in")
 add_test(NAME sim.cli.missing_file
   COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
     "-DARGS=run;${zt_inv}/does_not_exist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/nofile;--no-plots"

@@ -143,12 +143,14 @@ struct ControllerDiagnostics {
   bool steer_saturated{false};             ///< steering angle or rate limit active
   bool accel_saturated{false};             ///< acceleration limit active
   bool steering_mapped{true};              ///< eq:bicycle-angular-accel was applied (speed high enough)
+  bool goal_reached{false};                ///< stopped on the goal of a profiled reference (standstill held)
 };
 
 /// One step's command, its Status (Ok, or the reason for a safe/degraded command) and diagnostics.
 template <class S>
 struct ControllerOutput {
   ActuatorCommand<S> cmd{};
+  bool standstill{false};  ///< standstill request: hold the vehicle at rest (brake held, no creeping)
   Status status{Status::NotReady};
   ControllerDiagnostics<S> diag{};
 };

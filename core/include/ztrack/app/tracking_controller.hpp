@@ -23,6 +23,13 @@
 // is held (docs/discretisation.md: error O(T^2) instead of O(T) on smooth references,
 // and no O(T) kick at the joints).
 //
+// Stopping on the goal: on a reference that ends at rest on its final point (a profiled
+// CcTrajectory with stop_at_end: ReferenceDerivatives::at_goal once t >= its duration),
+// the first step at which the vehicle is also slower than kGoalStopSpeed_m_s latches
+// goal_reached: from then on every step commands the standstill (steering held, steering
+// rate 0, braking at brake_accel, ControllerOutput::standstill set), so the vehicle stays
+// where it stopped and never creeps toward a residual error; diag.goal_reached reports it.
+//
 // Saturation and the safe command: app/command_saturation.hpp. Bad input (non-finite
 // measurement, step before start or unconfigured) gives the safe command: zero steering
 // rate, braking deceleration, steering angle held, and a Status.
@@ -53,6 +60,9 @@
 namespace ztrack {
 namespace app {
 
+/// Below this speed (m/s) on a reference resting on its goal the controller holds standstill.
+constexpr double kGoalStopSpeed_m_s = 0.05;
+
 /// The zero-error eps tracking controller (plain eps as variant) over one reference, allocation-free.
 template <class S, class Ref>
 class TrackingController {
@@ -68,6 +78,8 @@ class TrackingController {
   std::int64_t period_us() const { return p_.period_us; }
   /// True after a successful configure().
   bool configured() const { return configured_; }
+  /// True once the vehicle stopped on the goal of a profiled reference (standstill held).
+  bool goal_reached() const { return goal_reached_; }
   /// The parameters in use.
   const ControllerParams<S>& params() const { return p_; }
 
@@ -112,6 +124,7 @@ class TrackingController {
   S period_s_{c<S>(0.01)};
   S last_steer_rad_{};
   bool configured_{false};
+  bool goal_reached_{false};
 };
 
 template <class S, class Ref>
@@ -143,6 +156,7 @@ Status TrackingController<S, Ref>::start(const Ref& ref, std::int64_t t0_us) {
   ref_ = &ref;
   t0_us_ = t0_us;
   last_steer_rad_ = S(0);
+  goal_reached_ = false;
   return Status::Ok;
 }
 
@@ -214,6 +228,23 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
   const Status in = begin_step<S>(configured_ && ref_ != nullptr, t_us, t0_us_, meas, p_.vehicle, t_s, x);
   if (in != Status::Ok) return safe(out, meas, in);
   out.diag.t_s = t_s;
+  if (!goal_reached_) {
+    ReferenceDerivatives<S> d;
+    goal_reached_ = ref_->evaluate(t_s, d) == Status::Ok && d.at_goal &&
+                    m::abs(meas.v_m_s) < static_cast<S>(kGoalStopSpeed_m_s);
+  }
+  if (goal_reached_) {
+    // Standstill on the goal: held brake and steering, Ok (the run's intended end).
+    safe(out, meas, Status::Ok);
+    out.standstill = true;
+    out.diag.goal_reached = true;
+    out.diag.in_proven_region = true;
+    ReferenceDerivatives<S> d;
+    ref_->evaluate(t_s, d);
+    out.diag.x_r_m = d.p_m;
+    out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - d.p_m).norm();
+    return out;
+  }
   // Tracker (thm:eps-path-tracking or lem:converge_unicycle), bicycle mapping (eq:bicycle-angular-accel).
   const control::TrackerOutput<S> to = track(t_s, x);
   control::BicycleCommand<S> bc = control::map_to_bicycle<S>(to, x, bicycle_);

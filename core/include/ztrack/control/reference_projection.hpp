@@ -46,7 +46,12 @@ Status path_point_at(const Ref& ref, S t_s, const Vec2<S>& query, PathPoint<S>& 
   }
   out.p_m = d.p_m;
   out.v_m_s = v;
-  if (v > m::epsilon<S>()) {
+  if (d.has_path) {
+    // A path reference gives its tangent also at rest (docs/speed-profile.md).
+    out.tangent = Vec2<S>(m::cos(d.psi_rad), m::sin(d.psi_rad));
+    out.psi_rad = d.psi_rad;
+    out.a_m_s2 = d.accel_m_s2;
+  } else if (v > m::epsilon<S>()) {
     out.tangent = d.v_m_s / v;
     out.psi_rad = m::atan2(d.v_m_s.y(), d.v_m_s.x());
     out.a_m_s2 = out.tangent.dot(d.a_m_s2);

@@ -72,6 +72,21 @@ bool JsonFields::string(const char* key, std::string& out, bool required) {
   return true;
 }
 
+bool JsonFields::boolean(const char* key, bool& out, bool required) {
+  if (!ok()) return false;
+  if (!has(key)) {
+    if (required) fail(name(key) + " is missing");
+    return !required;
+  }
+  const nlohmann::json& v = obj_.at(key);
+  if (!v.is_boolean()) {
+    fail(name(key) + " must be true or false");
+    return false;
+  }
+  out = v.get<bool>();
+  return true;
+}
+
 const nlohmann::json* JsonFields::object(const char* key, bool required) {
   if (!ok()) return nullptr;
   if (!has(key)) {

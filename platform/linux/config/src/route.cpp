@@ -18,7 +18,13 @@ RouteResult plan_route(const RouteSpec& r, RouteTrajectory& out) {
   auto path = std::make_unique<planner::CcPath<double, kRouteCapacity>>();
   st = pl.plan_waypoints(r.waypoints.data(), r.waypoints.size(), *path);
   if (st != Status::Ok) return {RouteStage::Waypoints, st};
-  st = out.build(*path, r.speed_m_s);
+  if (r.has_profile) {
+    trajectory::ProfileLimits<double> pl_lim = r.profile;
+    pl_lim.speed_m_s = r.speed_m_s;
+    st = out.build(*path, pl_lim);
+  } else {
+    st = out.build(*path, r.speed_m_s);
+  }
   if (st != Status::Ok) return {RouteStage::Trajectory, st};
   return {};
 }

@@ -97,6 +97,21 @@ void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteS
   if (f.ok() && std::tan(vehicle.max_steer_rad) / vehicle.wheelbase_m < out.kappa_max_per_m) {
     f.fail(f.name("kappa_max_per_m") + " must be <= tan(vehicle.max_steer_rad) / vehicle.wheelbase_m");
   }
+  // The optional speed profile (docs/speed-profile.md); absent: constant speed.
+  if (f.ok() && f.has("profile")) {
+    if (const nlohmann::json* p = f.object("profile", true)) {
+      JsonFields g = f.child(*p, "profile");
+      trajectory::ProfileLimits<double>& pr = out.profile;
+      pr.speed_m_s = out.speed_m_s;
+      g.number("v_start_m_s", pr.v_start_m_s, true, 0.0, out.speed_m_s, false, "in [0, speed_m_s]");
+      g.boolean("stop_at_end", pr.stop_at_end, true);
+      g.number("accel_max_m_s2", pr.accel_max_m_s2, true, 0.0, 20.0, true, "in (0, 20]");
+      g.number("decel_max_m_s2", pr.decel_max_m_s2, true, 0.0, 20.0, true, "in (0, 20]");
+      g.number("jerk_max_m_s3", pr.jerk_max_m_s3, true, 0.0, 20.0, true, "in (0, 20]");
+      g.number("lat_accel_max_m_s2", pr.lat_accel_max_m_s2, true, 0.0, 20.0, true, "in (0, 20]");
+      out.has_profile = g.ok();
+    }
+  }
 }
 
 }  // namespace config

@@ -22,6 +22,9 @@ struct LogRow {
   double error_m{};                                   ///< |x(t_k) - x_r(t_k)|, true (noise-free) position
   Status status{Status::Ok};
   bool in_proven_region{false};
+  double v_ref_m_s{}, a_ref_m_s2{}, kappa_ref_per_m{};  ///< reference speed, acceleration along the path, curvature
+  bool ref_at_goal{false};                              ///< the reference rests on its goal
+  bool goal_reached{false};                             ///< the controller reported the goal reached
 };
 
 /// Error figures and counters of one run (written as summary.json).
@@ -40,6 +43,16 @@ struct Summary {
   double max_abs_steer_rate_rad_s{}, max_abs_accel_m_s2{};
   bool noise{false};
   std::uint64_t seed{};
+  bool profiled{false};                  ///< the reference has a speed profile (trajectory.profile)
+  // Stop on the goal (docs/speed-profile.md): final rear-axle pose in the final waypoint's frame.
+  bool goal_reached{false};              ///< the controller reports the goal reached at the end of the run
+  std::optional<double> stopped_at_s;    ///< first time at standstill (|v| < 0.05 m/s) after the reference stopped
+  double stop_error_along_m{}, stop_error_lateral_m{}, stop_error_heading_rad{};
+  double max_error_m{};                  ///< max error over the whole run
+  double max_error_moving_m{};           ///< max error while the reference moves (t < trajectory_duration_s)
+  // The reference on a 1 ms grid over the run: a, j along the path, v^2 |kappa|.
+  double ref_max_accel_m_s2{}, ref_min_accel_m_s2{}, ref_max_jerk_m_s3{}, ref_max_lat_accel_m_s2{};
+  double trajectory_duration_s{};        ///< the reference's time to the end of the path (the stop)
 };
 
 struct RunResult {
@@ -53,6 +66,10 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error);
 
 /// Fills the error figures of `sum` from the rows (settle threshold 1 cm).
 void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum);
+
+/// Fills the stop figures of `sum` (goal_reached, stopped_at_s, stop errors in the frame of
+/// `goal`, max_error_m) from the rows.
+void summarise_stop(const std::vector<LogRow>& rows, const Pose2<double>& goal, Summary& sum);
 
 }  // namespace sim
 }  // namespace ztrack

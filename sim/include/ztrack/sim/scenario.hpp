@@ -24,6 +24,8 @@ struct Scenario {
   double speed_m_s{5.0};
   double kappa_max_per_m{0.2};
   double sigma_max_per_m2{0.05};
+  bool has_profile{false};                         ///< trajectory.profile given (else constant speed)
+  trajectory::ProfileLimits<double> profile{};     ///< its limits (docs/speed-profile.md)
   double rate_hz{100.0};
   app::ControllerParams<double> app{};   ///< controller, gains, vehicle limits, period
   eval::BaselineParams<double> baselines{};  ///< pure pursuit, Stanley and speed-loop gains (baselines only)

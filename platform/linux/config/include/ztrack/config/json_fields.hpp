@@ -35,6 +35,8 @@ class JsonFields {
               const char* range_text);
   /// An integer in [lo, hi]; error "<field> must be <range_text>" for a fraction or out of range.
   bool integer(const char* key, double& out, bool required, double lo, double hi, const char* range_text);
+  /// A boolean; absent and not required keeps `out`. Error: "<field> is missing", "must be true or false".
+  bool boolean(const char* key, bool& out, bool required);
   /// A string; absent and not required keeps `out`.
   bool string(const char* key, std::string& out, bool required);
   /// A sub-object; absent and not required gives an empty object; nullptr on error.

@@ -27,6 +27,8 @@ struct RouteSpec {
   double speed_m_s{5.0};                 ///< constant reference speed v (eq:trajectory_spacing)
   double kappa_max_per_m{0.2};           ///< curvature limit of the CC turns
   double sigma_max_per_m2{0.05};         ///< sharpness per arc length dkappa/ds
+  bool has_profile{false};               ///< drive the path with the speed profile below (else constant speed)
+  trajectory::ProfileLimits<double> profile{};  ///< its limits (profile.speed_m_s is speed_m_s)
 };
 
 /// Which stage of planning refused the route.
@@ -40,7 +42,7 @@ struct RouteResult {
 };
 
 /// Plans the CC path through r.waypoints under (kappa_max, sigma_max) and builds `out`
-/// at r.speed_m_s; on failure names the stage (limits refused by the planner, waypoints
+/// at r.speed_m_s (or with the jerk-limited speed profile r.profile, docs/speed-profile.md); on failure names the stage (limits refused by the planner, waypoints
 /// not connectable or over capacity, trajectory not buildable). Cost: one CC-Dubins
 /// query per leg (about 1 us each) plus the trajectory build, O(segments).
 RouteResult plan_route(const RouteSpec& r, RouteTrajectory& out);
