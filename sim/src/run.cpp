@@ -260,7 +260,7 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   if (!s.use_float) return closed_loop<double>(s, *ref, *ref, plant, out, error);
   // The application in float over the same path, segment by segment (as an ECU with a
   // single-precision FPU would run it); the error is still measured in double.
-  using RefF = trajectory::CcTrajectory<float, kPathCapacity>;
+  using RefF = trajectory::CcTrajectory<float, kPathCapacity, trajectory::profile_capacity(kPathCapacity)>;
   auto pathf = std::make_unique<planner::CcPath<float, kPathCapacity>>();
   for (const planner::Segment<double>& g : ref->path()) {
     planner::Segment<float> f;

@@ -27,6 +27,8 @@ using ztrack::trajectory::TrajectorySample;
 namespace {
 
 constexpr std::size_t kCap = 64;
+template <class S>
+using Trj = CcTrajectory<S, kCap, ztrack::trajectory::profile_capacity(kCap)>;
 
 template <class S>
 ProfileLimits<S> issue_limits(S speed) {
@@ -63,7 +65,7 @@ struct LimitReport {
   double end_pos{0}, end_v{0};
 };
 
-LimitReport check_limits(const CcTrajectory<double, kCap>& trj, const ProfileLimits<double>& l) {
+LimitReport check_limits(const Trj<double>& trj, const ProfileLimits<double>& l) {
   LimitReport r;
   const double T = trj.duration_s();
   const int n = int(std::ceil(T / 1e-3)) + 500;
@@ -113,7 +115,7 @@ LimitReport check_limits(const CcTrajectory<double, kCap>& trj, const ProfileLim
 /// Builds the profile on `path`, checks the limits and the duration bound; returns duration / bound.
 double check_route(const char* name, const CcPath<double, kCap>& path, const ProfileLimits<double>& l,
                    bool print = true, double max_ratio = 1.15) {
-  CcTrajectory<double, kCap> trj;
+  Trj<double> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, l)));
   CHECK(trj.profiled());
   const LimitReport r = check_limits(trj, l);
@@ -168,7 +170,7 @@ TEST(SpeedProfile, LateralLimitBinds) {
   const Pose2<double> wp[4] = {{0, 0, 0}, {40, 12, 1.5707963}, {40, 40, 1.5707963}, {80, 52, 0}};
   const auto path = planned<double>(wp, 4);
   check_route("lateral limit binds", path, issue_limits(8.0));
-  CcTrajectory<double, kCap> trj;
+  Trj<double> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, issue_limits(8.0))));
   CHECK(check_limits(trj, issue_limits(8.0)).max_lat > 1.99);
 }
@@ -176,7 +178,7 @@ TEST(SpeedProfile, LateralLimitBinds) {
 TEST(SpeedProfile, TooShortForCruise) {
   const Pose2<double> wp[2] = {{0, 0, 0}, {6, 0, 0}};
   const auto path = planned<double>(wp, 2);
-  CcTrajectory<double, kCap> trj;
+  Trj<double> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, issue_limits(5.0))));
   double vmax = 0;
   for (int k = 0; k < 10000; ++k) {
@@ -202,7 +204,7 @@ TEST(SpeedProfile, RandomPathsWithinBound) {
     ProfileLimits<double> l = issue_limits(2.0 + 0.03 * k);
     l.v_start_m_s = (k % 3 == 0) ? 0.0 : 0.3 * std::fmin(l.speed_m_s, 1.0);
     l.lat_accel_max_m_s2 = 1.0 + 0.01 * k;
-    CcTrajectory<double, kCap> trj;
+    Trj<double> trj;
     const Status st = trj.build(path, l);
     if (st != Status::Ok) {
       // Only a start already too fast for the first curve may be refused.
@@ -226,7 +228,7 @@ TEST(SpeedProfile, CruiseOnWithoutStop) {
   ProfileLimits<double> l = issue_limits(5.0);
   l.stop_at_end = false;
   const auto path = paper_path<double>();
-  CcTrajectory<double, kCap> trj;
+  Trj<double> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, l)));
   TrajectorySample<double> s;
   trj.sample(trj.duration_s() + 2.0, s);
@@ -241,7 +243,7 @@ TEST(SpeedProfile, CruiseOnWithoutStop) {
 template <class S>
 void check_profiled_fd(S h, double tol_v, double tol_a, double tol_j) {
   const auto path = paper_path<S>();
-  CcTrajectory<S, kCap> trj;
+  Trj<S> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, issue_limits<S>(S(5)))));
   const auto& prof = trj.profile();
   double ev = 0, ea = 0, ej = 0;
@@ -278,7 +280,7 @@ TEST(SpeedProfile, ChainRuleMatchesCentralDifferencesFloat) { check_profiled_fd<
 
 TEST(SpeedProfile, RestBeforeStartAndAtGoal) {
   const auto path = paper_path<double>();
-  CcTrajectory<double, kCap> trj;
+  Trj<double> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, issue_limits(5.0))));
   TrajectorySample<double> b, g;
   trj.sample(-1.0, b);
@@ -292,9 +294,15 @@ TEST(SpeedProfile, RestBeforeStartAndAtGoal) {
   DOUBLES_EQUAL(0.785398, g.psi_rad, 1e-5);
 }
 
+TEST(SpeedProfile, NoProfileCapacityRefused) {
+  CcTrajectory<double, kCap> trj;  // P = 0: no profile memory
+  CHECK_EQUAL(int(Status::CapacityExceeded), int(trj.build(paper_path<double>(), issue_limits(5.0))));
+  CHECK(!trj.ready());
+}
+
 TEST(SpeedProfile, BadLimitsRefused) {
   const auto path = paper_path<double>();
-  CcTrajectory<double, kCap> trj;
+  Trj<double> trj;
   ProfileLimits<double> l = issue_limits(5.0);
   l.v_start_m_s = 6.0;
   CHECK_EQUAL(int(Status::InvalidArgument), int(trj.build(path, l)));

@@ -45,8 +45,14 @@
 namespace ztrack {
 namespace trajectory {
 
-/// A CC path of at most N segments indexed by time at constant speed (sec:CCPath-Tracking).
-template <class S, std::size_t N>
+/// Speed-profile phases that always suffice for an N-segment path (speed_profile.hpp).
+constexpr std::size_t profile_capacity(std::size_t n_segments) { return 4 * n_segments + 4; }
+
+/// A CC path of at most N segments indexed by time at constant speed (sec:CCPath-Tracking),
+/// or by a speed profile of at most P phases (P = 0, the default, has no profile and costs
+/// no memory: build(path, ProfileLimits) then reports CapacityExceeded; use
+/// P = profile_capacity(N)).
+template <class S, std::size_t N, std::size_t P = 0>
 class CcTrajectory {
  public:
   static constexpr std::size_t capacity = N;
@@ -192,7 +198,7 @@ class CcTrajectory {
   /// True when built with a speed profile.
   bool profiled() const { return ready_ && profiled_; }
   /// The speed profile (meaningful only if profiled()).
-  const SpeedProfile<S, 4 * N + 4>& profile() const { return profile_; }
+  const SpeedProfile<S, P>& profile() const { return profile_; }
   /// Start time t_i = s_i / v of segment i (i < size()) at constant speed, seconds.
   S segment_start_s(std::size_t i) const { return (ready_ && i < path_.size()) ? t_start_s_[i] : S(0); }
   /// The underlying path.
@@ -337,7 +343,7 @@ class CcTrajectory {
   }
 
   planner::CcPath<S, N> path_{};
-  SpeedProfile<S, 4 * N + 4> profile_{};
+  SpeedProfile<S, P> profile_{};
   bool profiled_{false};
   std::array<S, N> t_start_s_{};
   std::array<S, N> s_start_m_{};

@@ -20,7 +20,7 @@ constexpr std::size_t kHostPathCapacity = 192;
 
 /// The host programs' trajectory in scalar S.
 template <class S>
-using HostTrajectory = trajectory::CcTrajectory<S, kHostPathCapacity>;
+using HostTrajectory = trajectory::CcTrajectory<S, kHostPathCapacity, trajectory::profile_capacity(kHostPathCapacity)>;
 
 /// The product controller over it (instantiated once, in ztrack_app_instances).
 template <class S>

@@ -19,7 +19,7 @@ namespace config {
 constexpr std::size_t kRouteCapacity = 192;
 /// At most this many waypoints in a route.
 constexpr std::size_t kMaxWaypoints = 16;
-using RouteTrajectory = trajectory::CcTrajectory<double, kRouteCapacity>;
+using RouteTrajectory = trajectory::CcTrajectory<double, kRouteCapacity, trajectory::profile_capacity(kRouteCapacity)>;
 
 /// Oriented waypoints and the limits of the CC path through them.
 struct RouteSpec {
