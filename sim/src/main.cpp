@@ -113,6 +113,11 @@ int run_into(const Scenario& s, const std::string& dir, bool plots, Summary* sum
     return 1;
   }
   if (plots) run_plot_script("plot_run.py", {dir});
+  if (plots && s.has_profile) {
+    run_plot_script("plot_profile.py", {dir, dir + "/profile.png", std::to_string(s.speed_m_s),
+                                        std::to_string(s.profile.accel_max_m_s2), std::to_string(s.profile.decel_max_m_s2),
+                                        std::to_string(s.profile.lat_accel_max_m_s2)});
+  }
   if (sum_out != nullptr) *sum_out = r.summary;
   return 0;
 }

@@ -12,7 +12,13 @@
 // HIGHER plateau (so the speed never exceeds a cap); a plateau is lowered (bisection)
 // until its interval holds the transitions placed in it, and the passes repeat until
 // nothing changes. Where a path is too short to reach cruise the plateau is the highest
-// that fits: a lower peak, never an infeasible profile.
+// that fits: a lower peak, never an infeasible profile. Each S-curve is then slid into the
+// lower level as far as the exact caps there allow (a turn's clothoid: |kappa| falls toward
+// the line), and a level is merged into a faster neighbour whenever that shortens the
+// profile (a short, mildly curved level would otherwise force a plateau between two
+// S-curves of the same direction). Every plateau and every S-curve (on 64 pieces, the
+// larger end speed against the largest |kappa| of the piece) is checked against the exact
+// caps, so the lateral limit holds everywhere, not only at samples.
 //
 // The result is a sequence of constant-jerk phases (t0, s0, v0, a0, j); evaluation at t
 // is a binary search over the phase start times (O(log n)) and the closed form
@@ -125,7 +131,8 @@ class SpeedProfile {
   /// Builds the profile over `path` under `lim` (see the file comment). InvalidArgument for
   /// bad limits, an empty path, v_start above the first cap, or a start too fast to stop
   /// (or slow down for a curve) within the path; CapacityExceeded when more than P phases
-  /// (or N levels) are needed. On error the profile is unbuilt. Cost O(L^2 x 60) for L levels.
+  /// are needed. On error the profile is unbuilt. Cost: one plan is O(L^2 x 60) for L levels
+  /// plus O(L x 24 x 64) cap checks; the merging tries at most 2 L plans per round, L rounds.
   template <std::size_t N>
   Status build(const planner::CcPath<S, N>& path, const ProfileLimits<S>& lim) {
     ready_ = false;
@@ -135,7 +142,6 @@ class SpeedProfile {
     // Speed levels: consecutive segments of equal cap merge; zero-length segments are skipped.
     std::array<S, N> len{};
     std::array<S, N> cap{};
-    std::array<S, N> w{};
     std::size_t n = 0;
     const S tol = c<S>(1e-6) * lim.speed_m_s;
     S total = S(0);
@@ -156,34 +162,6 @@ class SpeedProfile {
     }
     if (n == 0 || !m::isfinite(total)) return Status::InvalidArgument;
     if (lim.v_start_m_s > cap[0] + tol) return Status::InvalidArgument;
-    for (std::size_t k = 0; k < n; ++k) w[k] = cap[k];
-    w[0] = m::max(w[0], lim.v_start_m_s);
-    // Lower plateaus until every interval holds its transitions (fixpoint, monotone in w).
-    bool changed = true;
-    for (std::size_t pass = 0; changed && pass < 4 * n + 8; ++pass) {
-      changed = false;
-      for (std::size_t q = 0; q < n; ++q) {
-        const std::size_t k = (pass % 2 == 0) ? q : n - 1 - q;
-        if (fits(k, n, w[k], w, len)) continue;
-        S lo = (k == 0) ? lim.v_start_m_s : S(0);
-        if (!fits(k, n, lo, w, len)) return Status::InvalidArgument;
-        S hi = w[k];
-        for (int it = 0; it < 60; ++it) {
-          const S mid = c<S>(0.5) * (lo + hi);
-          if (fits(k, n, mid, w, len)) {
-            lo = mid;
-          } else {
-            hi = mid;
-          }
-        }
-        w[k] = lo;
-        changed = true;
-      }
-    }
-    if (changed) return Status::InvalidArgument;
-    // Each boundary's S-curve lies in the higher level; slide it into the lower level as far
-    // as the exact caps there allow (on a turn's clothoid |kappa| falls toward the line), at
-    // most half of the lower level's free plateau.
     std::array<S, N> seg_s{};
     {
       S acc = S(0);
@@ -192,86 +170,42 @@ class SpeedProfile {
         acc += path[i].length_m;
       }
     }
-    std::array<S, N> free_m{};
-    std::array<S, N> level_s{};
-    {
-      S acc = S(0);
-      for (std::size_t k = 0; k < n; ++k) {
-        level_s[k] = acc;
-        acc += len[k];
-        free_m[k] = len[k] - used(k, n, w[k], w);
-      }
-    }
-    std::array<S, N> over{};  // over[k]: slide of the curve between levels k and k+1
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      if (w[k] == w[k + 1]) continue;
-      const bool down = w[k] > w[k + 1];
-      const std::size_t lower = down ? k + 1 : k;
-      const S o_max = m::max(S(0), c<S>(0.5) * free_m[lower]);
-      if (!(o_max > S(0))) continue;
-      const S b = level_s[k + 1];
-      S lo = S(0), hi = o_max;
-      if (slide_ok(path, seg_s, b, hi, w[k], w[k + 1], down)) {
-        lo = hi;
-      } else {
-        for (int it = 0; it < 24; ++it) {
-          const S mid = c<S>(0.5) * (lo + hi);
-          if (slide_ok(path, seg_s, b, mid, w[k], w[k + 1], down)) {
-            lo = mid;
-          } else {
-            hi = mid;
+    // Plan on the levels; then merge a level into a faster neighbour while that shortens the
+    // profile and keeps it under the exact caps (a short, mildly curved level otherwise forces
+    // a plateau between two S-curves of the same direction).
+    S best = S(0);
+    Status st = plan(path, seg_s, n, len, cap, total, false, best);
+    if (st != Status::Ok) return st;
+    bool improved = true;
+    for (std::size_t round = 0; improved && n > 1 && round < N; ++round) {
+      improved = false;
+      for (std::size_t k = 0; k < n && !improved; ++k) {
+        for (int dir = -1; dir <= 1 && !improved; dir += 2) {
+          if ((dir < 0 && k == 0) || (dir > 0 && k + 1 >= n)) continue;
+          const std::size_t j = dir < 0 ? k - 1 : k + 1;
+          if (!(cap[j] > cap[k])) continue;
+          std::array<S, N> len2{};
+          std::array<S, N> cap2{};
+          std::size_t n2 = 0;
+          for (std::size_t q = 0; q < n; ++q) {
+            if (q == k) continue;
+            len2[n2] = len[q] + (q == j ? len[k] : S(0));
+            cap2[n2] = cap[q];
+            ++n2;
+          }
+          S dur = S(0);
+          if (plan(path, seg_s, n2, len2, cap2, total, false, dur) == Status::Ok && dur < best) {
+            len = len2;
+            cap = cap2;
+            n = n2;
+            best = dur;
+            improved = true;
           }
         }
       }
-      over[k] = lo;
     }
-    // Phases, level by level: plateau of level k, then the curve to level k + 1 (or the stop).
-    ProfilePhase<S> cur;
-    cur.v0_m_s = lim.v_start_m_s;
-    if (w[0] > lim.v_start_m_s) {
-      if (emit_curve(cur, lim.v_start_m_s, w[0], lim.accel_max_m_s2) != Status::Ok) return Status::CapacityExceeded;
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const S s_end = level_s[k] + len[k];
-      S next_start = s_end;  // where the next curve starts
-      S v_next = w[k];
-      bool has_curve = false;
-      S a_lim = lim.accel_max_m_s2;
-      if (k + 1 < n) {
-        v_next = w[k + 1];
-        has_curve = w[k] != w[k + 1];
-        if (w[k] > w[k + 1]) {
-          a_lim = lim.decel_max_m_s2;
-          next_start = s_end + over[k] - s_curve<S>(w[k], v_next, a_lim, lim.jerk_max_m_s3).distance_m;
-        } else {
-          next_start = s_end - over[k];
-        }
-      } else if (lim.stop_at_end && w[k] > S(0)) {
-        v_next = S(0);
-        has_curve = true;
-        a_lim = lim.decel_max_m_s2;
-        next_start = s_end - s_curve<S>(w[k], S(0), a_lim, lim.jerk_max_m_s3).distance_m;
-      }
-      const S plateau = next_start - cur.s0_m;
-      if (plateau > S(0) && w[k] > S(0)) {
-        if (push_phase(cur) != Status::Ok) return Status::CapacityExceeded;
-        cur.t0_s += plateau / w[k];
-        cur.s0_m += plateau;
-      }
-      cur.s0_m = m::max(cur.s0_m, next_start);  // snap rounding
-      if (has_curve) {
-        if (emit_curve(cur, w[k], v_next, a_lim) != Status::Ok) return Status::CapacityExceeded;
-      }
-    }
-    cur.s0_m = total;
-    length_m_ = total;
-    duration_s_ = cur.t0_s;
-    v_end_m_s_ = cur.v0_m_s;
-    // The final phase: rest, or the cruise of the last level on (run-out).
-    cur.s0_m = total;
-    cur.a0_m_s2 = S(0);
-    cur.j_m_s3 = S(0);
-    if (push_phase(cur) != Status::Ok) return Status::CapacityExceeded;
+    st = plan(path, seg_s, n, len, cap, total, true, best);
+    if (st != Status::Ok) return st;
     ready_ = true;
     return Status::Ok;
   }
@@ -313,6 +247,129 @@ class SpeedProfile {
   bool ready() const { return ready_; }
 
  private:
+  /// Plateau speeds, slides and phases for the levels (len, cap) (file comment). With store
+  /// the phases are written, else only the duration is computed; Infeasible when a piece of
+  /// the result exceeds the exact caps, InvalidArgument when the start cannot fit.
+  template <std::size_t N>
+  Status plan(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, std::size_t n,
+              const std::array<S, N>& len, const std::array<S, N>& cap, S total, bool store, S& duration_out) {
+    const ProfileLimits<S>& lim = lim_;
+    std::array<S, N> w{};
+    for (std::size_t k = 0; k < n; ++k) w[k] = cap[k];
+    w[0] = m::max(w[0], lim.v_start_m_s);
+    // Lower plateaus until every interval holds its transitions (fixpoint, monotone in w).
+    bool changed = true;
+    for (std::size_t pass = 0; changed && pass < 4 * n + 8; ++pass) {
+      changed = false;
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::size_t k = (pass % 2 == 0) ? q : n - 1 - q;
+        if (fits(k, n, w[k], w, len)) continue;
+        S lo = (k == 0) ? lim.v_start_m_s : S(0);
+        if (!fits(k, n, lo, w, len)) return Status::InvalidArgument;
+        S hi = w[k];
+        for (int it = 0; it < 60; ++it) {
+          const S mid = c<S>(0.5) * (lo + hi);
+          if (fits(k, n, mid, w, len)) {
+            lo = mid;
+          } else {
+            hi = mid;
+          }
+        }
+        w[k] = lo;
+        changed = true;
+      }
+    }
+    if (changed) return Status::InvalidArgument;
+    // Each boundary's S-curve lies in the higher level; slide it into the lower level as far
+    // as the exact caps there allow (on a turn's clothoid |kappa| falls toward the line), at
+    // most half of the lower level's free plateau.
+    std::array<S, N> free_m{};
+    std::array<S, N> level_s{};
+    {
+      S acc = S(0);
+      for (std::size_t k = 0; k < n; ++k) {
+        level_s[k] = acc;
+        acc += len[k];
+        free_m[k] = len[k] - used(k, n, w[k], w);
+      }
+    }
+    std::array<S, N> over{};  // over[k]: slide of the curve between levels k and k+1
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      if (w[k] == w[k + 1]) continue;
+      const bool down = w[k] > w[k + 1];
+      const std::size_t lower = down ? k + 1 : k;
+      const S o_max = m::max(S(0), c<S>(0.5) * free_m[lower]);
+      if (!(o_max > S(0))) continue;
+      const S b = level_s[k + 1];
+      S lo = S(0), hi = o_max;
+      if (slide_ok(path, seg_s, b, hi, w[k], w[k + 1], down)) {
+        lo = hi;
+      } else {
+        for (int it = 0; it < 24; ++it) {
+          const S mid = c<S>(0.5) * (lo + hi);
+          if (slide_ok(path, seg_s, b, mid, w[k], w[k + 1], down)) {
+            lo = mid;
+          } else {
+            hi = mid;
+          }
+        }
+      }
+      over[k] = lo;
+    }
+    // Phases, level by level: plateau of level k, then the curve to level k + 1 (or the stop).
+    if (store) count_ = 0;
+    ProfilePhase<S> cur;
+    cur.v0_m_s = lim.v_start_m_s;
+    if (w[0] > lim.v_start_m_s) {
+      const Status es = emit_curve(path, seg_s, store, cur, lim.v_start_m_s, w[0], lim.accel_max_m_s2);
+      if (es != Status::Ok) return es;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const S s_end = level_s[k] + len[k];
+      S next_start = s_end;  // where the next curve starts
+      S v_next = w[k];
+      bool has_curve = false;
+      S a_lim = lim.accel_max_m_s2;
+      if (k + 1 < n) {
+        v_next = w[k + 1];
+        has_curve = w[k] != w[k + 1];
+        if (w[k] > w[k + 1]) {
+          a_lim = lim.decel_max_m_s2;
+          next_start = s_end + over[k] - s_curve<S>(w[k], v_next, a_lim, lim.jerk_max_m_s3).distance_m;
+        } else {
+          next_start = s_end - over[k];
+        }
+      } else if (lim.stop_at_end && w[k] > S(0)) {
+        v_next = S(0);
+        has_curve = true;
+        a_lim = lim.decel_max_m_s2;
+        next_start = s_end - s_curve<S>(w[k], S(0), a_lim, lim.jerk_max_m_s3).distance_m;
+      }
+      const S plateau = next_start - cur.s0_m;
+      if (plateau > S(0) && w[k] > S(0)) {
+        if (!region_ok(path, seg_s, cur.s0_m, next_start, w[k])) return Status::Infeasible;
+        if (store && push_phase(cur) != Status::Ok) return Status::CapacityExceeded;
+        cur.t0_s += plateau / w[k];
+        cur.s0_m += plateau;
+      }
+      cur.s0_m = m::max(cur.s0_m, next_start);  // snap rounding
+      if (has_curve) {
+        const Status es = emit_curve(path, seg_s, store, cur, w[k], v_next, a_lim);
+        if (es != Status::Ok) return es;
+      }
+    }
+    duration_out = cur.t0_s;
+    if (!store) return Status::Ok;
+    length_m_ = total;
+    duration_s_ = cur.t0_s;
+    v_end_m_s_ = cur.v0_m_s;
+    // The final phase: rest, or the cruise of the last level on (run-out).
+    cur.s0_m = total;
+    cur.a0_m_s2 = S(0);
+    cur.j_m_s3 = S(0);
+    return push_phase(cur);
+  }
+
   /// Distance the transitions placed in level k take at plateau speed wk (the S-curves to
   /// lower neighbours, the start's and the stop's).
   template <std::size_t N>
@@ -383,22 +440,29 @@ class SpeedProfile {
   }
 
   /// True when speed v is under the exact cap on [p0, p1]: |kappa| is linear on each
-  /// segment, so its largest values are at p0, p1 and the segment joints between (exact).
+  /// segment, so its largest values are at p0, p1 and the segment joints between (exact, up
+  /// to a relative 1e-9 for rounding). Cost O(log n + joints in the range).
   template <std::size_t N>
   bool region_ok(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, S p0, S p1, S v) const {
-    if (v > exact_cap(path, seg_s, p0) || v > exact_cap(path, seg_s, p1)) return false;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-      if (!(seg_s[i] > p0 && seg_s[i] < p1)) continue;
-      const planner::Segment<S>& seg = path[i];
-      if (v * v * m::abs(planner::kappa_at(seg, S(0))) > lim_.lat_accel_max_m_s2) return false;
-      if (i > 0) {
-        const planner::Segment<S>& prev = path[i - 1];
-        if (v * v * m::abs(planner::kappa_at(prev, prev.length_m)) > lim_.lat_accel_max_m_s2) {
-          return false;
-        }
+    const S lat = lim_.lat_accel_max_m_s2 * (S(1) + c<S>(1e-9)) + c<S>(64) * m::epsilon<S>();
+    const S v2 = v * v;
+    std::size_t lo = 0, hi = path.size();
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (seg_s[mid] <= p0) {
+        lo = mid;
+      } else {
+        hi = mid;
       }
     }
-    return true;
+    for (std::size_t i = lo; i < path.size() && !(seg_s[i] > p1); ++i) {
+      const planner::Segment<S>& seg = path[i];
+      const S a = m::clamp(p0 - seg_s[i], S(0), seg.length_m);
+      const S e = m::clamp(p1 - seg_s[i], S(0), seg.length_m);
+      if (v2 * m::abs(planner::kappa_at(seg, a)) > lat) return false;
+      if (v2 * m::abs(planner::kappa_at(seg, e)) > lat) return false;
+    }
+    return !(v > lim_.speed_m_s * (S(1) + c<S>(1e-9)));
   }
 
   /// Distance x and speed v at time tau into the S-curve sc from v0 with jerk J (signed).
@@ -418,11 +482,25 @@ class SpeedProfile {
     }
   }
 
-  /// Appends the S-curve from v0 to v1 (acceleration limit a_max) to the phases, advancing cur.
-  Status emit_curve(ProfilePhase<S>& cur, S v0, S v1, S a_max) {
+  /// Appends the S-curve from v0 to v1 (acceleration limit a_max) to the phases (if store),
+  /// advancing cur; Infeasible if a piece of it exceeds the exact caps (64 pieces, as slide_ok).
+  template <std::size_t N>
+  Status emit_curve(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, bool store,
+                    ProfilePhase<S>& cur, S v0, S v1, S a_max) {
     const SCurve<S> sc = s_curve<S>(v0, v1, a_max, lim_.jerk_max_m_s3);
     const S sgn = v1 > v0 ? S(1) : S(-1);
     const S J = sgn * lim_.jerk_max_m_s3;
+    {
+      S x_prev = S(0), v_prev = v0;
+      for (int i = 1; i <= 64; ++i) {
+        const S tau = sc.duration_s * static_cast<S>(i) / c<S>(64);
+        S x = S(0), v = S(0);
+        curve_state(sc, v0, J, tau, x, v);
+        if (!region_ok(path, seg_s, cur.s0_m + x_prev, cur.s0_m + x, m::max(v, v_prev))) return Status::Infeasible;
+        x_prev = x;
+        v_prev = v;
+      }
+    }
     cur.v0_m_s = v0;
     cur.a0_m_s2 = S(0);
     const S durations[3] = {sc.tj_s, sc.ta_s, sc.tj_s};
@@ -430,7 +508,7 @@ class SpeedProfile {
     for (int i = 0; i < 3; ++i) {
       if (!(durations[i] > S(0))) continue;
       cur.j_m_s3 = jerks[i];
-      if (push_phase(cur) != Status::Ok) return Status::CapacityExceeded;
+      if (store && push_phase(cur) != Status::Ok) return Status::CapacityExceeded;
       const S tau = durations[i];
       cur.s0_m += tau * (cur.v0_m_s + tau * (c<S>(0.5) * cur.a0_m_s2 + cur.j_m_s3 * tau / c<S>(6)));
       cur.v0_m_s += tau * (cur.a0_m_s2 + c<S>(0.5) * cur.j_m_s3 * tau);
