@@ -5,7 +5,8 @@
 #     ztrack_sim or names a sim/ source;
 #  2. no core/ header includes an OS header or a hal/ header: <...> includes must be
 #     non-OS C++ standard headers of the list below or Eigen, "..." includes must be
-#     "ztrack/..." headers that exist in core/include and are not ztrack/hal/.
+#     "ztrack/..." headers that exist in core/include (or core/instances/include, the compiled
+#     instances of the core templates) and are not ztrack/hal/.
 # Each violation is one line "<file>: <rule>"; any violation fails.
 cmake_minimum_required(VERSION 3.25)
 set(core_std_allowed cstddef cstdint climits cfloat limits type_traits utility array initializer_list
@@ -77,7 +78,7 @@ foreach(f IN LISTS core_headers)
       set(inc "${CMAKE_MATCH_1}")
       if(inc MATCHES "^ztrack/hal/" OR inc MATCHES "(^|/)hal/")
         violation("${f}: core/ includes the hal/ header ${inc}")
-      elseif(NOT inc MATCHES "^ztrack/" OR NOT EXISTS "${ROOT}/core/include/${inc}")
+      elseif(NOT inc MATCHES "^ztrack/" OR (NOT EXISTS "${ROOT}/core/include/${inc}" AND NOT EXISTS "${ROOT}/core/instances/include/${inc}"))
         violation("${f}: core/ includes \"${inc}\", which is not a core header")
       endif()
     endif()

@@ -6,11 +6,13 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "ztrack/app/tracking_controller_instances.hpp"
 #include "ztrack/config/ecu_config.hpp"
 #include "ztrack/config/route.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/ecu/ecu_app_instances.hpp"
 #include "ztrack/hal/can_bus.hpp"
 
 namespace ztrack {
@@ -19,6 +21,8 @@ namespace ecu_program {
 using Trajectory = config::RouteTrajectory;
 using Controller = app::TrackingController<double, Trajectory>;
 using Ecu = ecu::EcuApp<double, Controller, Trajectory, app::Measurement<double>>;
+static_assert(std::is_same<Ecu, ecu::HostEcuApp<double>>::value,
+              "the ECU program uses the compiled EcuApp instance (core/instances)");
 
 /// The ECU application and what it refers to (kept alive together, heap-allocated once).
 struct EcuStack {
