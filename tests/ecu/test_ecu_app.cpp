@@ -38,6 +38,7 @@ struct FakeOut {
   Status status{Status::Ok};
   struct {
     S error_m{};
+    bool goal_reached{false};
   } diag;
 };
 
@@ -45,6 +46,7 @@ struct FakeOut {
 template <class S>
 struct FakeController {
   S steer{S(0.1)}, rate{S(0.2)}, accel{S(1.0)}, error{S(0.05)};
+  bool goal{false};  // report the goal reached (a profiled route's stop)
   Status status{Status::Ok};
   Status start_status{Status::Ok};
   int starts{0};
@@ -65,6 +67,7 @@ struct FakeController {
     o.cmd.accel_m_s2 = accel;
     o.status = status;
     o.diag.error_m = error;
+    o.diag.goal_reached = goal;
     return o;
   }
 };
@@ -536,6 +539,38 @@ TEST(EcuApp, TrajectoryDurationEndsTrackingWithoutFault) {
   r.run(2);
   CHECK(r.app.state() == SupervisorState::Ready);
   CHECK_EQUAL(11, r.veh.status.reason);
+}
+
+// Issue 10: on a profiled route the controller reports the goal reached once stopped on it;
+// the ECU holds the standstill (SAFE_STOP(GOAL_REACHED), brake and STANDSTILL_REQ) instead of
+// braking past the goal, never creeps, and returns to INIT only when the engage is released.
+TEST(EcuApp, GoalReachedHoldsStandstillUntilReleased) {
+  Rig<double> r;
+  r.engage();
+  r.run(20);
+  r.ctl.accel = 0.0;  // the profile's stop: the command has come down to zero
+  r.run(50);
+  r.veh.v = 0.0;
+  r.ctl.goal = true;  // the vehicle has stopped on the goal
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.reason() == Reason::GoalReached);
+  const int steps = r.ctl.steps;
+  for (int i = 0; i < 200; ++i) {
+    r.period();
+    CHECK(r.app.state() == SupervisorState::SafeStop);  // held, no FAULT, no INIT while engaged
+    CHECK(r.veh.standstill_req);
+    CHECK(r.veh.accel_cmd <= 0.0);
+    DOUBLES_EQUAL(0.0, r.veh.v, 0.0);  // no creeping
+  }
+  CHECK(r.veh.accel_cmd < 0.0);  // the brake is held
+  CHECK_EQUAL(steps, r.ctl.steps);  // the tracker no longer runs: nothing to creep with
+  CHECK_EQUAL(15, r.veh.status.reason);
+  r.veh.engage = g::EngageReqValue::kNone;  // released
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::Init || r.app.state() == SupervisorState::Ready);
+  CHECK(r.app.reason() == Reason::GoalReached);
+  CHECK_EQUAL(0, r.veh.bad_frames);
 }
 
 TEST(EcuApp, BusOffStopsWithReasonBusOff) {

@@ -6,13 +6,17 @@
 // worst, double and float; it was 17 mm with a 1e-4 rad steering resolution).
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 
 #include "ecu_period.hpp"
 #include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/reference/analytic.hpp"
+#include "ztrack/trajectory/cc_trajectory.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
 
@@ -31,8 +35,9 @@ struct Plant {
   std::uint8_t c_vs{0}, c_xy{0}, c_hd{0}, c_en{0}, epoch{0};
   g::EngageReqValue engage{g::EngageReqValue::kNone};
   double steer_cmd{0}, accel_cmd{0};
-  bool steer_active{false}, accel_active{false};
+  bool steer_active{false}, accel_active{false}, standstill_req{false};
   int status_state{-1};
+  int status_reason{-1};
   double status_error_m{0};
 
   void send(hal::CanBus& bus, std::int64_t t_us) {
@@ -76,9 +81,11 @@ struct Plant {
       } else if (f.id == g::AccelCmd<double>::kMsg.id) {
         accel_active = zc::decode_raw(g::AccelCmd<double>::kAccelReqActive, f.data).value == 1;
         accel_cmd = zc::decode(g::AccelCmd<double>::kAccelReq, f.data).value;
+        standstill_req = zc::decode_raw(g::AccelCmd<double>::kStandstillReq, f.data).value == 1;
       } else if (f.id == g::ControllerStatus<double>::kMsg.id) {
         status_state = static_cast<int>(zc::decode_raw(g::ControllerStatus<double>::kSupervisorState, f.data).value);
         status_error_m = zc::decode(g::ControllerStatus<double>::kTrackingError, f.data).value;
+        status_reason = static_cast<int>(zc::decode_raw(g::ControllerStatus<double>::kFaultCode, f.data).value);
       }
     }
   }
@@ -91,12 +98,12 @@ struct Plant {
     const double h = 1e-3;
     for (int k = 0; k < 10; ++k) {
       const double phim = phi0 + (phi1 - phi0) * ((k + 0.5) / 10.0);
-      const double vm = v + 0.5 * h * a;
+      const double vm = std::max(0.0, v + 0.5 * h * a);  // no reverse (the brake holds at rest)
       const double psim = psi + 0.5 * h * v * std::tan(phi) / kL;
       x += h * vm * std::cos(psim);
       y += h * vm * std::sin(psim);
       psi += h * vm * std::tan(phim) / kL;
-      v += h * a;
+      v = std::max(0.0, v + h * a);  // no reverse
       phi = phi0 + (phi1 - phi0) * ((k + 1) / 10.0);
     }
   }
@@ -162,4 +169,68 @@ TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanDouble) {
 TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanFloat) {
   double worst = 0;
   closed_loop_on_circle<float>(0.005, &worst);
+}
+
+// Issue 10: the ECU on a profiled route (the paper's waypoints, from rest to rest): the
+// vehicle starts at rest on the path start, the driver engages, the ECU tracks the profile and
+// ends in SAFE_STOP(GOAL_REACHED) with STANDSTILL_REQ held on the goal, not braking past it.
+TEST(EcuClosedLoop, ProfiledRouteStopsAndHoldsOnTheGoal) {
+  using Trj = trajectory::CcTrajectory<double, 64, trajectory::profile_capacity(64)>;
+  planner::CcPlanner<double> pl;
+  CHECK(pl.configure({0.2, 0.05}) == Status::Ok);
+  const Pose2<double> wp[3] = {{0, 0, 0}, {30, 5, 3.92699}, {50, 0, 0.785398}};
+  planner::CcPath<double, 64> path;
+  CHECK(pl.plan_waypoints(wp, 3, path) == Status::Ok);
+  trajectory::ProfileLimits<double> lim;  // the issue's example limits, cruise 5 m/s
+  Trj ref;
+  CHECK(ref.build(path, lim) == Status::Ok);
+  app::TrackingController<double, Trj> ctl;
+  app::ControllerParams<double> p;
+  p.period_us = kT;
+  CHECK(ctl.configure(p) == Status::Ok);
+  ecu::EcuApp<double, app::TrackingController<double, Trj>, Trj, app::Measurement<double>> ecu_app(ctl);
+  CHECK(ecu_app.configure(ecu::EcuConfig<double>{}) == Status::Ok);
+  CHECK(ecu_app.load_trajectory(ref, 0) == Status::Ok);
+  hal::LoopbackLink<64> link;
+  Plant plant{0.0, 0.0, 0.0, 0.0, 0.0};
+  std::int64_t t = 0;
+  std::int64_t t_engage = -1;
+  double worst = 0.0;
+  int hold_steps = 0;
+  for (int i = 0; i < 3300; ++i) {
+    t += kT;
+    if (i == 20) plant.engage = g::EngageReqValue::kEngage;
+    plant.send(link.b(), t);
+    ztrack_test::ecu_period<64, 3>(ecu_app, link, t);
+    plant.receive(link.b());
+    if (ecu_app.state() == ecu::SupervisorState::Tracking) {
+      if (t_engage < 0) t_engage = t;
+      worst = std::fmax(worst, static_cast<double>(ecu_app.diagnostics().tracking_error_m));
+    }
+    if (ecu_app.state() == ecu::SupervisorState::SafeStop && ecu_app.reason() == ecu::Reason::GoalReached) {
+      if (hold_steps == 0 && std::getenv("ZT_DEBUG")) {
+        std::printf("latch at t %.3f s (T %.3f): x %.4f y %.4f v %.4f err %.4f\n", 1e-6 * double(t - t_engage),
+                    ref.duration_s(), plant.x, plant.y, plant.v, double(ecu_app.diagnostics().tracking_error_m));
+      }
+      ++hold_steps;
+    }
+    if (t_engage >= 0) plant.move();
+  }
+  const Pose2<double> g_end = planner::end_pose(path[path.size() - 1]);
+  const double c = std::cos(g_end.psi_rad), sn = std::sin(g_end.psi_rad);
+  const double along = c * (plant.x - g_end.x_m) + sn * (plant.y - g_end.y_m);
+  const double lateral = -sn * (plant.x - g_end.x_m) + c * (plant.y - g_end.y_m);
+  UT_PRINT(StringFromFormat("profiled route through the ECU: worst tracking error %.6f m, stop along %.6f m, "
+                            "lateral %.6f m, heading %.5f rad, %d steps held", worst, along, lateral,
+                            m::wrap_pi(plant.psi - g_end.psi_rad), hold_steps).asCharString());
+  CHECK(ecu_app.state() == ecu::SupervisorState::SafeStop);
+  CHECK(ecu_app.reason() == ecu::Reason::GoalReached);
+  CHECK_EQUAL(15, plant.status_reason);
+  CHECK(plant.standstill_req);
+  CHECK(hold_steps > 500);
+  DOUBLES_EQUAL(0.0, plant.v, 0.0);
+  CHECK(std::fabs(along) < 0.01);
+  CHECK(std::fabs(lateral) < 0.01);
+  CHECK(std::fabs(m::wrap_pi(plant.psi - g_end.psi_rad)) < 0.5 * 3.14159265358979 / 180.0);
+  CHECK(worst < 0.01);
 }

@@ -275,6 +275,7 @@ TEST(Supervisor, NamesMatchTheDbcValueTables) {
   STRCMP_EQUAL("VEHICLE_STATE_TIMEOUT", to_string(Reason::VehicleStateTimeout));
   CHECK_FALSE(is_fault(Reason::DisengageRequest));
   CHECK_FALSE(is_fault(Reason::TrajectoryComplete));
+  CHECK_FALSE(is_fault(Reason::GoalReached));
   CHECK_TRUE(is_fault(Reason::BusOff));
 }
 
@@ -378,4 +379,31 @@ TEST(Supervisor, LocalStopReasonsAreNotFaultsAndNamedAsInTheDbc) {
   CHECK_TRUE(is_local_stop(Reason::Shutdown));
   CHECK_FALSE(is_local_stop(Reason::DisengageRequest));
   CHECK_FALSE(is_local_stop(Reason::None));
+}
+
+// Issue 10: SAFE_STOP(GOAL_REACHED) at standstill holds (standstill_reached, no INIT, no
+// FAULT however long) while ENGAGE is held, and goes to INIT once the request is released;
+// a fault in the hold still ends in FAULT.
+TEST(Supervisor, GoalReachedHoldsStandstillUntilTheEngageIsReleased) {
+  to_tracking(0.0);
+  sup.trip(t, Reason::GoalReached);
+  CHECK(sup.state() == SupervisorState::SafeStop);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Engage;
+  for (int i = 0; i < 1000; ++i) CHECK(step(in) == SupervisorState::SafeStop);  // 10 s, beyond any stop time
+  CHECK(sup.standstill_reached());
+  CHECK(sup.reason() == Reason::GoalReached);
+  in.engage_req = EngageRequest::None;
+  CHECK(step(in) == SupervisorState::Init);
+  CHECK(sup.reason() == Reason::GoalReached);
+  // A stale input during the hold: FAULT (in control).
+  sup.reset();
+  to_tracking(0.0);
+  sup.trip(t, Reason::GoalReached);
+  in = good();
+  in.engage_req = EngageRequest::Engage;
+  CHECK(step(in) == SupervisorState::SafeStop);
+  in.pose_fresh = false;
+  CHECK(step(in) == SupervisorState::Fault);
+  CHECK(sup.reason() == Reason::PoseTimeout);
 }

@@ -179,10 +179,11 @@ enum class FaultCodeValue : std::uint8_t {
   kEngageRequestInvalid = 12,
   kLocalStopRequest = 13,
   kShutdown = 14,
+  kGoalReached = 15,
 };
 /// The same value table as data (value, DBC name), in value order, for full-table checks.
-constexpr std::size_t kFaultCodeValueCount = 15;
-constexpr std::array<ValueName, kFaultCodeValueCount> kFaultCodeValueTable{{{0, "NONE"}, {1, "DISENGAGE_REQUEST"}, {2, "POSE_TIMEOUT"}, {3, "VEHICLE_STATE_TIMEOUT"}, {4, "ENGAGE_REQUEST_TIMEOUT"}, {5, "LOCALISATION_INVALID"}, {6, "TRACKER_ERROR"}, {7, "COMMAND_NOT_FINITE"}, {8, "BUS_OFF"}, {9, "SAFE_STOP_TIMEOUT"}, {10, "INVALID_CONFIG"}, {11, "TRAJECTORY_COMPLETE"}, {12, "ENGAGE_REQUEST_INVALID"}, {13, "LOCAL_STOP_REQUEST"}, {14, "SHUTDOWN"}}};
+constexpr std::size_t kFaultCodeValueCount = 16;
+constexpr std::array<ValueName, kFaultCodeValueCount> kFaultCodeValueTable{{{0, "NONE"}, {1, "DISENGAGE_REQUEST"}, {2, "POSE_TIMEOUT"}, {3, "VEHICLE_STATE_TIMEOUT"}, {4, "ENGAGE_REQUEST_TIMEOUT"}, {5, "LOCALISATION_INVALID"}, {6, "TRACKER_ERROR"}, {7, "COMMAND_NOT_FINITE"}, {8, "BUS_OFF"}, {9, "SAFE_STOP_TIMEOUT"}, {10, "INVALID_CONFIG"}, {11, "TRAJECTORY_COMPLETE"}, {12, "ENGAGE_REQUEST_INVALID"}, {13, "LOCAL_STOP_REQUEST"}, {14, "SHUTDOWN"}, {15, "GOAL_REACHED"}}};
 
 /// Value table (DBC VAL_) of signal PoseValid.
 enum class PoseValidValue : std::uint8_t {

@@ -34,6 +34,19 @@
 namespace ztrack {
 namespace ecu {
 
+namespace detail {
+/// The controller output's diag.goal_reached (app::ControllerOutput), false for an output without it.
+template <class Out>
+constexpr auto goal_reached_of(const Out& o, int) -> decltype(bool(o.diag.goal_reached)) {
+  return o.diag.goal_reached;
+}
+/// Fallback of goal_reached_of for outputs without diag.goal_reached.
+template <class Out>
+constexpr bool goal_reached_of(const Out&, long) {
+  return false;
+}
+}  // namespace detail
+
 /// The stages of EcuApp::step, in order (for a StageProbe).
 enum class EcuStage : std::uint8_t { Begin, Receive, Inputs, Supervise, Control, Limit, Transmit };
 
@@ -270,7 +283,10 @@ class EcuApp {
       diag_.tracking_error_m = m::isfinite(out.diag.error_m) ? out.diag.error_m : S(0);
       const Reason r = judge_.judge(out.status, out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2,
                                     out.diag.error_m);
-      if (r == Reason::None) {
+      if (r == Reason::None && detail::goal_reached_of(out, 0)) {
+        // Stopped on the goal of a profiled route: the standstill hold below (SAFE_STOP(GOAL_REACHED)).
+        sup_.trip(now_us, Reason::GoalReached);
+      } else if (r == Reason::None) {
         a.cmd = limiter_.apply(out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2, dt_s_);
         a.steer_active = true;
         a.accel_active = true;

@@ -4,7 +4,10 @@
 //   INIT --(trajectory loaded, inputs fresh)--> READY --(engage edge)--> TRACKING
 //   READY --(inputs lost)--> INIT
 //   TRACKING --(disengage, stale/invalid input, tracker error, bus-off, end)--> SAFE_STOP
-//   SAFE_STOP --(standstill, non-fault reason)--> INIT
+//   TRACKING --(the controller stopped on the goal of a profiled route)--> SAFE_STOP(GOAL_REACHED)
+//   SAFE_STOP --(standstill, non-fault reason but GOAL_REACHED)--> INIT
+//   SAFE_STOP(GOAL_REACHED) at standstill: holds the standstill until the engage request is
+//   released (not ENGAGE), then INIT
 //   SAFE_STOP --(standstill or stop time exceeded, fault reason)--> FAULT (latched)
 //   INIT/READY --(invalid configuration)--> FAULT
 //   TRACKING --(local stop request)--> SAFE_STOP;  READY --(local stop request)--> INIT
@@ -40,6 +43,7 @@ enum class Reason : std::uint8_t {
   EngageRequestInvalid = 12,
   LocalStopRequest = 13,  ///< the platform's stop switch (EcuApp::request_safe_stop), clearable
   Shutdown = 14,          ///< the ECU is shutting down (EcuApp::request_safe_stop), never cleared
+  GoalReached = 15,       ///< stopped on the goal of a profiled route: standstill held until released
 };
 
 /// Stable upper-case name of a state, as in the DBC value table.
@@ -72,6 +76,7 @@ constexpr const char* to_string(Reason r) {
     case Reason::EngageRequestInvalid: return "ENGAGE_REQUEST_INVALID";
     case Reason::LocalStopRequest: return "LOCAL_STOP_REQUEST";
     case Reason::Shutdown: return "SHUTDOWN";
+    case Reason::GoalReached: return "GOAL_REACHED";
   }
   return "UNKNOWN";
 }
@@ -79,11 +84,11 @@ constexpr const char* to_string(Reason r) {
 /// True for the reasons a local safe-stop request may carry (LocalStopRequest, Shutdown).
 constexpr bool is_local_stop(Reason r) { return r == Reason::LocalStopRequest || r == Reason::Shutdown; }
 
-/// True for reasons that end in FAULT (everything but None, a driver disengage, the trajectory's end
-/// and a local stop request).
+/// True for reasons that end in FAULT (everything but None, a driver disengage, the trajectory's end,
+/// the goal reached and a local stop request).
 constexpr bool is_fault(Reason r) {
   return r != Reason::None && r != Reason::DisengageRequest && r != Reason::TrajectoryComplete &&
-         !is_local_stop(r);
+         r != Reason::GoalReached && !is_local_stop(r);
 }
 
 /// The driver's engage request (ENGAGE_REQUEST.ENGAGE_REQ).
@@ -271,6 +276,9 @@ class Supervisor {
       standstill_ = true;
       if (is_fault(reason_)) {
         enter_fault(reason_, true);
+      } else if (reason_ == Reason::GoalReached) {
+        // Standstill hold on the goal until the driver releases the engage request.
+        if (!(in.engage_fresh && in.engage_req == EngageRequest::Engage)) state_ = SupervisorState::Init;
       } else {
         state_ = SupervisorState::Init;  // reason_ kept: reported until the next engage
       }
