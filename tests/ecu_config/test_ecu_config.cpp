@@ -174,3 +174,29 @@ TEST(RoutePlanning, PaperRouteAndFailingStages) {
   bad.speed_m_s = 0.0;
   CHECK(config::plan_route(bad, *traj).stage == config::RouteStage::Trajectory);
 }
+
+// Issue 10: route.profile (the scenario reader's fields) plans a profiled route, which the
+// file writer writes back; a bad field is named.
+TEST(RoutePlanning, ProfiledRoute) {
+  std::string text = kMinimal;
+  const std::string from = R"("tracking_s": 10})";
+  text.replace(text.find(from), from.size(),
+               R"("tracking_s": 30, "profile": {"v_start_m_s": 0, "stop_at_end": true, "accel_max_m_s2": 1.5,
+               "decel_max_m_s2": 2, "jerk_max_m_s3": 2, "lat_accel_max_m_s2": 2}})");
+  EcuProgramConfig c;
+  std::string err;
+  CHECK_TEXT(config::parse_ecu_config(text, c, err), err.c_str());
+  CHECK(c.route.has_profile);
+  auto traj = std::make_unique<config::RouteTrajectory>();
+  CHECK(config::plan_route(c.route, *traj).ok());
+  CHECK(traj->profiled());
+  ReferenceDerivatives<double> d;
+  CHECK(traj->evaluate(traj->duration_s() + 1.0, d) == Status::Ok);
+  CHECK(d.at_goal);
+  EcuProgramConfig back;
+  CHECK_TEXT(config::parse_ecu_config(config::to_json_text(c), back, err), err.c_str());
+  CHECK(back.route.has_profile);
+  DOUBLES_EQUAL(1.5, back.route.profile.accel_max_m_s2, 0.0);
+  const std::string e = error_for(R"("tracking_s": 10})", R"("tracking_s": 10, "profile": {"v_start_m_s": 0}})");
+  STRCMP_CONTAINS("route.profile.stop_at_end is missing", e.c_str());
+}

@@ -158,6 +158,12 @@ std::string to_json_text(const EcuProgramConfig& c) {
                 {"kappa_max_per_m", c.route.kappa_max_per_m},
                 {"sigma_max_per_m2", c.route.sigma_max_per_m2},
                 {"tracking_s", c.tracking_s}};
+  if (c.route.has_profile) {
+    const auto& p = c.route.profile;
+    j["route"]["profile"] = {{"v_start_m_s", p.v_start_m_s},       {"stop_at_end", p.stop_at_end},
+                             {"accel_max_m_s2", p.accel_max_m_s2}, {"decel_max_m_s2", p.decel_max_m_s2},
+                             {"jerk_max_m_s3", p.jerk_max_m_s3},   {"lat_accel_max_m_s2", p.lat_accel_max_m_s2}};
+  }
   return j.dump(2) + "\n";
 }
 
