@@ -27,6 +27,7 @@
 
 #include "ztrack/math/pose.hpp"
 #include "ztrack/math/scalar.hpp"
+#include "ztrack/planner/plan_legs.hpp"
 #include "ztrack/planner/cc_circle.hpp"
 #include "ztrack/planner/cc_turn.hpp"
 #include "ztrack/planner/segment.hpp"
@@ -183,9 +184,7 @@ class CcPlanner {
     CcPath<S, kMaxSegmentsPerLeg> tmp;
     const Status st = plan_impl(start, goal, tmp, nullptr);
     if (st != Status::Ok) return st;
-    if (out.size() + tmp.size() > N) return Status::CapacityExceeded;
-    for (std::size_t i = 0; i < tmp.size(); ++i) (void)out.push(tmp[i]);
-    return Status::Ok;
+    return append_path(tmp, out);
   }
 
   /// Clears out, then plans consecutive legs waypoints[i] -> waypoints[i+1] (each a CC-Dubins path
@@ -197,22 +196,7 @@ class CcPlanner {
     out.clear();
     if (waypoints == nullptr || n < 2) return Status::InvalidArgument;
     if (!ready_) return Status::NotReady;
-    Pose2<S> leg_start = waypoints[0];
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const Status st = plan(leg_start, waypoints[i + 1], out);
-      if (st != Status::Ok) {
-        out.clear();
-        return st;
-      }
-      // Next leg starts exactly on the waypoint (plan() verified the residual), with the heading
-      // of the path's end so that headings stay continuous.
-      const S end_psi = out.empty() ? leg_start.psi_rad : end_pose(out[out.size() - 1]).psi_rad;
-      Pose2<S> next = waypoints[i + 1];
-      const S turns = m::floor((end_psi - next.psi_rad) / m::two_pi<S>() + c<S>(0.5));
-      next.psi_rad = next.psi_rad + turns * m::two_pi<S>();
-      leg_start = next;
-    }
-    return Status::Ok;
+    return plan_waypoint_legs<S>(*this, waypoints, n, out);
   }
 
 
