@@ -95,7 +95,8 @@ TEST(EcuConfigFile, MessagesNameTheField) {
                error_for("[[0, 0, 0], [20, 0, 0]]", "[[0, 0, 0]]").c_str());
   STRCMP_EQUAL("ecu-config: route.waypoints[1] must be [x_m, y_m, psi_rad] (3 finite numbers)",
                error_for("[20, 0, 0]", "[20, 0]").c_str());
-  STRCMP_EQUAL("ecu-config: route.source must be \"config\" (routes over CAN are not implemented yet; got \"can\")",
+  STRCMP_EQUAL("ecu-config: route.source must be \"config\" (the waypoints of this file are the only route source "
+               "of this ECU; got \"can\")",
                error_for("\"route\": {", "\"route\": {\"source\": \"can\", ").c_str());
   STRCMP_EQUAL("ecu-config: route.kappa_max_per_m must be <= tan(vehicle.max_steer_rad) / vehicle.wheelbase_m",
                error_for("\"kappa_max_per_m\": 0.2", "\"kappa_max_per_m\": 0.5").c_str());

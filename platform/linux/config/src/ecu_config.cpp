@@ -104,8 +104,9 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
     JsonFields f = top.child(*r, "route");
     std::string source = "config";
     if (f.string("source", source, false) && source != "config") {
-      f.fail(f.name("source") + " must be \"config\" (routes over CAN are not implemented yet; got \"" + source +
-             "\")");
+      f.fail(f.name("source") +
+             " must be \"config\" (the waypoints of this file are the only route source of this ECU; got \"" +
+             source + "\")");
     }
     read_route(f, c.app.vehicle, c.route);
     f.number("tracking_s", c.tracking_s, true, 0.0, 3600.0, true, "in (0, 3600]");
