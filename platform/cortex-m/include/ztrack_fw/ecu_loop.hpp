@@ -247,37 +247,34 @@ ztrack::Status run_ecu_loop(const PaperScenario<S>& sc, EcuLoopWorkspace<S, N, P
 /// MCU and the host; compared by platform/cortex-m/compare_figures.py).
 template <class S, class Sink>
 void print_ecu_figures(const EcuFigures<S>& f, Sink&& sink) {
-  TextBuffer<96> t;
-  auto line_s = [&](const char* key, const char* v) { t.clear(); t.str(key).ch('=').str(v).ch('\n'); sink(t.c_str()); };
-  auto line_i = [&](const char* key, std::int64_t v) { t.clear(); t.str(key).ch('=').i64(v).ch('\n'); sink(t.c_str()); };
-  auto line_f = [&](const char* key, S v) { t.clear(); t.str(key).ch('=').fixed(v, 6).ch('\n'); sink(t.c_str()); };
-  line_s("status", ztrack::to_string(f.status));
-  line_i("segments", static_cast<std::int64_t>(f.segments));
-  line_f("path_length_m", f.path_length_m);
-  line_i("engaged_at_us", f.engaged_at_us);
-  line_i("steps", f.steps);
-  line_i("steps_ok", f.steps_ok);
-  line_i("steps_degraded", f.steps_degraded);
-  line_i("steps_failed", f.steps_failed);
-  line_f("final_error_m", f.final_error_m);
-  line_f("steady_max_error_m", f.steady_max_error_m);
-  line_f("max_error_m", f.max_error_m);
-  line_f("final_x_m", f.final_x_m);
-  line_f("final_y_m", f.final_y_m);
-  line_f("final_psi_rad", f.final_psi_rad);
-  line_f("final_v_m_s", f.final_v_m_s);
-  line_s("final_state", ztrack::ecu::to_string(f.final_state));
-  line_s("final_reason", ztrack::ecu::to_string(f.final_reason));
-  line_i("rx_rejected", f.rx_rejected);
-  line_i("rx_decode_errors", f.rx_decode_errors);
-  line_i("tx_dropped", f.tx_dropped);
-  line_i("encode_saturations", f.encode_saturations);
-  line_i("fallback_steps", f.fallback_steps);
-  line_i("pose_stopped_at_us", f.pose_stopped_at_us);
-  line_i("safe_stop_after_us", f.safe_stop_after_us);
-  line_s("stop_state", ztrack::ecu::to_string(f.stop_state));
-  line_s("stop_reason", ztrack::ecu::to_string(f.stop_reason));
-  line_i("standstill", f.standstill ? 1 : 0);
+  KeyValueLines<Sink> out(sink);
+  out.text("status", ztrack::to_string(f.status));
+  out.integer("segments", static_cast<std::int64_t>(f.segments));
+  out.decimal("path_length_m", f.path_length_m);
+  out.integer("engaged_at_us", f.engaged_at_us);
+  out.integer("steps", f.steps);
+  out.integer("steps_ok", f.steps_ok);
+  out.integer("steps_degraded", f.steps_degraded);
+  out.integer("steps_failed", f.steps_failed);
+  out.decimal("final_error_m", f.final_error_m);
+  out.decimal("steady_max_error_m", f.steady_max_error_m);
+  out.decimal("max_error_m", f.max_error_m);
+  out.decimal("final_x_m", f.final_x_m);
+  out.decimal("final_y_m", f.final_y_m);
+  out.decimal("final_psi_rad", f.final_psi_rad);
+  out.decimal("final_v_m_s", f.final_v_m_s);
+  out.text("final_state", ztrack::ecu::to_string(f.final_state));
+  out.text("final_reason", ztrack::ecu::to_string(f.final_reason));
+  out.integer("rx_rejected", f.rx_rejected);
+  out.integer("rx_decode_errors", f.rx_decode_errors);
+  out.integer("tx_dropped", f.tx_dropped);
+  out.integer("encode_saturations", f.encode_saturations);
+  out.integer("fallback_steps", f.fallback_steps);
+  out.integer("pose_stopped_at_us", f.pose_stopped_at_us);
+  out.integer("safe_stop_after_us", f.safe_stop_after_us);
+  out.text("stop_state", ztrack::ecu::to_string(f.stop_state));
+  out.text("stop_reason", ztrack::ecu::to_string(f.stop_reason));
+  out.integer("standstill", f.standstill ? 1 : 0);
 }
 
 }  // namespace ztrack_fw

@@ -116,4 +116,28 @@ class TextBuffer {
   bool truncated_{false};
 };
 
+/// "key=value\n" lines through sink(const char* line), one TextBuffer reused (no printf; the same
+/// text on the MCU and the host, compared by platform/cortex-m/compare_figures.py).
+template <class Sink>
+class KeyValueLines {
+ public:
+  explicit KeyValueLines(Sink& sink) : sink_(sink) {}
+  /// key=text
+  void text(const char* key, const char* v) { emit(begin(key).str(v)); }
+  /// key=integer
+  void integer(const char* key, std::int64_t v) { emit(begin(key).i64(v)); }
+  /// key=value with 6 decimals
+  template <class S>
+  void decimal(const char* key, S v) { emit(begin(key).fixed(v, 6)); }
+
+ private:
+  TextBuffer<96>& begin(const char* key) {
+    t_.clear();
+    return t_.str(key).ch('=');
+  }
+  void emit(TextBuffer<96>& t) { sink_(t.ch('\n').c_str()); }
+  Sink& sink_;
+  TextBuffer<96> t_{};
+};
+
 }  // namespace ztrack_fw

@@ -179,27 +179,24 @@ ztrack::Status run_paper_loop(const PaperScenario<S>& sc, PaperWorkspace<S, N>& 
 /// identical text on the MCU and the host; compared by platform/cortex-m/compare_figures.py).
 template <class S, class Sink>
 void print_figures(const PaperFigures<S>& f, Sink&& sink) {
-  TextBuffer<96> t;
-  auto line_s = [&](const char* key, const char* v) { t.clear(); t.str(key).ch('=').str(v).ch('\n'); sink(t.c_str()); };
-  auto line_i = [&](const char* key, std::int64_t v) { t.clear(); t.str(key).ch('=').i64(v).ch('\n'); sink(t.c_str()); };
-  auto line_f = [&](const char* key, S v) { t.clear(); t.str(key).ch('=').fixed(v, 6).ch('\n'); sink(t.c_str()); };
-  line_s("status", ztrack::to_string(f.status));
-  line_i("segments", static_cast<std::int64_t>(f.segments));
-  line_f("path_length_m", f.path_length_m);
-  line_f("trajectory_duration_s", f.trajectory_duration_s);
-  line_i("steps", f.steps);
-  line_i("steps_ok", f.steps_ok);
-  line_i("steps_degraded", f.steps_degraded);
-  line_i("steps_failed", f.steps_failed);
-  line_s("first_failure", ztrack::to_string(f.first_failure));
-  line_f("final_error_m", f.final_error_m);
-  line_f("steady_max_error_m", f.steady_max_error_m);
-  line_f("max_error_m", f.max_error_m);
-  line_f("final_x_m", f.final_x_m);
-  line_f("final_y_m", f.final_y_m);
-  line_f("final_psi_rad", f.final_psi_rad);
-  line_s("nan_input_status", ztrack::to_string(f.nan_input_status));
-  line_i("nan_input_command_finite", f.nan_input_command_finite ? 1 : 0);
+  KeyValueLines<Sink> out(sink);
+  out.text("status", ztrack::to_string(f.status));
+  out.integer("segments", static_cast<std::int64_t>(f.segments));
+  out.decimal("path_length_m", f.path_length_m);
+  out.decimal("trajectory_duration_s", f.trajectory_duration_s);
+  out.integer("steps", f.steps);
+  out.integer("steps_ok", f.steps_ok);
+  out.integer("steps_degraded", f.steps_degraded);
+  out.integer("steps_failed", f.steps_failed);
+  out.text("first_failure", ztrack::to_string(f.first_failure));
+  out.decimal("final_error_m", f.final_error_m);
+  out.decimal("steady_max_error_m", f.steady_max_error_m);
+  out.decimal("max_error_m", f.max_error_m);
+  out.decimal("final_x_m", f.final_x_m);
+  out.decimal("final_y_m", f.final_y_m);
+  out.decimal("final_psi_rad", f.final_psi_rad);
+  out.text("nan_input_status", ztrack::to_string(f.nan_input_status));
+  out.integer("nan_input_command_finite", f.nan_input_command_finite ? 1 : 0);
 }
 
 }  // namespace ztrack_fw
