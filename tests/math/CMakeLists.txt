@@ -1,4 +1,4 @@
-ztrack_add_cpputest(test_math SOURCES test_scalar.cpp LIBS ztrack_core)
+ztrack_add_cpputest(test_math SOURCES test_scalar.cpp test_float_trig.cpp LIBS ztrack_core)
 
 # Fixed-point Scalar (issue 14): arithmetic corner cases, worst error of every primitive over its
 # full range, Eigen smoke test; and the bit-identity hash of the primitives' outputs, compared

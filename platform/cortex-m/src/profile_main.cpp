@@ -65,6 +65,15 @@ extern "C" int ztrack_fw_main() {
   measure("cosf", [](int i) { g_sink = std::cos(arg(i, 0.01f)); }, 100);
   measure("tanf", [](int i) { g_sink = std::tan(arg(i, 0.001f)); }, 100);
   measure("atan2f", [](int i) { g_sink = std::atan2(arg(i, 0.01f), 0.3f); }, 100);
+  // The seam's float versions (math/float_trig.hpp), same arguments.
+  measure("m_sin", [](int i) { g_sink = ztrack::m::sin(arg(i, 0.01f)); }, 100);
+  measure("m_cos", [](int i) { g_sink = ztrack::m::cos(arg(i, 0.01f)); }, 100);
+  measure("m_sincos", [](int i) {
+    float s, c;
+    ztrack::m::sincos(arg(i, 0.01f), s, c);
+    g_sink = s + c; }, 100);
+  measure("m_tan", [](int i) { g_sink = ztrack::m::tan(arg(i, 0.001f)); }, 100);
+  measure("m_atan2", [](int i) { g_sink = ztrack::m::atan2(arg(i, 0.01f), 0.3f); }, 100);
   measure("hypotf", [](int i) { g_sink = std::hypot(arg(i, 0.01f), 0.3f); }, 100);
   measure("wrap_pi", [](int i) { g_sink = ztrack::m::wrap_pi(arg(i, 0.05f)); }, 100);
   // On the path (0 .. duration): its lines, arcs and clothoids.

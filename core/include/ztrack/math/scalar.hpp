@@ -7,7 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
+#include "ztrack/math/float_trig.hpp"
 #include "ztrack/status.hpp"
 
 namespace ztrack {
@@ -16,10 +18,16 @@ namespace ztrack {
 template <class S, class Enable = void>
 struct ScalarTraits;
 
+/// The IEEE types' primitives from <cmath>.
 template <class S>
-struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value>> {
+struct IeeeScalarTraits {
   static S sin(S x) { return std::sin(x); }
   static S cos(S x) { return std::cos(x); }
+  /// sin x and cos x of one angle (a type may compute them together; here two libm calls).
+  static void sincos(S x, S& s, S& c) {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
   static S tan(S x) { return std::tan(x); }
   static S atan(S x) { return std::atan(x); }
   static S atan2(S y, S x) { return std::atan2(y, x); }
@@ -44,6 +52,40 @@ struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value>> {
   static void clear_arith_status() {}
 };
 
+/// double and long double: libm throughout.
+template <class S>
+struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value && !std::is_same<S, float>::value>>
+    : IeeeScalarTraits<S> {};
+
+/// float: sin, cos, sincos, tan and atan2 from math/float_trig.hpp (minimax polynomials, within
+/// 1.5 / 1.5 / 1.5 / 4 / 2.1 ulp of the double result, 3 to 6 times fewer instructions than
+/// newlib's on the Cortex-M4F), libm for the arguments they leave to it; the rest from libm.
+template <>
+struct ScalarTraits<float> : IeeeScalarTraits<float> {
+  static float sin(float x) {
+    float s;
+    return ftrig::sin_reduced(x, s) ? s : std::sin(x);
+  }
+  static float cos(float x) {
+    float c;
+    return ftrig::cos_reduced(x, c) ? c : std::cos(x);
+  }
+  static void sincos(float x, float& s, float& c) {
+    if (!ftrig::sincos_reduced(x, s, c)) {
+      s = std::sin(x);
+      c = std::cos(x);
+    }
+  }
+  static float tan(float x) {
+    float t;
+    return ftrig::tan_reduced(x, t) ? t : std::tan(x);
+  }
+  static float atan2(float y, float x) {
+    float a;
+    return ftrig::atan2_reduced(y, x, a) ? a : std::atan2(y, x);
+  }
+};
+
 /// A compile-time constant of type S written as a decimal literal: ztrack::c<S>(0.5).
 template <class S>
 constexpr S c(long double v) {
@@ -55,6 +97,25 @@ namespace m {
 template <class S> S sin(S x) { return ScalarTraits<S>::sin(x); }
 template <class S> S cos(S x) { return ScalarTraits<S>::cos(x); }
 template <class S> S tan(S x) { return ScalarTraits<S>::tan(x); }
+
+namespace detail {
+template <class S, class = void>
+struct HasSincos : std::false_type {};
+template <class S>
+struct HasSincos<S, decltype(ScalarTraits<S>::sincos(std::declval<S>(), std::declval<S&>(), std::declval<S&>()))>
+    : std::true_type {};
+}  // namespace detail
+
+/// s = sin x and c = cos x of one angle: one call where the type computes both together (float),
+/// else sin and cos (the same values as m::sin and m::cos).
+template <class S> void sincos(S x, S& s, S& c) {
+  if constexpr (detail::HasSincos<S>::value) {
+    ScalarTraits<S>::sincos(x, s, c);
+  } else {
+    s = ScalarTraits<S>::sin(x);
+    c = ScalarTraits<S>::cos(x);
+  }
+}
 template <class S> S atan(S x) { return ScalarTraits<S>::atan(x); }
 template <class S> S atan2(S y, S x) { return ScalarTraits<S>::atan2(y, x); }
 template <class S> S sqrt(S x) { return ScalarTraits<S>::sqrt(x); }
