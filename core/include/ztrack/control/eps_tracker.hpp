@@ -47,11 +47,12 @@ namespace detail {
 template <class S>
 void eps_command(const EpsTrackerParams<S>& p, const VehicleState<S>& x, const Vec2<S>& q_ref,
                  const Vec2<S>& qd_ref, const Vec2<S>& qdd_ref, TrackerOutput<S>& out) {
-  out.q_eps_m = eps_point<S>(x.x_m, x.y_m, x.psi_rad, p.eps_m);
-  const Vec2<S> qd_eps = eps_point_velocity<S>(x.psi_rad, x.v_m_s, x.omega_rad_s, p.eps_m);
+  const Heading<S> h = Heading<S>::of(x.psi_rad);  // one sincos for q_eps, R_eps and R_eps^-1
+  out.q_eps_m = eps_point<S>(x.x_m, x.y_m, h, p.eps_m);
+  const Vec2<S> qd_eps = eps_point_velocity<S>(h, x.v_m_s, x.omega_rad_s, p.eps_m);
   out.u_eps = point_control_input<S>(PointControlGains<S>{p.k_p, p.k_d}, out.q_eps_m, qd_eps, q_ref,
                                      qd_ref, qdd_ref);
-  const Vec2<S> a = eps_unicycle_input<S>(x.psi_rad, x.v_m_s, x.omega_rad_s, p.eps_m, out.u_eps);
+  const Vec2<S> a = eps_unicycle_input<S>(h, x.v_m_s, x.omega_rad_s, p.eps_m, out.u_eps);
   out.a_m_s2 = a(0);
   out.alpha_rad_s2 = a(1);
   if (!(m::isfinite(out.a_m_s2) && m::isfinite(out.alpha_rad_s2) && m::isfinite(out.u_eps(0)) &&
@@ -123,8 +124,10 @@ class EpsTrackerBase {
     out.status = Status::Ok;
     eps_command<S>(params_, x, tgt.q_m, tgt.qd_m_s, tgt.qdd_m_s2, out);
     if (out.status != Status::Ok) return refuse<S>(out, out.status);
-    out.in_proven_region =
-        !tgt.heading_bounds_region || m::abs(m::wrap_pi<S>(out.psi_eps_r_rad - x.psi_rad)) < c<S>(0.5) * m::pi<S>();
+    // |d| <= 1.5 < pi/2 needs no wrap (wrap_pi(d) is d within rounding there): fmod only beyond.
+    const S d_psi = out.psi_eps_r_rad - x.psi_rad;
+    out.in_proven_region = !tgt.heading_bounds_region || m::abs(d_psi) <= c<S>(1.5) ||
+                           m::abs(m::wrap_pi<S>(d_psi)) < c<S>(0.5) * m::pi<S>();
     return out;
   }
 

@@ -34,8 +34,9 @@ Status eps_trajectory(const Vec2<S>& x_r_m, const FlatStates<S>& f, S eps_m,
   out = EpsTrajectoryPoint<S>{};
   if (!m::isfinite(eps_m) || !(eps_m > c<S>(0))) return Status::InvalidArgument;
   EpsTrajectoryPoint<S> e;
-  e.q_m = eps_point<S>(x_r_m(0), x_r_m(1), f.psi_r_rad, eps_m);
-  const Mat2<S> R = r_eps<S>(f.psi_r_rad, eps_m);
+  const Heading<S> h = Heading<S>::of(f.psi_r_rad);  // one sincos for q_eps_r and R_eps_r
+  e.q_m = eps_point<S>(x_r_m(0), x_r_m(1), h, eps_m);
+  const Mat2<S> R = r_eps<S>(h, eps_m);
   const Vec2<S> v_r(f.v_r_m_s, f.omega_r_rad_s);
   e.qd_m_s = R * v_r;
   e.qdd_m_s2 = R * (omega_hat<S>(f.omega_r_rad_s, eps_m) * v_r) +

@@ -22,8 +22,10 @@ BicycleStateVec<S> bicycle_derivative(const BicycleStateVec<S>& x, S wheelbase_m
   BicycleStateVec<S> xd;
   const S psi = x(BicycleIndex::psi_rad);
   const S v = x(BicycleIndex::v_m_s);
-  xd(BicycleIndex::x_m) = v * m::cos(psi);
-  xd(BicycleIndex::y_m) = v * m::sin(psi);
+  S sp, cp;
+  m::sincos(psi, sp, cp);
+  xd(BicycleIndex::x_m) = v * cp;
+  xd(BicycleIndex::y_m) = v * sp;
   xd(BicycleIndex::psi_rad) = v / wheelbase_m * m::tan(x(BicycleIndex::phi_rad));
   xd(BicycleIndex::v_m_s) = a_m_s2;
   xd(BicycleIndex::phi_rad) = xi_rad_s;

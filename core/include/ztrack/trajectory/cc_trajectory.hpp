@@ -138,7 +138,9 @@ class CcTrajectory {
     // kappa = sigma = 0, arcs sigma = 0.
     const S kappa = planner::kappa_at(seg, s_loc);
     const S sigma = seg.type == planner::SegmentType::Clothoid ? seg.sigma_per_m2 : S(0);
-    fill_derivatives(pose, m::cos(pose.psi_rad), m::sin(pose.psi_rad), kappa, sigma, out);
+    S sn, cs;
+    m::sincos(pose.psi_rad, sn, cs);
+    fill_derivatives(pose, cs, sn, kappa, sigma, out);
     out.s_m = s_start_m_[i] + s_loc;
     out.segment_index = i;
     out.phase = TrajectoryPhase::OnPath;
