@@ -30,6 +30,7 @@ UNITS = [
     ("platform/linux/config/", "linux/config"),
     ("platform/linux/ecu_program/", "linux/ecu_program"),
     ("platform/linux/ecu_main.cpp", "ztrack-ecu"),
+    ("platform/linux/replay_main.cpp", "ztrack-replay"),
     ("platform/linux/", "linux/platform"),
     ("platform/cortex-m/m3/", "fw/m3 images"),
     ("platform/cortex-m/src/paper_main.cpp", "ztrack-fw-paper"),
@@ -56,7 +57,7 @@ TARGETS = {
     "ztrack_core": "core", "ztrack_app_instances": "core/instances", "ztrack_hal": "hal",
     "ztrack_platform_linux": "linux/platform", "ztrack_cli": "linux/cli",
     "ztrack_ecu_config": "linux/config", "ztrack_ecu_program": "linux/ecu_program",
-    "ztrack-ecu": "ztrack-ecu", "ztrack_sim": "ztrack_sim", "ztrack_sim_can": "ztrack_sim_can",
+    "ztrack-ecu": "ztrack-ecu", "ztrack-replay": "ztrack-replay", "ztrack_sim": "ztrack_sim", "ztrack_sim_can": "ztrack_sim_can",
     "ztrack-sim": "ztrack-sim", "ztrack-plan": "ztrack-plan",
     "ztrack-fw-paper": "ztrack-fw-paper", "ztrack-fw-ecu": "ztrack-fw-ecu",
     "ztrack-fw-ecu-stale": "ztrack-fw-ecu", "ztrack-fw-profile": "ztrack-fw-profile",
@@ -212,7 +213,7 @@ def group_of(u):
         return "core"
     if u == "hal":
         return "hal"
-    if u.startswith("linux/") or u == "ztrack-ecu":
+    if u.startswith("linux/") or u in ("ztrack-ecu", "ztrack-replay"):
         return "linux"
     if u.startswith(("fw/", "ztrack-fw")):
         return "fw"

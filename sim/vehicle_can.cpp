@@ -9,6 +9,7 @@
 
 #include "vehicle_can_node.hpp"
 #include "ztrack/cli/cli.hpp"
+#include "ztrack/platform/linux/candump_log.hpp"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
@@ -57,7 +58,7 @@ namespace sim {
 
 int vehicle_main(int argc, char** argv) {
   constexpr const char* kProgram = "ztrack-sim vehicle";
-  std::string iface, scenario_path, out_dir;
+  std::string iface, scenario_path, out_dir, candump;
   sim::VehicleCanOptions vo;
   double tick_us = 1000.0;
   double rate_hz = 0.0;
@@ -69,6 +70,7 @@ int vehicle_main(int argc, char** argv) {
   app.add_option("--can", iface, "SocketCAN interface (vcan0, can0)");
   app.add_option("--scenario", scenario_path, "SCENARIO.json: vehicle, initial state, noise, reference");
   app.add_option("--out", out_dir, "write log.csv and summary.json here");
+  app.add_option("--candump", candump, "candump -L log of the frames the vehicle received (R) and sent (T)");
   cli::add_number(app, "--duration", vo.duration_s, {0.0, 1e300, true, "> 0"}, "seconds of tracking, then stop");
   cli::add_number(app, "--stop-state-at", vo.stop_state_at_s, {0.0, 1e300, false, ">= 0"},
                   "stop VEHICLE_STATE this long after engagement");
@@ -101,8 +103,15 @@ int vehicle_main(int argc, char** argv) {
     std::fprintf(stderr, "ztrack-sim vehicle: %s\n", err.c_str());
     return 2;
   }
-  platform::SocketCanBus bus;
-  const Status os = bus.open(iface.c_str());
+  platform::SocketCanBus can_bus;
+  platform::CandumpWriter dump;
+  if (!candump.empty() && !dump.open(candump, err)) {
+    std::fprintf(stderr, "ztrack-sim vehicle: %s\n", err.c_str());
+    return 1;
+  }
+  platform::RecordingCanBus recording(can_bus, dump, iface.c_str());
+  hal::CanBus& bus = candump.empty() ? static_cast<hal::CanBus&>(can_bus) : recording;
+  const Status os = can_bus.open(iface.c_str());
   if (os != Status::Ok) {
     std::fprintf(stderr, "ztrack-sim vehicle: cannot open %s: %s (%s)\n", iface.c_str(), bus.last_error(),
                  to_string(os));
@@ -127,6 +136,7 @@ int vehicle_main(int argc, char** argv) {
                static_cast<long long>(vo.lead_us));
   loop.run(platform::stop_flag());
   loop.print_stats();
+  if (dump.is_open() && !dump.close()) std::fprintf(stderr, "ztrack-sim vehicle: writing %s failed\n", candump.c_str());
 
   const sim::Summary sum = node.summary();
   const auto& c = node.counters();

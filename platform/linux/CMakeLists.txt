@@ -8,7 +8,8 @@ add_library(ztrack_platform_linux STATIC
   src/linux_clock.cpp
   src/latency_histogram.cpp
   src/fixed_rate_loop.cpp
-  src/process_cli.cpp)
+  src/process_cli.cpp
+  src/candump_log.cpp)
 add_library(ztrack::platform_linux ALIAS ztrack_platform_linux)
 target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)
@@ -22,6 +23,11 @@ add_subdirectory(ecu_program)
 add_executable(ztrack-ecu ecu_main.cpp)
 target_link_libraries(ztrack-ecu PRIVATE ztrack_ecu_program ztrack_cli)
 ztrack_warnings(ztrack-ecu)
+
+# ztrack-replay: an ECU candump log back through the ECU step, offline (docs/replay.md).
+add_executable(ztrack-replay replay_main.cpp)
+target_link_libraries(ztrack-replay PRIVATE ztrack_ecu_program ztrack_cli)
+ztrack_warnings(ztrack-replay)
 
 # Route security backends (docs/protocol.md "Routes"): AES-128-CMAC with mbedTLS behind
 # hal::MessageAuthenticator, and the file-backed freshness counter behind hal::CounterStore.

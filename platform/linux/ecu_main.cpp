@@ -1,4 +1,4 @@
-// ztrack-ecu --config FILE [--can IFACE] [--rate HZ] [--log CSV] [--duration S] [--error-limit M]
+// ztrack-ecu --config FILE [--can IFACE] [--rate HZ] [--log CSV] [--candump FILE] [--duration S] [--error-limit M]
 //
 // The vehicle-controller ECU as a Linux process; this file only wires. The ECU
 // configuration (ztrack_ecu_config, docs/ecu-config.md) gives the vehicle limits, the
@@ -16,8 +16,10 @@
 
 #include "ztrack/cli/cli.hpp"
 #include "ztrack/config/ecu_config.hpp"
+#include "ztrack/ecu_program/ecu_candump.hpp"
 #include "ztrack/ecu_program/ecu_stack.hpp"
 #include "ztrack/ecu_program/ecu_task.hpp"
+#include "ztrack/platform/linux/candump_log.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
 #include "ztrack/platform/linux/socket_can_bus.hpp"
@@ -27,7 +29,7 @@ namespace {
 constexpr const char* kProgram = "ztrack-ecu";
 
 struct Args {
-  std::string config, iface, log, scenario;
+  std::string config, iface, log, candump, scenario;
   double rate_hz{0.0};
   double duration_s{0.0};
   double error_limit_m{0.0};
@@ -42,6 +44,9 @@ int parse_args(int argc, char** argv, Args& a) {
   ztrack::cli::add_number(app, "--rate", a.rate_hz, {1.0, 10000.0, false, "in [1, 10000] Hz"},
                           "control rate in Hz (default: the config's rates.control_hz)");
   app.add_option("--log", a.log, "CSV, one row per control step: state, commands, sent frames");
+  app.add_option("--candump", a.candump,
+                 "candump -L log of the bus as the ECU saw it: received frames, step records, sent frames "
+                 "(ztrack-replay reads it; docs/replay.md)");
   ztrack::cli::add_number(app, "--duration", a.duration_s, {0.0, 1e9, true, "in (0, 1e9] s"},
                           "stop (as on SIGTERM) after S seconds");
   ztrack::cli::add_number(app, "--error-limit", a.error_limit_m, {0.0, 1e300, true, "> 0"},
@@ -98,6 +103,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", kProgram, err.c_str());
     return 1;
   }
+  platform::CandumpWriter dump;
+  ecu_program::EcuCandumpRecorder recorder(dump, cfg.can_interface.c_str());
+  if (!a.candump.empty()) {
+    std::string text;
+    if (!ecu_program::read_text_file(a.config, text, err) || !dump.open(a.candump, err)) {
+      std::fprintf(stderr, "%s: %s\n", kProgram, err.c_str());
+      return 1;
+    }
+    recorder.begin(ecu_program::ecu_log_identity(text, cfg), cfg.app.period_us);
+  }
   platform::SocketCanBus bus;
   const Status os = bus.open(cfg.can_interface.c_str());
   if (os == Status::NotReady && !bus.can_unsupported()) {
@@ -119,12 +134,14 @@ int main(int argc, char** argv) {
   }
 
   ecu_program::EcuTask task(*stack.ecu, bus, cfg.app.period_us, cfg.shutdown_max_us, log, kProgram);
+  if (dump.is_open()) task.set_candump(&recorder);
   if (a.duration_s > 0) task.set_deadline(static_cast<std::int64_t>(a.duration_s * 1e6));
   platform::FixedRateLoop loop(task);
   task.set_loop(&loop);
   loop.setup_realtime();
   loop.run(nullptr);  // the task itself ends the loop (stop flag handled inside, after the safe stop)
   if (log != nullptr) std::fclose(log);
+  if (dump.is_open() && !dump.close()) std::fprintf(stderr, "%s: writing %s failed\n", kProgram, a.candump.c_str());
   loop.print_stats();
   task.print_summary(stderr);
   return 0;

@@ -25,3 +25,29 @@ endif()
 ztrack_add_cpputest(test_vehicle_can SOURCES test_vehicle_can_host.cpp
   LIBS ztrack_ecu_program ztrack_sim_can LABELS platform TIMEOUT 120)
 target_compile_definitions(test_vehicle_can PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# candump logs and the offline ECU replay (docs/replay.md), incl. the committed vcan log
+# of tests/data/replay/ (the regression check of the ECU step).
+ztrack_add_cpputest(test_ecu_replay SOURCES test_ecu_replay_host.cpp
+  LIBS ztrack_ecu_program ztrack_sim_can LABELS platform TIMEOUT 120)
+target_compile_definitions(test_ecu_replay PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ztrack-replay on the committed vcan log (exit 0: identical), refusing it for another
+# configuration (exit 2), and python-can's CanutilsLogReader reading it.
+set(ZTRACK_REPLAY_DATA ${PROJECT_SOURCE_DIR}/tests/data/replay)
+add_test(NAME replay.cli_committed_log_identical
+  COMMAND ztrack-replay --config ${ZTRACK_REPLAY_DATA}/ecu.json --candump ${ZTRACK_REPLAY_DATA}/ecu.candump)
+set_tests_properties(replay.cli_committed_log_identical PROPERTIES LABELS "unit;platform"
+  PASS_REGULAR_EXPRESSION "IDENTICAL: every produced frame equals the recorded one")
+add_test(NAME replay.cli_refuses_other_configuration
+  COMMAND ztrack-replay --config ${ZTRACK_REPLAY_DATA}/ecu.json --rate 50 --candump ${ZTRACK_REPLAY_DATA}/ecu.candump)
+set_tests_properties(replay.cli_refuses_other_configuration PROPERTIES LABELS "unit;platform"
+  PASS_REGULAR_EXPRESSION "recorded with another ECU configuration")
+execute_process(COMMAND /usr/bin/python3 -c "import can" RESULT_VARIABLE ZTRACK_PY_CAN_RC OUTPUT_QUIET ERROR_QUIET)
+if(ZTRACK_PY_CAN_RC EQUAL 0)
+  add_test(NAME replay.python_can_reads_committed_log
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/candump_python_can.py ${ZTRACK_REPLAY_DATA}/ecu.candump)
+  set_tests_properties(replay.python_can_reads_committed_log PROPERTIES LABELS "unit;platform")
+else()
+  message(STATUS "python3-can not found: replay.python_can_reads_committed_log not registered")
+endif()

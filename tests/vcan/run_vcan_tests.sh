@@ -41,7 +41,8 @@ OUT=${OUT:-$BUILD/vcan-artifacts}
 ECU=$BUILD/platform/linux/ztrack-ecu
 SIM=$BUILD/sim/ztrack-sim
 UT=$BUILD/tests/vcan/test_socketcan_vm
-for b in "$ECU" "$SIM" "$UT"; do
+REPLAY=$BUILD/platform/linux/ztrack-replay
+for b in "$ECU" "$SIM" "$UT" "$REPLAY"; do
   [ -x "$b" ] || { echo "FAIL: missing $b (build the project first)"; echo "0 passed, 1 failed"; exit 1; }
 done
 PY=/usr/bin/python3   # Debian's python3: python3-canmatrix lives there
@@ -69,7 +70,7 @@ PYEOF
 echo "VM timing: ${QEMU_ARGS:-plain TCG (guest time = host time)}"
 t0=$(date +%s.%N)
 VCAN_QEMU_ARGS=$QEMU_ARGS "$ROOT/toolchain/vm/run-in-vm.sh" -t 600 -p can-utils \
-  -b "$ECU" -b "$SIM" -b "$UT" -b candump -b cansend \
+  -b "$ECU" -b "$SIM" -b "$UT" -b candump -b cansend -b canplayer \
   -f "$OUT/scenario.json:/scenario.json" -f "$OUT/ecu.json:/ecu.json" -f "$ROOT/tests/vcan/vm_suite.sh:/vm_suite.sh" \
   -o "$OUT/vm" sh /vm_suite.sh > "$OUT/console.log" 2>&1
 vmrc=$?
@@ -89,6 +90,20 @@ echo "VM run (boot + suite + power-off): $vm_s s, run-in-vm exit $vmrc"
 "$PY" "$ROOT/tests/vcan/check_vcan_run.py" --dbc "$ROOT/hal/dbc/ztrack.dbc" --dir "$OUT/vm" | tee "$OUT/host_checks.txt"
 read -r h_pass _ h_fail _ < <(tail -n 1 "$OUT/host_checks.txt")
 h_pass=${h_pass:-0} h_fail=${h_fail:-1}
+# The ECU's candump log of run e, replayed offline through the ECU step (docs/replay.md):
+# the frames it produces must equal the recorded ones bit for bit; python-can reads both logs.
+if [ -s "$OUT/vm/run4_ecu.candump" ] &&
+   "$REPLAY" --config "$OUT/ecu.json" --candump "$OUT/vm/run4_ecu.candump" > "$OUT/replay.txt" 2>&1; then
+  echo "PASS: replay: $(head -n 1 "$OUT/replay.txt" | sed 's/^ztrack-replay: //')"; h_pass=$((h_pass + 1))
+else
+  echo "FAIL: replay of run e's ECU log: $(tail -n 1 "$OUT/replay.txt" 2>/dev/null)"; h_fail=$((h_fail + 1))
+fi
+if "$PY" -c 'import can' 2>/dev/null; then
+  while read -r line; do
+    echo "$line"
+    case $line in PASS:*) h_pass=$((h_pass + 1)) ;; *) h_fail=$((h_fail + 1)) ;; esac
+  done < <("$PY" "$ROOT/tests/vcan/candump_python_can.py" "$OUT/vm/run4_ecu.candump" "$OUT/vm/run4_vehicle.candump")
+fi
 pass=$((vm_pass + h_pass)) fail=$((vm_fail + h_fail))
 [ "$vmrc" = 0 ] || [ "$vm_fail" -gt 0 ] || fail=$((fail + 1))
 echo "artefacts: $OUT"

@@ -1,6 +1,6 @@
 #!/bin/sh
 # vm_suite.sh - runs INSIDE the QEMU VM (dash + busybox), started by run_vcan_tests.sh.
-# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend, /scenario.json
+# Needs in /bin: test_socketcan_vm ztrack-ecu ztrack-sim candump cansend canplayer, /scenario.json
 # (the tracking scenario, for the vehicle) and /ecu.json (the ECU configuration of the
 # same run, written from it by `ztrack-sim ecu-config`). Everything the host-side checks need is left in /out
 # (copied out by run-in-vm.sh -o). Prints PASS/FAIL lines and "N passed, M failed".
@@ -120,10 +120,10 @@ echo "time d: $(( $(now_ms) - t0 )) ms" | tee /out/time_d.txt
 # The ECU is stopped mid-run: it must safe-stop (reason SHUTDOWN), brake the vehicle to standstill and exit 0.
 t0=$(now_ms)
 start_dump /out/run4.candump
-ztrack-ecu --can "$IF" --config /ecu.json --log /out/run4_ecu.csv > /out/run4_ecu.txt 2>&1 &
+ztrack-ecu --can "$IF" --config /ecu.json --log /out/run4_ecu.csv --candump /out/run4_ecu.candump > /out/run4_ecu.txt 2>&1 &
 ecu=$!
 sleep 0.3
-ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run4 > /out/run4_sim.txt 2>&1 &
+ztrack-sim vehicle --can "$IF" --scenario /scenario.json --out /out/run4 --candump /out/run4_vehicle.candump > /out/run4_sim.txt 2>&1 &
 sim=$!
 sleep 4
 kill -TERM $ecu
@@ -193,6 +193,25 @@ else
   bad "g: ztrack-ecu on a down interface (exit $ecurc)"
 fi
 echo "time g: $(( $(now_ms) - t0 )) ms" | tee /out/time_g.txt
+
+# ---------------------------------------------------------------- h. canplayer reads our logs
+# The first 300 lines of the vehicle's candump log of run e (its --candump) played back
+# onto vcan0 by can-utils' canplayer (the assignment vcan0=vcan0 skips the "ztrack"
+# records) while candump records: every frame line comes back. The ECU's log of run e is
+# replayed offline on the host (run_vcan_tests.sh: ztrack-replay, python-can).
+t0=$(now_ms)
+head -n 300 /out/run4_vehicle.candump > /tmp/play.candump
+want=$(grep -c " $IF " /tmp/play.candump)
+start_dump /out/played.candump
+canplayer -I /tmp/play.candump "$IF=$IF"; prc=$?
+wait $dump_pid
+got=$(grep -c " $IF " /out/played.candump)
+if [ $prc = 0 ] && [ "$got" = "$want" ] && [ "$want" -gt 200 ]; then
+  ok "h: canplayer played the vehicle's --candump log: $got of $want frames on the bus"
+else
+  bad "h: canplayer on the vehicle's --candump log (exit $prc, $got of $want frames)"
+fi
+echo "time h: $(( $(now_ms) - t0 )) ms" | tee /out/time_h.txt
 
 echo "vm suite time: $(( $(now_ms) - t_start )) ms"
 echo "$pass passed, $fail failed" | tee /out/vm_result.txt

@@ -64,10 +64,14 @@ bool EcuTask::step(std::int64_t now_us) {
 
   handle_stop(now_us);
 
-  ecu_.set_bus_off(bus_.state() == hal::BusState::BusOff || bus_.state() == hal::BusState::Down);
-  if (loop_ != nullptr) ecu_.set_overrun_count(static_cast<std::uint32_t>(loop_->stats().overruns));
-  const std::size_t n_tx = ecu_.step(now_us, rx_, n_rx, tx_, Ecu::kMaxTxPerStep);
-  send_and_log(now_us, n_tx);
+  StepInputs in;
+  in.now_us = now_us;
+  in.bus_off = bus_.state() == hal::BusState::BusOff || bus_.state() == hal::BusState::Down;
+  in.overruns = loop_ != nullptr ? static_cast<std::uint32_t>(loop_->stats().overruns) : 0U;
+  in.local_stop = ecu_.safe_stop_request();
+  const std::size_t n_tx = run_ecu_step(ecu_, in, rx_, n_rx, tx_, Ecu::kMaxTxPerStep);
+  const std::uint8_t failed = send_and_log(now_us, n_tx);
+  if (rec_ != nullptr) rec_->step(in, rx_, n_rx, tx_, n_tx, failed);
   track(now_us);
   if (stopping_) {
     if (!in_control()) return false;
@@ -95,9 +99,10 @@ void EcuTask::handle_stop(std::int64_t now_us) {
   }
 }
 
-void EcuTask::send_and_log(std::int64_t now_us, std::size_t n_tx) {
+std::uint8_t EcuTask::send_and_log(std::int64_t now_us, std::size_t n_tx) {
   char steer_hex[17] = "";
   char accel_hex[17] = "";
+  std::uint8_t failed = 0;
   for (std::size_t i = 0; i < n_tx; ++i) {
     if (bus_.send(tx_[i]) == Status::Ok) {
       ++tx_ok_;
@@ -105,14 +110,16 @@ void EcuTask::send_and_log(std::int64_t now_us, std::size_t n_tx) {
       if (tx_[i].id == can::gen::AccelCmd<double>::kMsg.id) hex(tx_[i], accel_hex);
     } else {
       ++tx_failed_;
+      failed = static_cast<std::uint8_t>(failed | (1U << i));
     }
   }
-  if (log_ == nullptr) return;
+  if (log_ == nullptr) return failed;
   const auto& d = ecu_.diagnostics();
   std::fprintf(log_, "%lld,%s,%s,%d,%.9g,%.9g,%d,%d,%.9g,%.9g,%s,%s\n", static_cast<long long>(now_us),
                ecu::to_string(ecu_.state()), ecu::to_string(ecu_.reason()), d.steer_active ? 1 : 0, d.cmd.steer_rad,
                d.cmd.steer_rate_rad_s, d.accel_active ? 1 : 0, d.standstill_req ? 1 : 0, d.cmd.accel_m_s2,
                d.tracking_error_m, steer_hex, accel_hex);
+  return failed;
 }
 
 void EcuTask::print_summary(std::FILE* out) const {

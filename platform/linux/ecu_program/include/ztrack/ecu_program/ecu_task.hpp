@@ -13,6 +13,7 @@
 #include <string>
 
 #include "ztrack/can/frame.hpp"
+#include "ztrack/ecu_program/ecu_candump.hpp"
 #include "ztrack/ecu_program/ecu_stack.hpp"
 #include "ztrack/hal/can_bus.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
@@ -41,6 +42,8 @@ class EcuTask final : public platform::PeriodicTask {
 
   /// The loop whose overrun count is reported to the application (may stay unset).
   void set_loop(const platform::FixedRateLoop* loop) { loop_ = loop; }
+  /// Records every step into this candump log (may stay unset; docs/replay.md).
+  void set_candump(EcuCandumpRecorder* rec) { rec_ = rec; }
   /// Stop (as on SIGTERM) this long after the first activation (0: never).
   void set_deadline(std::int64_t stop_after_us) { stop_after_us_ = stop_after_us; }
   /// True while the vehicle is under the ECU's control (TRACKING or SAFE_STOP).
@@ -52,7 +55,8 @@ class EcuTask final : public platform::PeriodicTask {
   double rel(std::int64_t now_us) const { return static_cast<double>(now_us - t_first_us_) * 1e-6; }
   void note_bus(std::int64_t now_us, hal::BusState before);
   void handle_stop(std::int64_t now_us);
-  void send_and_log(std::int64_t now_us, std::size_t n_tx);
+  /// Sends tx_[0..n_tx) and logs the step; returns the mask of the frames the bus refused.
+  std::uint8_t send_and_log(std::int64_t now_us, std::size_t n_tx);
   void track(std::int64_t now_us);
 
   Ecu& ecu_;
@@ -62,6 +66,7 @@ class EcuTask final : public platform::PeriodicTask {
   std::FILE* log_;
   const char* who_;
   const platform::FixedRateLoop* loop_{nullptr};
+  EcuCandumpRecorder* rec_{nullptr};
   can::Frame rx_[kMaxRx]{};
   can::Frame tx_[Ecu::kMaxTxPerStep]{};
   std::int64_t t_first_us_{-1};
