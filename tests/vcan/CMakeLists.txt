@@ -19,6 +19,12 @@ if(ZTRACK_VCAN_TESTS)
             --out ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
   set_tests_properties(vcan.suite PROPERTIES LABELS vcan TIMEOUT 900
     FAIL_REGULAR_EXPRESSION "FAIL:")
+  # The fault-injection matrix (docs/fault-injection.md): one more VM boot, one row per fault.
+  add_test(NAME vcan.faults
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fault_matrix.sh --build-dir ${CMAKE_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/fault-artifacts)
+  set_tests_properties(vcan.faults PROPERTIES LABELS "vcan;faults" TIMEOUT 1200
+    FAIL_REGULAR_EXPRESSION "FAIL:")
 endif()
 
 # ECU application + simulated CAN vehicle on the loopback bus, virtual time (host).
@@ -51,3 +57,9 @@ if(ZTRACK_PY_CAN_RC EQUAL 0)
 else()
   message(STATUS "python3-can not found: replay.python_can_reads_committed_log not registered")
 endif()
+
+# The fault injector of the fault-injection matrix (fault_matrix.sh, inside the VM only):
+# built always so it cannot rot.
+add_executable(ztrack-fault-relay fault_relay.cpp)
+target_link_libraries(ztrack-fault-relay PRIVATE ztrack_core)
+ztrack_warnings(ztrack-fault-relay)
