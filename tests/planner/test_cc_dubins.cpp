@@ -10,6 +10,7 @@
 #include "ztrack/planner/cc_dubins.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows (Eigen).
+#include "test_scale.hpp"
 #include "CppUTest/TestHarness.h"
 
 namespace zp = ztrack::planner;
@@ -222,6 +223,7 @@ TEST(CcDubins, RandomQueriesSeveralLimits) {
     for (int i = 0; i < 60; ++i) {
       const Pose2<double> a{uniform(-span, span), uniform(-span, span), uniform(-M_PI, M_PI)};
       const Pose2<double> b{uniform(-span, span), uniform(-span, span), uniform(-M_PI, M_PI)};
+      if (!ztrack_test::keep_sample(i)) continue;
       const PathFigures f = check_plan(pl, a, b, p);
       worst_rk4 = std::fmax(worst_rk4, f.rk4_err);
       worst_closed = std::fmax(worst_closed, f.closed_err);

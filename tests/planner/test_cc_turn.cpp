@@ -6,6 +6,7 @@
 #include "ztrack/planner/cc_turn.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows (Eigen).
+#include "test_scale.hpp"
 #include "CppUTest/TestHarness.h"
 
 namespace zp = ztrack::planner;
@@ -86,6 +87,7 @@ TEST(CcTurn, EndsOnCircleWithDeflectionForAllDeltas) {
     zp::CcCircle<double> cc;
     CHECK_TRUE(zp::make_cc_circle(l[0], l[1], cc) == Status::Ok);
     for (int i = 0; i < 64; ++i) {
+      if (!ztrack_test::keep_sample(i)) continue;
       const double delta = 2.0 * M_PI * i / 64.0 + 0.001;
       check_turn(cc, delta, zp::TurnDir::Left, w);
       check_turn(cc, delta, zp::TurnDir::Right, w);

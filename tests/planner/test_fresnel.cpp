@@ -1,4 +1,5 @@
 // Fresnel integrals against an independent long-double quadrature and tabulated values.
+#include "test_scale.hpp"
 #include "CppUTest/TestHarness.h"
 
 #include <cmath>
@@ -41,6 +42,7 @@ TEST(Fresnel, QuadratureSweepUpToTwelveAbsErrorBelow1e12) {
   // 0.013 steps (not a multiple of anything special) over [0, 12] plus the switch point.
   double worst = 0.0;
   for (int i = 0; i <= 923; ++i) {
+    if (!ztrack_test::keep_sample(i)) continue;
     const long double x = 0.013L * static_cast<long double>(i);
     double c = 0.0;
     double s = 0.0;

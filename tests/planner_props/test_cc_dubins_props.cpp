@@ -13,6 +13,7 @@
 #include "ztrack/planner/segment_eval.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
+#include "test_scale.hpp"
 #include "CppUTest/TestHarness.h"
 
 using ztrack::Pose2;
@@ -175,13 +176,13 @@ void check_stats(const PropStats& st) {
 TEST_GROUP(CcDubinsProps){};
 
 TEST(CcDubinsProps, RandomQueriesKappa02Sigma005) {
-  const PropStats st = run_random_queries(0.2, 0.05, 10000, 0x5eed0001u);
+  const PropStats st = run_random_queries(0.2, 0.05, ztrack_test::scaled_count(10000), 0x5eed0001u);
   report("kappa_max 0.2, sigma_max 0.05", st);
   check_stats(st);
 }
 
 TEST(CcDubinsProps, RandomQueriesKappa1Sigma1) {
-  const PropStats st = run_random_queries(1.0, 1.0, 10000, 0x5eed0002u);
+  const PropStats st = run_random_queries(1.0, 1.0, ztrack_test::scaled_count(10000), 0x5eed0002u);
   report("kappa_max 1, sigma_max 1", st);
   check_stats(st);
 }
@@ -194,7 +195,7 @@ TEST(CcDubinsProps, LengthConvergesToDubinsAsSigmaGrows) {
   double mean_ratio[4] = {0, 0, 0, 0};
   double max_ratio[4] = {0, 0, 0, 0};
   for (int f = 0; f < 4; ++f) {
-    const PropStats st = run_random_queries(kappa, factors[f] * kappa * kappa, 1000, 0x5eed0003u);
+    const PropStats st = run_random_queries(kappa, factors[f] * kappa * kappa, ztrack_test::scaled_count(1000), 0x5eed0003u);
     char name[64];
     std::snprintf(name, sizeof name, "kappa_max 0.2, sigma_max %g kappa^2", factors[f]);
     report(name, st);

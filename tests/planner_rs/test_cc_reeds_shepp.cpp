@@ -23,6 +23,7 @@
 #include "ztrack/planner/segment_eval.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
+#include "test_scale.hpp"
 #include "CppUTest/TestHarness.h"
 
 using ztrack::Pose2;
@@ -288,9 +289,9 @@ TEST(CcReedsShepp, OracleQueries) {
   CHECK_TRUE(steering_ours > 0);
 }
 
-TEST(CcReedsShepp, RandomQueriesKappa02Sigma005) { random_queries(0.2, 0.05, 12, 10000); }
+TEST(CcReedsShepp, RandomQueriesKappa02Sigma005) { random_queries(0.2, 0.05, 12, ztrack_test::scaled_count(10000)); }
 
-TEST(CcReedsShepp, RandomQueriesKappa1Sigma1) { random_queries(1.0, 1.0, 34, 10000); }
+TEST(CcReedsShepp, RandomQueriesKappa1Sigma1) { random_queries(1.0, 1.0, 34, ztrack_test::scaled_count(10000)); }
 
 // Degenerate geometry: goals on a grid of half turning radii around a start away from the
 // origin, headings in multiples of pi/4, each also offset by 1e-12 ... 1e-4 (aligned, coincident
@@ -305,10 +306,12 @@ void grid_queries(double kappa, double sigma) {
   CcPath<double, kCap> path;
   const Pose2<double> a{100.0, -50.0, 0.3};
   const double offs[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-4};
+  long index = 0;
   for (int ix = -8; ix <= 8; ++ix) {
     for (int iy = -8; iy <= 8; ++iy) {
       for (int ih = 0; ih < 8; ++ih) {
         for (double o : offs) {
+          if (!ztrack_test::keep_sample(index++)) continue;
           const double gx = ix * 0.5 / kappa, gy = iy * 0.5 / kappa + o, gh = ih * M_PI / 4.0 + o;
           const Pose2<double> b{a.x_m + std::cos(a.psi_rad) * gx - std::sin(a.psi_rad) * gy,
                                 a.y_m + std::sin(a.psi_rad) * gx + std::cos(a.psi_rad) * gy, a.psi_rad + gh};

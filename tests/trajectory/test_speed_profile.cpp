@@ -13,6 +13,7 @@
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
+#include "test_scale.hpp"
 #include "CppUTest/TestHarness.h"
 
 using ztrack::Pose2;
@@ -199,6 +200,7 @@ TEST(SpeedProfile, RandomPathsWithinBound) {
   int over = 0, built = 0;
   for (int k = 0; k < 300; ++k) {
     const Pose2<double> wp[3] = {poses.next(), poses.next(), poses.next()};
+    if (!ztrack_test::keep_sample(k)) continue;
     CcPath<double, kCap> path;
     CHECK_EQUAL(int(Status::Ok), int(planner.plan_waypoints(wp, 3, path)));
     ProfileLimits<double> l = issue_limits(2.0 + 0.03 * k);
