@@ -22,3 +22,8 @@ ztrack_add_header_rules_test(test_trajectory_core_header_rules
 
 ztrack_add_cpputest(test_trajectory_random_paths SOURCES test_random_paths.cpp LIBS ztrack_core
                     LABELS trajectory TIMEOUT 120)
+
+# Paths with both directions of travel: stops at cusps, reverse derivatives (docs/reverse-and-cusps.md).
+ztrack_add_cpputest(test_trajectory_cusps SOURCES test_cusps.cpp LIBS ztrack_core LABELS trajectory TIMEOUT 120)
+ztrack_add_cpputest(test_trajectory_cusps_closed_loop SOURCES test_cusps_closed_loop.cpp LIBS ztrack_core
+                    LABELS trajectory closed_loop TIMEOUT 120)

@@ -75,6 +75,48 @@ ControllerOutput<S>& safe_command(const VehicleLimits<S>& v, const Measurement<S
   return out;
 }
 
+/// At or below this |speed| (m/s) a vehicle counts as standing still for a change of gear.
+constexpr double kGearStandstill_m_s = 1e-3;
+
+/// The gear interlock (docs/reverse-and-cusps.md): never a gear against the motion. While the
+/// measured speed v is beyond kGearStandstill in the direction opposite to `gear`, the gear of
+/// the motion is kept and the acceleration may only brake it (a <= 0 moving forward, a >= 0
+/// reversing); otherwise (gear, a) pass unchanged. True if it intervened. Cost: two compares.
+template <class S>
+bool gear_interlock(S v_m_s, std::int8_t& gear, S& accel_m_s2) {
+  const S tol = static_cast<S>(kGearStandstill_m_s);
+  if (gear < 0 && v_m_s > tol) {
+    gear = 1;
+    accel_m_s2 = m::min(accel_m_s2, S(0));
+    return true;
+  }
+  if (gear > 0 && v_m_s < -tol) {
+    gear = -1;
+    accel_m_s2 = m::max(accel_m_s2, S(0));
+    return true;
+  }
+  return false;
+}
+
+/// The standstill hold in gear `gear` (+1 / -1) into out with status `why`: steering held, zero
+/// rate (the steering does not move at standstill), braking at brake_accel against the measured
+/// motion, or, at rest, holding in that gear (a = -brake forward, +brake reversing); the gear
+/// through gear_interlock, so a vehicle still rolling the other way keeps its gear until it stops.
+template <class S>
+ControllerOutput<S>& standstill_command(const VehicleLimits<S>& v, const Measurement<S>& meas, S& last_steer_rad,
+                                        std::int8_t gear, Status why, ControllerOutput<S>& out) {
+  safe_command<S>(v, meas, last_steer_rad, why, out);
+  const S vm = m::isfinite(meas.v_m_s) ? meas.v_m_s : S(0);
+  std::int8_t g = gear < 0 ? std::int8_t(-1) : std::int8_t(1);
+  S a = vm > S(0) ? -v.brake_accel_m_s2 : (vm < S(0) ? v.brake_accel_m_s2 : S(0));
+  if (!(a != S(0))) a = g < 0 ? v.brake_accel_m_s2 : -v.brake_accel_m_s2;
+  gear_interlock<S>(vm, g, a);
+  out.cmd.gear = g;
+  out.cmd.accel_m_s2 = a;
+  out.standstill = true;
+  return out;
+}
+
 /// Saturates the command (phi at t_k, steering rate xi, acceleration a) into out:
 /// |xi| <= max_steer_rate, |phi + xi T| <= max_steer (the angle is not driven past its
 /// limit within the period), |a| <= max_accel; sets the saturation flags of out.diag.

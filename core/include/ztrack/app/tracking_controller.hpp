@@ -237,17 +237,27 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
   out.diag.t_s = t_s;
   if (!goal_reached_) {
     ReferenceDerivatives<S> d;
-    goal_reached_ = ref_->evaluate(t_s, d) == Status::Ok && d.at_goal &&
-                    m::abs(meas.v_m_s) < static_cast<S>(kGoalStopSpeed_m_s);
+    const bool ref_ok = ref_->evaluate(t_s, d) == Status::Ok;
+    const bool slow = m::abs(meas.v_m_s) < static_cast<S>(kGoalStopSpeed_m_s);
+    goal_reached_ = ref_ok && d.at_goal && slow;
+    if (ref_ok && d.at_cusp && slow) {
+      // Standstill on a cusp for its dwell (docs/reverse-and-cusps.md): steering held, braking
+      // to rest, then holding in the next direction's gear (the vehicle engages it at rest).
+      standstill_command<S>(p_.vehicle, meas, last_steer_rad_, d.direction, Status::Ok, out);
+      out.diag.in_proven_region = true;
+      out.diag.x_r_m = d.p_m;
+      out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - d.p_m).norm();
+      return out;
+    }
   }
   if (goal_reached_) {
-    // Standstill on the goal: held brake and steering, Ok (the run's intended end).
-    safe(out, meas, Status::Ok);
-    out.standstill = true;
-    out.diag.goal_reached = true;
-    out.diag.in_proven_region = true;
+    // Standstill on the goal: held brake and steering in the last direction's gear, Ok (the
+    // run's intended end).
     ReferenceDerivatives<S> d;
     ref_->evaluate(t_s, d);
+    standstill_command<S>(p_.vehicle, meas, last_steer_rad_, d.direction, Status::Ok, out);
+    out.diag.goal_reached = true;
+    out.diag.in_proven_region = true;
     out.diag.x_r_m = d.p_m;
     out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - d.p_m).norm();
     return out;
@@ -296,6 +306,8 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
   out.diag.steer_saturated = bc.saturated;
   saturate_command<S>(p_.vehicle, period_s_, x.phi_rad, bc.xi_rad_s, bc.a_m_s2, out);
   out.cmd.gear = to.direction;
+  // Never a gear against the motion: a vehicle still rolling the other way only brakes.
+  gear_interlock<S>(x.v_m_s, out.cmd.gear, out.cmd.accel_m_s2);
   out.status = !to.in_proven_region ? Status::OutsideProvenRegion : bc.status;
   last_steer_rad_ = out.cmd.steer_rad;
   return out;

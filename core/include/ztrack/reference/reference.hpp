@@ -9,7 +9,9 @@
 // trajectory both satisfy it, so the tracker takes either without adapters.
 // The reference also carries its direction of travel (`direction`, +1 by default): -1 means
 // the vehicle drives x_r backwards, its heading pointing against dx_r/dt (docs/controller.md,
-// "Reverse"); the trackers then run the paper's construction on the mirrored vehicle.
+// "Reverse"); the trackers then run the paper's construction on the mirrored vehicle. A path
+// reference gives its geometry in the frame of travel (the mirrored vehicle's), so the flat
+// states from the path need no sign of their own (docs/reverse-and-cusps.md).
 #pragma once
 
 #include <cstdint>
@@ -32,13 +34,14 @@ struct ReferenceDerivatives {
   Vec2<S> j_m_s3{Vec2<S>::Zero()};     ///< d3x_r/dt3
   std::int8_t direction{1};            ///< +1 forward (heading along dx_r/dt), -1 reverse (against it)
   bool has_path{false};                ///< the fields below are set
-  S psi_rad{};                         ///< path heading theta(s)
-  S kappa_per_m{};                     ///< path curvature kappa(s)
-  S sigma_per_m2{};                    ///< dkappa/ds
+  S psi_rad{};                         ///< path heading theta(s) in the direction of travel (vehicle heading + pi reversing)
+  S kappa_per_m{};                     ///< path curvature kappa(s) w.r.t. theta (the negated steering curvature reversing)
+  S sigma_per_m2{};                    ///< dkappa/ds (of that kappa)
   S speed_m_s{};                       ///< v = ds/dt >= 0
   S accel_m_s2{};                      ///< a = d2s/dt2 (along the path)
   S jerk_m_s3{};                       ///< j = d3s/dt3
   bool at_goal{false};                 ///< at rest on the final point for good (t >= duration, stop_at_end)
+  bool at_cusp{false};                 ///< at rest on a cusp for its dwell, `direction` already the next one
 };
 
 }  // namespace ztrack

@@ -27,10 +27,23 @@
 // flat states stay defined at v = 0. Before t = 0 the reference rests on the start (or runs
 // in at v_start); after the stop it rests on the end pose (at_goal), or, without
 // stop_at_end, runs out at the last level's speed.
+//
+// Both directions of travel (docs/reverse-and-cusps.md): a segment of direction d = -1 is driven
+// backwards, u = s the distance travelled, psi the vehicle's heading and kappa its steering
+// curvature, dp/du = d [cos psi, sin psi], dpsi/du = d kappa. In the frame of travel
+// theta = psi + pi (d = -1), kappa_m = d kappa, sigma_m = d sigma the curve is an ordinary
+// forward one (dp/du = [cos theta, sin theta], dtheta/du = kappa_m), so the chain rule above
+// holds with (theta, kappa_m, sigma_m) for T, N, kappa, sigma; the samples carry direction d and
+// that frame (ReferenceDerivatives::psi_rad = theta, kappa_per_m = kappa_m), which is the
+// mirrored vehicle's of the tracker. The profiled build stops at every cusp (direction change):
+// the direction switches at the instant of the stop, the reference rests there for
+// cusp_dwell_s (at_cusp) and restarts from rest. A constant-speed build refuses reverse
+// segments (it cannot stop).
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "ztrack/math/pose.hpp"
 #include "ztrack/math/scalar.hpp"
@@ -46,7 +59,8 @@ namespace ztrack {
 namespace trajectory {
 
 /// Speed-profile phases that always suffice for an N-segment path (speed_profile.hpp).
-constexpr std::size_t profile_capacity(std::size_t n_segments) { return 4 * n_segments + 4; }
+/// (4 per speed level and 4 per run of one direction: 8 N + 4 covers any number of cusps.)
+constexpr std::size_t profile_capacity(std::size_t n_segments) { return 8 * n_segments + 4; }
 
 /// A CC path of at most N segments indexed by time at constant speed (sec:CCPath-Tracking),
 /// or by a speed profile of at most P phases (P = 0, the default, has no profile and costs
@@ -61,9 +75,17 @@ class CcTrajectory {
   /// InvalidArgument (trajectory left unbuilt) for v <= 0 or not finite, an empty path,
   /// a segment with a non-finite field or negative length, consecutive segments whose
   /// end and start poses disagree by more than a position/heading tolerance (or whose
-  /// closed-form end pose is not finite), or a non-finite end pose of the last segment.
+  /// closed-form end pose is not finite), a non-finite end pose of the last segment, or a
+  /// reverse segment (direction -1: only a speed profile can stop at a cusp).
   Status build(const planner::CcPath<S, N>& path, S speed_m_s) {
     profiled_ = false;
+    runs_ = 0;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      if (path[i].direction != 1) {
+        ready_ = false;
+        return Status::InvalidArgument;
+      }
+    }
     return build_path(path, speed_m_s);
   }
 
@@ -72,13 +94,16 @@ class CcTrajectory {
   /// Cost: O(n) checks plus the profile's construction.
   Status build(const planner::CcPath<S, N>& path, const ProfileLimits<S>& lim) {
     profiled_ = false;
+    runs_ = 0;
     const Status st = build_path(path, lim.speed_m_s);
     if (st != Status::Ok) return st;
-    const Status ps = profile_.build(path, lim);
+    const Status ps = profile_.build(path, lim, &run_start_s_, &run_first_);
     if (ps != Status::Ok) {
       ready_ = false;
       return ps;
     }
+    runs_ = profile_.runs();
+    for (std::size_t k = 0; k < runs_; ++k) run_dir_[k] = direction_from(run_first_[k]);
     profiled_ = true;
     duration_s_ = profile_.duration_s();
     return Status::Ok;
@@ -209,6 +234,14 @@ class CcTrajectory {
   S segment_start_s(std::size_t i) const { return (ready_ && i < path_.size()) ? t_start_s_[i] : S(0); }
   /// The underlying path.
   const planner::CcPath<S, N>& path() const { return path_; }
+  /// Number of cusps (changes of the direction of travel) of a profiled trajectory; 0 otherwise.
+  std::size_t cusps() const { return profiled() && runs_ > 0 ? runs_ - 1 : 0; }
+  /// Time of the stop at cusp k (1 <= k <= cusps()), where the direction switches, seconds.
+  S cusp_time_s(std::size_t k) const { return (k >= 1 && k <= cusps()) ? run_start_s_[k] : S(0); }
+  /// Pose of cusp k (1 <= k <= cusps()): the start of the first segment driven after it.
+  Pose2<S> cusp_pose(std::size_t k) const {
+    return (k >= 1 && k <= cusps()) ? path_[run_first_[k]].start : Pose2<S>{};
+  }
 
  private:
 
@@ -263,9 +296,8 @@ class CcTrajectory {
     out.sigma_per_m2 = sigma;
   }
 
-  /// Last segment i with s_i <= s (0 <= s < L): right-continuous at joints.
-  std::size_t find_segment_s(S s_m) const {
-    std::size_t lo = 0, hi = path_.size();
+  /// Last segment i in [lo, hi) with s_i <= s (s_lo <= s): right-continuous at joints.
+  std::size_t find_segment_s(S s_m, std::size_t lo, std::size_t hi) const {
     while (hi - lo > 1) {
       const std::size_t mid = lo + (hi - lo) / 2;
       if (s_start_m_[mid] <= s_m) {
@@ -277,68 +309,108 @@ class CcTrajectory {
     return lo;
   }
 
-  /// sample() with the speed profile: s(t) from the profile (O(log phases)), the segment by
-  /// arc length (O(log n)), the chain-rule derivatives of the file comment.
+  /// Direction of travel of the run starting at segment `first`: its first segment of positive
+  /// length (as the profile's runs).
+  std::int8_t direction_from(std::size_t first) const {
+    for (std::size_t i = first; i < path_.size(); ++i) {
+      if (path_[i].length_m > S(0)) return path_[i].direction < 0 ? std::int8_t(-1) : std::int8_t(1);
+    }
+    return path_[first].direction < 0 ? std::int8_t(-1) : std::int8_t(1);
+  }
+
+  /// Last run k with run_start_s_[k] <= t (t >= 0): the direction switches at the stop on a cusp.
+  std::size_t find_run(S t_s) const {
+    std::size_t lo = 0, hi = runs_;
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (run_start_s_[mid] <= t_s) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  }
+
+  /// sample() with the speed profile: s(t) from the profile (O(log phases)), the run of one
+  /// direction by time and the segment in it by arc length (O(log n)), the chain-rule
+  /// derivatives of the file comment in the frame of travel.
   Status sample_profiled(S t_s, TrajectorySample<S>& out) const {
     const ProfileState<S> ps = profile_.at(t_s);
     const ProfileLimits<S>& lim = profile_.limits();
     if (t_s < S(0)) {
       const Pose2<S>& p0 = path_[0].start;
-      const Pose2<S> q{p0.x_m + ps.s_m * m::cos(p0.psi_rad), p0.y_m + ps.s_m * m::sin(p0.psi_rad), p0.psi_rad};
-      fill_profiled(q, S(0), S(0), ps, out);
+      const S ds = run_dir_[0] < 0 ? -ps.s_m : ps.s_m;
+      const Pose2<S> q{p0.x_m + ds * m::cos(p0.psi_rad), p0.y_m + ds * m::sin(p0.psi_rad), p0.psi_rad};
+      fill_profiled(q, S(0), S(0), ps, run_dir_[0], out);
       out.s_m = ps.s_m;
       out.segment_index = 0;
       out.phase = TrajectoryPhase::BeforeStart;
       return Status::Ok;
     }
     if (!(t_s < duration_s_)) {
+      const std::int8_t dir = run_dir_[runs_ - 1];
       const S ds = lim.stop_at_end ? S(0) : ps.s_m - length_m_;
+      const S dsd = dir < 0 ? -ds : ds;
       const S kappa_end = lim.stop_at_end ? planner::kappa_at(path_[path_.size() - 1], path_[path_.size() - 1].length_m)
                                           : S(0);
-      const Pose2<S> q{end_pose_.x_m + ds * m::cos(end_pose_.psi_rad), end_pose_.y_m + ds * m::sin(end_pose_.psi_rad),
+      const Pose2<S> q{end_pose_.x_m + dsd * m::cos(end_pose_.psi_rad), end_pose_.y_m + dsd * m::sin(end_pose_.psi_rad),
                        end_pose_.psi_rad};
       ProfileState<S> rest = ps;
       if (lim.stop_at_end) rest = ProfileState<S>{length_m_, S(0), S(0), S(0)};
-      fill_profiled(q, kappa_end, S(0), rest, out);
+      fill_profiled(q, kappa_end, S(0), rest, dir, out);
       out.d.at_goal = lim.stop_at_end;
       out.s_m = length_m_ + ds;
       out.segment_index = path_.size();
       out.phase = TrajectoryPhase::RunOut;
       return Status::Ok;
     }
-    const S s_m = m::clamp(ps.s_m, S(0), length_m_);
-    const std::size_t i = find_segment_s(s_m);
+    const std::size_t k = find_run(t_s);
+    const std::size_t first = run_first_[k];
+    const std::size_t end = k + 1 < runs_ ? run_first_[k + 1] : path_.size();
+    const S s_lo = s_start_m_[first];
+    const S s_hi = end < path_.size() ? s_start_m_[end] : length_m_;
+    const S s_m = m::clamp(ps.s_m, s_lo, s_hi);
+    const std::size_t i = find_segment_s(s_m, first, end);
     const planner::Segment<S>& seg = path_[i];
     const S s_loc = m::clamp(s_m - s_start_m_[i], S(0), seg.length_m);
     const Pose2<S> pose = planner::pose_at(seg, s_loc);
     const S kappa = planner::kappa_at(seg, s_loc);
     const S sigma = seg.type == planner::SegmentType::Clothoid ? seg.sigma_per_m2 : S(0);
-    fill_profiled(pose, kappa, sigma, ps, out);
+    fill_profiled(pose, kappa, sigma, ps, run_dir_[k], out);
+    // Resting on a cusp, already in the next direction, until the dwell is over.
+    out.d.at_cusp = k > 0 && t_s < run_start_s_[k] + lim.cusp_dwell_s;
     out.s_m = s_m;
     out.segment_index = i;
     out.phase = TrajectoryPhase::OnPath;
     return Status::Ok;
   }
 
-  /// Chain-rule derivatives of x_r(t) = path(s(t)) at `pose` for (kappa, sigma) and the
-  /// profile state (v, a, j): the file comment's formulas; sets the path geometry fields.
-  static void fill_profiled(const Pose2<S>& pose, S kappa, S sigma, const ProfileState<S>& ps,
+  /// Chain-rule derivatives of x_r(t) = path(s(t)) at `pose` (vehicle heading psi, steering
+  /// curvature kappa, sigma) in direction dir and the profile state (v, a, j): the file comment's
+  /// formulas in the frame of travel (theta = psi + pi, kappa_m = -kappa, sigma_m = -sigma when
+  /// dir = -1); sets the path geometry fields (in that frame) and the sample's own (the vehicle's).
+  static void fill_profiled(const Pose2<S>& pose, S kappa, S sigma, const ProfileState<S>& ps, std::int8_t dir,
                             TrajectorySample<S>& out) {
+    const bool rev = dir < 0;
     const S c0 = m::cos(pose.psi_rad);
     const S s0 = m::sin(pose.psi_rad);
-    const Vec2<S> t_hat(c0, s0);
-    const Vec2<S> n_hat(-s0, c0);
+    const Vec2<S> t_hat = rev ? Vec2<S>(-c0, -s0) : Vec2<S>(c0, s0);
+    const Vec2<S> n_hat = rev ? Vec2<S>(s0, -c0) : Vec2<S>(-s0, c0);
+    const S km = rev ? -kappa : kappa;
+    const S sm = rev ? -sigma : sigma;
     const S v = ps.v_m_s, a = ps.a_m_s2, j = ps.j_m_s3;
     const S v2 = v * v;
     const S v3 = v2 * v;
     out.d.p_m = Vec2<S>(pose.x_m, pose.y_m);
     out.d.v_m_s = v * t_hat;
-    out.d.a_m_s2 = a * t_hat + (kappa * v2) * n_hat;
-    out.d.j_m_s3 = (j - kappa * kappa * v3) * t_hat + (c<S>(3) * kappa * v * a + sigma * v3) * n_hat;
+    out.d.a_m_s2 = a * t_hat + (km * v2) * n_hat;
+    out.d.j_m_s3 = (j - km * km * v3) * t_hat + (c<S>(3) * km * v * a + sm * v3) * n_hat;
+    out.d.direction = rev ? std::int8_t(-1) : std::int8_t(1);
     out.d.has_path = true;
-    out.d.psi_rad = pose.psi_rad;
-    out.d.kappa_per_m = kappa;
-    out.d.sigma_per_m2 = sigma;
+    out.d.psi_rad = rev ? pose.psi_rad + m::pi<S>() : pose.psi_rad;
+    out.d.kappa_per_m = km;
+    out.d.sigma_per_m2 = sm;
     out.d.speed_m_s = v;
     out.d.accel_m_s2 = a;
     out.d.jerk_m_s3 = j;
@@ -354,6 +426,10 @@ class CcTrajectory {
   std::array<S, N> s_start_m_{};
   std::array<S, N> cos_start_{};  ///< cos of each segment's start heading (pose_at without trig per call)
   std::array<S, N> sin_start_{};  ///< sin of each segment's start heading
+  std::array<S, N> run_start_s_{};          ///< profiled: time run k begins (the stop on cusp k, 0 for k = 0)
+  std::array<std::size_t, N> run_first_{};  ///< profiled: first segment of run k
+  std::array<std::int8_t, N> run_dir_{};    ///< profiled: direction of travel of run k
+  std::size_t runs_{0};                     ///< profiled: runs of one direction (cusps + 1)
   Pose2<S> end_pose_{};
   S cos_end_{S(1)};  ///< cos and sin of end_pose_.psi_rad (the run-out line)
   S sin_end_{S(0)};

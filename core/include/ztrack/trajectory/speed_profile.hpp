@@ -23,10 +23,18 @@
 // The result is a sequence of constant-jerk phases (t0, s0, v0, a0, j); evaluation at t
 // is a binary search over the phase start times (O(log n)) and the closed form
 // s = s0 + v0 tau + a0 tau^2/2 + j tau^3/6. Fixed capacity P phases, allocation-free.
+//
+// Cusps (docs/reverse-and-cusps.md): a path whose segments change direction of travel
+// (Segment::direction, CC-Reeds-Shepp) is cut into runs of one direction each. Every run is
+// profiled as above, from rest (the first from v_start) to rest at its end (the last one to
+// rest or cruise, as stop_at_end says), s being the distance travelled u; between two runs the
+// profile rests at the cusp for cusp_dwell_s (the gear change), then restarts from rest. So
+// v = 0 with a = 0 at every cusp, and the acceleration stays continuous (jerk-limited) there.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "ztrack/math/scalar.hpp"
 #include "ztrack/planner/segment.hpp"
@@ -46,6 +54,7 @@ struct ProfileLimits {
   S jerk_max_m_s3{c<S>(2)};       ///< > 0
   S lat_accel_max_m_s2{c<S>(2)};  ///< v^2 |kappa| bound, > 0
   bool stop_at_end{true};         ///< end at rest on the last point (else cruise on)
+  S cusp_dwell_s{c<S>(0.5)};      ///< rest at each cusp (direction change) before restarting, >= 0
 };
 
 /// One constant-jerk phase, valid from t0_s to the next phase's t0_s.
@@ -107,15 +116,16 @@ S segment_speed_cap(const planner::Segment<S>& seg, S speed_m_s, S lat_accel_max
   return m::min(speed_m_s, m::sqrt(lat_accel_max_m_s2 / k));
 }
 
-/// Ok iff the limits are finite, in range (v_start in [0, speed], the four limits > 0).
+/// Ok iff the limits are finite, in range (v_start in [0, speed], the four limits > 0, the
+/// cusp dwell >= 0).
 template <class S>
 Status validate(const ProfileLimits<S>& l) {
   const bool finite = m::isfinite(l.speed_m_s) && m::isfinite(l.v_start_m_s) && m::isfinite(l.accel_max_m_s2) &&
                       m::isfinite(l.decel_max_m_s2) && m::isfinite(l.jerk_max_m_s3) &&
-                      m::isfinite(l.lat_accel_max_m_s2);
+                      m::isfinite(l.lat_accel_max_m_s2) && m::isfinite(l.cusp_dwell_s);
   if (!finite || !(l.speed_m_s > S(0)) || l.v_start_m_s < S(0) || l.v_start_m_s > l.speed_m_s ||
       !(l.accel_max_m_s2 > S(0)) || !(l.decel_max_m_s2 > S(0)) || !(l.jerk_max_m_s3 > S(0)) ||
-      !(l.lat_accel_max_m_s2 > S(0))) {
+      !(l.lat_accel_max_m_s2 > S(0)) || l.cusp_dwell_s < S(0)) {
     return Status::InvalidArgument;
   }
   return Status::Ok;
@@ -131,84 +141,62 @@ class SpeedProfile {
   /// Builds the profile over `path` under `lim` (see the file comment). InvalidArgument for
   /// bad limits, an empty path, v_start above the first cap, or a start too fast to stop
   /// (or slow down for a curve) within the path; CapacityExceeded when more than P phases
-  /// are needed. On error the profile is unbuilt. Cost: one plan is O(L^2 x 60) for L levels
-  /// plus O(L x 24 x 64) cap checks; the merging tries at most 2 L plans per round, L rounds.
+  /// are needed. On error the profile is unbuilt. A path that changes direction is profiled run
+  /// by run (rest at every cusp, file comment); when `run_start_s` / `run_first_segment` are
+  /// given they receive, per run k < runs(), the time at which it begins (0 for the first run,
+  /// the instant of the stop at cusp k for the others: the reference's direction switches then)
+  /// and its first segment. Cost per run: one plan is O(L^2 x 60) for L levels plus
+  /// O(L x 24 x 64) cap checks; the merging tries at most 2 L plans per round, L rounds.
   template <std::size_t N>
-  Status build(const planner::CcPath<S, N>& path, const ProfileLimits<S>& lim) {
+  Status build(const planner::CcPath<S, N>& path, const ProfileLimits<S>& lim,
+               std::array<S, N>* run_start_s = nullptr, std::array<std::size_t, N>* run_first_segment = nullptr) {
     ready_ = false;
     count_ = 0;
+    runs_ = 0;
     if (validate<S>(lim) != Status::Ok || path.empty()) return Status::InvalidArgument;
-    lim_ = lim;
-    // Speed levels: consecutive segments of equal cap merge; zero-length segments are skipped.
-    std::array<S, N> len{};
-    std::array<S, N> cap{};
-    std::size_t n = 0;
-    const S tol = c<S>(1e-6) * lim.speed_m_s;
+    std::array<S, N> seg_s{};
     S total = S(0);
     for (std::size_t i = 0; i < path.size(); ++i) {
-      const planner::Segment<S>& seg = path[i];
-      if (planner::segment_status(seg) != Status::Ok) return Status::InvalidArgument;
-      total += seg.length_m;
-      if (!(seg.length_m > S(0))) continue;
-      const S ck = segment_speed_cap<S>(seg, lim.speed_m_s, lim.lat_accel_max_m_s2);
-      if (n > 0 && m::abs(ck - cap[n - 1]) <= tol) {
-        len[n - 1] += seg.length_m;
-        cap[n - 1] = m::min(cap[n - 1], ck);
-        continue;
-      }
-      len[n] = seg.length_m;
-      cap[n] = ck;
-      ++n;
+      if (planner::segment_status(path[i]) != Status::Ok) return Status::InvalidArgument;
+      seg_s[i] = total;
+      total += path[i].length_m;
     }
-    if (n == 0 || !m::isfinite(total)) return Status::InvalidArgument;
-    if (lim.v_start_m_s > cap[0] + tol) return Status::InvalidArgument;
-    std::array<S, N> seg_s{};
-    {
-      S acc = S(0);
-      for (std::size_t i = 0; i < path.size(); ++i) {
-        seg_s[i] = acc;
-        acc += path[i].length_m;
+    if (!m::isfinite(total)) return Status::InvalidArgument;
+    std::size_t first = 0;
+    S t_begin = S(0);
+    S t_switch = S(0);
+    while (first < path.size()) {
+      // The run: the segments up to the next one of positive length in the other direction.
+      const std::int8_t dir = run_direction(path, first);
+      std::size_t last = first + 1;
+      while (last < path.size() && !(path[last].length_m > S(0) && path[last].direction != dir)) ++last;
+      ProfileLimits<S> rl = lim;
+      if (first > 0) rl.v_start_m_s = S(0);
+      if (last < path.size()) rl.stop_at_end = true;
+      if (run_start_s != nullptr) (*run_start_s)[runs_] = t_switch;
+      if (run_first_segment != nullptr) (*run_first_segment)[runs_] = first;
+      const S s1 = last < path.size() ? seg_s[last] : total;
+      S t_end = S(0);
+      lim_ = rl;
+      const Status st = build_run(path, seg_s, first, last, s1, t_begin, t_end);
+      lim_ = lim;
+      if (st != Status::Ok) {
+        count_ = 0;
+        runs_ = 0;
+        return st;
       }
+      ++runs_;
+      t_switch = t_end;
+      t_begin = t_end + (last < path.size() ? lim.cusp_dwell_s : S(0));
+      first = last;
     }
-    // Plan on the levels; then merge a level into a faster neighbour while that shortens the
-    // profile and keeps it under the exact caps (a short, mildly curved level otherwise forces
-    // a plateau between two S-curves of the same direction).
-    S best = S(0);
-    Status st = plan(path, seg_s, n, len, cap, total, false, best);
-    if (st != Status::Ok) return st;
-    bool improved = true;
-    for (std::size_t round = 0; improved && n > 1 && round < N; ++round) {
-      improved = false;
-      for (std::size_t k = 0; k < n && !improved; ++k) {
-        for (int dir = -1; dir <= 1 && !improved; dir += 2) {
-          if ((dir < 0 && k == 0) || (dir > 0 && k + 1 >= n)) continue;
-          const std::size_t j = dir < 0 ? k - 1 : k + 1;
-          if (!(cap[j] > cap[k])) continue;
-          std::array<S, N> len2{};
-          std::array<S, N> cap2{};
-          std::size_t n2 = 0;
-          for (std::size_t q = 0; q < n; ++q) {
-            if (q == k) continue;
-            len2[n2] = len[q] + (q == j ? len[k] : S(0));
-            cap2[n2] = cap[q];
-            ++n2;
-          }
-          S dur = S(0);
-          if (plan(path, seg_s, n2, len2, cap2, total, false, dur) == Status::Ok && dur < best) {
-            len = len2;
-            cap = cap2;
-            n = n2;
-            best = dur;
-            improved = true;
-          }
-        }
-      }
-    }
-    st = plan(path, seg_s, n, len, cap, total, true, best);
-    if (st != Status::Ok) return st;
+    length_m_ = total;
     ready_ = true;
     return Status::Ok;
   }
+
+  /// Number of runs of one direction of travel (cusps + 1) of the last successful build().
+  std::size_t runs() const { return ready_ ? runs_ : 0; }
 
   /// s, v, a, j at t_s (closed form of the phase containing t; O(log phases)). Before t = 0:
   /// rest at s = 0 for v_start = 0, else the line s = v_start t. After the last phase:
@@ -247,12 +235,95 @@ class SpeedProfile {
   bool ready() const { return ready_; }
 
  private:
-  /// Plateau speeds, slides and phases for the levels (len, cap) (file comment). With store
-  /// the phases are written, else only the duration is computed; Infeasible when a piece of
-  /// the result exceeds the exact caps, InvalidArgument when the start cannot fit.
+  /// Direction of travel of the run starting at segment `first`: that of its first segment of
+  /// positive length (of `first` itself if there is none).
+  template <std::size_t N>
+  static std::int8_t run_direction(const planner::CcPath<S, N>& path, std::size_t first) {
+    for (std::size_t i = first; i < path.size(); ++i) {
+      if (path[i].length_m > S(0)) return path[i].direction;
+    }
+    return path[first].direction;
+  }
+
+  /// Profiles the run of segments [first, last) (arc lengths seg_s[first] to s_end) from t_begin
+  /// under lim_ (v_start, stop_at_end of the run) and appends its phases; t_end_out: the time it
+  /// reaches its end. Errors as build().
+  template <std::size_t N>
+  Status build_run(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, std::size_t first,
+                   std::size_t last, S s_end, S t_begin, S& t_end_out) {
+    const ProfileLimits<S>& lim = lim_;
+    // Speed levels: consecutive segments of equal cap merge; zero-length segments are skipped.
+    std::array<S, N> len{};
+    std::array<S, N> cap{};
+    std::size_t n = 0;
+    const S tol = c<S>(1e-6) * lim.speed_m_s;
+    S total = S(0);
+    for (std::size_t i = first; i < last; ++i) {
+      const planner::Segment<S>& seg = path[i];
+      total += seg.length_m;
+      if (!(seg.length_m > S(0))) continue;
+      const S ck = segment_speed_cap<S>(seg, lim.speed_m_s, lim.lat_accel_max_m_s2);
+      if (n > 0 && m::abs(ck - cap[n - 1]) <= tol) {
+        len[n - 1] += seg.length_m;
+        cap[n - 1] = m::min(cap[n - 1], ck);
+        continue;
+      }
+      len[n] = seg.length_m;
+      cap[n] = ck;
+      ++n;
+    }
+    if (n == 0 || !m::isfinite(total)) return Status::InvalidArgument;
+    const S s_begin = seg_s[first];
+    if (lim.v_start_m_s > cap[0] + tol) return Status::InvalidArgument;
+    // Plan on the levels; then merge a level into a faster neighbour while that shortens the
+    // profile and keeps it under the exact caps (a short, mildly curved level otherwise forces
+    // a plateau between two S-curves of the same direction).
+    S best = S(0);
+    Status st = plan(path, seg_s, n, len, cap, s_begin, s_end, t_begin, false, best);
+    if (st != Status::Ok) return st;
+    bool improved = true;
+    for (std::size_t round = 0; improved && n > 1 && round < N; ++round) {
+      improved = false;
+      for (std::size_t k = 0; k < n && !improved; ++k) {
+        for (int dir = -1; dir <= 1 && !improved; dir += 2) {
+          if ((dir < 0 && k == 0) || (dir > 0 && k + 1 >= n)) continue;
+          const std::size_t j = dir < 0 ? k - 1 : k + 1;
+          if (!(cap[j] > cap[k])) continue;
+          std::array<S, N> len2{};
+          std::array<S, N> cap2{};
+          std::size_t n2 = 0;
+          for (std::size_t q = 0; q < n; ++q) {
+            if (q == k) continue;
+            len2[n2] = len[q] + (q == j ? len[k] : S(0));
+            cap2[n2] = cap[q];
+            ++n2;
+          }
+          S dur = S(0);
+          if (plan(path, seg_s, n2, len2, cap2, s_begin, s_end, t_begin, false, dur) == Status::Ok && dur < best) {
+            len = len2;
+            cap = cap2;
+            n = n2;
+            best = dur;
+            improved = true;
+          }
+        }
+      }
+    }
+    st = plan(path, seg_s, n, len, cap, s_begin, s_end, t_begin, true, best);
+    if (st != Status::Ok) return st;
+    t_end_out = best;
+    return Status::Ok;
+  }
+
+
+  /// Plateau speeds, slides and phases for the levels (len, cap) of the run from arc length
+  /// s_begin (at time t_begin) to total (file comment). With store the phases are appended, else
+  /// only the end time is computed (duration_out); Infeasible when a piece of the result exceeds
+  /// the exact caps, InvalidArgument when the start cannot fit.
   template <std::size_t N>
   Status plan(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, std::size_t n,
-              const std::array<S, N>& len, const std::array<S, N>& cap, S total, bool store, S& duration_out) {
+              const std::array<S, N>& len, const std::array<S, N>& cap, S s_begin, S total, S t_begin, bool store,
+              S& duration_out) {
     const ProfileLimits<S>& lim = lim_;
     std::array<S, N> w{};
     for (std::size_t k = 0; k < n; ++k) w[k] = cap[k];
@@ -286,7 +357,7 @@ class SpeedProfile {
     std::array<S, N> free_m{};
     std::array<S, N> level_s{};
     {
-      S acc = S(0);
+      S acc = s_begin;
       for (std::size_t k = 0; k < n; ++k) {
         level_s[k] = acc;
         acc += len[k];
@@ -317,8 +388,9 @@ class SpeedProfile {
       over[k] = lo;
     }
     // Phases, level by level: plateau of level k, then the curve to level k + 1 (or the stop).
-    if (store) count_ = 0;
     ProfilePhase<S> cur;
+    cur.t0_s = t_begin;
+    cur.s0_m = s_begin;
     cur.v0_m_s = lim.v_start_m_s;
     if (w[0] > lim.v_start_m_s) {
       const Status es = emit_curve(path, seg_s, store, cur, lim.v_start_m_s, w[0], lim.accel_max_m_s2);
@@ -549,6 +621,7 @@ class SpeedProfile {
 
   std::array<ProfilePhase<S>, P> phases_{};
   std::size_t count_{0};
+  std::size_t runs_{0};
   ProfileLimits<S> lim_{};
   S length_m_{};
   S duration_s_{};
