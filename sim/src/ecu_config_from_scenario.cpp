@@ -83,6 +83,12 @@ std::string disagreement(const Scenario& s, const config::EcuProgramConfig& c) {
     k.num((ef + "[1]").c_str(), e.y_m, (sf + "[1]").c_str(), w.y_m);
     k.num((ef + "[2]").c_str(), e.psi_rad, (sf + "[2]").c_str(), w.psi_rad);
   }
+  k.text("route.planner", config::to_string(c.route.planner), "trajectory.planner", config::to_string(s.planner));
+  for (std::size_t i = 0; k.first().empty() && i + 1 < s.waypoints.size(); ++i) {
+    const std::string at = "[" + std::to_string(i) + "][3]";
+    k.text(("route.waypoints" + at).c_str(), config::to_string(config::leg_planner(c.route, i)),
+           ("trajectory.waypoints" + at).c_str(), config::to_string(config::leg_planner(route_of(s), i)));
+  }
   k.num("route.speed_m_s", c.route.speed_m_s, "trajectory.speed_m_s", s.speed_m_s);
   k.num("route.kappa_max_per_m", c.route.kappa_max_per_m, "trajectory.kappa_max_per_m", s.kappa_max_per_m);
   k.num("route.sigma_max_per_m2", c.route.sigma_max_per_m2, "trajectory.sigma_max_per_m2", s.sigma_max_per_m2);

@@ -83,6 +83,15 @@ bool write_summary_json(const std::string& path, const Summary& s, const Scenari
   j["ref_max_jerk_m_s3"] = s.ref_max_jerk_m_s3;
   j["ref_max_lat_accel_m_s2"] = s.ref_max_lat_accel_m_s2;
   j["trajectory_duration_s"] = s.trajectory_duration_s;
+  j["max_error_moving_m"] = s.max_error_moving_m;
+  j["planner"] = s.planner;
+  j["cusps"] = s.cusps;
+  nlohmann::ordered_json cps = nlohmann::ordered_json::array();
+  for (const auto& c : s.cusp_poses) cps.push_back({c.x_m, c.y_m, c.psi_rad});
+  j["cusp_poses"] = cps;
+  j["cusp_stop_max_along_m"] = s.cusp_stop_max_along_m;
+  j["cusp_stop_max_lateral_m"] = s.cusp_stop_max_lateral_m;
+  j["cusp_stop_max_heading_rad"] = s.cusp_stop_max_heading_rad;
   j["noise"] = s.noise;
   j["seed"] = s.seed;
   j["eps_m"] = sc.app.eps.eps_m;

@@ -62,6 +62,29 @@ void summarise_stop(const std::vector<LogRow>& rows, const Pose2<double>& goal, 
   sum.goal_reached = e.goal_reached;
 }
 
+void summarise_cusps(const std::vector<LogRow>& rows, const std::vector<double>& cusp_t_s, double dwell_s,
+                     const std::vector<Pose2<double>>& cusp_poses, Summary& sum) {
+  sum.cusps = static_cast<std::int64_t>(cusp_poses.size());
+  sum.cusp_poses = cusp_poses;
+  sum.cusp_stop_max_along_m = sum.cusp_stop_max_lateral_m = sum.cusp_stop_max_heading_rad = 0.0;
+  for (std::size_t k = 0; k < cusp_poses.size() && k < cusp_t_s.size(); ++k) {
+    // The last row before the restart (the end of the dwell), or the cusp's instant without one.
+    const LogRow* at = nullptr;
+    for (const LogRow& r : rows) {
+      if (r.t_s <= cusp_t_s[k] + dwell_s - 1e-9 || (at == nullptr && r.t_s >= cusp_t_s[k])) at = &r;
+      if (r.t_s > cusp_t_s[k] + dwell_s) break;
+    }
+    if (at == nullptr) continue;
+    const Pose2<double>& g = cusp_poses[k];
+    const double c = std::cos(g.psi_rad), sn = std::sin(g.psi_rad);
+    const double dx = at->x_m - g.x_m, dy = at->y_m - g.y_m;
+    sum.cusp_stop_max_along_m = std::max(sum.cusp_stop_max_along_m, std::fabs(c * dx + sn * dy));
+    sum.cusp_stop_max_lateral_m = std::max(sum.cusp_stop_max_lateral_m, std::fabs(-sn * dx + c * dy));
+    sum.cusp_stop_max_heading_rad =
+        std::max(sum.cusp_stop_max_heading_rad, std::fabs(std::remainder(at->psi_rad - g.psi_rad, 2.0 * M_PI)));
+  }
+}
+
 namespace {
 
 /// The reference's extremes on a 1 ms grid over [0, t_end]: acceleration and jerk along the
@@ -231,6 +254,15 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
   sum.trajectory_duration_s = refd.duration_s();
   summarise_stop(out.rows, s.waypoints.back(), sum);
   reference_extremes(refd, s.duration_s, sum);
+  sum.planner = config::to_string(s.planner);
+  if (!s.leg_planners.empty()) sum.planner = "per_leg";
+  std::vector<double> cusp_t;
+  std::vector<Pose2<double>> cusp_p;
+  for (std::size_t k = 1; k <= refd.cusps(); ++k) {
+    cusp_t.push_back(refd.cusp_time_s(k));
+    cusp_p.push_back(refd.cusp_pose(k));
+  }
+  summarise_cusps(out.rows, cusp_t, refd.profiled() ? refd.profile().limits().cusp_dwell_s : 0.0, cusp_p, sum);
   return true;
 }
 
@@ -252,6 +284,10 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     init.y_m = smp.d.p_m.y();
     init.psi_rad = smp.psi_rad;
     init.v_m_s = ref->profiled() ? smp.d.speed_m_s : ref->speed_m_s();
+    if (smp.d.direction < 0) {  // starting on a reverse run: reversing, in reverse gear
+      init.v_m_s = -init.v_m_s;
+      init.gear = -1;
+    }
     init.steer_rad = std::atan(s.plant.wheelbase_m * smp.kappa_per_m);
     plant.reset(init);
   } else {
@@ -270,6 +306,7 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     f.length_m = static_cast<float>(g.length_m);
     f.kappa_start_per_m = static_cast<float>(g.kappa_start_per_m);
     f.sigma_per_m2 = static_cast<float>(g.sigma_per_m2);
+    f.direction = g.direction;
     pathf->push(f);
   }
   auto reff = std::make_unique<RefF>();
@@ -283,6 +320,7 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     lf.jerk_max_m_s3 = static_cast<float>(s.profile.jerk_max_m_s3);
     lf.lat_accel_max_m_s2 = static_cast<float>(s.profile.lat_accel_max_m_s2);
     lf.stop_at_end = s.profile.stop_at_end;
+    lf.cusp_dwell_s = static_cast<float>(s.profile.cusp_dwell_s);
     st = reff->build(*pathf, lf);
   } else {
     st = reff->build(*pathf, static_cast<float>(s.speed_m_s));

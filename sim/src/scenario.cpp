@@ -52,6 +52,8 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     config::RouteSpec read = route_of(s);
     config::read_route(f, s.app.vehicle, read);
     s.waypoints = read.waypoints;
+    s.planner = read.planner;
+    s.leg_planners = read.leg_planners;
     s.speed_m_s = read.speed_m_s;
     s.kappa_max_per_m = read.kappa_max_per_m;
     s.sigma_max_per_m2 = read.sigma_max_per_m2;
@@ -126,6 +128,8 @@ bool load_scenario(const std::string& path, Scenario& out, std::string& error) {
 config::RouteSpec route_of(const Scenario& s) {
   config::RouteSpec r;
   r.waypoints = s.waypoints;
+  r.planner = s.planner;
+  r.leg_planners = s.leg_planners;
   r.speed_m_s = s.speed_m_s;
   r.kappa_max_per_m = s.kappa_max_per_m;
   r.sigma_max_per_m2 = s.sigma_max_per_m2;

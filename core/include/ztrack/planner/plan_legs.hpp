@@ -23,17 +23,18 @@ Status append_path(const CcPath<S, M>& leg, CcPath<S, N>& out) {
   return Status::Ok;
 }
 
-/// Clears out, then appends planner.plan(waypoints[i] -> waypoints[i+1]) for every leg; each leg
-/// starts exactly on its waypoint (plan() verified the residual) with the heading of the path's
-/// end, so headings stay continuous (unwrapped) across legs. The caller checks its own readiness
-/// and n >= 2; on any error out is left empty and the leg's Status returned. Cost: one plan() per leg.
-template <class S, class Planner, std::size_t N>
-Status plan_waypoint_legs(const Planner& planner, const Pose2<S>* waypoints, std::size_t n, CcPath<S, N>& out) {
+/// Clears out, then appends plan_leg(i, start, waypoints[i+1], out) for every leg i (the planner
+/// of leg i, e.g. CC-Dubins or CC-Reeds-Shepp per leg); each leg starts exactly on its waypoint
+/// (plan() verified the residual) with the heading of the path's end, so headings stay
+/// continuous (unwrapped) across legs. The caller checks its own readiness and n >= 2; on any
+/// error out is left empty and the leg's Status returned. Cost: one plan_leg() per leg.
+template <class S, class LegPlanner, std::size_t N>
+Status plan_waypoint_legs_by(const LegPlanner& plan_leg, const Pose2<S>* waypoints, std::size_t n, CcPath<S, N>& out) {
   out.clear();
   if (waypoints == nullptr || n < 2) return Status::InvalidArgument;
   Pose2<S> leg_start = waypoints[0];
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Status st = planner.plan(leg_start, waypoints[i + 1], out);
+    const Status st = plan_leg(i, leg_start, waypoints[i + 1], out);
     if (st != Status::Ok) {
       out.clear();
       return st;
@@ -45,6 +46,15 @@ Status plan_waypoint_legs(const Planner& planner, const Pose2<S>* waypoints, std
     leg_start = next;
   }
   return Status::Ok;
+}
+
+/// Clears out, then appends planner.plan(waypoints[i] -> waypoints[i+1]) for every leg
+/// (plan_waypoint_legs_by with one planner for all legs). Cost: one plan() per leg.
+template <class S, class Planner, std::size_t N>
+Status plan_waypoint_legs(const Planner& planner, const Pose2<S>* waypoints, std::size_t n, CcPath<S, N>& out) {
+  return plan_waypoint_legs_by<S>(
+      [&planner](std::size_t, const Pose2<S>& a, const Pose2<S>& b, CcPath<S, N>& o) { return planner.plan(a, b, o); },
+      waypoints, n, out);
 }
 
 }  // namespace planner

@@ -154,18 +154,28 @@ std::string to_json_text(const EcuProgramConfig& c) {
   j["timeouts"] = {{"safe_stop_margin_s", static_cast<double>(c.safe_stop_margin_us) * 1e-6},
                    {"shutdown_s", static_cast<double>(c.shutdown_max_us) * 1e-6}};
   json wps = json::array();
-  for (const auto& w : c.route.waypoints) wps.push_back({w.x_m, w.y_m, w.psi_rad});
+  for (std::size_t i = 0; i < c.route.waypoints.size(); ++i) {
+    const auto& w = c.route.waypoints[i];
+    json e = {w.x_m, w.y_m, w.psi_rad};
+    if (i < c.route.leg_planners.size()) e.push_back(to_string(c.route.leg_planners[i]));
+    wps.push_back(e);
+  }
   j["route"] = {{"source", "config"},
                 {"waypoints", wps},
                 {"speed_m_s", c.route.speed_m_s},
                 {"kappa_max_per_m", c.route.kappa_max_per_m},
                 {"sigma_max_per_m2", c.route.sigma_max_per_m2},
                 {"tracking_s", c.tracking_s}};
+  // The planner and the cusp dwell only when they are not the defaults (older files stay as they were).
+  if (c.route.planner != RoutePlanner::CcDubins) j["route"]["planner"] = to_string(c.route.planner);
   if (c.route.has_profile) {
     const auto& p = c.route.profile;
     j["route"]["profile"] = {{"v_start_m_s", p.v_start_m_s},       {"stop_at_end", p.stop_at_end},
                              {"accel_max_m_s2", p.accel_max_m_s2}, {"decel_max_m_s2", p.decel_max_m_s2},
                              {"jerk_max_m_s3", p.jerk_max_m_s3},   {"lat_accel_max_m_s2", p.lat_accel_max_m_s2}};
+    if (p.cusp_dwell_s != trajectory::ProfileLimits<double>{}.cusp_dwell_s) {
+      j["route"]["profile"]["cusp_dwell_s"] = p.cusp_dwell_s;
+    }
   }
   return j.dump(2) + "\n";
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace ztrack {
 namespace config {
@@ -68,6 +69,11 @@ void read_baseline_params(JsonFields& f, eval::BaselineParams<double>& b) {
 }
 
 void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteSpec& out) {
+  // The planner of every leg (exact words; absent: CC-Dubins), docs/reverse-and-cusps.md.
+  std::string planner = to_string(out.planner);
+  if (f.string("planner", planner, false) && !parse_route_planner(planner, out.planner)) {
+    f.fail(f.name("planner") + " must be \"cc_dubins\" or \"cc_reeds_shepp\" (got \"" + planner + "\")");
+  }
   if (f.ok()) {
     if (!f.has("waypoints")) {
       f.fail(f.name("waypoints") + " is missing");
@@ -79,16 +85,36 @@ void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteS
       f.fail(f.name("waypoints") + " must have at most " + std::to_string(kMaxWaypoints) + " waypoints");
     } else {
       std::size_t i = 0;
+      const std::size_t n = f.at("waypoints").size();
+      std::vector<RoutePlanner> legs;
+      bool any_leg = false;
       for (const nlohmann::json& w : f.at("waypoints")) {
-        bool good = w.is_array() && w.size() == 3;
+        bool good = w.is_array() && (w.size() == 3 || w.size() == 4);
         for (std::size_t k = 0; good && k < 3; ++k) good = w[k].is_number() && std::isfinite(w[k].get<double>());
         if (!good) {
-          f.fail(f.name("waypoints") + "[" + std::to_string(i) + "] must be [x_m, y_m, psi_rad] (3 finite numbers)");
+          f.fail(f.name("waypoints") + "[" + std::to_string(i) + "] must be [x_m, y_m, psi_rad] (3 finite numbers)" +
+                 " or [x_m, y_m, psi_rad, planner]");
           break;
         }
+        // The optional 4th element: the planner of the leg from this waypoint to the next.
+        RoutePlanner leg = out.planner;  // legs without their own take the route's planner
+        if (w.size() == 4) {
+          const std::string at = f.name("waypoints") + "[" + std::to_string(i) + "][3]";
+          if (!w[3].is_string() || !parse_route_planner(w[3].get<std::string>(), leg)) {
+            f.fail(at + " must be \"cc_dubins\" or \"cc_reeds_shepp\" (the planner of the leg to the next waypoint)");
+            break;
+          }
+          if (i + 1 == n) {
+            f.fail(at + ": the last waypoint starts no leg");
+            break;
+          }
+          any_leg = true;
+        }
+        legs.push_back(leg);
         out.waypoints.push_back(Pose2<double>{w[0].get<double>(), w[1].get<double>(), w[2].get<double>()});
         ++i;
       }
+      if (any_leg && f.ok()) out.leg_planners.assign(legs.begin(), legs.begin() + static_cast<long>(n - 1));
     }
   }
   f.number("speed_m_s", out.speed_m_s, true, 0.0, 50.0, true, "> 0 (and <= 50)");
@@ -109,8 +135,16 @@ void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteS
       g.number("decel_max_m_s2", pr.decel_max_m_s2, true, 0.0, 20.0, true, "in (0, 20]");
       g.number("jerk_max_m_s3", pr.jerk_max_m_s3, true, 0.0, 20.0, true, "in (0, 20]");
       g.number("lat_accel_max_m_s2", pr.lat_accel_max_m_s2, true, 0.0, 20.0, true, "in (0, 20]");
+      g.number("cusp_dwell_s", pr.cusp_dwell_s, false, 0.0, 60.0, false, "in [0, 60]");
       out.has_profile = g.ok();
     }
+  }
+  // Reverse legs need the speed profile: only it stops at a cusp (a constant speed cannot).
+  bool any_rs = false;
+  for (std::size_t i = 0; i + 1 < out.waypoints.size(); ++i) any_rs = any_rs || leg_planner(out, i) == RoutePlanner::CcReedsShepp;
+  if (f.ok() && any_rs && !out.has_profile) {
+    f.fail(f.name("planner") + " \"cc_reeds_shepp\" needs " + f.name("profile") +
+           " (the speed profile stops at every cusp; a constant speed cannot)");
   }
 }
 

@@ -53,6 +53,13 @@ struct Summary {
   // The reference on a 1 ms grid over the run: a, j along the path, v^2 |kappa|.
   double ref_max_accel_m_s2{}, ref_min_accel_m_s2{}, ref_max_jerk_m_s3{}, ref_max_lat_accel_m_s2{};
   double trajectory_duration_s{};        ///< the reference's time to the end of the path (the stop)
+  // Cusps (docs/reverse-and-cusps.md): the route's planner, the changes of direction and the stops there.
+  std::string planner{"cc_dubins"};      ///< trajectory.planner
+  std::int64_t cusps{};                  ///< changes of the direction of travel of the reference
+  std::vector<Pose2<double>> cusp_poses; ///< the pose of each cusp
+  /// Largest |along|, |lateral|, |heading| error of the rear axle in the cusp's frame at the end of
+  /// each cusp's dwell (the vehicle at rest there), over all cusps (0 without cusps).
+  double cusp_stop_max_along_m{}, cusp_stop_max_lateral_m{}, cusp_stop_max_heading_rad{};
 };
 
 struct RunResult {
@@ -66,6 +73,11 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error);
 
 /// Fills the error figures of `sum` from the rows (settle threshold 1 cm).
 void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum);
+
+/// Fills the cusp figures of `sum` (cusps, cusp_poses, the stop errors at the end of each dwell
+/// in the cusp's frame) from the rows, the cusps' stop times and poses and the dwell.
+void summarise_cusps(const std::vector<LogRow>& rows, const std::vector<double>& cusp_t_s, double dwell_s,
+                     const std::vector<Pose2<double>>& cusp_poses, Summary& sum);
 
 /// Fills the stop figures of `sum` (goal_reached, stopped_at_s, stop errors in the frame of
 /// `goal`, max_error_m) from the rows.

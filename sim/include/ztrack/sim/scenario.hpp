@@ -21,6 +21,8 @@ struct Scenario {
   double duration_s{20.0};
   PlantParams plant{};
   std::vector<Pose2<double>> waypoints;
+  config::RoutePlanner planner{config::RoutePlanner::CcDubins};  ///< trajectory.planner
+  std::vector<config::RoutePlanner> leg_planners;  ///< per leg (waypoints' 4th element), empty if none
   double speed_m_s{5.0};
   double kappa_max_per_m{0.2};
   double sigma_max_per_m2{0.05};

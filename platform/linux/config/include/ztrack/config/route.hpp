@@ -1,11 +1,14 @@
 // The route a run follows and the one planning function every program uses: CC-Dubins
-// through the oriented waypoints (core planner), then the time-indexed CC trajectory at
-// constant speed (core trajectory). Host code (the path is planned at start-up, with a
+// (default) or CC-Reeds-Shepp (forward and reverse, with cusps; per route or per leg) through
+// the oriented waypoints (core planner), then the time-indexed CC trajectory at constant speed
+// or with the speed profile (core trajectory). Host code (the path is planned at start-up, with a
 // heap-allocated path buffer); ztrack-ecu plans its route with it, the simulator its
 // scenario's reference.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "ztrack/math/pose.hpp"
@@ -21,9 +24,20 @@ constexpr std::size_t kRouteCapacity = 192;
 constexpr std::size_t kMaxWaypoints = 16;
 using RouteTrajectory = trajectory::CcTrajectory<double, kRouteCapacity, trajectory::profile_capacity(kRouteCapacity)>;
 
+/// The planner of a leg: CC-Dubins (forward only) or CC-Reeds-Shepp (forward and reverse, cusps).
+enum class RoutePlanner : std::uint8_t { CcDubins, CcReedsShepp };
+
+/// The planner's name in route and scenario files: "cc_dubins" or "cc_reeds_shepp".
+const char* to_string(RoutePlanner p);
+
+/// Parses the exact words "cc_dubins" / "cc_reeds_shepp"; false (out unchanged) otherwise.
+bool parse_route_planner(const std::string& name, RoutePlanner& out);
+
 /// Oriented waypoints and the limits of the CC path through them.
 struct RouteSpec {
   std::vector<Pose2<double>> waypoints;  ///< [x_m, y_m, psi_rad], 2 to kMaxWaypoints
+  RoutePlanner planner{RoutePlanner::CcDubins};  ///< trajectory.planner: every leg's unless leg_planners says
+  std::vector<RoutePlanner> leg_planners;        ///< empty, or one per leg (the optional 4th element of waypoint i)
   double speed_m_s{5.0};                 ///< constant reference speed v (eq:trajectory_spacing)
   double kappa_max_per_m{0.2};           ///< curvature limit of the CC turns
   double sigma_max_per_m2{0.05};         ///< sharpness per arc length dkappa/ds
@@ -40,6 +54,9 @@ struct RouteResult {
   Status status{Status::Ok};
   bool ok() const { return stage == RouteStage::None; }
 };
+
+/// The planner of leg i (waypoint i to i + 1).
+RoutePlanner leg_planner(const RouteSpec& r, std::size_t i);
 
 /// Plans the CC path through r.waypoints under (kappa_max, sigma_max) and builds `out`
 /// at r.speed_m_s (or with the jerk-limited speed profile r.profile, docs/speed-profile.md); on failure names the stage (limits refused by the planner, waypoints
