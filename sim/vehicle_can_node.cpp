@@ -124,6 +124,7 @@ VehicleCanNode::RemoteEcuOutput VehicleCanNode::RemoteEcu::step(std::int64_t t_u
   out.cmd.steer_rad = meas.steer_rad;
   out.cmd.steer_rate_rad_s = v.steer_rate_rad_s;
   out.cmd.accel_m_s2 = v.accel_m_s2;
+  out.cmd.gear = v.gear;
   return out;
 }
 

@@ -34,6 +34,7 @@ template <class S>
 struct FakeOut {
   struct {
     S steer_rad{}, steer_rate_rad_s{}, accel_m_s2{};
+    std::int8_t gear{1};
   } cmd;
   Status status{Status::Ok};
   struct {
@@ -46,6 +47,7 @@ struct FakeOut {
 template <class S>
 struct FakeController {
   S steer{S(0.1)}, rate{S(0.2)}, accel{S(1.0)}, error{S(0.05)};
+  std::int8_t gear{1};  // gear asked for (+1 forward, -1 reverse)
   bool goal{false};  // report the goal reached (a profiled route's stop)
   Status status{Status::Ok};
   Status start_status{Status::Ok};
@@ -65,6 +67,7 @@ struct FakeController {
     o.cmd.steer_rad = steer;
     o.cmd.steer_rate_rad_s = rate;
     o.cmd.accel_m_s2 = accel;
+    o.cmd.gear = gear;
     o.status = status;
     o.diag.error_m = error;
     o.diag.goal_reached = goal;
@@ -100,6 +103,8 @@ struct FakeVehicle {
   int n_status{0};
   bool steer_active{false}, accel_active{false}, standstill_req{false};
   double steer_cmd{0}, rate_cmd{0}, accel_cmd{0};
+  int gear_cmd{-1};      // GEAR_REQ raw (0 FORWARD, 1 REVERSE)
+  bool hold_v{false};    // keep v as set by the test (a vehicle rolling regardless of the commands)
   int last_ctr[3] = {-1, -1, -1};
 
   void send_inputs(std::int64_t t_us) {
@@ -176,6 +181,9 @@ struct FakeVehicle {
         check_counter(1, f);
         accel_active = zc::decode_raw(AC::kAccelReqActive, f.data).value == 1;
         standstill_req = zc::decode_raw(AC::kStandstillReq, f.data).value == 1;
+        const auto gr = zc::decode_raw(AC::kGearReq, f.data);
+        if (!gr.ok()) ++bad_frames;
+        gear_cmd = static_cast<int>(gr.value);
         accel_cmd = phys(AC::kAccelReq, f);
       } else if (f.id == CS::kMsg.id) {
         check_counter(2, f);
@@ -194,7 +202,7 @@ struct FakeVehicle {
 
   /// Plant: the steering follows the command, speed integrates the accel (no reversing).
   void move(double dt) {
-    if (accel_active) v = std::max(0.0, v + accel_cmd * dt);
+    if (accel_active && !hold_v) v = std::max(0.0, v + accel_cmd * dt);
     if (steer_active) steer = steer_cmd;
     x += v * std::cos(psi) * dt;
     y += v * std::sin(psi) * dt;
@@ -776,4 +784,57 @@ TEST(EcuApp, RequestSafeStopRejectsOtherReasons) {
   r.run(5);
   CHECK(r.app.state() == SupervisorState::Tracking);
   CHECK(r.app.clear_safe_stop_request() == Status::Ok);  // nothing to clear: harmless
+}
+
+TEST(EcuApp, GearInterlockNeverReverseWhileMovingForward) {
+  // The controller asks reverse (gear -1) while the vehicle still rolls forward: the output
+  // stage keeps FORWARD and lets the acceleration only brake (never a reverse acceleration
+  // while moving forward), counted; at standstill the reverse request passes.
+  Rig<double> r;
+  r.engage();
+  r.veh.hold_v = true;
+  r.veh.v = 1.0;
+  r.ctl.gear = -1;
+  r.ctl.accel = -1.0;  // reverse acceleration = braking while moving forward: allowed, gear kept
+  r.run(30);
+  CHECK_EQUAL(0, r.veh.gear_cmd);
+  CHECK(r.veh.accel_cmd < 0.0);
+  CHECK(r.app.diagnostics().gear_interlocks > 0U);
+  r.ctl.accel = 0.5;  // "braking a reversing vehicle" while it moves forward: refused (0)
+  r.run(30);
+  CHECK_EQUAL(0, r.veh.gear_cmd);
+  DOUBLES_EQUAL(0.0, r.veh.accel_cmd, 0.0);
+  // At rest the reverse request passes, with its acceleration.
+  r.veh.v = 0.0;
+  const std::uint32_t n = r.app.diagnostics().gear_interlocks;
+  r.ctl.accel = -0.5;
+  r.run(30);
+  CHECK_EQUAL(1, r.veh.gear_cmd);
+  DOUBLES_EQUAL(-0.5, r.veh.accel_cmd, 0.5e-3);
+  CHECK_EQUAL(n, r.app.diagnostics().gear_interlocks);
+  // Reversing with the forward gear asked: REVERSE kept, a >= 0 (braking) only.
+  r.veh.v = -1.0;
+  r.ctl.gear = 1;
+  r.ctl.accel = -1.0;
+  r.run(30);
+  CHECK_EQUAL(1, r.veh.gear_cmd);
+  CHECK(r.veh.accel_cmd >= 0.0);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+
+TEST(EcuApp, SafeStopWhileReversingBrakesInReverse) {
+  Rig<double> r;
+  r.engage();
+  r.veh.hold_v = true;
+  r.veh.v = -1.0;
+  r.ctl.gear = -1;
+  r.ctl.accel = -0.3;
+  r.run(20);
+  CHECK_EQUAL(1, r.veh.gear_cmd);
+  r.veh.engage = g::EngageReqValue::kDisengage;
+  r.run(60);
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  // Braking a reversing vehicle: a > 0 (toward standstill), gear REVERSE.
+  DOUBLES_EQUAL(2.0, r.veh.accel_cmd, 0.5e-3);
+  CHECK_EQUAL(1, r.veh.gear_cmd);
 }

@@ -156,3 +156,27 @@ TEST(VehicleNode, ControllerStatusIsDecoded) {
   LONGS_EQUAL(3, p.veh.received().status.state);
   LONGS_EQUAL(2, p.veh.received().status.fault);
 }
+
+TEST(VehicleNode, GearRequestAndBrakingAgainstTheMotion) {
+  // GEAR_REQ decodes to the gear to engage; a raw value outside [0, 1] refuses the frame.
+  Pair p;
+  ztrack::ecu::LimitedCommand<double> c;
+  c.accel_m_s2 = -0.4;
+  c.gear = -1;
+  CHECK(p.veh.receive(p.ecu.accel(c, true, false), 0) == zv::kRxAccelCmd);
+  auto v = p.veh.command(0, 0.0);
+  CHECK_EQUAL(-1, int(v.gear));
+  DOUBLES_EQUAL(-0.4, v.accel_m_s2, 1e-9);
+  zc::Frame bad = p.ecu.accel(c, true, false);
+  zc::put_raw(g::AccelCmd<double>::kGearReq, 3, bad.data);
+  zc::seal(bad, zc::alive_counter(bad));
+  CHECK(p.veh.receive(bad, 10000) == ztrack::can::RxTable<zv::VehicleRxSpec<double>>::kNone);
+  // The standstill hold and the fallback brake a reversing vehicle with a > 0.
+  Pair q;
+  q.send_commands(0, 0.0, -0.5, true, true);
+  DOUBLES_EQUAL(2.0, q.veh.command(0, -0.04).accel_m_s2, 1e-9);
+  const auto s = q.veh.command(60000, -1.0);
+  CHECK_TRUE(s.fallback_braking);
+  DOUBLES_EQUAL(2.0, s.accel_m_s2, 0);
+  CHECK_EQUAL(-1, int(s.gear));  // no request: the gear of the motion
+}

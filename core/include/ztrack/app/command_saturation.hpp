@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/app/gear_interlock.hpp"
 #include "ztrack/control/bicycle_mapping.hpp"
 #include "ztrack/control/vehicle_state.hpp"
 #include "ztrack/math/scalar.hpp"
@@ -73,29 +74,6 @@ ControllerOutput<S>& safe_command(const VehicleLimits<S>& v, const Measurement<S
   out.status = why;
   last_steer_rad = out.cmd.steer_rad;
   return out;
-}
-
-/// At or below this |speed| (m/s) a vehicle counts as standing still for a change of gear.
-constexpr double kGearStandstill_m_s = 1e-3;
-
-/// The gear interlock (docs/reverse-and-cusps.md): never a gear against the motion. While the
-/// measured speed v is beyond kGearStandstill in the direction opposite to `gear`, the gear of
-/// the motion is kept and the acceleration may only brake it (a <= 0 moving forward, a >= 0
-/// reversing); otherwise (gear, a) pass unchanged. True if it intervened. Cost: two compares.
-template <class S>
-bool gear_interlock(S v_m_s, std::int8_t& gear, S& accel_m_s2) {
-  const S tol = static_cast<S>(kGearStandstill_m_s);
-  if (gear < 0 && v_m_s > tol) {
-    gear = 1;
-    accel_m_s2 = m::min(accel_m_s2, S(0));
-    return true;
-  }
-  if (gear > 0 && v_m_s < -tol) {
-    gear = -1;
-    accel_m_s2 = m::max(accel_m_s2, S(0));
-    return true;
-  }
-  return false;
 }
 
 /// The standstill hold in gear `gear` (+1 / -1) into out with status `why`: steering held, zero

@@ -110,10 +110,12 @@ struct AccelCmd {
   static constexpr SignalSpec<S> kAccelReqActive{"ACCEL_REQ_ACTIVE", 12U, 1U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(1.0L), 0, 1, 0};
   /// STANDSTILL_REQ: 13|1@1+ (1,0) [0|1] - 1: hold the vehicle at standstill.
   static constexpr SignalSpec<S> kStandstillReq{"STANDSTILL_REQ", 13U, 1U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(1.0L), 0, 1, 1};
-  /// ACCEL_REQ: 16|16@1- (0.001,0) [-10|5] "m/s^2" - Longitudinal acceleration request, negative is braking.
+  /// GEAR_REQ: 14|2@1+ (1,0) [0|1] - Direction of travel requested: 0 FORWARD (speed >= 0), 1 REVERSE (speed <= 0); raw 2 and 3 are invalid. The vehicle engages it at standstill only; the ECU never requests a gear against the measured motion (it brakes first).
+  static constexpr SignalSpec<S> kGearReq{"GEAR_REQ", 14U, 2U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(1.0L), 0, 1, 0};
+  /// ACCEL_REQ: 16|16@1- (0.001,0) [-10|5] "m/s^2" - Longitudinal acceleration request: the signed dv/dt along the vehicle's heading, in either gear (negative brakes a vehicle driving forward, positive brakes one reversing).
   static constexpr SignalSpec<S> kAccelReq{"ACCEL_REQ", 16U, 16U, true, c<S>(0.001L), c<S>(0.0L), c<S>(-10.0L), c<S>(5.0L), -10000, 5000, 0};
-  static constexpr std::size_t kSignalCount = 5;
-  static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kAccelReqActive, kStandstillReq, kAccelReq}};
+  static constexpr std::size_t kSignalCount = 6;
+  static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kAccelReqActive, kStandstillReq, kGearReq, kAccelReq}};
 };
 
 /// CONTROLLER_STATUS (0x210): ZTRACK_ECU -> VEHICLE, period 10 ms. Controller heartbeat: supervisor state, reason code, tracking error, overruns, input health.
@@ -184,6 +186,15 @@ enum class FaultCodeValue : std::uint8_t {
 /// The same value table as data (value, DBC name), in value order, for full-table checks.
 constexpr std::size_t kFaultCodeValueCount = 16;
 constexpr std::array<ValueName, kFaultCodeValueCount> kFaultCodeValueTable{{{0, "NONE"}, {1, "DISENGAGE_REQUEST"}, {2, "POSE_TIMEOUT"}, {3, "VEHICLE_STATE_TIMEOUT"}, {4, "ENGAGE_REQUEST_TIMEOUT"}, {5, "LOCALISATION_INVALID"}, {6, "TRACKER_ERROR"}, {7, "COMMAND_NOT_FINITE"}, {8, "BUS_OFF"}, {9, "SAFE_STOP_TIMEOUT"}, {10, "INVALID_CONFIG"}, {11, "TRAJECTORY_COMPLETE"}, {12, "ENGAGE_REQUEST_INVALID"}, {13, "LOCAL_STOP_REQUEST"}, {14, "SHUTDOWN"}, {15, "GOAL_REACHED"}}};
+
+/// Value table (DBC VAL_) of signal GearReq.
+enum class GearReqValue : std::uint8_t {
+  kForward = 0,
+  kReverse = 1,
+};
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kGearReqValueCount = 2;
+constexpr std::array<ValueName, kGearReqValueCount> kGearReqValueTable{{{0, "FORWARD"}, {1, "REVERSE"}}};
 
 /// Value table (DBC VAL_) of signal PoseValid.
 enum class PoseValidValue : std::uint8_t {

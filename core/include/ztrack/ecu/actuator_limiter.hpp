@@ -3,6 +3,8 @@
 // and inside the configured limits (docs/protocol.md, "Command limits").
 #pragma once
 
+#include <cstdint>
+
 #include "ztrack/math/scalar.hpp"
 #include "ztrack/status.hpp"
 
@@ -35,6 +37,7 @@ struct LimitedCommand {
   S steer_rad{};
   S steer_rate_rad_s{};
   S accel_m_s2{};
+  std::int8_t gear{1};     ///< GEAR_REQ: +1 forward, -1 reverse (set by EcuApp's output stage)
   bool limited{false};     ///< some limit was active
   bool not_finite{false};  ///< an input was NaN/inf and was replaced by the held value
 };

@@ -48,11 +48,12 @@ class CommandEncoder {
     return f;
   }
 
-  /// ACCEL_CMD: ACCEL_REQ_ACTIVE, STANDSTILL_REQ, ACCEL_REQ.
+  /// ACCEL_CMD: ACCEL_REQ_ACTIVE, STANDSTILL_REQ, GEAR_REQ (0 forward, 1 reverse), ACCEL_REQ.
   can::Frame accel(const LimitedCommand<S>& c, bool active, bool standstill) {
     can::Frame f = can::blank_frame(AcCmd::kMsg);
     count(can::encode_raw(AcCmd::kAccelReqActive, active ? 1 : 0, f.data));
     count(can::encode_raw(AcCmd::kStandstillReq, standstill ? 1 : 0, f.data));
+    count(can::encode_raw(AcCmd::kGearReq, c.gear < 0 ? 1 : 0, f.data));
     count(can::encode(AcCmd::kAccelReq, c.accel_m_s2, f.data));
     seal(f, ctr_accel_);
     return f;

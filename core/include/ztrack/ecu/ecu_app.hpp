@@ -11,13 +11,14 @@
 // Controller: any type with
 //   Status start(const Ref& ref, std::int64_t t0_us);
 //   Out step(std::int64_t t_us, const Meas& m);   // Out has .cmd{steer_rad, steer_rate_rad_s,
-//                                                  // accel_m_s2}, .status, .diag.error_m
+//                                                  // accel_m_s2[, gear]}, .status, .diag.error_m
 // Meas: a struct with x_m, y_m, psi_rad, v_m_s, steer_rad (app::Measurement<S>).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "ztrack/app/gear_interlock.hpp"
 #include "ztrack/can/frame.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/can/rx_check.hpp"
@@ -44,6 +45,16 @@ constexpr auto goal_reached_of(const Out& o, int) -> decltype(bool(o.diag.goal_r
 template <class Out>
 constexpr bool goal_reached_of(const Out&, long) {
   return false;
+}
+/// The controller output's cmd.gear (app::ActuatorCommand), +1 for an output without it.
+template <class Out>
+constexpr auto gear_of(const Out& o, int) -> decltype(std::int8_t(o.cmd.gear)) {
+  return o.cmd.gear;
+}
+/// Fallback of gear_of for outputs without cmd.gear (forward).
+template <class Out>
+constexpr std::int8_t gear_of(const Out&, long) {
+  return 1;
 }
 }  // namespace detail
 
@@ -88,6 +99,7 @@ struct EcuDiagnostics {
   bool steer_active{false};
   bool accel_active{false};
   bool standstill_req{false};
+  std::uint32_t gear_interlocks{0};    ///< ACCEL_CMDs whose gear or acceleration the gear interlock changed
 };
 
 
@@ -288,6 +300,7 @@ class EcuApp {
         sup_.trip(now_us, Reason::GoalReached);
       } else if (r == Reason::None) {
         a.cmd = limiter_.apply(out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2, dt_s_);
+        a.cmd.gear = detail::gear_of(out, 0);
         a.steer_active = true;
         a.accel_active = true;
       } else {
@@ -297,7 +310,11 @@ class EcuApp {
       probe_.mark(EcuStage::Control);
     }
     if (sup_.state() == SupervisorState::SafeStop || (sup_.state() == SupervisorState::Fault && sup_.in_control())) {
-      a.cmd = limiter_.apply(limiter_.last_steer_rad(), S(0), -cfg_.supervisor.safe_stop_decel_m_s2, dt_s_);
+      // Braking against the measured motion: a reversing vehicle brakes with a > 0, in reverse.
+      const bool reversing = meas_.v_m_s < S(0);
+      const S d = cfg_.supervisor.safe_stop_decel_m_s2;
+      a.cmd = limiter_.apply(limiter_.last_steer_rad(), S(0), reversing ? d : -d, dt_s_);
+      a.cmd.gear = reversing ? std::int8_t(-1) : std::int8_t(1);
       a.steer_active = sup_.state() == SupervisorState::SafeStop;
       a.accel_active = true;
       a.standstill_req = sup_.standstill_reached() || sup_.state() == SupervisorState::Fault;
@@ -307,6 +324,9 @@ class EcuApp {
       a.cmd.steer_rate_rad_s = S(0);
       a.cmd.accel_m_s2 = S(0);
     }
+    // Output stage, last check (docs/reverse-and-cusps.md): never a gear against the measured
+    // motion, never a reverse acceleration while moving forward (nor the converse).
+    if (app::gear_interlock<S>(meas_.v_m_s, a.cmd.gear, a.cmd.accel_m_s2)) ++diag_.gear_interlocks;
     diag_.cmd = a.cmd;
     diag_.steer_active = a.steer_active;
     diag_.accel_active = a.accel_active;

@@ -66,6 +66,7 @@ struct AccelValues {
   bool active{false};
   bool standstill{false};
   S accel_m_s2{};
+  std::int8_t gear{1};  ///< GEAR_REQ: +1 FORWARD, -1 REVERSE
 };
 /// Decoded CONTROLLER_STATUS (DBC values; -1 before any).
 struct EcuStatusValues {
@@ -101,13 +102,14 @@ struct VehicleRxSpec {
     v.steering = SteeringValues<S>{act.value == 1, ang.value, rate.value};
     return true;
   }
-  /// ACCEL_CMD: active flag, standstill hold, acceleration.
+  /// ACCEL_CMD: active flag, standstill hold, gear (raw 2 and 3 refused), acceleration.
   static bool decode_accel(const std::array<std::uint8_t, 8>& d, Values& v) {
     const auto act = can::decode_raw(AcCmd::kAccelReqActive, d);
     const auto hold = can::decode_raw(AcCmd::kStandstillReq, d);
+    const auto gear = can::decode_raw(AcCmd::kGearReq, d);
     const auto acc = can::decode(AcCmd::kAccelReq, d);
-    if (!act.ok() || !hold.ok() || !acc.ok()) return false;
-    v.accel = AccelValues<S>{act.value == 1, hold.value == 1, acc.value};
+    if (!act.ok() || !hold.ok() || !gear.ok() || !acc.ok()) return false;
+    v.accel = AccelValues<S>{act.value == 1, hold.value == 1, acc.value, gear.value == 1 ? std::int8_t(-1) : std::int8_t(1)};
     return true;
   }
   /// CONTROLLER_STATUS: supervisor state and fault code.
@@ -132,7 +134,8 @@ struct VehicleCommand {
   bool steer_active{false};   ///< a fresh, active STEERING_CMD
   S steer_rad{};              ///< its angle (0 when not active)
   S steer_rate_rad_s{};       ///< its rate (0 when not active or stale)
-  S accel_m_s2{};             ///< requested, 0 (coast), or the fallback braking
+  S accel_m_s2{};             ///< requested, 0 (coast), or the fallback braking (signed dv/dt)
+  std::int8_t gear{1};        ///< gear to engage at standstill: GEAR_REQ, else that of the motion
   bool fallback_braking{false};  ///< no fresh ACCEL_CMD: the vehicle brakes by itself
 };
 
@@ -197,9 +200,11 @@ class VehicleNode {
   /// RxTable::kNone if it was not used (unknown id, failed check, out-of-range signal: counted).
   std::size_t receive(const can::Frame& f, std::int64_t now_us) { return rx_.consume(f, now_us); }
 
-  /// The command to apply at now_us for the measured speed v_m_s: the ECU's fresh request (the
-  /// standstill hold brakes at the fallback level once |v| <= standstill speed), 0 acceleration
-  /// while ACCEL_CMD is fresh but inactive, the fallback braking when it is stale.
+  /// The command to apply at now_us for the measured speed v_m_s: the ECU's fresh request and
+  /// its gear (the standstill hold brakes at the fallback level once |v| <= standstill speed), 0
+  /// acceleration while ACCEL_CMD is fresh but inactive, the fallback braking when it is stale;
+  /// every braking acts against the motion (a > 0 while reversing), and without a request the
+  /// gear is that of the motion.
   VehicleCommand<S> command(std::int64_t now_us, S v_m_s) const {
     const VehicleRxValues<S>& v = rx_.values();
     VehicleCommand<S> c;
@@ -208,13 +213,16 @@ class VehicleNode {
     c.steer_active = steer_fresh && v.steering.active;
     c.steer_rad = c.steer_active ? v.steering.angle_rad : S(0);
     c.steer_rate_rad_s = c.steer_active ? v.steering.rate_rad_s : S(0);
+    const bool reversing = v_m_s < S(0);
+    const S brake = reversing ? cfg_.fallback_brake_m_s2 : -cfg_.fallback_brake_m_s2;
+    c.gear = reversing ? std::int8_t(-1) : std::int8_t(1);
     if (accel_fresh && v.accel.active) {
-      c.accel_m_s2 = v.accel.standstill && v_m_s <= cfg_.standstill_speed_m_s ? -cfg_.fallback_brake_m_s2
-                                                                              : v.accel.accel_m_s2;
+      c.accel_m_s2 = v.accel.standstill && m::abs(v_m_s) <= cfg_.standstill_speed_m_s ? brake : v.accel.accel_m_s2;
+      c.gear = v.accel.gear;
     } else if (accel_fresh) {
       c.accel_m_s2 = S(0);  // no request: coast
     } else {
-      c.accel_m_s2 = -cfg_.fallback_brake_m_s2;  // commands lost: the vehicle brakes by itself
+      c.accel_m_s2 = brake;  // commands lost: the vehicle brakes by itself
       c.fallback_braking = true;
     }
     return c;

@@ -81,6 +81,7 @@ class EcuInTheLoop {
     out.cmd.steer_rad = c.steer_rad;
     out.cmd.steer_rate_rad_s = c.steer_rate_rad_s;
     out.cmd.accel_m_s2 = c.accel_m_s2;
+    out.cmd.gear = c.gear;
     out.fallback_braking = c.fallback_braking;
     out.status = ecu_.diagnostics().controller_steps != ctl_steps ? ecu_.diagnostics().controller_status
                                                                   : ztrack::Status::NotReady;
