@@ -118,6 +118,8 @@ int run_into(const Scenario& s, const std::string& dir, bool plots, Summary* sum
                                         std::to_string(s.profile.accel_max_m_s2), std::to_string(s.profile.decel_max_m_s2),
                                         std::to_string(s.profile.lat_accel_max_m_s2)});
   }
+  // Reverse legs: the path coloured by the direction of travel, the cusps (docs/reverse-and-cusps.md).
+  if (plots && r.summary.planner != "cc_dubins") run_plot_script("plot_cusps.py", {dir});
   if (sum_out != nullptr) *sum_out = r.summary;
   return 0;
 }
