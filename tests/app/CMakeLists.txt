@@ -6,7 +6,7 @@ ztrack_add_cpputest(test_app SOURCES test_controllers.cpp test_geometric.cpp LIB
 set(_zt_inc ${PROJECT_SOURCE_DIR}/core/include/ztrack)
 ztrack_add_header_rules_test(app.header_rules
   HEADERS ${_zt_inc}/app/tracking_controller.hpp ${_zt_inc}/app/control_types.hpp
-    ${_zt_inc}/app/command_saturation.hpp ${_zt_inc}/eval/baseline_params.hpp
+    ${_zt_inc}/app/command_saturation.hpp ${_zt_inc}/app/gear_interlock.hpp ${_zt_inc}/eval/baseline_params.hpp
     ${_zt_inc}/eval/geometric_controller.hpp ${_zt_inc}/eval/pure_pursuit_controller.hpp
     ${_zt_inc}/eval/stanley_controller.hpp ${_zt_inc}/eval/any_controller.hpp
     ${PROJECT_SOURCE_DIR}/core/instances/include/ztrack/app/tracking_controller_instances.hpp

@@ -43,6 +43,8 @@ zt_cli_invalid(bad_discretisation "scenario: controller.discretisation must be \
 zt_cli_invalid(not_json "scenario: not valid JSON")
 zt_cli_invalid(profile_missing_jerk "scenario: trajectory.profile.jerk_max_m_s3 is missing")
 zt_cli_invalid(profile_v_start_range "scenario: trajectory.profile.v_start_m_s must be in")
+zt_cli_invalid(bad_planner "scenario: trajectory.planner must be \"cc_dubins\" or \"cc_reeds_shepp\" (got \"reeds_shepp\")")
+zt_cli_invalid(reeds_shepp_without_profile "scenario: trajectory.planner \"cc_reeds_shepp\" needs trajectory.profile")
 add_test(NAME sim.cli.missing_file
   COMMAND ${CMAKE_COMMAND} -DEXE=${zt_sim_exe}
     "-DARGS=run;${zt_inv}/does_not_exist.json;--out;${CMAKE_CURRENT_BINARY_DIR}/cli_out/nofile;--no-plots"

@@ -18,7 +18,9 @@ if(NOT n EQUAL 1502)
   message(FATAL_ERROR "log.csv has ${n} lines, expected 1502")
 endif()
 file(READ ${WORK}/summary.json js)
-foreach(key controller final_error_m max_error_last_5s_m rms_error_m settle_time_s steps overruns path_end_s rate_hz)
+foreach(key controller final_error_m max_error_last_5s_m rms_error_m settle_time_s steps overruns path_end_s rate_hz
+    planner cusps cusp_poses cusp_stop_max_along_m cusp_stop_max_lateral_m cusp_stop_max_heading_rad
+    max_error_moving_m stop_error_along_m stop_error_lateral_m stop_error_heading_rad)
   string(JSON v ERROR_VARIABLE e GET "${js}" ${key})
   if(e)
     message(FATAL_ERROR "summary.json lacks ${key}: ${e}")
