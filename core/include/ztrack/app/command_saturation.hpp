@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "ztrack/app/control_types.hpp"
+#include "ztrack/app/gear_interlock.hpp"
 #include "ztrack/control/bicycle_mapping.hpp"
 #include "ztrack/control/vehicle_state.hpp"
 #include "ztrack/math/scalar.hpp"
@@ -72,6 +73,25 @@ ControllerOutput<S>& safe_command(const VehicleLimits<S>& v, const Measurement<S
   out.cmd.gear = reversing ? std::int8_t(-1) : std::int8_t(1);
   out.status = why;
   last_steer_rad = out.cmd.steer_rad;
+  return out;
+}
+
+/// The standstill hold in gear `gear` (+1 / -1) into out with status `why`: steering held, zero
+/// rate (the steering does not move at standstill), braking at brake_accel against the measured
+/// motion, or, at rest, holding in that gear (a = -brake forward, +brake reversing); the gear
+/// through gear_interlock, so a vehicle still rolling the other way keeps its gear until it stops.
+template <class S>
+ControllerOutput<S>& standstill_command(const VehicleLimits<S>& v, const Measurement<S>& meas, S& last_steer_rad,
+                                        std::int8_t gear, Status why, ControllerOutput<S>& out) {
+  safe_command<S>(v, meas, last_steer_rad, why, out);
+  const S vm = m::isfinite(meas.v_m_s) ? meas.v_m_s : S(0);
+  std::int8_t g = gear < 0 ? std::int8_t(-1) : std::int8_t(1);
+  S a = vm > S(0) ? -v.brake_accel_m_s2 : (vm < S(0) ? v.brake_accel_m_s2 : S(0));
+  if (!(a != S(0))) a = g < 0 ? v.brake_accel_m_s2 : -v.brake_accel_m_s2;
+  gear_interlock<S>(vm, g, a);
+  out.cmd.gear = g;
+  out.cmd.accel_m_s2 = a;
+  out.standstill = true;
   return out;
 }
 
