@@ -1,7 +1,8 @@
 // ztrack-sim: host simulator. Subcommands:
 //   run SCENARIO.json --out DIR [--controller TYPE] [--rate HZ] [--discretisation zoh|midpoint]
-//                               [--seed N] [--start-on-reference] [--scalar double|float] [--no-plots]
-//   compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D] [--start-on-reference] [--no-plots]
+//                               [--seed N] [--start-on-reference] [--scalar double|float|fixed] [--no-plots]
+//   compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D] [--start-on-reference]
+//                                   [--scalars double,float,fixed] [--no-plots]
 //   sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]
 //     (sweep starts on the reference and reports the max error over the planned path,
 //      for the ZOH and midpoint discretisations at each rate)
@@ -33,9 +34,9 @@ namespace {
 const char* kUsage =
     "usage: ztrack-sim run SCENARIO.json --out DIR [--controller TYPE] [--rate HZ]\n"
     "                      [--discretisation zoh|midpoint] [--seed N] [--start-on-reference]\n"
-    "                      [--scalar double|float] [--no-plots]\n"
+    "                      [--scalar double|float|fixed] [--no-plots]\n"
     "       ztrack-sim compare SCENARIO.json --out DIR [--rate HZ] [--discretisation D]\n"
-    "                      [--start-on-reference] [--no-plots]\n"
+    "                      [--start-on-reference] [--scalars double,float,fixed] [--no-plots]\n"
     "       ztrack-sim sweep SCENARIO.json --out DIR [--controller TYPE] [--rates 10,20,...] [--no-plots]\n"
     "       ztrack-sim vehicle --can IFACE --scenario FILE [...]   (ztrack-sim vehicle --help)\n"
     "       ztrack-sim sitl --config ECU.json --scenario FILE [...]  (ztrack-sim sitl --help)\n"
@@ -43,7 +44,7 @@ const char* kUsage =
     "TYPE: zero_error_eps | plain_eps | pure_pursuit | stanley\n";
 
 struct Options {
-  std::string scenario, out, controller, discretisation, rates, scalar;
+  std::string scenario, out, controller, discretisation, rates, scalar, scalars;
   double rate_hz{0};
   bool has_rate{false};
   bool has_seed{false};
@@ -65,7 +66,8 @@ void add_run_options(CLI::App& sub, Options& o) {
   sub.add_option("--controller", o.controller, "zero_error_eps | plain_eps | pure_pursuit | stanley");
   sub.add_option("--discretisation", o.discretisation, "zoh | midpoint");
   sub.add_option("--rates", o.rates, "sweep: comma-separated rates in Hz");
-  sub.add_option("--scalar", o.scalar, "double | float");
+  sub.add_option("--scalar", o.scalar, "double | float | fixed");
+  sub.add_option("--scalars", o.scalars, "compare: comma-separated scalars side by side, e.g. double,float,fixed");
   cli::add_number(sub, "--rate", o.rate_hz, {1.0, 10000.0, false, "in [1, 10000] Hz"}, "control rate in Hz")
       ->each([&o](const std::string&) { o.has_rate = true; });
   cli::add_unsigned(sub, "--seed", o.seed, o.has_seed, "noise seed");
@@ -90,8 +92,7 @@ int load(const Options& o, Scenario& s) {
   if (o.has_seed) s.noise.seed = o.seed;
   if (o.start_on_reference) s.start_on_reference = true;
   if (!o.scalar.empty()) {
-    if (o.scalar != "double" && o.scalar != "float") return usage("--scalar must be double or float");
-    s.use_float = o.scalar == "float";
+    if (!parse_controller_scalar(o.scalar, s.scalar)) return usage("--scalar must be double, float or fixed");
   }
   return 0;
 }
@@ -142,18 +143,35 @@ int cmd_compare(const Options& o) {
   if (int rc = load(o, base)) return rc;
   const app::ControllerType all[] = {app::ControllerType::ZeroErrorEps, app::ControllerType::PlainEps,
                                      app::ControllerType::PurePursuit, app::ControllerType::Stanley};
+  // --scalars a,b,c: every controller in each scalar, into DIR/CONTROLLER/SCALAR, one table row
+  // each (a "scalar" column); without it, the controllers in the scenario's scalar as always.
+  std::vector<ControllerScalar> scalars;
+  if (!o.scalars.empty()) {
+    std::stringstream list(o.scalars);
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      ControllerScalar k{};
+      if (!parse_controller_scalar(item, k)) return usage("--scalars must list double, float or fixed, comma-separated");
+      scalars.push_back(k);
+    }
+  }
+  const bool by_scalar = !scalars.empty();
+  if (!by_scalar) scalars.push_back(base.scalar);
   std::vector<Summary> rows;
   std::vector<std::string> plot_args{o.out};
   for (app::ControllerType t : all) {
-    Scenario s = base;
-    s.app.controller = t;
-    const std::string dir = o.out + "/" + app::to_string(t);
-    Summary sum;
-    if (int rc = run_into(s, dir, o.plots, &sum)) return rc;
-    rows.push_back(sum);
-    plot_args.push_back(app::to_string(t));
+    for (ControllerScalar k : scalars) {
+      Scenario s = base;
+      s.app.controller = t;
+      s.scalar = k;
+      const std::string name = by_scalar ? std::string(app::to_string(t)) + "/" + to_string(k) : app::to_string(t);
+      Summary sum;
+      if (int rc = run_into(s, o.out + "/" + name, o.plots, &sum)) return rc;
+      rows.push_back(sum);
+      plot_args.push_back(name);
+    }
   }
-  const std::string table = compare_table_markdown(rows);
+  const std::string table = by_scalar ? compare_table_markdown_by_scalar(rows) : compare_table_markdown(rows);
   {
     std::ofstream f(o.out + "/compare.md", std::ios::binary);
     f << "# " << base.name << ": controllers compared at " << base.rate_hz << " Hz ("

@@ -79,11 +79,13 @@ bool write_summary_json(const std::string& path, const Summary& s, const Scenari
   return static_cast<bool>(f);
 }
 
-std::string compare_table_markdown(const std::vector<Summary>& rows) {
+namespace {
+std::string compare_table(const std::vector<Summary>& rows, bool with_scalar) {
   std::ostringstream o;
   char buf[256];
-  o << "| controller | final error (m) | max error last 5 s (m) | RMS error (m) | settle time (s) | max error on path, last 5 s (m) |\n";
-  o << "|---|---:|---:|---:|---:|---:|\n";
+  o << (with_scalar ? "| controller | scalar |" : "| controller |")
+    << " final error (m) | max error last 5 s (m) | RMS error (m) | settle time (s) | max error on path, last 5 s (m) |\n";
+  o << (with_scalar ? "|---|---|" : "|---|") << "---:|---:|---:|---:|---:|\n";
   for (const Summary& s : rows) {
     char settle[32];
     if (s.settle_time_s) {
@@ -91,12 +93,18 @@ std::string compare_table_markdown(const std::vector<Summary>& rows) {
     } else {
       std::snprintf(settle, sizeof settle, "never");
     }
-    std::snprintf(buf, sizeof buf, "| %s | %.3e | %.3e | %.3e | %s | %.3e |\n", s.controller.c_str(),
+    const std::string name = with_scalar ? s.controller + " | " + s.scalar : s.controller;
+    std::snprintf(buf, sizeof buf, "| %s | %.3e | %.3e | %.3e | %s | %.3e |\n", name.c_str(),
                   s.final_error_m, s.max_error_last_5s_m, s.rms_error_m, settle, s.max_error_on_path_last_5s_m);
     o << buf;
   }
   return o.str();
 }
+}  // namespace
+
+std::string compare_table_markdown(const std::vector<Summary>& rows) { return compare_table(rows, false); }
+
+std::string compare_table_markdown_by_scalar(const std::vector<Summary>& rows) { return compare_table(rows, true); }
 
 std::string find_plot_python() {
   std::vector<std::string> candidates;

@@ -10,6 +10,9 @@
 #include "ztrack/app/tracking_controller_instances.hpp"
 #include "ztrack/eval/any_controller.hpp"
 #include "ztrack/loop/closed_loop.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_clothoid.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/sim/plant.hpp"
 #include "ztrack/sim/reference_build.hpp"
 
@@ -125,7 +128,7 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
   sum.scenario = s.name;
   sum.controller = app::to_string(s.app.controller);
   sum.discretisation = app::to_string(s.app.discretisation);
-  sum.scalar = s.use_float ? "float" : "double";
+  sum.scalar = to_string(s.scalar);
   sum.rate_hz = s.rate_hz;
   sum.period_us = T_us;
   sum.duration_s = s.duration_s;
@@ -156,10 +159,10 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     refd.evaluate(r.t_s, d);
     r.x_ref_m = d.p_m.x();
     r.y_ref_m = d.p_m.y();
-    r.q_eps_x_m = static_cast<double>(o.diag.q_eps_m.x());
-    r.q_eps_y_m = static_cast<double>(o.diag.q_eps_m.y());
-    r.q_epsr_x_m = static_cast<double>(o.diag.q_eps_r_m.x());
-    r.q_epsr_y_m = static_cast<double>(o.diag.q_eps_r_m.y());
+    r.q_eps_x_m = m::convert<double>(o.diag.q_eps_m.x());
+    r.q_eps_y_m = m::convert<double>(o.diag.q_eps_m.y());
+    r.q_epsr_x_m = m::convert<double>(o.diag.q_eps_r_m.x());
+    r.q_epsr_y_m = m::convert<double>(o.diag.q_eps_r_m.y());
     r.error_m = std::hypot(ps.x_m - d.p_m.x(), ps.y_m - d.p_m.y());
     r.status = o.status;
     r.in_proven_region = o.diag.in_proven_region;
@@ -186,6 +189,32 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
   return true;
 }
 
+/// The application in scalar S over the double path converted segment by segment (as an ECU
+/// with a single-precision FPU, or without FPU for Fixed, would receive it: each field rounded
+/// once); the error is still measured against the double reference.
+template <class S>
+bool closed_loop_in(const Scenario& s, const SimTrajectory& refd, Plant& plant, RunResult& out, std::string& error) {
+  using RefS = trajectory::CcTrajectory<S, kPathCapacity>;
+  auto path_s = std::make_unique<planner::CcPath<S, kPathCapacity>>();
+  for (const planner::Segment<double>& g : refd.path()) {
+    planner::Segment<S> f;
+    f.type = g.type;
+    f.direction = g.direction;
+    f.start = Pose2<S>{m::convert<S>(g.start.x_m), m::convert<S>(g.start.y_m), m::convert<S>(g.start.psi_rad)};
+    f.length_m = m::convert<S>(g.length_m);
+    f.kappa_start_per_m = m::convert<S>(g.kappa_start_per_m);
+    f.sigma_per_m2 = m::convert<S>(g.sigma_per_m2);
+    path_s->push(f);
+  }
+  auto ref_s = std::make_unique<RefS>();
+  const Status st = ref_s->build(*path_s, m::convert<S>(s.speed_m_s));
+  if (st != Status::Ok) {
+    error = std::string("scenario: ") + to_string(s.scalar) + " trajectory could not be built (" + to_string(st) + ")";
+    return false;
+  }
+  return closed_loop<S>(s, refd, *ref_s, plant, out, error);
+}
+
 }  // namespace
 
 bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
@@ -209,28 +238,9 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   } else {
     plant.reset(s.initial);
   }
-  if (!s.use_float) return closed_loop<double>(s, *ref, *ref, plant, out, error);
-  // The application in float over the same path, segment by segment (as an ECU with a
-  // single-precision FPU would run it); the error is still measured in double.
-  using RefF = trajectory::CcTrajectory<float, kPathCapacity>;
-  auto pathf = std::make_unique<planner::CcPath<float, kPathCapacity>>();
-  for (const planner::Segment<double>& g : ref->path()) {
-    planner::Segment<float> f;
-    f.type = g.type;
-    f.start = Pose2<float>{static_cast<float>(g.start.x_m), static_cast<float>(g.start.y_m),
-                           static_cast<float>(g.start.psi_rad)};
-    f.length_m = static_cast<float>(g.length_m);
-    f.kappa_start_per_m = static_cast<float>(g.kappa_start_per_m);
-    f.sigma_per_m2 = static_cast<float>(g.sigma_per_m2);
-    pathf->push(f);
-  }
-  auto reff = std::make_unique<RefF>();
-  const Status st = reff->build(*pathf, static_cast<float>(s.speed_m_s));
-  if (st != Status::Ok) {
-    error = std::string("scenario: float trajectory could not be built (") + to_string(st) + ")";
-    return false;
-  }
-  return closed_loop<float>(s, *ref, *reff, plant, out, error);
+  if (s.scalar == ControllerScalar::Float) return closed_loop_in<float>(s, *ref, plant, out, error);
+  if (s.scalar == ControllerScalar::Fixed) return closed_loop_in<Fixed>(s, *ref, plant, out, error);
+  return closed_loop<double>(s, *ref, *ref, plant, out, error);
 }
 
 }  // namespace sim

@@ -65,10 +65,8 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     if (f.number("rate_hz", rate, true, 1.0, 10000.0, false, "in [1, 10000]")) set_rate(s, rate, err);
     std::string scalar = "double";
     if (f.string("scalar", scalar, false)) {
-      if (scalar == "float") {
-        s.use_float = true;
-      } else if (scalar != "double") {
-        f.fail(f.name("scalar") + " must be \"double\" or \"float\" (got \"" + scalar + "\")");
+      if (!parse_controller_scalar(scalar, s.scalar)) {
+        f.fail(f.name("scalar") + " must be \"double\", \"float\" or \"fixed\" (got \"" + scalar + "\")");
       }
     }
     config::read_baseline_params(f, s.baselines);

@@ -1,6 +1,7 @@
 // Pins the table-driven signal codec: little-endian bit placement, sign extension,
 // round trips over the whole raw range, saturation, NaN -> safe raw value, for double
 // and float, on the generated DBC tables and on hand-written specs.
+#include "scalar_testing.hpp"
 #include "CppUTest/TestHarness.h"
 
 #include <cmath>
@@ -46,20 +47,21 @@ static void round_trip_all_tables(double rel) {
       const std::int64_t span = s.raw_max - s.raw_min;
       const std::int64_t step = span > 4000 ? span / 4000 : 1;
       for (std::int64_t r = s.raw_min; r <= s.raw_max; r += step) {
-        const S phys = static_cast<S>(r) * s.factor + s.offset;
+        const S phys = ztrack::m::from_counts<S>(r, zc::raw_fits_int32(s), s.factor) + s.offset;
         std::array<std::uint8_t, 8> d{};
         d.fill(0xA5);
         LONGS_EQUAL(static_cast<long>(Status::Ok), static_cast<long>(zc::encode(s, phys, d)));
         // Exact, unless the Scalar's own spacing at phys exceeds a quarter count (float beyond
         // ~4 km at 1 mm): then one count of rounding is the representation limit, not the codec.
-        const S ulp = std::nextafter(phys, std::numeric_limits<S>::infinity()) - phys;
+        const S ulp = ztrack_test::spacing_above(phys);
         const std::int64_t allowed = (ulp > s.factor * static_cast<S>(0.25)) ? 1 : 0;
         const std::int64_t got = zc::get_raw(s, d);
         CHECK((got - r) <= allowed && (r - got) <= allowed);
         const auto back = zc::decode(s, d);
         CHECK_TRUE(back.ok());
-        DOUBLES_EQUAL(static_cast<double>(phys), static_cast<double>(back.value),
-                      rel * std::fabs(static_cast<double>(phys)) + static_cast<double>(allowed) * static_cast<double>(s.factor) + 1e-12);
+        const double p = ztrack_test::to_double(phys);
+        DOUBLES_EQUAL(p, ztrack_test::to_double(back.value),
+                      rel * std::fabs(p) + static_cast<double>(allowed) * ztrack_test::to_double(s.factor) + 1e-12);
       }
     }
   }
@@ -67,6 +69,33 @@ static void round_trip_all_tables(double rel) {
 
 TEST(Signal, RoundTripEveryGeneratedSignalDouble) { round_trip_all_tables<double>(1e-15); }
 TEST(Signal, RoundTripEveryGeneratedSignalFloat) { round_trip_all_tables<float>(2e-7); }
+// Fixed: raw -> phys -> raw exact on every signal (allowed stays 0: a count is >= 1e-5 >> 2^-32)
+// and decode(encode(phys)) == phys bit for bit (rel 0).
+TEST(Signal, RoundTripEveryGeneratedSignalFixed) { round_trip_all_tables<ztrack::Fixed>(0.0); }
+
+// Fixed decode of a 1/n factor is the exactly rounded raw / n: within 0.5 ulp of the decimal
+// value (reference: long double r / 1000, itself within 1e-19 relative), where raw * round(0.001)
+// would be off by up to 0.98 mm at the 24-bit ends; encode of that value gives raw back.
+TEST(Signal, FixedDecodeOfDecimalFactorIsExactlyRounded) {
+  using ztrack::Fixed;
+  const auto& x = zc::gen::PoseXy<Fixed>::kPoseX;  // 24-bit signed, 0.001 m
+  std::int64_t worst_ulp2 = 0;                      // in half ulps
+  for (std::int64_t r = x.raw_min; r <= x.raw_max; r += 997) {
+    std::array<std::uint8_t, 8> d{};
+    zc::put_raw(x, r, d);
+    const auto v = zc::decode(x, d);
+    CHECK_TRUE(v.ok());
+    const long double exact = static_cast<long double>(r) / 1000.0L * 4294967296.0L;
+    const long double err2 = 2.0L * (static_cast<long double>(v.value.raw()) - exact);
+    const std::int64_t e2 = static_cast<std::int64_t>(err2 < 0 ? -err2 : err2);
+    worst_ulp2 = e2 > worst_ulp2 ? e2 : worst_ulp2;
+    std::array<std::uint8_t, 8> e{};
+    CHECK(zc::encode(x, v.value, e) == Status::Ok);
+    LONGS_EQUAL(r, zc::get_raw(x, e));
+  }
+  CHECK(worst_ulp2 <= 1);  // <= 0.5 ulp (+ the reference's own rounding, far below 0.5 ulp)
+  CHECK(ztrack::m::arith_status<Fixed>() == Status::Ok);
+}
 
 template <class S>
 static void limits_and_saturation() {

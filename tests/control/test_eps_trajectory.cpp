@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "fd_stencil.hpp"
+#include "scalar_testing.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/control/eps_trajectory.hpp"
 #include "ztrack/reference/analytic.hpp"
 
@@ -31,14 +33,14 @@ static Mismatch fd_mismatch(const Ref& r, S eps, S h) {
     CHECK(eps_trajectory<S>(d.o, eps, S(0.1), f0, e0) == Status::Ok);
     CHECK(eps_trajectory<S>(d.p, eps, S(0.1), fp, ep) == Status::Ok);
     const S two_h = S(2) * h;
-    w.qd = std::fmax(w.qd, double(((ep.q_m - em.q_m) / two_h - e0.qd_m_s).norm()));
-    w.qdd = std::fmax(w.qdd, double(((ep.qd_m_s - em.qd_m_s) / two_h - e0.qdd_m_s2).norm()));
-    w.omega = std::fmax(w.omega, std::fabs(double(m::wrap_pi<S>(ep.psi_eps_r_rad - em.psi_eps_r_rad) /
+    w.qd = std::fmax(w.qd, ztrack_test::norm2((ep.q_m - em.q_m) / two_h - e0.qd_m_s));
+    w.qdd = std::fmax(w.qdd, ztrack_test::norm2((ep.qd_m_s - em.qd_m_s) / two_h - e0.qdd_m_s2));
+    w.omega = std::fmax(w.omega, std::fabs(ztrack_test::to_double(m::wrap_pi<S>(ep.psi_eps_r_rad - em.psi_eps_r_rad) /
                                                       two_h - e0.omega_eps_r_rad_s)));
     const S pull = e0.v_eps_r_m_s / eps * m::sin(e0.psi_eps_r_rad - f0.psi_r_rad);
-    w.pull = std::fmax(w.pull, std::fabs(double(pull - f0.omega_r_rad_s)));
+    w.pull = std::fmax(w.pull, std::fabs(ztrack_test::to_double(pull - f0.omega_r_rad_s)));
     const S v2 = f0.v_r_m_s * f0.v_r_m_s + eps * eps * f0.omega_r_rad_s * f0.omega_r_rad_s;
-    w.speed = std::fmax(w.speed, std::fabs(double(e0.v_eps_r_m_s * e0.v_eps_r_m_s - v2)));
+    w.speed = std::fmax(w.speed, std::fabs(ztrack_test::to_double(e0.v_eps_r_m_s * e0.v_eps_r_m_s - v2)));
   }
   return w;
 }
@@ -66,6 +68,19 @@ TEST(EpsTrajectory, DerivativesMatchFiniteDifferencesDouble) {
 
 TEST(EpsTrajectory, DerivativesMatchFiniteDifferencesFloat) {
   check_all<float>(5.f, 2e-2f, 2e-3, 1e-5);
+}
+
+// Fixed, h = 1e-3 s: truncation h^2/6 |q'''| <= 1e-5 (double's 1e-7 at h = 1e-4 scaled by h^2);
+// rounding: q_eps_r, its rates and psi_eps_r come out of a few dozen rounded operations on
+// values <= 25 (the lemniscate), <= 64 ulp, and a central difference turns that into
+// 64 ulp / h = 1.5e-5: tol_fd 2.5e-5. The identities (pull, speed) are 64 ulp times the
+// factors v / eps <= 2: tol_exact 128 ulp = 3e-8 (speed: 10x, as for double and float).
+TEST(EpsTrajectory, DerivativesMatchFiniteDifferencesFixed) {
+  using ztrack::Fixed;
+  const double ulp = ztrack_test::resolution<Fixed>();
+  check_all<Fixed>(Fixed(5), Fixed(1) / Fixed(1000), 2.5e-5, 128 * ulp);
+  check_all<Fixed>(Fixed(1), Fixed(1) / Fixed(1000), 2.5e-5, 128 * ulp);
+  CHECK(ztrack::m::arith_status<Fixed>() == Status::Ok);
 }
 
 TEST(EpsTrajectory, LeadsTheReferenceByEps) {

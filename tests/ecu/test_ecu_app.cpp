@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "ecu_period.hpp"
+#include "scalar_testing.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
@@ -289,9 +290,9 @@ static void engage_and_commands_flow(double tol) {
   CHECK_TRUE(r.veh.status.pose_ok && r.veh.status.vs_ok && r.veh.status.en_ok);
   CHECK(r.veh.v > 0.1);
   // The controller saw the measurement the vehicle sent (1 mm / 1e-4 rad quantisation).
-  DOUBLES_EQUAL(r.veh.v, double(r.ctl.last.v_m_s), 0.02);
-  DOUBLES_EQUAL(0.1, double(r.ctl.last.steer_rad), 0.5e-5 + tol);
-  CHECK(std::fabs(double(r.ctl.last.x_m) - r.veh.x) < 0.05);
+  DOUBLES_EQUAL(r.veh.v, ztrack_test::to_double(r.ctl.last.v_m_s), 0.02);
+  DOUBLES_EQUAL(0.1, ztrack_test::to_double(r.ctl.last.steer_rad), 0.5e-5 + tol);
+  CHECK(std::fabs(ztrack_test::to_double(r.ctl.last.x_m) - r.veh.x) < 0.05);
   CHECK_EQUAL(0, r.veh.bad_frames);
   CHECK_EQUAL(3U, r.last_n_tx);
   CHECK_EQUAL(0U, r.app.diagnostics().rx_rejected);
@@ -299,6 +300,9 @@ static void engage_and_commands_flow(double tol) {
 
 TEST(EcuApp, EngageTrackingCommandsFlowDouble) { engage_and_commands_flow<double>(1e-9); }
 TEST(EcuApp, EngageTrackingCommandsFlowFloat) { engage_and_commands_flow<float>(2e-6); }
+// Fixed: the codec decodes a 1/n factor exactly rounded (0.5 ulp) and the commands are exact
+// Fixed constants, so the error is the DBC resolution alone; 1e-9 as for double.
+TEST(EcuApp, EngageTrackingCommandsFlowFixed) { engage_and_commands_flow<ztrack::Fixed>(1e-9); }
 
 TEST(EcuApp, StaleVehicleStateSafeStopWithinThreePeriods) {
   Rig<double> r;
@@ -395,29 +399,29 @@ TEST(EcuApp, BadCrcFrameIsIgnored) {
   Rig<double> r;
   r.engage();
   r.run(5);
-  const double v_meas = double(r.app.measurement().v_m_s);
+  const double v_meas = ztrack_test::to_double(r.app.measurement().v_m_s);
   r.veh.corrupt_next_vehicle_state = true;  // claims 55 m/s with a stale CRC
   r.period();
   CHECK_EQUAL(1U, r.app.diagnostics().rx_rejected);
   LONGS_EQUAL(1, r.app.rx_vehicle_state().crc_errors());
-  CHECK(std::fabs(double(r.app.measurement().v_m_s) - v_meas) < 0.1);
+  CHECK(std::fabs(ztrack_test::to_double(r.app.measurement().v_m_s) - v_meas) < 0.1);
   CHECK(r.app.state() == SupervisorState::Tracking);
   r.run(5);
   CHECK(r.app.state() == SupervisorState::Tracking);
-  CHECK(double(r.ctl.last.v_m_s) < 5.0);
+  CHECK(ztrack_test::to_double(r.ctl.last.v_m_s) < 5.0);
 }
 
 TEST(EcuApp, OutOfRangeSignalIsNotUsedAndDoesNotKeepTheInputFresh) {
   Rig<double> r;
   r.engage();
   r.run(100);
-  const double steer_meas = double(r.app.measurement().steer_rad);
+  const double steer_meas = ztrack_test::to_double(r.app.measurement().steer_rad);
   r.veh.steer_out_of_range = true;  // frames pass length/CRC/counter but not the range check
   int steps = 0;
   while (r.app.state() == SupervisorState::Tracking && steps < 20) {
     r.period();
     ++steps;
-    DOUBLES_EQUAL(steer_meas, double(r.app.measurement().steer_rad), 1e-12);
+    DOUBLES_EQUAL(steer_meas, ztrack_test::to_double(r.app.measurement().steer_rad), 1e-12);
   }
   // 50 ms timeout at 10 ms periods: stale at the 6th period without a usable frame.
   CHECK_EQUAL(6, steps);

@@ -8,10 +8,13 @@
 #include <cstdint>
 
 #include "ecu_period.hpp"
+#include "scalar_testing.hpp"
 #include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/reference/analytic.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
@@ -132,7 +135,7 @@ void closed_loop_on_circle(double max_error_m, double* measured_max) {
     if (ecu_app.state() == ecu::SupervisorState::Tracking) {
       if (t_engage < 0) t_engage = t;
       ++tracking_steps;
-      const double e = static_cast<double>(ecu_app.diagnostics().tracking_error_m);
+      const double e = ztrack_test::to_double(ecu_app.diagnostics().tracking_error_m);
       if (e > worst) worst = e;
       if (tracking_steps > 1000 && e > worst_late) worst_late = e;
     }
@@ -141,12 +144,12 @@ void closed_loop_on_circle(double max_error_m, double* measured_max) {
     if (t_engage >= 0) plant.move();
   }
   UT_PRINT(StringFromFormat("worst tracking error %.6f m, after 10 s %.6f m, final %.6f m, %d steps", worst,
-                            worst_late, static_cast<double>(ecu_app.diagnostics().tracking_error_m),
+                            worst_late, ztrack_test::to_double(ecu_app.diagnostics().tracking_error_m),
                             tracking_steps).asCharString());
   CHECK_EQUAL(2, plant.status_state);
   CHECK(tracking_steps > 2900);
   CHECK(worst < max_error_m);
-  DOUBLES_EQUAL(static_cast<double>(ecu_app.diagnostics().tracking_error_m), plant.status_error_m, 0.5e-3 + 1e-9);
+  DOUBLES_EQUAL(ztrack_test::to_double(ecu_app.diagnostics().tracking_error_m), plant.status_error_m, 0.5e-3 + 1e-9);
   *measured_max = worst;
 }
 
@@ -162,4 +165,18 @@ TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanDouble) {
 TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanFloat) {
   double worst = 0;
   closed_loop_on_circle<float>(0.005, &worst);
+}
+
+// The whole ECU step in Q31.32: codec (decode/encode of Fixed), pose pairing, supervisor,
+// TrackingController<Fixed>, limiter, with no fixed-point error in any step (a saturated
+// value would trip CommandNotFinite and the tracking would end: tracking_steps > 2900 fails).
+// The error is the CAN quantisation's (1 mm position, 1e-5 rad steering), like double's:
+// Fixed's own resolution (2.3e-10) is 7 orders below it.
+TEST(EcuClosedLoop, ZeroErrorTrackerThroughCanFixed) {
+  double worst = 0;
+  closed_loop_on_circle<Fixed>(0.005, &worst);
+  double worst_double = 0;
+  closed_loop_on_circle<double>(0.005, &worst_double);
+  // Same loop up to the controller's arithmetic: the worst errors agree to 0.1 mm.
+  DOUBLES_EQUAL(worst_double, worst, 1e-4);
 }

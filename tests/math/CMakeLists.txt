@@ -37,6 +37,16 @@ if(ZTRACK_ARM_CXX AND ZTRACK_ARM_NM AND NOT CMAKE_CROSSCOMPILING)
       "-DWARNINGS=${ZTRACK_WARNING_FLAGS}" -DCHECK=${_m3}/check_no_float.cmake
       -P ${CMAKE_CURRENT_SOURCE_DIR}/fixed_m3_check.cmake)
   set_tests_properties(core.fixed_app_cortex_m3_no_float PROPERTIES LABELS "unit;fixed" TIMEOUT 300)
+  # The whole ECU step for Fixed (EcuApp, TrackingController, CcTrajectory<Fixed, 16>, codec,
+  # supervisor, limiter) likewise.
+  add_test(NAME core.fixed_ecu_cortex_m3_no_float
+    COMMAND ${CMAKE_COMMAND} -DCXX=${ZTRACK_ARM_CXX} -DNM=${ZTRACK_ARM_NM}
+      -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/fixed_ecu_m3_probe.cpp -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fixed_ecu_m3.o
+      "-DINC=${PROJECT_SOURCE_DIR}/core/include"
+      "-DSYS_INC=$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+      "-DWARNINGS=${ZTRACK_WARNING_FLAGS}" -DCHECK=${_m3}/check_no_float.cmake
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/fixed_m3_check.cmake)
+  set_tests_properties(core.fixed_ecu_cortex_m3_no_float PROPERTIES LABELS "unit;fixed" TIMEOUT 300)
 else()
   message(WARNING "core.fixed_cortex_m3_no_float NOT registered: arm-none-eabi-g++/nm not found")
 endif()
@@ -53,3 +63,16 @@ ztrack_add_cpputest(test_math_fixed_loop SOURCES test_fixed_loop_hash.cpp
   ${_m3_loop}/src/loop_control.cpp ${_m3_loop}/src/loop_plant.cpp LIBS ztrack_core LABELS fixed TIMEOUT 120)
 target_include_directories(test_math_fixed_loop PRIVATE ${_m3_loop}/include)
 set_source_files_properties(${_m3_loop}/src/loop_plant.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+
+# The M3 loop's path table (platform/cortex-m/m3/include/ztrack_fw_m3/paper_path_table.hpp) is
+# generated on the planning side: the double planner's plan, quantised to Q31.32. The drift test
+# regenerates it and requires the checked-in header to be identical (planner or quantisation
+# changes must regenerate the table: ztrack-gen-m3-path-table > .../paper_path_table.hpp).
+add_executable(ztrack-gen-m3-path-table ${_m3_loop}/tools/gen_path_table.cpp)
+target_link_libraries(ztrack-gen-m3-path-table PRIVATE ztrack_core)
+ztrack_warnings(ztrack-gen-m3-path-table)
+add_test(NAME fw.m3.path_table_drift
+  COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:ztrack-gen-m3-path-table>
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper_path_table.hpp
+    -DREF=${_m3_loop}/include/ztrack_fw_m3/paper_path_table.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/path_table_drift.cmake)
+set_tests_properties(fw.m3.path_table_drift PROPERTIES LABELS "unit;fixed" TIMEOUT 60)

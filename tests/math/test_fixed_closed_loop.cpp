@@ -1,12 +1,12 @@
-// The paper's closed loop with the Q31.32 controller (issue 14, state before the integration):
-// the CC path is planned in double (docs/fixed-point.md: planning stays in double), its segments
-// are quantised to Fixed, CcTrajectory<Fixed> and TrackingController<Fixed> (zero-error eps-tracker,
-// midpoint discretisation, 100 Hz) run unchanged against a double kinematic bicycle (RK4 at
-// 1 kHz), next to the same loop in double. Pinned: every fixed step Ok with no fixed-point flag,
-// steady-state error <= 1 mm and settle time (< 1 cm) within 5 % of double's (the issue's
-// acceptance figures). The along-track lead of ~2 mm after 60 s comes from the core's
-// static_cast<S>(t_us) * c<S>(1e-6) (c<Fixed>(1e-6) is 7.6e-6 too large): the integration replaces
-// it by fixed::from_microseconds (then the error is 0 and the pose equals double's to 1e-6 m).
+// The paper's closed loop with the Q31.32 controller (issue 14): the CC path is planned in double
+// (docs/fixed-point.md: planning stays in double), its segments are quantised to Fixed,
+// CcTrajectory<Fixed> and TrackingController<Fixed> (zero-error eps-tracker, midpoint
+// discretisation, 100 Hz) run against a double kinematic bicycle (RK4 at 1 kHz), next to the same
+// loop in double. Pinned: every fixed step Ok with no fixed-point flag, steady-state error <= 1 mm
+// and settle time (< 1 cm) within 5 % of double's (the issue's acceptance figures), and the final
+// pose within 1e-6 m of double's: the time enters through m::seconds_from_us, exact for Fixed
+// (with the old static_cast<S>(t_us) * c<S>(1e-6) the clock ran 7.6e-6 fast, the steady error was
+// 7.8e-5 m and the vehicle led by 2.2 mm after 60 s).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -110,7 +110,9 @@ LoopFigures run_loop(Workspace<S>& ws) {
     const ztrack::app::ControllerOutput<S> out = ws.app.step(t_us, m);
     f.flags_union |= fx::flags();
     if (out.status == Status::Ok) ++f.steps_ok; else ++f.steps_not_ok;
-    const double e = to_d(out.diag.error_m);
+    // Error in double from the plant state and the controller's x_r (diag.error_m is a Fixed
+    // norm(), whose squares underflow below 1.5e-5 m: quantised near zero).
+    const double e = std::hypot(x(Idx::x_m) - to_d(out.diag.x_r_m.x()), x(Idx::y_m) - to_d(out.diag.x_r_m.y()));
     if (t_us >= 55000000) f.steady_max_error_m = std::fmax(f.steady_max_error_m, e);
     if (e >= 0.01) f.settle_s = -1.0; else if (f.settle_s < 0.0) f.settle_s = static_cast<double>(t_us) * 1e-6;
     plant.a_m_s2 = to_d(out.cmd.accel_m_s2);
@@ -148,4 +150,5 @@ TEST(FixedClosedLoop, PaperScenarioFixedControllerDoublePlant) {
   CHECK(d.settle_s > 0.0);
   CHECK(f.settle_s > 0.0);
   CHECK(std::fabs(f.settle_s - d.settle_s) <= 0.05 * d.settle_s);
+  CHECK(std::hypot(f.final_x_m - d.final_x_m, f.final_y_m - d.final_y_m) <= 1e-6);
 }

@@ -1,5 +1,5 @@
-// Bit identity of the fixed-point closed loop (issue 14): the paper's loop of the Cortex-M3 probe
-// (platform/cortex-m/m3: planning, trajectory and TrackingController in Fixed; double bicycle plant with
+// Bit identity of the fixed-point closed loop (issue 14): the paper's loop of the Cortex-M3 firmware
+// (platform/cortex-m/m3: the generated path table, trajectory and TrackingController in Fixed; double bicycle plant with
 // the fixed-point trigonometry, no FMA contraction) gives the recorded command hash on this
 // target (x86-64; aarch64 under qemu-aarch64 in the aarch64 preset) and the issue's figures:
 // every step Ok without fixed-point flags, steady-state error <= 1 mm, settle in 11.89 s.

@@ -3,6 +3,8 @@
 // rows, and the float instantiation of the application in the loop.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -126,13 +128,47 @@ TEST(ClosedLoop, MidpointBeatsZohAndConvergesFaster) {
   CHECK(mid100 > 0.0);
 }
 
+// The fixed-point application (TrackingController<Fixed> over the path converted segment by
+// segment, `controller.scalar` / `--scalar` "fixed") on the paper's scenario against the double
+// plant: steady-state error <= 1 mm and settle time within 5 % of double's (issue 14). Measured:
+// 1.8e-8 m in the last 5 s (the quantised path's offset from the double one), settle 11.89 s
+// like double.
+TEST(ClosedLoop, FixedScalarMatchesDoubleOnPaperScenario) {
+  Scenario s = scenario("paper");
+  const RunResult d = run_ok(s);
+  s.scalar = ControllerScalar::Fixed;
+  const RunResult f = run_ok(s);
+  CHECK(f.summary.scalar == "fixed");
+  CHECK(rows_finite(f));
+  LONGS_EQUAL(d.summary.steps_not_ok, f.summary.steps_not_ok);
+  CHECK(f.summary.max_error_last_5s_m <= 1e-3);
+  CHECK(d.summary.settle_time_s.has_value() && f.summary.settle_time_s.has_value());
+  CHECK(std::fabs(*f.summary.settle_time_s - *d.summary.settle_time_s) <= 0.05 * *d.summary.settle_time_s);
+  // The scenario word is accepted exactly as "fixed" (the paper's scenario with controller.scalar set).
+  std::ifstream in(kSrc + "/scenarios/paper.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string::size_type at = text.find("\"controller\": {");
+  CHECK(at != std::string::npos);
+  const auto with_scalar = [&](const char* word) {
+    std::string t = text;
+    t.insert(at + 15, std::string("\"scalar\": \"") + word + "\", ");
+    return t;
+  };
+  Scenario p;
+  std::string err;
+  CHECK_TRUE_TEXT(parse_scenario(with_scalar("fixed"), p, err), err.c_str());
+  CHECK(p.scalar == ControllerScalar::Fixed);
+  CHECK_FALSE(parse_scenario(with_scalar("Fixed"), p, err));
+  CHECK(err.find("\"fixed\"") != std::string::npos);
+}
+
 // The float application (TrackingController<float>, as on a single-precision FPU) keeps the
 // second-order behaviour down to 1 kHz, starting on the paper's reference. Measured max
 // error on the path: 2.59e-4 m at 100 Hz, 4.2e-6 m at 1 kHz (double: 2.59e-4, 3.8e-6).
 TEST(ClosedLoop, FloatMidpointAtHighRate) {
   Scenario s = scenario("paper");
   s.start_on_reference = true;
-  s.use_float = true;
+  s.scalar = ControllerScalar::Float;
   const RunResult r100 = run_ok(s);
   CHECK(r100.summary.scalar == "float");
   std::string err;

@@ -84,8 +84,8 @@ add_test(NAME fw.m3.size_budget COMMAND ${Python3_EXECUTABLE} ${ZT_CM}/check_siz
   ${CMAKE_SIZE} $<TARGET_FILE:ztrack-fw-m3-fixed> ${ZTRACK_FW_FLASH_BUDGET} ${ZTRACK_FW_RAM_BUDGET})
 set_tests_properties(fw.m3.size_budget PROPERTIES LABELS firmware TIMEOUT 30)
 
-# ---- The paper's closed loop on the M3 (probe before the integration, include/ztrack_fw_m3/loop.hpp) ----
-# Controller TU (planning, trajectory, TrackingController in Fixed): nm-checked like the vectors.
+# ---- The paper's closed loop on the M3 (include/ztrack_fw_m3/loop.hpp; the path is a generated table) ----
+# Controller TU (trajectory, TrackingController in Fixed, the path table): nm-checked like the vectors.
 add_library(ztrack_fw_m3_loop_control OBJECT src/loop_control.cpp)
 target_include_directories(ztrack_fw_m3_loop_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
 target_link_libraries(ztrack_fw_m3_loop_control PRIVATE ztrack_core)
@@ -102,8 +102,8 @@ add_executable(ztrack-fw-m3-loop src/loop_main.cpp $<TARGET_OBJECTS:ztrack_fw_m3
 set_target_properties(ztrack-fw-m3-loop PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${ZTRACK_FW_M3_LINKER_SCRIPT})
 target_include_directories(ztrack-fw-m3-loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
 target_link_libraries(ztrack-fw-m3-loop PRIVATE ztrack_core)
-# 8 KiB of stack: the loop uses 6.8 KiB (planning in Fixed), more than the default 6 KiB.
-target_link_options(ztrack-fw-m3-loop PRIVATE -T${ZTRACK_FW_M3_LINKER_SCRIPT} -Wl,--defsym=ZTRACK_STACK_SIZE=0x2000
+# The default 6 KiB of stack (no planner in the image: the path is a generated table).
+target_link_options(ztrack-fw-m3-loop PRIVATE -T${ZTRACK_FW_M3_LINKER_SCRIPT}
   -Wl,-Map=$<TARGET_FILE_DIR:ztrack-fw-m3-loop>/ztrack-fw-m3-loop.map -Wl,--print-memory-usage)
 ztrack_warnings(ztrack-fw-m3-loop)
 add_custom_command(TARGET ztrack-fw-m3-loop POST_BUILD
@@ -115,6 +115,11 @@ add_test(NAME fw.m3.loop COMMAND ${ZTRACK_FW_M3_RUN} $<TARGET_FILE:ztrack-fw-m3-
 set_tests_properties(fw.m3.loop PROPERTIES LABELS "firmware;fixed" TIMEOUT 600
   ENVIRONMENT "ZT_QEMU_TIMEOUT=580" FAIL_REGULAR_EXPRESSION "FAULT|ASSERT|MISMATCH"
   PASS_REGULAR_EXPRESSION "hash loop_commands 0x[0-9a-f]+ matches the recorded host hash")
+
+# The closed-loop image within the firmware budget (64 KiB flash / 16 KiB RAM incl. the stack).
+add_test(NAME fw.m3.loop_size_budget COMMAND ${Python3_EXECUTABLE} ${ZT_CM}/check_size.py
+  ${CMAKE_SIZE} $<TARGET_FILE:ztrack-fw-m3-loop> ${ZTRACK_FW_FLASH_BUDGET} ${ZTRACK_FW_RAM_BUDGET})
+set_tests_properties(fw.m3.loop_size_budget PROPERTIES LABELS "firmware;fixed" TIMEOUT 30)
 
 set(loop_host_exe ${CMAKE_CURRENT_BINARY_DIR}/ztrack-fixed-loop-host)
 set(loop_host_srcs ${PROJECT_SOURCE_DIR}/tests/math/fixed_loop_host.cpp

@@ -33,11 +33,11 @@ Status configure_common(const ControllerParams<S>& p, control::BicycleParams<S>&
   bp.max_steer_rate_rad_s = v.max_steer_rate_rad_s;
   if (control::validate<S>(bp) != Status::Ok) return Status::InvalidArgument;
   bicycle = bp;
-  period_s = static_cast<S>(p.period_us) * c<S>(1e-6);
+  period_s = m::seconds_from_us<S>(p.period_us);
   return Status::Ok;
 }
 
-/// The common entry of a step at t_us since t0_us: Ok with t_s = (t_us - t0_us) 1e-6 and
+/// The common entry of a step at t_us since t0_us: Ok with t_s = m::seconds_from_us(t_us - t0_us) and
 /// the vehicle state x of eq:ackermann_dynamic_state_equations (steering angle clamped to
 /// its limit); otherwise the reason for the safe command: NotReady (not started),
 /// NotFinite (measurement), OutOfRange (t_us before t0_us).
@@ -50,7 +50,7 @@ Status begin_step(bool started, std::int64_t t_us, std::int64_t t0_us, const Mea
     return Status::NotFinite;
   }
   if (t_us < t0_us) return Status::OutOfRange;
-  t_s = static_cast<S>(t_us - t0_us) * c<S>(1e-6);
+  t_s = m::seconds_from_us<S>(t_us - t0_us);
   const S phi = m::clamp(meas.steer_rad, -v.max_steer_rad, v.max_steer_rad);
   x = control::bicycle_vehicle_state<S>(meas.x_m, meas.y_m, meas.psi_rad, meas.v_m_s, phi, v.wheelbase_m);
   return Status::Ok;

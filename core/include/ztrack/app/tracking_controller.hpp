@@ -5,7 +5,8 @@
 //
 // Configured once (variant, discretisation, gains, period, vehicle limits), started on a
 // reference (a CcTrajectory, or any Reference) at t0_us; then step(t_us, measurement)
-// every period_us. Time enters as integer microseconds; inside, t_s = (t_us - t0_us) 1e-6.
+// every period_us. Time enters as integer microseconds; inside, t_s = m::seconds_from_us(t_us - t0_us)
+// (exact for Fixed).
 //
 // Variant (ControllerParams::controller): ZeroErrorEps, the product, tracks the
 // eps-trajectory q_eps_r (eq:eps-trajectory), so the rear axle converges to x_r itself;
@@ -25,7 +26,9 @@
 //
 // Saturation and the safe command: app/command_saturation.hpp. Bad input (non-finite
 // measurement, step before start or unconfigured) gives the safe command: zero steering
-// rate, braking deceleration, steering angle held, and a Status.
+// rate, braking deceleration, steering angle held, and a Status. So does an arithmetic error
+// of the Scalar during the step (m::arith_status: a Fixed overflow, division by zero or domain
+// error; NotFinite or InvalidArgument), never a silently saturated command.
 //
 // The member functions are defined out of the class, so a translation unit that sees an
 // `extern template` declaration of an instantiation (core/instances/) compiles none of
@@ -216,6 +219,9 @@ bool TrackingController<S, Ref>::interval_mean_correction(S t_s, const control::
 template <class S, class Ref>
 ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Measurement<S>& meas) {
   ControllerOutput<S> out;
+  // The step's fixed-point arithmetic errors (overflow, division by zero, domain) are counted
+  // from here and checked before the command leaves (always Ok for float and double).
+  m::clear_arith_status<S>();
   S t_s{};
   control::VehicleState<S> x{};
   const Status in = begin_step<S>(configured_ && ref_ != nullptr, t_us, t0_us_, meas, p_.vehicle, t_s, x);
@@ -257,6 +263,10 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
   out.diag.steering_mapped = bc.steering_mapped;
   out.diag.steer_saturated = bc.saturated;
   saturate_command<S>(p_.vehicle, period_s_, x.phi_rad, bc.xi_rad_s, bc.a_m_s2, out);
+  // An arithmetic error anywhere in the step (a saturated Fixed value, even one that a clamp
+  // brought back into range) makes the command untrustworthy: safe command with that Status.
+  const Status arith = m::arith_status<S>();
+  if (arith != Status::Ok) return safe(out, meas, arith);
   out.status = !to.in_proven_region ? Status::OutsideProvenRegion : bc.status;
   last_steer_rad_ = out.cmd.steer_rad;
   return out;

@@ -136,7 +136,7 @@ Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data)
     put_raw(s, s.safe_raw, data);
     return Status::NotFinite;
   }
-  const S x = (phys - s.offset) / s.factor;
+  const S x = m::counts_of<S>(phys - s.offset, s.factor);
   const S half = c<S>(0.5);
   std::int64_t raw = 0;
   Status st = Status::Ok;
@@ -152,7 +152,7 @@ Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data)
       // and trunc(y) - 1 for a negative non-integer y is the floor (float(i) is exact: below 2^24
       // i is representable, above it y is an integer and i == y).
       const S y = x + half;
-      std::int32_t i = static_cast<std::int32_t>(y);
+      std::int32_t i = m::trunc_to<std::int32_t>(y);
       if (static_cast<S>(i) > y) --i;
       raw = i > s.raw_max ? s.raw_max : (i < s.raw_min ? s.raw_min : i);
     } else {
@@ -161,7 +161,7 @@ Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data)
       const S r = m::floor(x + half);
       raw = r >= static_cast<S>(s.raw_max)
                 ? s.raw_max
-                : (r <= static_cast<S>(s.raw_min) ? s.raw_min : static_cast<std::int64_t>(r));
+                : (r <= static_cast<S>(s.raw_min) ? s.raw_min : m::trunc_to<std::int64_t>(r));
     }
   }
   put_raw(s, raw, data);
@@ -174,11 +174,10 @@ template <class S>
 Result<S> decode(const SignalSpec<S>& s, const std::array<std::uint8_t, 8>& data) {
   if (!spec_valid(s)) return {S(0), Status::InvalidArgument};
   const std::int64_t raw = get_raw(s, data);
-  // Through int32 when the signal's raw values fit (same value, hardware conversion on the MCU).
-  const S raw_s = raw_fits_int32(s) && raw >= -2147483647LL && raw <= 2147483647LL
-                      ? static_cast<S>(static_cast<std::int32_t>(raw))
-                      : static_cast<S>(raw);
-  const S phys = raw_s * s.factor + s.offset;
+  // Through int32 when the signal's raw values fit (same value, hardware conversion on the MCU);
+  // for Fixed an exactly rounded raw / n when the factor is 1/n (m::from_counts).
+  const bool fits32 = raw_fits_int32(s) && raw >= -2147483647LL && raw <= 2147483647LL;
+  const S phys = m::from_counts<S>(raw, fits32, s.factor) + s.offset;
   const bool in_range = raw >= s.raw_min && raw <= s.raw_max;
   return {phys, in_range ? Status::Ok : Status::OutOfRange};
 }

@@ -280,7 +280,7 @@ class Supervisor {
     // Saturated (about 30 years) before the integer cast: a tiny valid deceleration would overflow
     // it (UB); the margin is subtracted from the elapsed time so that a huge margin cannot overflow.
     const S t_stop_s = stop_v0_m_s_ / cfg_.safe_stop_decel_m_s2;
-    const std::int64_t t_stop_us = static_cast<std::int64_t>(m::min(t_stop_s * c<S>(1e6), c<S>(1e15)));
+    const std::int64_t t_stop_us = m::us_from_seconds<S>(t_stop_s);
     if (now_us - stop_entry_us_ - cfg_.safe_stop_margin_us > t_stop_us) {
       standstill_ = true;  // assumed: keep holding the brake
       enter_fault(is_fault(reason_) ? reason_ : Reason::SafeStopTimeout, true);

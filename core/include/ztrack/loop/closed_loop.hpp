@@ -34,15 +34,15 @@ struct LoopTiming {
 /// The controller's command (scalar S) as the plant's (scalar P): field by field.
 template <class P, class S>
 app::ActuatorCommand<P> command_as(const app::ActuatorCommand<S>& c) {
-  return app::ActuatorCommand<P>{static_cast<P>(c.steer_rad), static_cast<P>(c.steer_rate_rad_s),
-                                 static_cast<P>(c.accel_m_s2)};
+  return app::ActuatorCommand<P>{m::convert<P>(c.steer_rad), m::convert<P>(c.steer_rate_rad_s),
+                                 m::convert<P>(c.accel_m_s2)};
 }
 
 /// A plant state (rear axle, heading, speed, steering angle) as the exact measurement in scalar S.
 template <class S, class State>
 app::Measurement<S> exact_measurement(const State& x) {
-  return app::Measurement<S>{static_cast<S>(x.x_m), static_cast<S>(x.y_m), static_cast<S>(x.psi_rad),
-                             static_cast<S>(x.v_m_s), static_cast<S>(x.steer_rad)};
+  return app::Measurement<S>{m::convert<S>(x.x_m), m::convert<S>(x.y_m), m::convert<S>(x.psi_rad),
+                             m::convert<S>(x.v_m_s), m::convert<S>(x.steer_rad)};
 }
 
 /// A controller whose every step() is bracketed by probe.before_step() / probe.after_step()
@@ -74,7 +74,7 @@ Status run_closed_loop(const LoopTiming& timing, Controller& controller, Plant& 
                        Hook&& hook) {
   if (timing.period_us <= 0 || timing.steps < 0) return Status::InvalidArgument;
   using P = decltype(plant.state().x_m);
-  const P T_s = static_cast<P>(timing.period_us) * c<P>(1e-6);
+  const P T_s = m::seconds_from_us<P>(timing.period_us);
   for (std::int64_t k = 0; k < timing.steps; ++k) {
     const std::int64_t t_us = timing.t0_us + k * timing.period_us;
     const auto meas = sensor(plant.state());

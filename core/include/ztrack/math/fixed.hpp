@@ -10,6 +10,9 @@
 // Cortex-M3 nm check (platform/cortex-m/m3) rejects.
 #pragma once
 
+#include <cstdint>
+#include <type_traits>
+
 #include "ztrack/math/fixed_constants.hpp"
 #include "ztrack/math/fixed_elementary.hpp"
 #include "ztrack/math/fixed_q32.hpp"
@@ -17,6 +20,20 @@
 #include "ztrack/status.hpp"
 
 namespace ztrack {
+
+namespace fixed {
+/// n if f is the Q31.32 rounding of 1/n for an integer n in [2, 2^32] (a DBC factor such as
+/// 0.001), else 0. Cost: two 64/64 integer divisions.
+inline std::int64_t reciprocal_count(Q32 f) {
+  if (f.raw() <= 0 || f.raw() >= Q32::kOneRaw) return 0;
+  const std::uint64_t one = static_cast<std::uint64_t>(Q32::kOneRaw);
+  const std::uint64_t fr = static_cast<std::uint64_t>(f.raw());
+  const std::uint64_t n = (one + fr / 2u) / fr;   // round(2^32 / f)
+  if (n < 2u) return 0;
+  const std::uint64_t back = (one + n / 2u) / n;  // round(2^32 / n), ties away from zero like Fixed(1.0 / n)
+  return back == fr ? static_cast<std::int64_t>(n) : 0;
+}
+}  // namespace fixed
 
 /// Math primitives of the Q31.32 Scalar (all integer-only, see fixed_elementary.hpp).
 template <>
@@ -46,6 +63,43 @@ struct ScalarTraits<fixed::Q32, void> {
   static Status arith_status() { return fixed::status(); }
   /// Clears the sticky flags (once per step, before the step's arithmetic).
   static void clear_arith_status() { fixed::clear_flags(); }
+  /// Seconds of integer microseconds, round(us 2^32 / 10^6) exactly (fixed::from_microseconds,
+  /// a 128/64 division); saturates with kOverflow beyond +-2^31 s.
+  static S seconds_from_us(std::int64_t us) { return fixed::from_microseconds(us); }
+  /// x truncated toward zero as the integer type I (exact; the caller keeps x within I's range).
+  template <class I> static I trunc_to(S x) { return static_cast<I>(x.trunc_int()); }
+  /// raw * factor for the codec: for a DBC factor 1/n (0.001, 1e-4, 0.01 ...: Q31.32 cannot hold it
+  /// exactly, and raw * round(factor) would be up to 0.98 counts off at 2^23 counts) the exactly
+  /// rounded quotient Fixed(raw) / n (<= 0.5 ulp, one 128/64 division); an integer factor is an
+  /// exact product; any other factor the rounded product. Fixed(raw) saturates beyond 2^31 counts.
+  static S from_counts(std::int64_t raw, bool, S factor) {
+    const std::int64_t n = fixed::reciprocal_count(factor);
+    return n != 0 ? S(raw) / S(n) : S(raw) * factor;
+  }
+  /// v / factor for the codec: exactly v * n (no rounding) for a factor 1/n, else the rounded quotient.
+  static S counts_of(S v, S factor) {
+    const std::int64_t n = fixed::reciprocal_count(factor);
+    return n != 0 ? v * S(n) : v / factor;
+  }
+  /// Microseconds of s rounded to nearest (fixed::to_microseconds), saturated to +-1e15 us like
+  /// the IEEE version; +-inf raises kOverflow.
+  static std::int64_t us_from_seconds(S s) {
+    const std::int64_t us = fixed::to_microseconds(s);
+    constexpr std::int64_t kLim = 1000000000000000;
+    return us > kLim ? kLim : (us < -kLim ? -kLim : us);
+  }
+};
+
+/// Fixed to an IEEE type: the exact value rounded once (host and plant side; on a Cortex-M3 a
+/// soft-float conversion, which the control step's nm check rejects).
+template <class To>
+struct ScalarConvert<To, fixed::Q32, std::enable_if_t<std::is_floating_point<To>::value>> {
+  static To apply(fixed::Q32 x) { return static_cast<To>(x.to_double()); }
+};
+/// Fixed to Fixed: the identity.
+template <>
+struct ScalarConvert<fixed::Q32, fixed::Q32, void> {
+  static fixed::Q32 apply(fixed::Q32 x) { return x; }
 };
 
 }  // namespace ztrack

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -42,6 +43,37 @@ struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value>> {
   static Status arith_status() { return Status::Ok; }
   /// Resets what arith_status() reports (nothing to do for IEEE types).
   static void clear_arith_status() {}
+  /// Seconds of an integer time in microseconds (the HAL clock): us * 1e-6 in S (two
+  /// roundings; the expression the core has always used, so double/float results are unchanged).
+  static S seconds_from_us(std::int64_t us) { return static_cast<S>(us) * c_(1e-6L); }
+  /// Whole microseconds of a time in seconds, truncated toward zero, saturated to +-1e15 us
+  /// (about 30 years; NaN gives +1e15), so the integer conversion is never UB.
+  static std::int64_t us_from_seconds(S s) {
+    const S v = s * c_(1e6L);
+    if (v <= -c_(1e15L)) return -1000000000000000;
+    if (!(v < c_(1e15L))) return 1000000000000000;
+    return static_cast<std::int64_t>(v);
+  }
+  /// x truncated toward zero as the integer type I (the caller keeps x within I's range).
+  template <class I> static I trunc_to(S x) { return static_cast<I>(x); }
+  /// A DBC signal's physical value without offset, raw * factor (through int32 when fits_int32:
+  /// the hardware conversion on the MCU).
+  static S from_counts(std::int64_t raw, bool fits_int32, S factor) {
+    const S raw_s = fits_int32 ? static_cast<S>(static_cast<std::int32_t>(raw)) : static_cast<S>(raw);
+    return raw_s * factor;
+  }
+  /// The (unrounded) count of a physical value without offset, v / factor.
+  static S counts_of(S v, S factor) { return v / factor; }
+
+ private:
+  static constexpr S c_(long double v) { return static_cast<S>(v); }
+};
+
+/// Conversion of a value between two Scalars (static_cast for the IEEE types); a Scalar
+/// without conversion operator (Fixed) specialises it (math/fixed.hpp).
+template <class To, class From, class Enable = void>
+struct ScalarConvert {
+  static To apply(From x) { return static_cast<To>(x); }
 };
 
 /// A compile-time constant of type S written as a decimal literal: ztrack::c<S>(0.5).
@@ -73,6 +105,23 @@ template <class S> constexpr S pi() { return ScalarTraits<S>::pi(); }
 template <class S> Status arith_status() { return ScalarTraits<S>::arith_status(); }
 /// Clears the errors arith_status() reports (at the start of a step).
 template <class S> void clear_arith_status() { ScalarTraits<S>::clear_arith_status(); }
+/// Seconds of an integer time in microseconds, the one way the core converts the HAL clock
+/// (exactly rounded for Fixed: fixed::from_microseconds; us * 1e-6 for float and double).
+template <class S> S seconds_from_us(std::int64_t us) { return ScalarTraits<S>::seconds_from_us(us); }
+/// x as the Scalar To (e.g. a plant's double state for a Fixed controller, or back); one rounding.
+template <class To, class From> To convert(From x) { return ScalarConvert<To, From>::apply(x); }
+/// x truncated toward zero as the integer type I (x must lie within I's range: the caller checks).
+template <class I, class S> I trunc_to(S x) { return ScalarTraits<S>::template trunc_to<I>(x); }
+/// raw * factor of a DBC signal (codec decode); exactly rounded for Fixed when factor is 1/n or n.
+template <class S> S from_counts(std::int64_t raw, bool fits_int32, S factor) {
+  return ScalarTraits<S>::from_counts(raw, fits_int32, factor);
+}
+/// v / factor of a DBC signal (codec encode, before rounding to the count); exact for Fixed when
+/// factor is 1/n or n.
+template <class S> S counts_of(S v, S factor) { return ScalarTraits<S>::counts_of(v, factor); }
+/// Whole microseconds of a time in seconds, saturated to +-1e15 us (never UB; truncated for
+/// float and double, rounded to nearest for Fixed).
+template <class S> std::int64_t us_from_seconds(S s) { return ScalarTraits<S>::us_from_seconds(s); }
 template <class S> constexpr S two_pi() { return c<S>(2) * ScalarTraits<S>::pi(); }
 template <class S> constexpr S epsilon() { return ScalarTraits<S>::epsilon(); }
 template <class S> constexpr S min(S a, S b) { return b < a ? b : a; }

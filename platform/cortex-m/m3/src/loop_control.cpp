@@ -1,25 +1,27 @@
 // Controller translation unit of the Cortex-M3 closed loop (include/ztrack_fw_m3/loop.hpp):
-// everything in the Q31.32 Scalar, statically allocated; the nm check rejects any
-// floating-point helper in this object.
+// the trajectory and TrackingController in the Q31.32 Scalar, statically allocated, over the
+// paper's path linked as a constant table (planned in double on the host at generation time:
+// include/ztrack_fw_m3/paper_path_table.hpp; no planner in the image). The nm check rejects
+// any floating-point helper in this object.
 #include "ztrack_fw_m3/loop.hpp"
 
 #include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/math/fixed.hpp"
 #include "ztrack/math/fixed_clothoid.hpp"
 #include "ztrack/math/fixed_eigen.hpp"
-#include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
+#include "ztrack_fw_m3/paper_path_table.hpp"
 
 namespace ztrack_fw_m3 {
 namespace {
 
 using ztrack::Fixed;
 using ztrack::c;
-constexpr std::size_t kSegments = 64;
+/// Capacity of the trajectory: the paper's 12 segments fit (a larger table is refused at setup).
+constexpr std::size_t kSegments = 16;
+static_assert(kPaperPathSegments <= kSegments, "the generated path fits the trajectory");
 using Trajectory = ztrack::trajectory::CcTrajectory<Fixed, kSegments>;
 
-ztrack::planner::CcPlanner<Fixed> g_planner;
-ztrack::planner::CcPath<Fixed, kSegments> g_path;
 Trajectory g_trajectory;
 ztrack::app::TrackingController<Fixed, Trajectory> g_app;
 
@@ -27,17 +29,21 @@ ztrack::app::TrackingController<Fixed, Trajectory> g_app;
 
 int loop_setup(int& segments) {
   ztrack::fixed::clear_flags();
-  ztrack::planner::CcLimits<Fixed> lim{};
-  lim.kappa_max_per_m = c<Fixed>(0.2);
-  lim.sigma_max_per_m2 = c<Fixed>(0.05);
-  const Fixed pi = ztrack::m::pi<Fixed>();
-  const ztrack::Pose2<Fixed> wp[3] = {{Fixed(0), Fixed(0), Fixed(0)},
-                                      {Fixed(30), Fixed(5), c<Fixed>(1.25) * pi},
-                                      {Fixed(50), Fixed(0), c<Fixed>(0.25) * pi}};
-  ztrack::Status st = g_planner.configure(lim);
-  if (st == ztrack::Status::Ok) st = g_planner.plan_waypoints(wp, 3, g_path);
-  if (st == ztrack::Status::Ok) st = g_trajectory.build(g_path, Fixed(5));
-  segments = static_cast<int>(g_path.size());
+  ztrack::planner::CcPath<Fixed, kSegments> path;
+  ztrack::Status st = ztrack::Status::Ok;
+  for (std::size_t i = 0; i < kPaperPathSegments && st == ztrack::Status::Ok; ++i) {
+    const PathTableRow& r = kPaperPath[i];
+    ztrack::planner::Segment<Fixed> g;
+    g.type = static_cast<ztrack::planner::SegmentType>(r.type);
+    g.direction = r.direction;
+    g.start = ztrack::Pose2<Fixed>{Fixed::from_raw(r.x_raw), Fixed::from_raw(r.y_raw), Fixed::from_raw(r.psi_raw)};
+    g.length_m = Fixed::from_raw(r.length_raw);
+    g.kappa_start_per_m = Fixed::from_raw(r.kappa_raw);
+    g.sigma_per_m2 = Fixed::from_raw(r.sigma_raw);
+    st = path.push(g);
+  }
+  if (st == ztrack::Status::Ok) st = g_trajectory.build(path, Fixed::from_raw(kPaperSpeedRaw));
+  segments = static_cast<int>(path.size());
   if (st != ztrack::Status::Ok) return static_cast<int>(st);
   ztrack::app::ControllerParams<Fixed> p{};
   p.controller = ztrack::app::ControllerType::ZeroErrorEps;
@@ -49,7 +55,6 @@ int loop_setup(int& segments) {
   if (st == ztrack::Status::Ok && ztrack::fixed::flags() != 0u) st = ztrack::fixed::status();
   return static_cast<int>(st);
 }
-
 LoopCommand loop_step(std::int64_t t_us, const LoopMeasurement& m) {
   ztrack::fixed::clear_flags();
   ztrack::app::Measurement<Fixed> meas{};

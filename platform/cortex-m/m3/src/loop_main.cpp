@@ -1,5 +1,5 @@
-// Cortex-M3 closed-loop probe image (QEMU mps2-an385, no FPU): the paper's loop with the
-// Q31.32 controller (planning, trajectory and TrackingController in Fixed: src/loop_control.cpp,
+// Cortex-M3 closed-loop firmware image (QEMU mps2-an385, no FPU): the paper's loop with the
+// Q31.32 controller (path table, trajectory and TrackingController in Fixed: src/loop_control.cpp,
 // nm-checked) against a double bicycle (src/loop_plant.cpp, soft-float). Prints the figures,
 // the hash of every command, and the instructions per control step (exact median by two
 // deterministic passes: a 256-instruction histogram, then the median bin one by one).

@@ -19,6 +19,8 @@ bool write_summary_json(const std::string& path, const Summary& sum, const Scena
 
 /// The compare table as Markdown (controller, final error, max error last 5 s, RMS, settle time).
 std::string compare_table_markdown(const std::vector<Summary>& rows);
+/// The same table with a "scalar" column after the controller (compare --scalars).
+std::string compare_table_markdown_by_scalar(const std::vector<Summary>& rows);
 
 /// A python3 interpreter that can import matplotlib ($ZTRACK_PYTHON, /usr/bin/python3,
 /// python3), or "" if none.

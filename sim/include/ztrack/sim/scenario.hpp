@@ -15,6 +15,23 @@
 namespace ztrack {
 namespace sim {
 
+/// The Scalar the application runs in: double, float (an ECU with a single-precision FPU) or
+/// fixed (Q31.32 ztrack::Fixed, an ECU without FPU); the plant stays double.
+enum class ControllerScalar { Double, Float, Fixed };
+
+/// Stable name: "double", "float", "fixed" (controller.scalar, --scalar, summary.json).
+inline const char* to_string(ControllerScalar s) {
+  return s == ControllerScalar::Float ? "float" : (s == ControllerScalar::Fixed ? "fixed" : "double");
+}
+
+/// Parses "double", "float" or "fixed" (exactly these words); false for anything else.
+inline bool parse_controller_scalar(const std::string& name, ControllerScalar& out) {
+  if (name == "double") { out = ControllerScalar::Double; return true; }
+  if (name == "float") { out = ControllerScalar::Float; return true; }
+  if (name == "fixed") { out = ControllerScalar::Fixed; return true; }
+  return false;
+}
+
 /// One simulation set-up, everything validated.
 struct Scenario {
   std::string name;
@@ -28,7 +45,7 @@ struct Scenario {
   app::ControllerParams<double> app{};   ///< controller, gains, vehicle limits, period
   eval::BaselineParams<double> baselines{};  ///< pure pursuit, Stanley and speed-loop gains (baselines only)
   PlantState initial{};
-  bool use_float{false};            ///< run the controller in float (an ECU with a single-precision FPU)
+  ControllerScalar scalar{ControllerScalar::Double};  ///< the application's Scalar (controller.scalar)
   bool start_on_reference{false};   ///< ignore `initial`: start exactly on x_r(0) at v_r, steering atan(L kappa_r)
   NoiseParams noise{};
 };

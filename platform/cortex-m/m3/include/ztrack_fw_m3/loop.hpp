@@ -1,5 +1,5 @@
-// The paper's closed loop on the Cortex-M3 (issue 14 probe, before the integration): the
-// controller translation unit (src/loop_control.cpp: CC-Dubins planning, CcTrajectory and
+// The paper's closed loop on the Cortex-M3 (issue 14): the controller translation unit
+// (src/loop_control.cpp: the path as a generated constant table, CcTrajectory and
 // TrackingController, all in the Q31.32 Scalar, nm-checked: no floating point) and the plant translation
 // unit (src/loop_plant.cpp: kinematic bicycle, RK4 in double, soft-float on the M3) talk through
 // raw Q31.32 integers only, so no floating-point value crosses into the controller's object.
@@ -20,7 +20,8 @@ struct LoopCommand {
   std::uint32_t fixed_flags;
 };
 
-/// Plans the paper's CC path in Fixed, builds the 5 m/s trajectory and starts the zero-error
+/// Loads the paper's CC path from its table (planned in double on the host, quantised to Q31.32:
+/// paper_path_table.hpp), builds the 5 m/s trajectory and starts the zero-error
 /// eps app (midpoint, 100 Hz); returns the first non-Ok Status as an int (0 = Ok) and the segment count.
 int loop_setup(int& segments);
 /// One TrackingController<Fixed>::step at t_us (clears and reports the fixed-point flags).

@@ -13,7 +13,7 @@ namespace ztrack_fw_m3 {
 
 /// The recorded command hash of the loop (x86-64 host; aarch64 with -ffp-contract=off for the
 /// plant, and the Cortex-M3 in QEMU reproduce it bit for bit).
-constexpr std::uint64_t kExpectedLoopHash = 0xFF0F106AB4BBC0C8ull;
+constexpr std::uint64_t kExpectedLoopHash = 0xB1B6AD488D13BA66ull;
 
 /// What one 60 s run measured.
 struct LoopFigures {

@@ -1,0 +1,10 @@
+# Runs the path-table generator GEN into OUT and fails unless OUT equals the checked-in REF.
+execute_process(COMMAND ${GEN} OUTPUT_FILE ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "path table generator failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${REF} RESULT_VARIABLE diff)
+if(NOT diff EQUAL 0)
+  message(FATAL_ERROR "${REF} drifted from the generator's output ${OUT}: regenerate it")
+endif()
+message(STATUS "path table matches the generator")
