@@ -154,7 +154,7 @@ class EcuApp {
   std::size_t step(std::int64_t now_us, const can::Frame* rx, std::size_t n_rx, can::Frame* tx,
                    std::size_t tx_capacity) {
     probe_.mark(EcuStage::Begin);
-    m::clear_arith_status<S>();  // the limiter's and supervisor's Fixed errors are checked in actuate()
+    m::clear_arith_status<S>();  // Fixed errors of the controller and the limiter are checked in actuate()
     ++diag_.steps;
     receive(now_us, rx, n_rx);
     probe_.mark(EcuStage::Receive);
@@ -275,7 +275,8 @@ class EcuApp {
         a.cmd = limiter_.apply(out.cmd.steer_rad, out.cmd.steer_rate_rad_s, out.cmd.accel_m_s2, dt_s_);
         a.steer_active = true;
         a.accel_active = true;
-        // A fixed-point error of this step (controller, limiter, inputs): the command is not used.
+        // A fixed-point error of the controller's step or the limiter (the controller clears the
+        // flags at its start; the input stage before it decodes exactly): the command is not used.
         if (m::arith_status<S>() != Status::Ok) sup_.trip(now_us, Reason::CommandNotFinite);
       } else {
         sup_.trip(now_us, r);  // no command is computed from this output
