@@ -95,7 +95,8 @@ TEST(EcuConfigFile, MessagesNameTheField) {
                error_for("[[0, 0, 0], [20, 0, 0]]", "[[0, 0, 0]]").c_str());
   STRCMP_EQUAL("ecu-config: route.waypoints[1] must be [x_m, y_m, psi_rad] (3 finite numbers)",
                error_for("[20, 0, 0]", "[20, 0]").c_str());
-  STRCMP_EQUAL("ecu-config: route.source must be \"config\" (routes over CAN are not implemented yet; got \"can\")",
+  STRCMP_EQUAL("ecu-config: route.source must be \"config\" (the waypoints of this file are the only route source "
+               "of this ECU; got \"can\")",
                error_for("\"route\": {", "\"route\": {\"source\": \"can\", ").c_str());
   STRCMP_EQUAL("ecu-config: route.kappa_max_per_m must be <= tan(vehicle.max_steer_rad) / vehicle.wheelbase_m",
                error_for("\"kappa_max_per_m\": 0.2", "\"kappa_max_per_m\": 0.5").c_str());
@@ -114,8 +115,14 @@ TEST(EcuConfigFile, MessagesNameTheField) {
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"can\": {\"interface\": \"\"},").c_str());
   STRCMP_EQUAL("ecu-config: supervisor.resync_frames must be an integer in [1, 15]",
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"supervisor\": {\"resync_frames\": 1.5},").c_str());
-  STRCMP_EQUAL("ecu-config: timeouts.shutdown_s must be in (0, 600]",
+  STRCMP_EQUAL("ecu-config: timeouts.shutdown_s must be in [1e-6, 600]",
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"timeouts\": {\"shutdown_s\": -1},").c_str());
+  // Found by fuzz_ecu_config: a positive time below half a microsecond was accepted and rounded
+  // to 0 us, which the supervisor refuses (margin) and which ends the shutdown wait at once.
+  STRCMP_EQUAL("ecu-config: timeouts.shutdown_s must be in [1e-6, 600]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"timeouts\": {\"shutdown_s\": 1e-9},").c_str());
+  STRCMP_EQUAL("ecu-config: timeouts.safe_stop_margin_s must be in [1e-6, 60]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"timeouts\": {\"safe_stop_margin_s\": 4e-7},").c_str());
   STRCMP_EQUAL("ecu-config: actuators.max_jerk_m_s3 must be in (0, 1000]",
                error_for("\"name\": \"t\",", "\"name\": \"t\", \"actuators\": {\"max_jerk_m_s3\": 0},").c_str());
   EcuProgramConfig c;
@@ -153,6 +160,22 @@ TEST(EcuConfigFile, CommandLimitsComeFromTheDbcRanges) {
   DOUBLES_EQUAL(Ac::kAccelReq.max, e.limits.max_accel_m_s2, 0.0);
   DOUBLES_EQUAL(Ac::kAccelReq.min, e.limits.min_accel_m_s2, 0.0);
   CHECK_TRUE(ecu::validate(e.limits));
+  // Found by fuzz_ecu_config: the SAFE_STOP deceleration was the vehicle's 20 m/s^2 although
+  // ACCEL_REQ stops at -10, and EcuApp::configure refused the accepted file. It is clamped too.
+  DOUBLES_EQUAL(-Ac::kAccelReq.min, e.supervisor.safe_stop_decel_m_s2, 0.0);
+}
+
+TEST(EcuConfigFile, SmallestTimesStayPositiveInMicroseconds) {
+  std::string text = kMinimal;
+  const std::string name_field = "\"name\": \"t\",";
+  text.replace(text.find(name_field), name_field.size(),
+               "\"name\": \"t\", \"timeouts\": {\"safe_stop_margin_s\": 1e-6, \"shutdown_s\": 1e-6},");
+  EcuProgramConfig c;
+  std::string err;
+  CHECK_TEXT(config::parse_ecu_config(text, c, err), err.c_str());
+  CHECK_EQUAL(1, c.safe_stop_margin_us);
+  CHECK_EQUAL(1, c.shutdown_max_us);
+  CHECK_TRUE(ecu::validate(config::ecu_app_config(c).supervisor));
 }
 
 TEST_GROUP(RoutePlanning){};
@@ -173,4 +196,30 @@ TEST(RoutePlanning, PaperRouteAndFailingStages) {
   bad = c.route;
   bad.speed_m_s = 0.0;
   CHECK(config::plan_route(bad, *traj).stage == config::RouteStage::Trajectory);
+}
+
+// Issue 10: route.profile (the scenario reader's fields) plans a profiled route, which the
+// file writer writes back; a bad field is named.
+TEST(RoutePlanning, ProfiledRoute) {
+  std::string text = kMinimal;
+  const std::string from = R"("tracking_s": 10})";
+  text.replace(text.find(from), from.size(),
+               R"("tracking_s": 30, "profile": {"v_start_m_s": 0, "stop_at_end": true, "accel_max_m_s2": 1.5,
+               "decel_max_m_s2": 2, "jerk_max_m_s3": 2, "lat_accel_max_m_s2": 2}})");
+  EcuProgramConfig c;
+  std::string err;
+  CHECK_TEXT(config::parse_ecu_config(text, c, err), err.c_str());
+  CHECK(c.route.has_profile);
+  auto traj = std::make_unique<config::RouteTrajectory>();
+  CHECK(config::plan_route(c.route, *traj).ok());
+  CHECK(traj->profiled());
+  ReferenceDerivatives<double> d;
+  CHECK(traj->evaluate(traj->duration_s() + 1.0, d) == Status::Ok);
+  CHECK(d.at_goal);
+  EcuProgramConfig back;
+  CHECK_TEXT(config::parse_ecu_config(config::to_json_text(c), back, err), err.c_str());
+  CHECK(back.route.has_profile);
+  DOUBLES_EQUAL(1.5, back.route.profile.accel_max_m_s2, 0.0);
+  const std::string e = error_for(R"("tracking_s": 10})", R"("tracking_s": 10, "profile": {"v_start_m_s": 0}})");
+  STRCMP_CONTAINS("route.profile.stop_at_end is missing", e.c_str());
 }

@@ -129,6 +129,9 @@ struct ActuatorCommand {
   S steer_rad{};         ///< steering angle at the end of the period, within +-max_steer
   S steer_rate_rad_s{};  ///< steering rate xi over the period, within +-max_steer_rate
   S accel_m_s2{};        ///< longitudinal acceleration a, within +-max_accel
+  /// Gear (direction of travel) asked for: +1 forward (speed >= 0), -1 reverse (speed <= 0).
+  /// The vehicle engages it only at standstill; a is the signed dv/dt in either gear.
+  std::int8_t gear{1};
 };
 
 /// Diagnostics of one step, for logs and monitors.
@@ -143,12 +146,14 @@ struct ControllerDiagnostics {
   bool steer_saturated{false};             ///< steering angle or rate limit active
   bool accel_saturated{false};             ///< acceleration limit active
   bool steering_mapped{true};              ///< eq:bicycle-angular-accel was applied (speed high enough)
+  bool goal_reached{false};                ///< stopped on the goal of a profiled reference (standstill held)
 };
 
 /// One step's command, its Status (Ok, or the reason for a safe/degraded command) and diagnostics.
 template <class S>
 struct ControllerOutput {
   ActuatorCommand<S> cmd{};
+  bool standstill{false};  ///< standstill request: hold the vehicle at rest (brake held, no creeping)
   Status status{Status::NotReady};
   ControllerDiagnostics<S> diag{};
 };

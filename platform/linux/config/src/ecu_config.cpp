@@ -90,10 +90,12 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
   if (const nlohmann::json* t = top.object("timeouts", false)) {
     JsonFields f = top.child(*t, "timeouts");
     double margin_s = 2.0, shutdown_s = 5.0;
-    if (f.number("safe_stop_margin_s", margin_s, false, 0.0, 60.0, true, "in (0, 60]")) {
+    // Lower bound 1 us, not (0: a positive value below half a microsecond rounds to 0 us, which
+    // the supervisor (safe_stop_margin_us > 0) and the shutdown wait refuse.
+    if (f.number("safe_stop_margin_s", margin_s, false, 1e-6, 60.0, false, "in [1e-6, 60]")) {
       c.safe_stop_margin_us = seconds_to_us(margin_s);
     }
-    if (f.number("shutdown_s", shutdown_s, false, 0.0, 600.0, true, "in (0, 600]")) {
+    if (f.number("shutdown_s", shutdown_s, false, 1e-6, 600.0, false, "in [1e-6, 600]")) {
       c.shutdown_max_us = seconds_to_us(shutdown_s);
     }
   }
@@ -102,8 +104,9 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
     JsonFields f = top.child(*r, "route");
     std::string source = "config";
     if (f.string("source", source, false) && source != "config") {
-      f.fail(f.name("source") + " must be \"config\" (routes over CAN are not implemented yet; got \"" + source +
-             "\")");
+      f.fail(f.name("source") +
+             " must be \"config\" (the waypoints of this file are the only route source of this ECU; got \"" +
+             source + "\")");
     }
     read_route(f, c.app.vehicle, c.route);
     f.number("tracking_s", c.tracking_s, true, 0.0, 3600.0, true, "in (0, 3600]");
@@ -158,6 +161,12 @@ std::string to_json_text(const EcuProgramConfig& c) {
                 {"kappa_max_per_m", c.route.kappa_max_per_m},
                 {"sigma_max_per_m2", c.route.sigma_max_per_m2},
                 {"tracking_s", c.tracking_s}};
+  if (c.route.has_profile) {
+    const auto& p = c.route.profile;
+    j["route"]["profile"] = {{"v_start_m_s", p.v_start_m_s},       {"stop_at_end", p.stop_at_end},
+                             {"accel_max_m_s2", p.accel_max_m_s2}, {"decel_max_m_s2", p.decel_max_m_s2},
+                             {"jerk_max_m_s3", p.jerk_max_m_s3},   {"lat_accel_max_m_s2", p.lat_accel_max_m_s2}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -174,7 +183,9 @@ ecu::EcuConfig<double> ecu_app_config(const EcuProgramConfig& c) {
   e.limits.max_accel_m_s2 = std::fmin(v.max_accel_m_s2, Ac::kAccelReq.max);
   e.limits.min_accel_m_s2 = std::fmax(-std::fmax(v.max_accel_m_s2, v.brake_accel_m_s2), Ac::kAccelReq.min);
   e.limits.max_jerk_m_s3 = c.max_jerk_m_s3;
-  e.supervisor.safe_stop_decel_m_s2 = v.brake_accel_m_s2;
+  // SAFE_STOP brakes at the vehicle's deceleration, inside what ACCEL_REQ can carry (EcuApp refuses
+  // a stop deceleration beyond -min_accel).
+  e.supervisor.safe_stop_decel_m_s2 = std::fmin(v.brake_accel_m_s2, -e.limits.min_accel_m_s2);
   e.supervisor.standstill_speed_m_s = c.standstill_speed_m_s;
   e.supervisor.safe_stop_margin_us = c.safe_stop_margin_us;
   e.tracking_error_limit_m = c.tracking_error_limit_m;
