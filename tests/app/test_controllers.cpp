@@ -1,21 +1,25 @@
 // Pins the controllers' step: configuration checks, saturation of every command, the
 // safe command on bad input, and feed-forward on a reference the vehicle already follows
 // exactly; the product (app::TrackingController) and, through eval::AnyController, every
-// controller the simulator runs, double and float.
+// controller the simulator runs, double, float and Fixed (Q31.32).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "analytic_refs.hpp"
+#include "scalar_testing.hpp"
 #include "ztrack/app/tracking_controller.hpp"
 #include "ztrack/eval/any_controller.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
 
 using namespace ztrack;
 using zt_test::CircleRef;
 using zt_test::LineRef;
+using ztrack_test::to_double;
 
 namespace {
 
@@ -89,8 +93,9 @@ TEST(Controllers, RejectsBadConfiguration) {
 
 template <class S>
 static void nan_input_is_safe() {
-  const S nan = std::numeric_limits<S>::quiet_NaN();
-  const S inf = std::numeric_limits<S>::infinity();
+  // Fixed has no NaN: its non-finite value is the saturation value +-inf (ztrack_test::not_finite).
+  const S nan = ztrack_test::not_finite<S>();
+  const S inf = ztrack_test::not_finite<S>();
   for (app::ControllerType t : kAll) {
     LineRef<S> ref;
     eval::AnyController<S, LineRef<S>> a;
@@ -107,18 +112,19 @@ static void nan_input_is_safe() {
       const app::ControllerOutput<S> o = a.step(1000000, mm);
       CHECK_EQUAL(int(Status::NotFinite), int(o.status));
       check_within_limits(o, p);
-      DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), 0.0);
-      DOUBLES_EQUAL(-2.0, double(o.cmd.accel_m_s2), 0.0);
+      DOUBLES_EQUAL(0.0, to_double(o.cmd.steer_rate_rad_s), 0.0);
+      DOUBLES_EQUAL(-2.0, to_double(o.cmd.accel_m_s2), 0.0);
     }
     // Before t0: refused, safe.
     const app::ControllerOutput<S> early = a.step(0, app::Measurement<S>{S(0), S(0), S(0), S(5), S(0.2)});
     CHECK_EQUAL(int(Status::OutOfRange), int(early.status));
-    DOUBLES_EQUAL(0.2, double(early.cmd.steer_rad), 1e-7);
-    DOUBLES_EQUAL(0.0, double(early.cmd.steer_rate_rad_s), 0.0);
+    DOUBLES_EQUAL(0.2, to_double(early.cmd.steer_rad), 1e-7);
+    DOUBLES_EQUAL(0.0, to_double(early.cmd.steer_rate_rad_s), 0.0);
   }
 }
 TEST(Controllers, NonFiniteInputGivesSafeCommandDouble) { nan_input_is_safe<double>(); }
 TEST(Controllers, NonFiniteInputGivesSafeCommandFloat) { nan_input_is_safe<float>(); }
+TEST(Controllers, NonFiniteInputGivesSafeCommandFixed) { nan_input_is_safe<Fixed>(); }
 
 // Far off the reference, every controller saturates and stays within every limit,
 // and the steering angle is never driven past max_steer within the period.
@@ -144,7 +150,7 @@ static void saturation() {
         any_steer_sat = any_steer_sat || o.diag.steer_saturated;
         any_accel_sat = any_accel_sat || o.diag.accel_saturated;
         // End-of-period angle consistent with the rate.
-        const double end = double(mm.steer_rad) + double(o.cmd.steer_rate_rad_s) * 0.01;
+        const double end = to_double(mm.steer_rad) + to_double(o.cmd.steer_rate_rad_s) * 0.01;
         CHECK(std::fabs(end) <= 0.6 + 1e-6);
       }
       CHECK(any_steer_sat);
@@ -154,6 +160,7 @@ static void saturation() {
 }
 TEST(Controllers, CommandsAreSaturatedDouble) { saturation<double>(); }
 TEST(Controllers, CommandsAreSaturatedFloat) { saturation<float>(); }
+TEST(Controllers, CommandsAreSaturatedFixed) { saturation<Fixed>(); }
 
 // On a circle of radius 10 at 5 m/s with the exact steady steering angle, the
 // zero-error tracker needs no correction: a = 0, xi = 0 and error 0 (the reference is
@@ -176,16 +183,25 @@ static void feed_forward_on_circle(double tol) {
     CHECK_EQUAL(int(Status::Ok), int(o.status));
     CHECK(o.diag.in_proven_region);
     const double tc = d == app::Discretisation::Zoh ? tol : std::max(tol, 1e-5);
-    DOUBLES_EQUAL(0.0, double(o.diag.error_m), 1e2 * tol);
-    DOUBLES_EQUAL(0.0, double(o.cmd.accel_m_s2), tc);
-    DOUBLES_EQUAL(0.0, double(o.cmd.steer_rate_rad_s), tc);
-    DOUBLES_EQUAL(std::atan(0.25), double(o.cmd.steer_rad), tc);
+    DOUBLES_EQUAL(0.0, to_double(o.diag.error_m), 1e2 * tol);
+    DOUBLES_EQUAL(0.0, to_double(o.cmd.accel_m_s2), tc);
+    DOUBLES_EQUAL(0.0, to_double(o.cmd.steer_rate_rad_s), tc);
+    DOUBLES_EQUAL(std::atan(0.25), to_double(o.cmd.steer_rad), tc);
     // The eps-trajectory point is eps ahead of x_r along its heading.
-    DOUBLES_EQUAL(5.0, double((o.diag.q_eps_r_m - o.diag.x_r_m).norm()), 1e2 * tol);
+    DOUBLES_EQUAL(5.0, ztrack_test::norm2(o.diag.q_eps_r_m - o.diag.x_r_m), 1e2 * tol);
   }
 }
 TEST(Controllers, FeedForwardOnCircleDouble) { feed_forward_on_circle<double>(1e-9); }
 TEST(Controllers, FeedForwardOnCircleFloat) { feed_forward_on_circle<float>(2e-4); }
+// Fixed: the tolerance in ulps of Q31.32 (2^-32 = 2.3e-10, absolute). The measurement is rounded
+// once per field (0.5 ulp); the step's products, sin/cos and sqrt (each <= 2 ulp, docs/fixed-point.md)
+// on terms <= v^2 / eps = 5 and the divisions by eps (5 m), v (5 m/s) and L (2.5 m) leave the
+// ZOH feed-forward within ~32 ulp: tol 64 ulp = 1.5e-8 (measured: accel 14 ulp, steering rate
+// 2 ulp, steering angle 0.35 ulp). The midpoint's bound is the analytic 1e-5 above (measured
+// 1.3e-6), as for the other Scalars.
+TEST(Controllers, FeedForwardOnCircleFixed) {
+  feed_forward_on_circle<Fixed>(64.0 * ztrack_test::resolution<Fixed>());
+}
 
 // Plain eps-tracking on the same circle: the eps-point is the one put on x_r, so the
 // rear axle on the circle is eps away from where plain eps wants it -> it commands.

@@ -1,14 +1,18 @@
-// Pins pure pursuit and Stanley against closed-form cases, for double and float.
+// Pins pure pursuit and Stanley against closed-form cases, for double, float and Fixed (Q31.32).
 #include "analytic_refs.hpp"
+#include "scalar_testing.hpp"
 #include "ztrack/control/pure_pursuit.hpp"
 #include "ztrack/control/reference_projection.hpp"
 #include "ztrack/control/stanley.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
 
 using namespace ztrack;
 using zt_test::CircleRef;
 using zt_test::LineRef;
+using ztrack_test::to_double;
 
 TEST_GROUP(Geometric){};
 
@@ -26,12 +30,16 @@ static void pp_on_circle(double tol) {
   const S psi = m::atan2(d.v_m_s.y(), d.v_m_s.x());
   const control::GeometricSteer<S> g = pp.step(ref, t, S(0), d.p_m, psi, S(5));
   CHECK_EQUAL(int(Status::Ok), int(g.status));
-  DOUBLES_EQUAL(std::atan(2.5 / 10.0), double(g.steer_rad), tol);
-  DOUBLES_EQUAL(double(p.k_lookahead_s) * 5.0 + double(p.l_min_m), double(g.lookahead_m), 1e3 * tol);
-  DOUBLES_EQUAL(double(t), double(g.nearest.t_s), 1e3 * tol);
+  DOUBLES_EQUAL(std::atan(2.5 / 10.0), to_double(g.steer_rad), tol);
+  DOUBLES_EQUAL(to_double(p.k_lookahead_s) * 5.0 + to_double(p.l_min_m), to_double(g.lookahead_m), 1e3 * tol);
+  DOUBLES_EQUAL(to_double(t), to_double(g.nearest.t_s), 1e3 * tol);
 }
 TEST(Geometric, PurePursuitOnCircleIsAtanLOverRDouble) { pp_on_circle<double>(1e-7); }
 TEST(Geometric, PurePursuitOnCircleIsAtanLOverRFloat) { pp_on_circle<float>(2e-4); }
+// Fixed: 2^12 ulp of Q31.32 (9.5e-7). The steering angle is a few ulp off (atan2, sin, atan <= 2
+// ulp each; measured 0.35 ulp); the nearest point's t (checked at 1e3 tol = 9.5e-4 s) is the
+// golden-section bracket after 24 refinements (measured 2.7e-6 s), and the lookahead 6.5e-9 m.
+TEST(Geometric, PurePursuitOnCircleIsAtanLOverRFixed) { pp_on_circle<Fixed>(4096.0 * ztrack_test::resolution<Fixed>()); }
 
 // Straight line along +x; vehicle parallel, front axle 1 m to the right of it:
 // psi_e = 0, e = +1 (path to the left), delta = atan(k e / (k_soft + v)).
@@ -45,16 +53,22 @@ static void stanley_offset(double tol) {
   CHECK_EQUAL(int(Status::Ok), int(st.configure(p, S(2.5), S(0.6))));
   const control::GeometricSteer<S> g = st.step(ref, S(2), S(0), Vec2<S>(S(7.5), S(-1)), S(0), S(5));
   CHECK_EQUAL(int(Status::Ok), int(g.status));
-  DOUBLES_EQUAL(1.0, double(g.cross_track_m), tol);
-  DOUBLES_EQUAL(0.0, double(g.heading_error_rad), tol);
-  DOUBLES_EQUAL(std::atan(2.0 * 1.0 / 6.0), double(g.steer_rad), tol);
-  DOUBLES_EQUAL(10.0, double(g.nearest.p_m.x()), 1e2 * tol);  // front axle at x = 10
+  DOUBLES_EQUAL(1.0, to_double(g.cross_track_m), tol);
+  DOUBLES_EQUAL(0.0, to_double(g.heading_error_rad), tol);
+  DOUBLES_EQUAL(std::atan(2.0 * 1.0 / 6.0), to_double(g.steer_rad), tol);
+  DOUBLES_EQUAL(10.0, to_double(g.nearest.p_m.x()), 1e2 * tol);  // front axle at x = 10
   // Mirror: to the left of the path, steer right.
   const control::GeometricSteer<S> h = st.step(ref, S(2), S(0), Vec2<S>(S(7.5), S(1)), S(0), S(5));
-  DOUBLES_EQUAL(-std::atan(2.0 / 6.0), double(h.steer_rad), tol);
+  DOUBLES_EQUAL(-std::atan(2.0 / 6.0), to_double(h.steer_rad), tol);
 }
 TEST(Geometric, StanleyCrossTrackDouble) { stanley_offset<double>(1e-7); }
 TEST(Geometric, StanleyCrossTrackFloat) { stanley_offset<float>(2e-4); }
+// Fixed: 2^12 ulp (9.5e-7). The nearest point minimises the distance d(t), which is flat at the
+// foot: d = sqrt(e^2 + (v dt)^2) ~ e + (v dt)^2 / (2 e), so a distance resolved to 1 ulp places
+// the foot only within sqrt(2 e ulp) = 2.2e-5 m at e = 1 m (double: 2e-8). That is checked at
+// 1e2 tol = 9.5e-5 m (measured 1.8e-5); the cross-track error, heading error and steering are
+// exact to a few ulp (measured 0, 0 and 1 ulp).
+TEST(Geometric, StanleyCrossTrackFixed) { stanley_offset<Fixed>(4096.0 * ztrack_test::resolution<Fixed>()); }
 
 // Heading error alone: on the path, turned 0.2 rad left of it -> delta = -0.2.
 TEST(Geometric, StanleyHeadingError) {

@@ -107,14 +107,15 @@ static void limits_and_saturation() {
   LONGS_EQUAL(8388607, zc::get_raw(x, d));
   CHECK(zc::encode(x, S(9000), d) == Status::OutOfRange);
   LONGS_EQUAL(8388607, zc::get_raw(x, d));
-  CHECK(zc::encode(x, S(-1e30), d) == Status::OutOfRange);
+  // -1e30 (float/double) or the most negative finite value (Fixed: -2^31, its range).
+  CHECK(zc::encode(x, ztrack_test::is_fixed<S>() ? -ztrack::ScalarTraits<S>::max() : S(-1e30), d) == Status::OutOfRange);
   LONGS_EQUAL(-8388608, zc::get_raw(x, d));
-  CHECK(zc::encode(x, std::numeric_limits<S>::infinity(), d) == Status::NotFinite);
+  CHECK(zc::encode(x, ztrack_test::not_finite<S>(), d) == Status::NotFinite);
   LONGS_EQUAL(0, zc::get_raw(x, d));
   // Negative values and rounding to the nearest count (1 mm): -1234.5674 -> -1234567.
   CHECK(zc::encode(x, S(-1234.5674), d) == Status::Ok);
   LONGS_EQUAL(-1234567, zc::get_raw(x, d));
-  DOUBLES_EQUAL(-1234.567, static_cast<double>(zc::decode(x, d).value), 1e-4);
+  DOUBLES_EQUAL(-1234.567, ztrack_test::to_double(zc::decode(x, d).value), 1e-4);
   // Heading limited to [-3.1416, 3.1416]; pi encodes inside the range.
   const auto& h = zc::gen::PoseHeading<S>::kPoseHeading;
   CHECK(zc::encode(h, ztrack::m::pi<S>(), d) == Status::Ok);
@@ -124,23 +125,29 @@ static void limits_and_saturation() {
   // Asymmetric range of ACCEL_REQ: [-10, 5].
   const auto& a = zc::gen::AccelCmd<S>::kAccelReq;
   CHECK(zc::encode(a, S(7), d) == Status::OutOfRange);
-  DOUBLES_EQUAL(5.0, static_cast<double>(zc::decode(a, d).value), 1e-6);
+  DOUBLES_EQUAL(5.0, ztrack_test::to_double(zc::decode(a, d).value), 1e-6);
   CHECK(zc::encode(a, S(-12), d) == Status::OutOfRange);
-  DOUBLES_EQUAL(-10.0, static_cast<double>(zc::decode(a, d).value), 1e-6);
+  DOUBLES_EQUAL(-10.0, ztrack_test::to_double(zc::decode(a, d).value), 1e-6);
 }
 
 TEST(Signal, LimitsSaturationNegativeDouble) { limits_and_saturation<double>(); }
 TEST(Signal, LimitsSaturationNegativeFloat) { limits_and_saturation<float>(); }
+// Fixed: the same counts (1 mm, 1e-4 rad, 0.001 m/s^2 are exactly rounded 1/n factors) and the
+// same decodes within 1e-4 / 1e-6 (the decode of a 1/n factor is <= 0.5 ulp = 1.2e-10 off).
+TEST(Signal, LimitsSaturationNegativeFixed) {
+  limits_and_saturation<ztrack::Fixed>();
+  ztrack::m::clear_arith_status<ztrack::Fixed>();  // the deliberately non-finite input raised kOverflow
+}
 
 template <class S>
 static void nan_writes_safe_value() {
   std::array<std::uint8_t, 8> d{};
   d.fill(0xFF);
-  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S nan = ztrack_test::not_finite<S>();  // +inf for Fixed (it has no NaN)
   const auto& st = zc::gen::SteeringCmd<S>::kSteerAngleCmd;
   CHECK(zc::encode(st, nan, d) == Status::NotFinite);
   LONGS_EQUAL(0, zc::get_raw(st, d));
-  DOUBLES_EQUAL(0.0, static_cast<double>(zc::decode(st, d).value), 0.0);
+  DOUBLES_EQUAL(0.0, ztrack_test::to_double(zc::decode(st, d).value), 0.0);
   // GenSigStartValue is the safe value: SUPERVISOR_STATE -> FAULT (4), STANDSTILL_REQ -> HOLD (1).
   const auto& sv = zc::gen::ControllerStatus<S>::kSupervisorState;
   CHECK(zc::encode(sv, nan, d) == Status::NotFinite);
@@ -152,6 +159,10 @@ static void nan_writes_safe_value() {
 
 TEST(Signal, NanWritesSafeRawDouble) { nan_writes_safe_value<double>(); }
 TEST(Signal, NanWritesSafeRawFloat) { nan_writes_safe_value<float>(); }
+TEST(Signal, NanWritesSafeRawFixed) {
+  nan_writes_safe_value<ztrack::Fixed>();
+  ztrack::m::clear_arith_status<ztrack::Fixed>();
+}
 
 TEST(Signal, DecodeFlagsRawOutsideDbcRange) {
   const auto& h = zc::gen::PoseHeading<double>::kPoseHeading;  // raw range +-31416 of int16

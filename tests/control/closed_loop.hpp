@@ -1,6 +1,7 @@
 // Closed-loop simulation harness for the tracker tests: a double-precision RK4 plant
 // (unicycle or bicycle) driven by a tracker of Scalar S, either at a fixed control rate
-// with zero-order hold between steps, or "continuously" (the tracker evaluated inside
+// with zero-order hold between steps (the command converted to double by m::convert, so
+// Fixed works too), or "continuously" (the tracker evaluated inside
 // every RK4 stage, time carried as an extra state). Errors are measured in double
 // against a double-precision copy of the reference.
 #pragma once
@@ -67,15 +68,15 @@ template <class S>
 void plant_input(const ctl::TrackerOutput<S>& o, const ctl::VehicleState<S>& xs, const Scenario& sc,
                  double& u0, double& u1, Figures* f) {
   if (sc.plant == Plant::Unicycle) {
-    u0 = double(o.a_m_s2);
-    u1 = double(o.alpha_rad_s2);
+    u0 = ztrack::m::convert<double>(o.a_m_s2);
+    u1 = ztrack::m::convert<double>(o.alpha_rad_s2);
     if (f && o.status != Status::Ok) ++f->not_ok_steps;
   } else {
     const ctl::BicycleParams<S> bp{S(sc.wheelbase_m), S(sc.v_min_steer_m_s), S(sc.max_steer_rad),
                                    S(sc.max_steer_rate_rad_s)};
     const ctl::BicycleCommand<S> b = ctl::map_to_bicycle<S>(o, xs, bp);
-    u0 = double(b.a_m_s2);
-    u1 = double(b.xi_rad_s);
+    u0 = ztrack::m::convert<double>(b.a_m_s2);
+    u1 = ztrack::m::convert<double>(b.xi_rad_s);
     if (f && b.status == Status::SpeedTooLowForSteering) ++f->low_speed_steps;
     if (f && b.status != Status::Ok && b.status != Status::SpeedTooLowForSteering) ++f->not_ok_steps;
   }

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "scalar_testing.hpp"
 #include "ztrack/control/bicycle_mapping.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
 
@@ -32,6 +35,24 @@ TEST(BicycleMapping, SteeringRateInvertsAngularAcceleration) {
     const double xi = bicycle_steering_rate<double>(a, alpha, v, phi, L);
     DOUBLES_EQUAL(alpha, bicycle_angular_accel<double>(a, xi, v, phi, L), 1e-12);
   }
+}
+
+// The same inversion in Fixed: xi carries <= 4 ulp (cos, tan <= 2 ulp, the products and the
+// quotient by v 0.5 ulp each); mapping it back multiplies that by v / (L cos^2 phi) <= 7.8 / 2.5 *
+// 1.4 = 4.4 and adds its own ~4 ulp: <= 22 ulp; tol 64 ulp of Q31.32 (1.5e-8), measured 2.4 ulp.
+TEST(BicycleMapping, SteeringRateInvertsAngularAccelerationFixed) {
+  using ztrack::Fixed;
+  const Fixed L(2.5);
+  for (int i = 0; i < 10; ++i) {
+    const double vd = (i % 2 ? -1.0 : 1.0) * (0.6 + 0.8 * i), phid = -0.5 + 0.11 * i;
+    const double ad = 0.3 * i - 1.2, alphad = 0.2 - 0.05 * i;
+    const Fixed xi = bicycle_steering_rate<Fixed>(Fixed(ad), Fixed(alphad), Fixed(vd), Fixed(phid), L);
+    DOUBLES_EQUAL(alphad, bicycle_angular_accel<Fixed>(Fixed(ad), xi, Fixed(vd), Fixed(phid), L).to_double(),
+                  64.0 * ztrack_test::resolution<Fixed>());
+    // And against the double mapping of the same (rounded) inputs.
+    DOUBLES_EQUAL(bicycle_steering_rate<double>(ad, alphad, vd, phid, 2.5), xi.to_double(), 1e-6);
+  }
+  CHECK(m::arith_status<Fixed>() == Status::Ok);
 }
 
 TEST(BicycleMapping, AngularAccelerationMatchesFiniteDifferenceOfYawRate) {
@@ -135,4 +156,12 @@ TEST(BicycleMapping, ErrorsGiveZeroCommand) {
   const BicycleCommand<float> cf = map_to_bicycle<float>(tf, VehicleState<float>{}, pf);
   CHECK(cf.status == Status::SpeedTooLowForSteering);
   DOUBLES_EQUAL(0.0, double(cf.xi_rad_s), 0.0);
+  // Fixed instantiation of the low-speed path.
+  using ztrack::Fixed;
+  const BicycleParams<Fixed> pq{Fixed(2.5), Fixed(0.5), Fixed(0.6), Fixed(1)};
+  TrackerOutput<Fixed> tq;
+  tq.status = Status::Ok;
+  const BicycleCommand<Fixed> cq = map_to_bicycle<Fixed>(tq, VehicleState<Fixed>{}, pq);
+  CHECK(cq.status == Status::SpeedTooLowForSteering);
+  DOUBLES_EQUAL(0.0, cq.xi_rad_s.to_double(), 0.0);
 }

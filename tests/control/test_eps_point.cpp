@@ -2,7 +2,10 @@
 // eq:derivative_control_input, eq:a_bar_control_input) including the R_eps^-1 erratum.
 #include <cmath>
 
+#include "scalar_testing.hpp"
 #include "ztrack/control/eps_point.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/model/rk4.hpp"
 #include "ztrack/model/unicycle.hpp"
 
@@ -13,6 +16,17 @@ using namespace ztrack::control;
 
 TEST_GROUP(EpsPoint){};
 
+/// Largest |entry| of a 2x2 matrix, in double (for Fixed not Eigen's norm(): its squares of
+/// entries below 1.5e-5 underflow to 0).
+template <class S>
+static double max_abs(const Mat2<S>& M) {
+  double w = 0;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) w = std::fmax(w, std::fabs(ztrack_test::to_double(M(i, j))));
+  }
+  return w;
+}
+
 template <class S>
 static void check_inverse(double tol) {
   for (int i = 0; i < 24; ++i) {
@@ -20,8 +34,8 @@ static void check_inverse(double tol) {
     for (const S eps : {S(0.2), S(1), S(5)}) {
       const Mat2<S> P = r_eps<S>(psi, eps) * r_eps_inv<S>(psi, eps);
       const Mat2<S> Q = r_eps_inv<S>(psi, eps) * r_eps<S>(psi, eps);
-      DOUBLES_EQUAL(0.0, double((P - Mat2<S>::Identity()).norm()), tol);
-      DOUBLES_EQUAL(0.0, double((Q - Mat2<S>::Identity()).norm()), tol);
+      DOUBLES_EQUAL(0.0, max_abs<S>(P - Mat2<S>::Identity()), tol);
+      DOUBLES_EQUAL(0.0, max_abs<S>(Q - Mat2<S>::Identity()), tol);
     }
   }
 }
@@ -29,6 +43,11 @@ static void check_inverse(double tol) {
 TEST(EpsPoint, InverseIsTrueInverse) {
   check_inverse<double>(1e-14);
   check_inverse<float>(1e-6);
+  // Fixed (absolute ulp 2^-32): each entry of R_eps R_eps^-1 is a sum of two products of
+  // entries <= 1/eps = 5 in magnitude, each entry carrying <= 2 ulp (sin/cos, docs/fixed-point.md)
+  // plus the 0.5 ulp of the product and of 1/eps: 2 (5 * 2.5 + 1 * 2.5) + 2 * 0.5 = 31 ulp; 64 ulp
+  // (measured 3 ulp).
+  check_inverse<Fixed>(64.0 * ztrack_test::resolution<Fixed>());
 }
 
 TEST(EpsPoint, PrintedInverseIsNotTheInverse) {
@@ -88,6 +107,13 @@ TEST(EpsPoint, MappedInputGivesCommandedAcceleration) {
   const Vec2<float> af = eps_unicycle_input<float>(0.3f, 2.f, 0.1f, 1.f, u);
   const Vec2<float> qf = eps_point_acceleration<float>(0.3f, 2.f, 0.1f, af(0), af(1), 1.f);
   DOUBLES_EQUAL(0.0, double((qf - u).norm()), 1e-6);
+  // Fixed instantiation: the round trip R^-1 u - omega_hat v -> R (a + omega_hat ...) rounds each
+  // product once (0.5 ulp) and sin/cos by <= 2 ulp, on terms <= v^2 / eps = 4: 64 ulp (1.5e-8;
+  // measured 0 ulp: the round trip is exact here).
+  const Vec2<Fixed> uq(Fixed(0.5), Fixed(-0.25));
+  const Vec2<Fixed> aq = eps_unicycle_input<Fixed>(Fixed(0.3), Fixed(2), Fixed(0.1), Fixed(1), uq);
+  const Vec2<Fixed> qq = eps_point_acceleration<Fixed>(Fixed(0.3), Fixed(2), Fixed(0.1), aq(0), aq(1), Fixed(1));
+  DOUBLES_EQUAL(0.0, ztrack_test::norm2(qq - uq), 64.0 * ztrack_test::resolution<Fixed>());
 }
 
 TEST(EpsPoint, PointAndMatricesClosedForm) {

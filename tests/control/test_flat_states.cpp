@@ -5,7 +5,10 @@
 #include <limits>
 
 #include "fd_stencil.hpp"
+#include "scalar_testing.hpp"
 #include "ztrack/control/flat_states.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/reference/analytic.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
@@ -54,10 +57,10 @@ static double fd_mismatch(S h) {
     CHECK(flat_states<S>(d.o, S(0.1), f0) == Status::Ok);
     CHECK(flat_states<S>(d.p, S(0.1), fp) == Status::Ok);
     const S two_h = S(2) * h;
-    worst = std::fmax(worst, std::fabs(double(m::wrap_pi<S>(fp.psi_r_rad - fm.psi_r_rad) / two_h -
+    worst = std::fmax(worst, std::fabs(ztrack_test::to_double(m::wrap_pi<S>(fp.psi_r_rad - fm.psi_r_rad) / two_h -
                                               f0.omega_r_rad_s)));
-    worst = std::fmax(worst, std::fabs(double((fp.v_r_m_s - fm.v_r_m_s) / two_h - f0.a_r_m_s2)));
-    worst = std::fmax(worst, std::fabs(double((fp.omega_r_rad_s - fm.omega_r_rad_s) / two_h -
+    worst = std::fmax(worst, std::fabs(ztrack_test::to_double((fp.v_r_m_s - fm.v_r_m_s) / two_h - f0.a_r_m_s2)));
+    worst = std::fmax(worst, std::fabs(ztrack_test::to_double((fp.omega_r_rad_s - fm.omega_r_rad_s) / two_h -
                                               f0.alpha_r_rad_s2)));
   }
   return worst;
@@ -66,6 +69,12 @@ static double fd_mismatch(S h) {
 TEST(FlatStates, DerivativesOfFlatStatesMatchFiniteDifferences) {
   DOUBLES_EQUAL(0.0, fd_mismatch<double>(1e-4), 1e-8);
   DOUBLES_EQUAL(0.0, fd_mismatch<float>(1e-2f), 5e-4);  // float: FD noise ~ 1e-7 / 1e-2
+  // Fixed, h = 2^-10 s (exact in Q31.32): the flat states carry <= 16 ulp each (atan2 2 ulp,
+  // v = hypot 0.5 ulp, omega and alpha quotients of products of derivatives <= 6 m/s^k), so a
+  // central difference has rounding noise <= 2 * 16 ulp / (2 h) = 2^14 ulp = 3.8e-6, and the
+  // truncation h^2 / 6 |d3f/dt3| <= 1.6e-7 on the lemniscate (|d3f/dt3| <= 1 there): 1e-5
+  // (measured 5.2e-7).
+  DOUBLES_EQUAL(0.0, fd_mismatch<Fixed>(Fixed::from_raw(std::int64_t{1} << 22)), 1e-5);
 }
 
 TEST(FlatStates, StationaryOrSlowReferenceIsRefusedWithZeros) {
@@ -86,6 +95,12 @@ TEST(FlatStates, StationaryOrSlowReferenceIsRefusedWithZeros) {
   FlatStates<float> ff;
   CHECK(flat_states<float>(df, 0.f, ff) == Status::ReferenceSpeedTooLow);
   CHECK(m::isfinite(ff.alpha_r_rad_s2));
+  ReferenceDerivatives<Fixed> dq;  // Fixed, v = 0: refused, no division by zero flagged
+  FlatStates<Fixed> fq;
+  fixed::clear_flags();
+  CHECK(flat_states<Fixed>(dq, Fixed(0), fq) == Status::ReferenceSpeedTooLow);
+  CHECK(m::isfinite(fq.alpha_r_rad_s2));
+  CHECK(m::arith_status<Fixed>() == Status::Ok);
 }
 
 TEST(FlatStates, NonFiniteInputIsRefused) {

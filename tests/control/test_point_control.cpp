@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "ztrack/control/point_control.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/model/rk4.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
@@ -23,6 +25,12 @@ TEST(PointControl, GainsFromRealPoles) {
   CHECK(c.ok());
   DOUBLES_EQUAL(4.0, double(c.value.k_p), 0.0);
   DOUBLES_EQUAL(4.0, double(c.value.k_d), 0.0);
+  const Result<PointControlGains<Fixed>> q = gains_from_real_poles<Fixed>(Fixed(-2), Fixed(-2));
+  CHECK(q.ok());  // integer poles: exact in Q31.32
+  DOUBLES_EQUAL(4.0, q.value.k_p.to_double(), 0.0);
+  DOUBLES_EQUAL(4.0, q.value.k_d.to_double(), 0.0);
+  CHECK(gains_from_real_poles<Fixed>(Fixed(0.5), Fixed(-1)).status == Status::InvalidArgument);
+  CHECK(gains_from_real_poles<Fixed>(Fixed::inf(), Fixed(-1)).status == Status::InvalidArgument);
   CHECK(gains_from_real_poles<double>(0.5, -1.0).status == Status::InvalidArgument);
   CHECK(gains_from_real_poles<double>(0.0, -1.0).status == Status::InvalidArgument);
   CHECK(gains_from_real_poles<double>(std::nan(""), -1.0).status == Status::InvalidArgument);
@@ -78,6 +86,9 @@ TEST(PointControl, HurwitzTestOnGeneralMatrices) {
 TEST(PointControl, ValidateGains) {
   CHECK(validate_gains<double>({1.0, 2.0}) == Status::Ok);
   CHECK(validate_gains<float>({4.f, 4.f}) == Status::Ok);
+  CHECK(validate_gains<Fixed>({Fixed(4), Fixed(4)}) == Status::Ok);
+  CHECK(validate_gains<Fixed>({Fixed(0), Fixed(2)}) == Status::InvalidArgument);
+  CHECK(validate_gains<Fixed>({Fixed::inf(), Fixed(2)}) == Status::InvalidArgument);
   CHECK(validate_gains<double>({0.0, 2.0}) == Status::InvalidArgument);
   CHECK(validate_gains<double>({1.0, 0.0}) == Status::InvalidArgument);   // undamped
   CHECK(validate_gains<double>({-1.0, 2.0}) == Status::InvalidArgument);
@@ -94,6 +105,10 @@ TEST(PointControl, ValidateGainsAcceptsWidelySpreadHurwitzGains) {
   CHECK(validate_gains<float>({1e6f, 0.1f}) == Status::Ok);
   CHECK(validate_gains<float>({1e-6f, 1e3f}) == Status::Ok);
   CHECK(validate_gains<float>({1e6f, 0.0f}) == Status::InvalidArgument);
+  // Fixed over its documented gain range 1e-3 .. 1e4 (docs/fixed-point.md).
+  CHECK(validate_gains<Fixed>({Fixed(1e4), Fixed(1e-3)}) == Status::Ok);
+  CHECK(validate_gains<Fixed>({Fixed(1e-3), Fixed(1e4)}) == Status::Ok);
+  CHECK(validate_gains<Fixed>({Fixed(1e4), Fixed(0)}) == Status::InvalidArgument);
 }
 
 TEST(PointControl, DoubleIntegratorErrorDecaysAtPoleRate) {

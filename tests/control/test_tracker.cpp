@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "scalar_testing.hpp"
 #include "ztrack/control/eps_tracker.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/model/rk4.hpp"
 #include "ztrack/model/unicycle.hpp"
 #include "ztrack/reference/analytic.hpp"
@@ -61,9 +64,9 @@ static void check_stationary_refused() {
   const TrackerOutput<S> o = z.step(stop, S(4), x);
   CHECK(o.status == Status::ReferenceSpeedTooLow);
   CHECK(all_finite(o));
-  DOUBLES_EQUAL(0.0, double(m::abs(o.a_m_s2) + m::abs(o.alpha_rad_s2)), 0.0);
+  DOUBLES_EQUAL(0.0, ztrack_test::to_double(m::abs(o.a_m_s2) + m::abs(o.alpha_rad_s2)), 0.0);
   CHECK_FALSE(o.in_proven_region);
-  DOUBLES_EQUAL(10.0, double(o.x_r_m(0)), 0.0);  // the reference position is still reported
+  DOUBLES_EQUAL(10.0, ztrack_test::to_double(o.x_r_m(0)), 0.0);  // the reference position is still reported
   // A reference slower than v_min_ref is refused the same way.
   const LineReference<S> crawl(Vec2<S>(S(0), S(0)), Vec2<S>(S(0.05), S(0)));
   CHECK(z.step(crawl, S(1), x).status == Status::ReferenceSpeedTooLow);
@@ -72,6 +75,7 @@ static void check_stationary_refused() {
 TEST(Tracker, StationaryReferenceIsRefusedWithZeroCommand) {
   check_stationary_refused<double>();
   check_stationary_refused<float>();
+  check_stationary_refused<Fixed>();
 }
 
 TEST(Tracker, NonFiniteInputsAreRefused) {

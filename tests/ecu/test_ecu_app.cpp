@@ -728,6 +728,10 @@ TEST(EcuApp, ShutdownWhileTrackingBrakesToStandstillAndNeverReengagesFloat) {
   shutdown_while_tracking_brakes_to_standstill_and_never_reengages<float>();
 }
 
+TEST(EcuApp, ShutdownWhileTrackingBrakesToStandstillAndNeverReengagesFixed) {
+  shutdown_while_tracking_brakes_to_standstill_and_never_reengages<ztrack::Fixed>();
+}
+
 TEST(EcuApp, LocalStopRequestHoldsOffEngagementUntilCleared) {
   Rig<double> r;
   r.engage();

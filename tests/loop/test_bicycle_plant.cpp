@@ -1,9 +1,13 @@
-// loop::BicyclePlant in float and double: configuration checks, the exact circle, the
+// loop::BicyclePlant in float, double and Fixed: configuration checks, the exact circle, the
 // float plant within float rounding of the double one, NotFinite from advance(), and the gear.
 #include <cmath>
 #include <limits>
 
 #include "ztrack/loop/bicycle_plant.hpp"
+
+#include "scalar_testing.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
 
@@ -46,11 +50,20 @@ static void circle(double tol) {
     CHECK_EQUAL(int(Status::Ok), int(pl.advance(app::ActuatorCommand<S>{x0.steer_rad, S(0), S(0)}, S(0.01))));
   }
   const double th = v / R * n * 0.01;
-  DOUBLES_EQUAL(R * std::sin(th), double(pl.state().x_m), tol);
-  DOUBLES_EQUAL(R * (1 - std::cos(th)), double(pl.state().y_m), tol);
+  DOUBLES_EQUAL(R * std::sin(th), ztrack_test::to_double(pl.state().x_m), tol);
+  DOUBLES_EQUAL(R * (1 - std::cos(th)), ztrack_test::to_double(pl.state().y_m), tol);
 }
 TEST(BicyclePlant, CircleDouble) { circle<double>(1e-9); }
 TEST(BicyclePlant, CircleFloat) { circle<float>(5e-3); }
+// Fixed: absolute rounding, 2^-32 per operation. Each of the 6280 RK4 sub-steps rounds the
+// heading increment (four stages of v tan(phi) / L h, <= 2 ulp each) by <= 8 ulp, so the heading
+// drifts by <= 6280 * 8 ulp = 1.2e-5 rad, i.e. 1.2e-4 m at R = 10 m, plus the positions' own
+// <= 8 ulp per sub-step (1.2e-5 m): bound 2e-4 m (float's is 5e-3; measured 5.1e-6 m: the
+// roundings do not all go one way).
+TEST(BicyclePlant, CircleFixed) {
+  circle<ztrack::Fixed>(2e-4);
+  CHECK(m::arith_status<ztrack::Fixed>() == Status::Ok);
+}
 
 TEST(BicyclePlant, NonFiniteStateIsReported) {
   loop::BicyclePlant<double> pl;

@@ -1,9 +1,12 @@
 // Pins the analytic references: each returned derivative equals the central finite
-// difference of the one below it (p -> v -> a -> j), for double and float, plus the
+// difference of the one below it (p -> v -> a -> j), for double, float and Fixed, plus the
 // error paths (non-finite time, stationary point).
 #include <cmath>
 #include <limits>
 
+#include "scalar_testing.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/reference/analytic.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
@@ -26,9 +29,9 @@ static double max_fd_mismatch(const Ref& r, S h) {
     const Vec2<S> fv = (dp.p_m - dm.p_m) / (S(2) * h);
     const Vec2<S> fa = (dp.v_m_s - dm.v_m_s) / (S(2) * h);
     const Vec2<S> fj = (dp.a_m_s2 - dm.a_m_s2) / (S(2) * h);
-    worst = std::fmax(worst, double((fv - d.v_m_s).norm()));
-    worst = std::fmax(worst, double((fa - d.a_m_s2).norm()));
-    worst = std::fmax(worst, double((fj - d.j_m_s3).norm()));
+    worst = std::fmax(worst, ztrack_test::norm2(fv - d.v_m_s));
+    worst = std::fmax(worst, ztrack_test::norm2(fa - d.a_m_s2));
+    worst = std::fmax(worst, ztrack_test::norm2(fj - d.j_m_s3));
   }
   return worst;
 }
@@ -62,6 +65,24 @@ TEST(AnalyticReference, DerivativesMatchFiniteDifferencesFloat) {
   DOUBLES_EQUAL(0.0, max_fd_mismatch<float>(s.circle, h), tol);
   DOUBLES_EQUAL(0.0, max_fd_mismatch<float>(s.cosine, h), tol);
   DOUBLES_EQUAL(0.0, max_fd_mismatch<float>(s.lemniscate, h), tol);
+}
+
+TEST(AnalyticReference, DerivativesMatchFiniteDifferencesFixed) {
+  const Set<Fixed> s;
+  // Q31.32 rounds absolutely (ulp 2^-32 = 2.3e-10): a position, velocity or acceleration of
+  // these references is a few products of sin/cos (<= 2 ulp each, docs/fixed-point.md) by
+  // amplitudes <= 25 and frequencies <= 0.4: <= 2^7 ulp. With h = 2^-10 s (exact) the
+  // central difference's noise is 2 * 2^7 ulp / (2 h) = 2^17 ulp = 3e-5, its truncation
+  // h^2 / 6 |x^(4)| <= 2e-7; tol 1e-4 (float's is 2e-3, double's 1e-6). Measured: line 0,
+  // circle 4.0e-6, clockwise circle 1.9e-6, cosine 7.8e-7, lemniscate 4.7e-6.
+  const Fixed h = Fixed::from_raw(std::int64_t{1} << 22);
+  const double tol = 1e-4;
+  DOUBLES_EQUAL(0.0, max_fd_mismatch<Fixed>(s.line, h), tol);
+  DOUBLES_EQUAL(0.0, max_fd_mismatch<Fixed>(s.circle, h), tol);
+  DOUBLES_EQUAL(0.0, max_fd_mismatch<Fixed>(s.circle_cw, h), tol);
+  DOUBLES_EQUAL(0.0, max_fd_mismatch<Fixed>(s.cosine, h), tol);
+  DOUBLES_EQUAL(0.0, max_fd_mismatch<Fixed>(s.lemniscate, h), tol);
+  CHECK(m::arith_status<Fixed>() == Status::Ok);
 }
 
 TEST(AnalyticReference, ClosedFormValues) {

@@ -7,6 +7,10 @@ ztrack_add_cpputest(test_sim
   LABELS sim
   TIMEOUT 600)
 target_compile_definitions(test_sim PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The fixed-point application on the paper and profile scenarios next to double and float
+# (issue 14: steady-state error <= 1 mm, settle time within 5 % of double's).
+ztrack_add_cpputest(test_sim_fixed SOURCES test_fixed_scenarios.cpp LIBS ztrack_sim LABELS sim TIMEOUT 600)
+target_compile_definitions(test_sim_fixed PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ztrack-sim as a command (through the emulator when cross-compiled: cmake/ZtrackEmulator.cmake).
 ztrack_target_runner(zt_sim_exe ztrack-sim)

@@ -13,8 +13,12 @@
 //             jerk at clothoid ends (the scheme of core/app's Discretisation::Midpoint).
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
+#include "scalar_testing.hpp"
 #include "ztrack/control/eps_tracker.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/model/rk4.hpp"
 #include "ztrack/model/unicycle.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
@@ -71,11 +75,26 @@ ztrack::control::VehicleState<S> vehicle_state(const Unicycle& q) {
 template <class S>
 LoopResult run_closed_loop(const Unicycle& x0, double late_from_s, double runout_s, Hold hold) {
   constexpr std::size_t kCap = 32;
-  ztrack::planner::CcPlanner<S> planner;
-  CHECK_EQUAL(int(Status::Ok), int(planner.configure({S(0.2), S(0.05)})));
-  const Pose2<S> wp[3] = {{S(0), S(0), S(0)}, {S(30), S(5), S(5.0 * M_PI / 4.0)}, {S(50), S(0), S(M_PI / 4.0)}};
+  // Planned in S (float, double), or for Fixed in double with each segment's fields rounded
+  // once (planning stays in double, docs/fixed-point.md).
+  using PS = std::conditional_t<ztrack_test::is_fixed<S>(), double, S>;
+  ztrack::planner::CcPlanner<PS> planner;
+  CHECK_EQUAL(int(Status::Ok), int(planner.configure({PS(0.2), PS(0.05)})));
+  const Pose2<PS> wp[3] = {{PS(0), PS(0), PS(0)}, {PS(30), PS(5), PS(5.0 * M_PI / 4.0)}, {PS(50), PS(0), PS(M_PI / 4.0)}};
+  ztrack::planner::CcPath<PS, kCap> planned;
+  CHECK_EQUAL(int(Status::Ok), int(planner.plan_waypoints(wp, 3, planned)));
   ztrack::planner::CcPath<S, kCap> path;
-  CHECK_EQUAL(int(Status::Ok), int(planner.plan_waypoints(wp, 3, path)));
+  for (const ztrack::planner::Segment<PS>& g : planned) {
+    ztrack::planner::Segment<S> f;
+    f.type = g.type;
+    f.direction = g.direction;
+    f.start = Pose2<S>{ztrack::m::convert<S>(g.start.x_m), ztrack::m::convert<S>(g.start.y_m),
+                       ztrack::m::convert<S>(g.start.psi_rad)};
+    f.length_m = ztrack::m::convert<S>(g.length_m);
+    f.kappa_start_per_m = ztrack::m::convert<S>(g.kappa_start_per_m);
+    f.sigma_per_m2 = ztrack::m::convert<S>(g.sigma_per_m2);
+    CHECK_EQUAL(int(Status::Ok), int(path.push(f)));
+  }
   ztrack::trajectory::CcTrajectory<S, kCap> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, S(5))));
   ztrack::control::ZeroErrorTracker<S> tracker;
@@ -83,7 +102,7 @@ LoopResult run_closed_loop(const Unicycle& x0, double late_from_s, double runout
   CHECK_EQUAL(int(Status::Ok), int(tracker.configure({S(5), S(4), S(4), S(0.1)})));
 
   LoopResult r;
-  r.duration_s = double(trj.duration_s());
+  r.duration_s = ztrack_test::to_double(trj.duration_s());
   const double dt = 0.01;
   const int steps = int(std::ceil((r.duration_s + runout_s) / dt));
   Unicycle q = x0;
@@ -91,14 +110,14 @@ LoopResult run_closed_loop(const Unicycle& x0, double late_from_s, double runout
     const double t = k * dt;
     ztrack::ReferenceDerivatives<S> d;
     CHECK_EQUAL(int(Status::Ok), int(trj.evaluate(S(t), d)));
-    const double err = std::hypot(q.x - double(d.p_m.x()), q.y - double(d.p_m.y()));
+    const double err = std::hypot(q.x - ztrack_test::to_double(d.p_m.x()), q.y - ztrack_test::to_double(d.p_m.y()));
     if (k == 0) r.initial_error_m = err;
     if (t >= late_from_s && t <= r.duration_s) r.max_error_late_m = std::fmax(r.max_error_late_m, err);
     r.final_error_m = err;
     ztrack::control::TrackerOutput<S> u = tracker.step(trj, S(t), vehicle_state<S>(q));
     if (u.status != Status::Ok) ++r.bad_steps;
     if (hold == Hold::Midpoint) {
-      const Unicycle qm = rk4(q, double(u.a_m_s2), double(u.alpha_rad_s2), dt / 2);
+      const Unicycle qm = rk4(q, ztrack_test::to_double(u.a_m_s2), ztrack_test::to_double(u.alpha_rad_s2), dt / 2);
       u = tracker.step(trj, S(t + dt / 2), vehicle_state<S>(qm));
       if (u.status != Status::Ok) ++r.bad_steps;
       ztrack::Vec2<S> qd0, qd1, qdm, qdd_unused, qddm;
@@ -112,7 +131,7 @@ LoopResult run_closed_loop(const Unicycle& x0, double late_from_s, double runout
       u.a_m_s2 += da(0);
       u.alpha_rad_s2 += da(1);
     }
-    q = rk4(q, double(u.a_m_s2), double(u.alpha_rad_s2), dt);
+    q = rk4(q, ztrack_test::to_double(u.a_m_s2), ztrack_test::to_double(u.alpha_rad_s2), dt);
   }
   return r;
 }
@@ -154,6 +173,24 @@ TEST(CcTrajectoryClosedLoop, ZeroErrorOnPaperWaypointsFloat) {
   CHECK_EQUAL(0, r.bad_steps);
   DOUBLES_EQUAL(0.0, r.max_error_late_m, 1e-3);
   DOUBLES_EQUAL(0.0, r.final_error_m, 1e-3);
+}
+
+// The same loop with the controller side (trajectory, tracker, midpoint correction) in Fixed
+// (Q31.32) over the path planned in double. The bounds are the discretisation's, as for double
+// (1e-3 m late, 1e-4 m after the run-out): Fixed's absolute resolution 2.3e-10 m and the
+// path's rounding (each segment field within 0.5 ulp, its end pose within ~14 ulp, the
+// clothoid bound of docs/fixed-point.md) sit 5 orders below them; its figures are double's to 1e-6.
+TEST(CcTrajectoryClosedLoop, ZeroErrorOnPaperWaypointsFixed) {
+  const LoopResult r = run_closed_loop<ztrack::Fixed>({0.0, 1.0, 0.2, 4.0, 0.0}, 12.0, 5.0, Hold::Midpoint);
+  const LoopResult rd = run_closed_loop<double>({0.0, 1.0, 0.2, 4.0, 0.0}, 12.0, 5.0, Hold::Midpoint);
+  std::printf("\n[closed loop, fixed, midpoint] T = %.3f s, max error t in [12 s, T] %.3g m, after run-out %.3g m\n",
+              r.duration_s, r.max_error_late_m, r.final_error_m);
+  CHECK_EQUAL(0, r.bad_steps);
+  DOUBLES_EQUAL(0.0, r.max_error_late_m, 1e-3);
+  DOUBLES_EQUAL(0.0, r.final_error_m, 1e-4);
+  DOUBLES_EQUAL(rd.duration_s, r.duration_s, 1e-6);
+  DOUBLES_EQUAL(rd.max_error_late_m, r.max_error_late_m, 1e-6);
+  CHECK(ztrack::m::arith_status<ztrack::Fixed>() == Status::Ok);
 }
 
 // With a plain zero-order hold the error floor is O(T): a few millimetres at 100 Hz, still

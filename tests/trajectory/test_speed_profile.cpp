@@ -2,13 +2,16 @@
 // the chain-rule derivatives against central differences, the limits on a 1 ms grid (speed,
 // accel, decel, jerk, lateral acceleration), the stop on the final point, the duration
 // within 15 % of the larger of the jerk-free optimum and the double-S optimum (paper route,
-// lateral-bound route, short route, 300 random paths), float, and bad limits.
+// lateral-bound route, short route, 300 random paths), float and Fixed, and bad limits.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "pose_helpers.hpp"
 #include "profile_bounds.hpp"
+#include "scalar_testing.hpp"
+#include "ztrack/math/fixed.hpp"
+#include "ztrack/math/fixed_eigen.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
@@ -56,6 +59,29 @@ template <class S>
 CcPath<S, kCap> paper_path() {
   const Pose2<S> wp[3] = {{S(0), S(0), S(0)}, {S(30), S(5), S(3.92699)}, {S(50), S(0), S(0.785398)}};
   return planned<S>(wp, 3);
+}
+
+/// The paper path in S: planned in S for float and double; for Fixed planned in double and
+/// each segment's fields rounded once (planning stays in double, docs/fixed-point.md).
+template <class S>
+CcPath<S, kCap> paper_path_in() {
+  if constexpr (ztrack_test::is_fixed<S>()) {
+    const CcPath<double, kCap> pd = paper_path<double>();
+    CcPath<S, kCap> out;
+    for (const ztrack::planner::Segment<double>& g : pd) {
+      ztrack::planner::Segment<S> f;
+      f.type = g.type;
+      f.direction = g.direction;
+      f.start = Pose2<S>{S(g.start.x_m), S(g.start.y_m), S(g.start.psi_rad)};
+      f.length_m = S(g.length_m);
+      f.kappa_start_per_m = S(g.kappa_start_per_m);
+      f.sigma_per_m2 = S(g.sigma_per_m2);
+      CHECK_EQUAL(int(Status::Ok), int(out.push(f)));
+    }
+    return out;
+  } else {
+    return paper_path<S>();
+  }
 }
 
 /// Largest excess over each limit on a 1 ms grid (and past the end), and the end state.
@@ -242,7 +268,7 @@ TEST(SpeedProfile, CruiseOnWithoutStop) {
 // x_r(t) = path(s(t)) and the chain rule against central differences, away from joints.
 template <class S>
 void check_profiled_fd(S h, double tol_v, double tol_a, double tol_j) {
-  const auto path = paper_path<S>();
+  const auto path = paper_path_in<S>();
   Trj<S> trj;
   CHECK_EQUAL(int(Status::Ok), int(trj.build(path, issue_limits<S>(S(5)))));
   const auto& prof = trj.profile();
@@ -253,7 +279,7 @@ void check_profiled_fd(S h, double tol_v, double tol_a, double tol_j) {
     const S t = trj.duration_s() * S(k + 1) / S(n + 1);
     bool near = false;
     for (std::size_t i = 0; i < prof.size(); ++i) {
-      if (std::fabs(double(t - prof.phase(i).t0_s)) < 3.0 * double(h)) near = true;
+      if (std::fabs(ztrack_test::to_double(t - prof.phase(i).t0_s)) < 3.0 * ztrack_test::to_double(h)) near = true;
     }
     TrajectorySample<S> s0, sp, sm;
     trj.sample(t, s0);
@@ -262,13 +288,13 @@ void check_profiled_fd(S h, double tol_v, double tol_a, double tol_j) {
     if (sp.segment_index != s0.segment_index || sm.segment_index != s0.segment_index) near = true;
     if (near) continue;
     const S inv2h = S(1) / (S(2) * h);
-    ev = std::fmax(ev, double(((sp.d.p_m - sm.d.p_m) * inv2h - s0.d.v_m_s).norm()));
-    ea = std::fmax(ea, double(((sp.d.v_m_s - sm.d.v_m_s) * inv2h - s0.d.a_m_s2).norm()));
-    ej = std::fmax(ej, double(((sp.d.a_m_s2 - sm.d.a_m_s2) * inv2h - s0.d.j_m_s3).norm()));
+    ev = std::fmax(ev, ztrack_test::norm2((sp.d.p_m - sm.d.p_m) * inv2h - s0.d.v_m_s));
+    ea = std::fmax(ea, ztrack_test::norm2((sp.d.v_m_s - sm.d.v_m_s) * inv2h - s0.d.a_m_s2));
+    ej = std::fmax(ej, ztrack_test::norm2((sp.d.a_m_s2 - sm.d.a_m_s2) * inv2h - s0.d.j_m_s3));
     ++checked;
   }
   std::printf("\n[profile FD] %s h=%g: %d points, |dp-FD| %.3g, |ddp-FD| %.3g, |dddp-FD| %.3g\n",
-              sizeof(S) == 8 ? "double" : "float", double(h), checked, ev, ea, ej);
+              ztrack_test::scalar_name<S>(), ztrack_test::to_double(h), checked, ev, ea, ej);
   CHECK(checked > 1500);
   DOUBLES_EQUAL(0.0, ev, tol_v);
   DOUBLES_EQUAL(0.0, ea, tol_a);
@@ -277,6 +303,17 @@ void check_profiled_fd(S h, double tol_v, double tol_a, double tol_j) {
 
 TEST(SpeedProfile, ChainRuleMatchesCentralDifferencesDouble) { check_profiled_fd<double>(1e-4, 1e-7, 1e-7, 1e-6); }
 TEST(SpeedProfile, ChainRuleMatchesCentralDifferencesFloat) { check_profiled_fd<float>(1e-2f, 2e-2, 2e-2, 5e-2); }
+// Fixed, h = 2^-10 s (exact in Q31.32; ulp 2^-32 absolute): p, dp, ddp of the profiled
+// trajectory carry <= 2^8 ulp each (the clothoid's <= 14 ulp heading and position bounds,
+// docs/fixed-point.md, times the chain rule's factors s', s'^2, s'^3 <= 125, plus the profile's
+// cubic in t), so a central difference's rounding noise is <= 2 * 2^8 ulp / (2 h) = 2^18 ulp
+// = 6e-5; the truncation h^2 / 6 |d3f/dt3| stays below 2e-6 as for double (|d3f/dt3| <= ~10
+// away from joints): 1e-4 for the three levels (float's are 2e-2 .. 5e-2). Measured: 3.0e-6,
+// 2.7e-6, 4.6e-6.
+TEST(SpeedProfile, ChainRuleMatchesCentralDifferencesFixed) {
+  check_profiled_fd<ztrack::Fixed>(ztrack::Fixed::from_raw(std::int64_t{1} << 22), 1e-4, 1e-4, 1e-4);
+  CHECK(ztrack::m::arith_status<ztrack::Fixed>() == Status::Ok);
+}
 
 TEST(SpeedProfile, RestBeforeStartAndAtGoal) {
   const auto path = paper_path<double>();
