@@ -127,7 +127,7 @@ TEST(ProfileRuns, BaselinesAndFloatRunTheProfile) {
     CHECK(!r.summary.goal_reached || t == app::ControllerType::PlainEps);
   }
   Scenario f = load("paper_profile");
-  f.use_float = true;
+  f.scalar = ControllerScalar::Float;
   const Summary m = run_profile(f).summary;
   std::printf("\n[profile run] paper_profile float: max error %.3g m, stop along %.3g lateral %.3g m\n", m.max_error_m,
               m.stop_error_along_m, m.stop_error_lateral_m);

@@ -43,15 +43,15 @@ struct LoopTiming {
 /// The controller's command (scalar S) as the plant's (scalar P): field by field, gear included.
 template <class P, class S>
 app::ActuatorCommand<P> command_as(const app::ActuatorCommand<S>& c) {
-  return app::ActuatorCommand<P>{static_cast<P>(c.steer_rad), static_cast<P>(c.steer_rate_rad_s),
-                                 static_cast<P>(c.accel_m_s2), c.gear};
+  return app::ActuatorCommand<P>{m::convert<P>(c.steer_rad), m::convert<P>(c.steer_rate_rad_s),
+                                 m::convert<P>(c.accel_m_s2), c.gear};
 }
 
 /// A plant state (rear axle, heading, speed, steering angle) as the exact measurement in scalar S.
 template <class S, class State>
 app::Measurement<S> exact_measurement(const State& x) {
-  return app::Measurement<S>{static_cast<S>(x.x_m), static_cast<S>(x.y_m), static_cast<S>(x.psi_rad),
-                             static_cast<S>(x.v_m_s), static_cast<S>(x.steer_rad)};
+  return app::Measurement<S>{m::convert<S>(x.x_m), m::convert<S>(x.y_m), m::convert<S>(x.psi_rad),
+                             m::convert<S>(x.v_m_s), m::convert<S>(x.steer_rad)};
 }
 
 /// A controller whose every step() is bracketed by probe.before_step() / probe.after_step()
@@ -102,7 +102,7 @@ class ClosedLoop {
     if (t_us < t_us_) return Status::InvalidArgument;
     while (t_us_ < t_us) {
       const std::int64_t h_us = (t_us - t_us_) < max_step_us_ ? (t_us - t_us_) : max_step_us_;
-      const Status st = plant.advance(held_, static_cast<P>(h_us) * c<P>(1e-6));
+      const Status st = plant.advance(held_, m::seconds_from_us<P>(h_us));
       if (st != Status::Ok) return st;
       t_us_ += h_us;
     }
