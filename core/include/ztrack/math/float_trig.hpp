@@ -25,6 +25,14 @@
 #pragma GCC optimize("fp-contract=off")
 #endif
 
+// sincos_reduced is kept out of line, so that sin_reduced and cos_reduced share its one copy
+// of the kernels (inlined, the three cost the Cortex-M4F paper firmware 0.9 KiB of flash).
+#if defined(__GNUC__) || defined(__clang__)
+#define ZTRACK_FTRIG_OUTLINE __attribute__((noinline))
+#else
+#define ZTRACK_FTRIG_OUTLINE
+#endif
+
 namespace ztrack {
 namespace ftrig {
 
@@ -83,7 +91,7 @@ inline void sincos_kernel(float r_hi, float r_lo, float& sr, float& cr) {
 }
 
 /// sin x and cos x for |x| <= kMaxReducedRad (false and nothing written otherwise: use libm).
-inline bool sincos_reduced(float x, float& s, float& c) {
+ZTRACK_FTRIG_OUTLINE inline bool sincos_reduced(float x, float& s, float& c) {
   if (!(x <= kMaxReducedRad && x >= -kMaxReducedRad)) return false;
   constexpr float pio4 = 0x1.921fb6p-1f;
   if (x <= pio4 && x >= -pio4) {
@@ -103,34 +111,17 @@ inline bool sincos_reduced(float x, float& s, float& c) {
   return true;
 }
 
-/// sin x for |x| <= kMaxReducedRad (false otherwise: use libm).
+/// sin x for |x| <= kMaxReducedRad (false otherwise: use libm): sincos_reduced's sine, the same
+/// bits (one copy of the kernels instead of three, for about 10 more instructions per call).
 inline bool sin_reduced(float x, float& s) {
-  if (!(x <= kMaxReducedRad && x >= -kMaxReducedRad)) return false;
-  constexpr float pio4 = 0x1.921fb6p-1f;
-  if (x <= pio4 && x >= -pio4) {
-    s = sin_kernel(x);
-    return true;
-  }
-  float r_hi, r_lo;
-  const int k = reduce_quarter(x, r_hi, r_lo);
-  const float v = (k & 1) != 0 ? cos_rr(r_hi, r_lo) : sin_rr(r_hi, r_lo);
-  s = (k & 2) != 0 ? -v : v;
-  return true;
+  float c;
+  return sincos_reduced(x, s, c);
 }
 
-/// cos x for |x| <= kMaxReducedRad (false otherwise: use libm).
+/// cos x for |x| <= kMaxReducedRad (false otherwise: use libm): sincos_reduced's cosine.
 inline bool cos_reduced(float x, float& c) {
-  if (!(x <= kMaxReducedRad && x >= -kMaxReducedRad)) return false;
-  constexpr float pio4 = 0x1.921fb6p-1f;
-  if (x <= pio4 && x >= -pio4) {
-    c = cos_kernel(x);
-    return true;
-  }
-  float r_hi, r_lo;
-  const int k = reduce_quarter(x, r_hi, r_lo);
-  const float v = (k & 1) != 0 ? sin_rr(r_hi, r_lo) : cos_rr(r_hi, r_lo);
-  c = ((k + 1) & 2) != 0 ? -v : v;
-  return true;
+  float s;
+  return sincos_reduced(x, s, c);
 }
 
 /// tan x for |x| <= kMaxReducedRad: sin r / cos r, or -cos r / sin r in odd quarters
