@@ -41,6 +41,9 @@ struct ScalarTraits<fixed::Q32, void> {
   using S = fixed::Q32;
   static S sin(S x) { return fixed::sin(x); }
   static S cos(S x) { return fixed::cos(x); }
+  /// sin x and cos x from one reduction and one octant series (fixed::sincos): the same bits as
+  /// sin(x) and cos(x), at half their cost (m::sincos uses it for every heading of the step).
+  static void sincos(S x, S& s, S& c) { fixed::sincos(x, s, c); }
   static S tan(S x) { return fixed::tan(x); }
   static S atan(S x) { return fixed::atan(x); }
   static S atan2(S y, S x) { return fixed::atan2(y, x); }
