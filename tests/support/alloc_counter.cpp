@@ -1,6 +1,9 @@
 // Global operator new/delete and (glibc) malloc-family replacements that count calls while
 // counting is on (see alloc_counter.hpp). One definition per executable: link the OBJECT
 // library ztrack_alloc_counter.
+// Under AddressSanitizer (preset host-asan) the replacements would bypass ASan's allocator
+// (memory from ASan's interceptors freed by __libc_free): there the counter is ASan's own
+// allocation hook instead, which sees every malloc/calloc/realloc/new that reaches its allocator.
 #include "alloc_counter.hpp"
 
 #include <cstdio>
@@ -14,6 +17,16 @@ void note_allocation() {
   if (g_counting) g_allocations = g_allocations + 1;
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                          void (*free_hook)(const volatile void*));
+namespace {
+void asan_malloc_hook(const volatile void*, std::size_t) { note_allocation(); }
+void asan_free_hook(const volatile void*) {}
+[[maybe_unused]] const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(asan_malloc_hook, asan_free_hook);
+}  // namespace
+#endif
 
 namespace ztrack_test {
 
@@ -30,6 +43,12 @@ long alloc_counting_stop() {
 long alloc_count() { return g_allocations; }
 
 bool alloc_counter_self_test() {
+#if defined(__SANITIZE_ADDRESS__)
+  if (g_hooks_installed == 0) {
+    std::printf("FAIL: AddressSanitizer refused the allocation hooks\n");
+    return false;
+  }
+#endif
   alloc_counting_start();
   int* volatile probe = new int[16];
   const long n_new = alloc_counting_stop();
@@ -64,6 +83,7 @@ bool alloc_counter_self_test() {
 
 }  // namespace ztrack_test
 
+#if !defined(__SANITIZE_ADDRESS__)
 #if defined(__GLIBC__)
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -126,3 +146,4 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif  // __SANITIZE_ADDRESS__
