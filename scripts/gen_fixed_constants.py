@@ -15,12 +15,12 @@ def q(v, f):
 
 def u64(v):
     assert 0 <= v < 2**64, v
-    return f"0x{v:016X}ull"
+    return f"0x{v:016X}ULL"
 
 
 def i64(v):
     assert -(2**63) < v < 2**63, v
-    return f"{v}ll" if v >= 0 else f"({v}ll)"
+    return f"{v}LL" if v >= 0 else f"({v}LL)"
 
 
 lines = []

@@ -22,9 +22,10 @@ constexpr bool within_timeout(bool have, std::int64_t t_us, std::int64_t now_us,
 
 /// The time frame f was received: its backend timestamp when it has one that is not after now_us
 /// (a clock step or a foreign clock must not make a frame younger than the step), else now_us.
+/// kNoTimestamp is negative, so the test timestamp_us >= 0 also rejects it.
 constexpr std::int64_t receive_time_us(const Frame& f, std::int64_t now_us) {
-  return (f.timestamp_us != kNoTimestamp && f.timestamp_us >= 0 && f.timestamp_us <= now_us) ? f.timestamp_us
-                                                                                               : now_us;
+  static_assert(kNoTimestamp < 0, "receive_time_us: kNoTimestamp must fail timestamp_us >= 0");
+  return (f.timestamp_us >= 0 && f.timestamp_us <= now_us) ? f.timestamp_us : now_us;
 }
 
 /// Parameters of the receive checks of one message.
@@ -74,7 +75,10 @@ class RxChecker {
       good_run_ = 0;
     } else if (ctr == next_counter(last_counter_)) {
       consecutive_counter_errors_ = 0;
-      if (!stream_valid_ && ++good_run_ >= cfg_.resync_frames) stream_valid_ = true;
+      if (!stream_valid_) {
+        ++good_run_;
+        if (good_run_ >= cfg_.resync_frames) stream_valid_ = true;
+      }
     } else {
       ++counter_errors_;
       good_run_ = 0;

@@ -257,9 +257,12 @@ class Receiver {
       deliver(n);
       return;
     }
-    if (cfg_.block_size != 0 && ++block_count_ == cfg_.block_size) {
-      block_count_ = 0;
-      emit_fc(FlowStatus::ContinueToSend);
+    if (cfg_.block_size != 0) {
+      ++block_count_;
+      if (block_count_ == cfg_.block_size) {
+        block_count_ = 0;
+        emit_fc(FlowStatus::ContinueToSend);
+      }
     }
   }
 

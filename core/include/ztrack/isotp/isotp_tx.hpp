@@ -106,7 +106,10 @@ class Sender {
       return true;
     }
     due_us_ = now_us + separation_us_;
-    if (block_size_ != 0 && ++block_sent_ == block_size_) wait_fc(now_us);
+    if (block_size_ != 0) {
+      ++block_sent_;
+      if (block_sent_ == block_size_) wait_fc(now_us);
+    }
     return true;
   }
 

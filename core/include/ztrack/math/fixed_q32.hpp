@@ -35,7 +35,7 @@ enum Flag : std::uint32_t {
 
 namespace detail {
 /// The sticky flags (one word of static storage, constant-initialised).
-inline std::uint32_t g_flags = 0u;
+inline std::uint32_t g_flags = 0u;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables): the sticky flags, docs/static-analysis-deviations.md
 }  // namespace detail
 
 /// Sets sticky flag bits (cost: one OR).

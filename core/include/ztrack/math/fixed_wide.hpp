@@ -23,7 +23,7 @@ struct U128 {
 };
 
 /// The low 32 bits of a 64-bit word.
-constexpr std::uint64_t kLow32 = 0xFFFFFFFFull;
+constexpr std::uint64_t kLow32 = 0xFFFFFFFFULL;
 
 /// Full product a*b (exact). Cost: 4 UMULL + ~8 adds on a Cortex-M3.
 ZTRACK_FX_INLINE constexpr U128 mul_u64(std::uint64_t a, std::uint64_t b) {

@@ -91,7 +91,7 @@ inline bool sincos_reduced(float x, float& s, float& c) {
     c = cos_kernel(x);
     return true;
   }
-  float r_hi, r_lo, sr, cr;
+  float r_hi = 0.0f, r_lo = 0.0f, sr = 0.0f, cr = 0.0f;
   const int k = reduce_quarter(x, r_hi, r_lo);
   sincos_kernel(r_hi, r_lo, sr, cr);
   switch (k & 3) {
@@ -111,7 +111,7 @@ inline bool sin_reduced(float x, float& s) {
     s = sin_kernel(x);
     return true;
   }
-  float r_hi, r_lo;
+  float r_hi = 0.0f, r_lo = 0.0f;
   const int k = reduce_quarter(x, r_hi, r_lo);
   const float v = (k & 1) != 0 ? cos_rr(r_hi, r_lo) : sin_rr(r_hi, r_lo);
   s = (k & 2) != 0 ? -v : v;
@@ -126,7 +126,7 @@ inline bool cos_reduced(float x, float& c) {
     c = cos_kernel(x);
     return true;
   }
-  float r_hi, r_lo;
+  float r_hi = 0.0f, r_lo = 0.0f;
   const int k = reduce_quarter(x, r_hi, r_lo);
   const float v = (k & 1) != 0 ? sin_rr(r_hi, r_lo) : cos_rr(r_hi, r_lo);
   c = ((k + 1) & 2) != 0 ? -v : v;
@@ -137,7 +137,7 @@ inline bool cos_reduced(float x, float& c) {
 /// (false otherwise: use libm). One division.
 inline bool tan_reduced(float x, float& t) {
   if (!(x <= kMaxReducedRad && x >= -kMaxReducedRad)) return false;
-  float r_hi, r_lo, sr, cr;
+  float r_hi = 0.0f, r_lo = 0.0f, sr = 0.0f, cr = 0.0f;
   const int k = reduce_quarter(x, r_hi, r_lo);
   sincos_kernel(r_hi, r_lo, sr, cr);
   t = (k & 1) != 0 ? -cr / sr : sr / cr;
@@ -165,7 +165,7 @@ inline bool atan2_reduced(float y, float x, float& a) {
   constexpr float pio4_hi = 0x1.921fb6p-1f, pio4_lo = -0x1.777a5cp-26f;
   constexpr float pio2_hi = 0x1.921fb6p+0f, pio2_lo = -0x1.777a5cp-25f;
   constexpr float pi_hi = 0x1.921fb6p+1f, pi_lo = -0x1.777a5cp-24f;
-  float r;
+  float r = 0.0f;
   if (ay <= tan_pi_8 * ax) {
     r = atan_kernel(ay / ax);
   } else if (ay >= tan_3pi_8 * ax) {

@@ -63,11 +63,11 @@ struct ScalarTraits<S, std::enable_if_t<std::is_floating_point<S>::value && !std
 template <>
 struct ScalarTraits<float> : IeeeScalarTraits<float> {
   static float sin(float x) {
-    float s;
+    float s = 0.0f;
     return ftrig::sin_reduced(x, s) ? s : std::sin(x);
   }
   static float cos(float x) {
-    float c;
+    float c = 0.0f;
     return ftrig::cos_reduced(x, c) ? c : std::cos(x);
   }
   static void sincos(float x, float& s, float& c) {
@@ -77,11 +77,11 @@ struct ScalarTraits<float> : IeeeScalarTraits<float> {
     }
   }
   static float tan(float x) {
-    float t;
+    float t = 0.0f;
     return ftrig::tan_reduced(x, t) ? t : std::tan(x);
   }
   static float atan2(float y, float x) {
-    float a;
+    float a = 0.0f;
     return ftrig::atan2_reduced(y, x, a) ? a : std::atan2(y, x);
   }
 };

@@ -120,7 +120,7 @@ void fresnel_phase(S x, S& cs, S& sn) {
 template <class S>
 void fresnel(S x, S& C, S& Sf) {
   if (!m::isfinite(x)) {
-    if (x != x) {
+    if (x != x) {  // NOLINT(misc-redundant-expression): NaN test (the m:: seam has no isnan)
       C = x;
       Sf = x;
     } else {
@@ -162,7 +162,7 @@ template <class S>
 void fresnel_aux(S x, S& g_re, S& g_im) {
   const S ax = m::abs(x);
   if (!m::isfinite(ax)) {
-    g_re = ax != ax ? ax : S(0);
+    g_re = ax != ax ? ax : S(0);  // NOLINT(misc-redundant-expression): NaN test
     g_im = g_re;
     return;
   }

@@ -142,7 +142,7 @@ constexpr RouteResult check_ranges(const RouteRaw& r) {
 namespace detail {
 /// Writes one waypoint record (13 bytes) at p.
 constexpr void put_waypoint(std::uint8_t* p, const WaypointRaw& w) {
-  put_u32_le(p + 0, static_cast<std::uint32_t>(w.x_mm));
+  put_u32_le(p, static_cast<std::uint32_t>(w.x_mm));
   put_u32_le(p + 4, static_cast<std::uint32_t>(w.y_mm));
   put_u16_le(p + 8, static_cast<std::uint16_t>(w.heading_1e4_rad));
   put_u16_le(p + 10, w.speed_cap_mm_s);
@@ -245,7 +245,7 @@ constexpr RouteResult decode_route(const std::uint8_t* msg, std::size_t len, Rou
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = msg + offset::kWaypoints + kWaypointBytes * i;
     WaypointRaw& w = r.waypoints[i];
-    w.x_mm = as_i32(get_u32_le(p + 0));
+    w.x_mm = as_i32(get_u32_le(p));
     w.y_mm = as_i32(get_u32_le(p + 4));
     w.heading_1e4_rad = as_i16(get_u16_le(p + 8));
     w.speed_cap_mm_s = get_u16_le(p + 10);

@@ -391,24 +391,6 @@ class SpeedProfile {
     return used(k, n, wk, w) <= len[k] * (S(1) + c<S>(16) * m::epsilon<S>());
   }
 
-  /// Speed cap at arc length s from the exact kappa(s) (segment by binary search).
-  template <std::size_t N>
-  S exact_cap(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, S s_m) const {
-    std::size_t lo = 0, hi = path.size();
-    while (hi - lo > 1) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (seg_s[mid] <= s_m) {
-        lo = mid;
-      } else {
-        hi = mid;
-      }
-    }
-    const planner::Segment<S>& seg = path[lo];
-    const S k = m::abs(planner::kappa_at(seg, m::clamp(s_m - seg_s[lo], S(0), seg.length_m)));
-    if (!(k > S(0))) return lim_.speed_m_s;
-    return m::min(lim_.speed_m_s, m::sqrt(lim_.lat_accel_max_m_s2 / k));
-  }
-
   /// True when the S-curve between levels of speeds (w_a before b, w_b after b), slid by o
   /// into the lower level, stays under the exact caps there (64 samples of the curve).
   template <std::size_t N>

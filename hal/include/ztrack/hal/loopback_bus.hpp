@@ -142,6 +142,9 @@ class LoopbackLink {
   explicit LoopbackLink(const MonotonicClock& clock) : LoopbackLink(&clock) {}
   LoopbackLink(const LoopbackLink&) = delete;
   LoopbackLink& operator=(const LoopbackLink&) = delete;
+  LoopbackLink(LoopbackLink&&) = delete;
+  LoopbackLink& operator=(LoopbackLink&&) = delete;
+  ~LoopbackLink() = default;
 
   /// First endpoint (e.g. the ECU side).
   Endpoint& a() { return a_; }
