@@ -138,7 +138,7 @@ Status TrackingController<S, Ref>::configure(const ControllerParams<S>& p) {
   control::BicycleParams<S> bp;
   S period_s{};
   if (configure_common<S>(p, bp, period_s) != Status::Ok) return Status::InvalidArgument;
-  control::EpsTrackerParams<S> ep;
+  control::EpsTrackerParams<S> ep{};
   ep.eps_m = p.eps.eps_m;
   ep.k_p = p.eps.k_p;
   ep.k_d = p.eps.k_d;
