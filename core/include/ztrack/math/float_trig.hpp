@@ -99,7 +99,7 @@ ZTRACK_FTRIG_OUTLINE inline bool sincos_reduced(float x, float& s, float& c) {
     c = cos_kernel(x);
     return true;
   }
-  float r_hi, r_lo, sr, cr;
+  float r_hi = 0.0f, r_lo = 0.0f, sr = 0.0f, cr = 0.0f;
   const int k = reduce_quarter(x, r_hi, r_lo);
   sincos_kernel(r_hi, r_lo, sr, cr);
   switch (k & 3) {
@@ -114,13 +114,13 @@ ZTRACK_FTRIG_OUTLINE inline bool sincos_reduced(float x, float& s, float& c) {
 /// sin x for |x| <= kMaxReducedRad (false otherwise: use libm): sincos_reduced's sine, the same
 /// bits (one copy of the kernels instead of three, for about 10 more instructions per call).
 inline bool sin_reduced(float x, float& s) {
-  float c;
+  float c = 0.0f;
   return sincos_reduced(x, s, c);
 }
 
 /// cos x for |x| <= kMaxReducedRad (false otherwise: use libm): sincos_reduced's cosine.
 inline bool cos_reduced(float x, float& c) {
-  float s;
+  float s = 0.0f;
   return sincos_reduced(x, s, c);
 }
 
@@ -128,7 +128,7 @@ inline bool cos_reduced(float x, float& c) {
 /// (false otherwise: use libm). One division.
 inline bool tan_reduced(float x, float& t) {
   if (!(x <= kMaxReducedRad && x >= -kMaxReducedRad)) return false;
-  float r_hi, r_lo, sr, cr;
+  float r_hi = 0.0f, r_lo = 0.0f, sr = 0.0f, cr = 0.0f;
   const int k = reduce_quarter(x, r_hi, r_lo);
   sincos_kernel(r_hi, r_lo, sr, cr);
   t = (k & 1) != 0 ? -cr / sr : sr / cr;
@@ -156,7 +156,7 @@ inline bool atan2_reduced(float y, float x, float& a) {
   constexpr float pio4_hi = 0x1.921fb6p-1f, pio4_lo = -0x1.777a5cp-26f;
   constexpr float pio2_hi = 0x1.921fb6p+0f, pio2_lo = -0x1.777a5cp-25f;
   constexpr float pi_hi = 0x1.921fb6p+1f, pi_lo = -0x1.777a5cp-24f;
-  float r;
+  float r = 0.0f;
   if (ay <= tan_pi_8 * ax) {
     r = atan_kernel(ay / ax);
   } else if (ay >= tan_3pi_8 * ax) {
