@@ -12,7 +12,7 @@ ZT_PACKAGES=(
   qemu-system-x86 busybox-static cpio kmod xz-utils
   g++-aarch64-linux-gnu qemu-user
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-tidy-14 cppcheck
 )
 
 # zt_ensure_packages PKG...: install what is missing. As root: apt-get update once,
@@ -126,23 +126,47 @@ zt_run_fuzz_smoke() {
   return $rc
 }
 
-# zt_run_coverage: the host suite built with --coverage (preset host-coverage), then
-# gcovr over core/ and hal/: fails when line coverage is below ZT_COVERAGE_MIN percent.
-# Report: build/host-coverage/coverage.html (per file) and coverage.txt.
-zt_run_coverage() {
-  local rc=0 t0 min=${ZT_COVERAGE_MIN:-90} out=build/host-coverage
+# zt_run_host_suite: the host suite, once, in the host-asan build (GCC, ASan + UBSan with
+# -fno-sanitize-recover=all, gcov instrumentation at -O1 -g): every test but the VM ones (label
+# vcan), then the coverage gate over the same run (scripts/coverage-gate: core/ + hal/ lines and
+# branches, can/ and ecu/ lines). Report: build/host-asan/coverage.{txt,html,json}.
+zt_run_host_suite() {
+  local rc=0 t0 out=build/host-asan
   t0=$(date +%s)
-  zt_log "coverage: instrumented host build and tests (preset host-coverage)"
-  if cmake --preset host-coverage >/dev/null && cmake --build --preset host-coverage >/dev/null; then
+  zt_log "host: ASan + UBSan + gcov build and the host suite (preset host-asan, ctest -LE vcan)"
+  if cmake --preset host-asan >/dev/null && cmake --build --preset host-asan; then
     find "$out" -name '*.gcda' -delete
-    zt_ctest coverage --preset host-coverage -LE vcan || rc=1
-    gcovr -r . "$out" --filter 'core/' --filter 'hal/' --exclude-unreachable-branches \
-      --txt "$out/coverage.txt" --html-details "$out/coverage.html" \
-      --print-summary --fail-under-line "$min" || { zt_log "coverage: core/ + hal/ lines below ${min}%"; rc=1; }
+    zt_ctest host --preset host-asan -LE vcan || rc=1
+    zt_log "host: build and suite took $(( $(date +%s) - t0 )) s"
+    if "$ZT_ROOT/scripts/coverage-gate" "$out"; then
+      ZT_PASSED=$((ZT_PASSED + 1)); ZT_SUITES+=("coverage gate: 1/1")
+    else
+      zt_log "coverage: below the gate (scripts/coverage-gate)"
+      ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("coverage gate: 0/1"); rc=1
+    fi
   else
-    zt_log "coverage: configure or build FAILED"
-    rc=1
+    zt_log "host: configure or build FAILED"
+    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("host: no result"); rc=1
   fi
-  zt_log "coverage: finished in $(( $(date +%s) - t0 )) s (report: $out/coverage.html)"
+  zt_log "host: finished in $(( $(date +%s) - t0 )) s (coverage report: $out/coverage.html)"
+  return $rc
+}
+
+# zt_run_vm_suites: the SocketCAN suites inside a QEMU VM (label vcan: vcan.suite, the ISO-TP
+# test against the kernel's CAN_ISOTP, the fault-injection matrix vcan.faults) over the
+# host-release programs they run (target ztrack_vm_programs; the host suite itself runs in
+# host-asan, whose programs are not fit for the VM: mlockall over ASan's shadow memory).
+zt_run_vm_suites() {
+  local rc=0 t0
+  t0=$(date +%s)
+  zt_log "vcan: SocketCAN suites in a QEMU VM (tests/vcan, ctest -L vcan)"
+  if cmake --preset host-release -DZTRACK_VCAN_TESTS=ON >/dev/null &&
+     cmake --build --preset host-release --target ztrack_vm_programs; then
+    zt_ctest vcan --preset host-release -L vcan || rc=1
+  else
+    zt_log "vcan: configure or build FAILED"
+    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("vcan: no result"); rc=1
+  fi
+  zt_log "vcan: finished in $(( $(date +%s) - t0 )) s"
   return $rc
 }
