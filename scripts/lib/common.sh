@@ -126,19 +126,18 @@ zt_run_fuzz_smoke() {
   return $rc
 }
 
-# zt_run_coverage: the host suite built with --coverage (preset host-coverage), then
-# gcovr over core/ and hal/: fails when line coverage is below ZT_COVERAGE_MIN percent.
+# zt_run_coverage: the host suite built with --coverage (preset host-coverage), then the
+# coverage gate scripts/coverage-gate over it (core/ + hal/ lines >= 98 %, branches >= 90 %,
+# core/include/ztrack/can/ and ecu/ lines 100 %; thresholds and counting rules in the script).
 # Report: build/host-coverage/coverage.html (per file) and coverage.txt.
 zt_run_coverage() {
-  local rc=0 t0 min=${ZT_COVERAGE_MIN:-90} out=build/host-coverage
+  local rc=0 t0 out=build/host-coverage
   t0=$(date +%s)
   zt_log "coverage: instrumented host build and tests (preset host-coverage)"
   if cmake --preset host-coverage >/dev/null && cmake --build --preset host-coverage >/dev/null; then
     find "$out" -name '*.gcda' -delete
     zt_ctest coverage --preset host-coverage -LE vcan || rc=1
-    gcovr -r . "$out" --filter 'core/' --filter 'hal/' --exclude-unreachable-branches \
-      --txt "$out/coverage.txt" --html-details "$out/coverage.html" \
-      --print-summary --fail-under-line "$min" || { zt_log "coverage: core/ + hal/ lines below ${min}%"; rc=1; }
+    "$ZT_ROOT/scripts/coverage-gate" "$out" || { zt_log "coverage: below the gate (scripts/coverage-gate)"; rc=1; }
   else
     zt_log "coverage: configure or build FAILED"
     rc=1

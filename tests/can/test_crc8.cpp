@@ -91,3 +91,23 @@ TEST(Crc8, SealWritesCounterAndCrcThatVerify) {
   CHECK_EQUAL(0, zc::next_counter(15));
   CHECK_EQUAL(8, zc::next_counter(7));
 }
+
+// Any length (0..64 bytes, run-time data and length): table == bitwise, the empty message's CRC is
+// init ^ xor-out = 0x00, and the register continued over a split equals the CRC of the whole.
+TEST(Crc8, AnyLengthTableEqualsBitwiseAndSplitsChain) {
+  std::uint8_t buf[64];
+  std::uint32_t x = 0x12345678U;
+  for (std::uint8_t& b : buf) {
+    x = x * 1664525U + 1013904223U;
+    b = static_cast<std::uint8_t>(x >> 24);
+  }
+  volatile std::size_t zero = 0;
+  CHECK_EQUAL(0x00, zc::crc8_j1850(buf, zero));
+  for (std::size_t n = zero; n <= sizeof buf; ++n) {
+    const std::uint8_t whole = zc::crc8_j1850(buf, n);
+    CHECK_EQUAL(zc::crc8_j1850_bitwise(buf, n), whole);
+    const std::size_t k = n / 3;
+    const std::uint8_t reg = zc::crc8_j1850_update(zc::crc8_j1850_update(zc::kCrc8J1850Init, buf, k), buf + k, n - k);
+    CHECK_EQUAL(whole, static_cast<std::uint8_t>(reg ^ zc::kCrc8J1850XorOut));
+  }
+}

@@ -54,3 +54,19 @@ TEST(Messages, EverySignalInsideThePayloadWithoutOverlap) {
     CHECK_EQUAL(4, msg.signals[1].length);
   }
 }
+
+// blank_frame of every message, on a spec known only at run time (as the tools build it from
+// the tables): its id and length, a standard id, all-zero payload, no receive timestamp.
+TEST(Messages, BlankFrameOfEveryMessage) {
+  for (const auto& msg : g::all_messages<double>()) {
+    zc::MessageSpec spec = msg.msg;
+    volatile std::uint32_t id = spec.id;  // run time, not folded
+    spec.id = id;
+    const zc::Frame f = zc::blank_frame(spec);
+    CHECK_EQUAL(spec.id, f.id);
+    CHECK_EQUAL(8, f.len);
+    CHECK_FALSE(f.extended);
+    for (std::uint8_t b : f.data) CHECK_EQUAL(0, b);
+    LONGS_EQUAL(zc::kNoTimestamp, f.timestamp_us);
+  }
+}

@@ -177,3 +177,36 @@ TEST(Signal, OffsetScalingLikeADbc) {
   LONGS_EQUAL(80, zc::get_raw(t, d));
   DOUBLES_EQUAL(0.0, zc::decode(t, d).value, 1e-12);
 }
+
+// A signal whose bits do not fit one 32-bit window (40-bit signed at bit 4: bits 4..43) takes the
+// 64-bit path of get_raw/put_raw: placement, sign extension and the neighbouring bits kept.
+TEST(Signal, WideSignedSignalBeyondA32BitWindow) {
+  constexpr std::int64_t kMax = (std::int64_t{1} << 39) - 1;
+  const zc::SignalSpec<double> w{"W40", 4, 40, true, 1.0, 0.0, -static_cast<double>(kMax) - 1.0,
+                                 static_cast<double>(kMax), -kMax - 1, kMax, 0};
+  CHECK_TRUE(zc::spec_valid(w));
+  CHECK_FALSE(zc::raw_fits_int32(w));
+  std::array<std::uint8_t, 8> d{};
+  d[0] = 0x05;  // bits 0..3 belong to another signal
+  d[5] = 0xA0;  // bits 44..47 too
+  d[7] = 0x77;
+  zc::put_raw(w, -1, d);
+  CHECK_EQUAL(0xF5, d[0]);
+  for (int i = 1; i <= 4; ++i) CHECK_EQUAL(0xFF, d[static_cast<std::size_t>(i)]);
+  CHECK_EQUAL(0xAF, d[5]);
+  CHECK_EQUAL(0x00, d[6]);
+  CHECK_EQUAL(0x77, d[7]);
+  LONGS_EQUAL(-1, zc::get_raw(w, d));
+  const std::int64_t values[] = {-kMax - 1, -123456789012LL, -2, 0, 1, 0x12345678ABLL, kMax};
+  for (std::int64_t v : values) {
+    zc::put_raw(w, v, d);
+    CHECK(zc::get_raw(w, d) == v);
+    CHECK_EQUAL(0x05, d[0] & 0x0F);
+    CHECK_EQUAL(0xA0, d[5] & 0xF0);
+    CHECK_EQUAL(0x77, d[7]);
+    CHECK(zc::encode(w, static_cast<double>(v), d) == Status::Ok);
+    const auto r = zc::decode(w, d);
+    CHECK(r.ok());
+    DOUBLES_EQUAL(static_cast<double>(v), r.value, 0.0);
+  }
+}

@@ -777,3 +777,92 @@ TEST(EcuApp, RequestSafeStopRejectsOtherReasons) {
   CHECK(r.app.state() == SupervisorState::Tracking);
   CHECK(r.app.clear_safe_stop_request() == Status::Ok);  // nothing to clear: harmless
 }
+
+TEST(EcuApp, NegativeTrajectoryDurationIsRefusedAndKeepsNoReference) {
+  Rig<double> r(false);
+  CHECK(r.app.configure(EcuConfig<double>{}) == Status::Ok);
+  CHECK(r.app.load_trajectory(r.ref, -1) == Status::InvalidArgument);
+  r.run(20);  // inputs fresh, but no trajectory: never READY
+  CHECK(r.app.state() == SupervisorState::Init);
+  CHECK(r.app.load_trajectory(r.ref, 0) == Status::Ok);
+  r.run(2);
+  CHECK(r.app.state() == SupervisorState::Ready);
+}
+
+// CONTROLLER_STATUS.OVERRUN_COUNT carries the platform's count, saturated at the signal's 65535.
+TEST(EcuApp, OverrunCountIsReportedAndSaturates) {
+  using CS = g::ControllerStatus<double>;
+  Rig<double> r;
+  const auto sent_overruns = [&r](std::uint32_t n) {
+    r.app.set_overrun_count(n);
+    zc::Frame tx[3];
+    const std::size_t k = r.app.step(r.t += kT, nullptr, 0, tx, 3);
+    CHECK_EQUAL(3U, k);
+    CHECK(tx[2].id == CS::kMsg.id);
+    CHECK(zc::crc_ok(tx[2]));
+    const auto v = zc::decode_raw(CS::kOverrunCount, tx[2].data);
+    CHECK(v.ok());
+    return v.value;
+  };
+  LONGS_EQUAL(0, sent_overruns(0));
+  LONGS_EQUAL(7, sent_overruns(7));
+  LONGS_EQUAL(65535, sent_overruns(65535));
+  LONGS_EQUAL(65535, sent_overruns(65536));
+  LONGS_EQUAL(65535, sent_overruns(0xFFFFFFFFU));
+  CHECK_EQUAL(0U, r.app.diagnostics().encode_saturations);  // documented saturation, not counted
+}
+
+namespace {
+/// Records the stage marks of EcuApp::step.
+struct RecordingProbe {
+  EcuStage seen[16]{};
+  int n{0};
+  void mark(EcuStage s) {
+    if (n < 16) seen[n] = s;
+    ++n;
+  }
+};
+}  // namespace
+
+// The stage probe (the MCU's cycle counter per stage) sees every stage once per step, in order,
+// in every state: Control is marked also when no controller step runs.
+TEST(EcuApp, StageProbeSeesEveryStageInOrder) {
+  ztrack::hal::LoopbackLink<64> link;
+  FakeController<double> ctl;
+  EcuApp<double, FakeController<double>, Ref, Meas<double>, RecordingProbe> app{ctl};
+  FakeVehicle<double> veh{link.b()};
+  Ref ref;
+  CHECK(app.configure(EcuConfig<double>{}) == Status::Ok);
+  CHECK(app.load_trajectory(ref, 0) == Status::Ok);
+  const EcuStage order[] = {EcuStage::Begin,  EcuStage::Receive, EcuStage::Inputs,  EcuStage::Supervise,
+                            EcuStage::Control, EcuStage::Limit,  EcuStage::Transmit};
+  std::int64_t t = 0;
+  for (int i = 0; i < 20; ++i) {
+    if (i == 12) veh.engage = g::EngageReqValue::kEngage;
+    t += kT;
+    veh.send_inputs(t);
+    app.probe().n = 0;
+    ztrack_test::ecu_period<64, 8>(app, link, t, 8);
+    veh.receive();
+    LONGS_EQUAL(7, app.probe().n);
+    for (int k = 0; k < 7; ++k) CHECK(app.probe().seen[k] == order[k]);
+  }
+  CHECK(app.state() == SupervisorState::Tracking);
+  CHECK(ctl.steps > 0);
+}
+
+// The receive-check state of each input is the one of its own stream.
+TEST(EcuApp, RxCheckersAreThoseOfTheirStreams) {
+  Rig<double> r;
+  r.run(11);  // ENGAGE_REQUEST is sent every second period: last at r.t - kT
+  r.veh.send_vehicle_state = false;
+  r.run(2);   // VEHICLE_STATE last accepted two periods ago
+  CHECK_EQUAL(g::EngageRequest<double>::kMsg.id, r.app.rx_engage().config().id);
+  CHECK_EQUAL(g::PoseXy<double>::kMsg.id, r.app.rx_pose_xy().config().id);
+  CHECK_EQUAL(g::PoseHeading<double>::kMsg.id, r.app.rx_pose_heading().config().id);
+  CHECK_EQUAL(g::VehicleState<double>::kMsg.id, r.app.rx_vehicle_state().config().id);
+  LONGS_EQUAL(r.t - kT, r.app.rx_engage().last_accept_us());
+  LONGS_EQUAL(r.t, r.app.rx_pose_xy().last_accept_us());
+  LONGS_EQUAL(r.t, r.app.rx_pose_heading().last_accept_us());
+  LONGS_EQUAL(r.t - 2 * kT, r.app.rx_vehicle_state().last_accept_us());
+}

@@ -2,8 +2,11 @@
 // priority, SAFE_STOP completion (standstill, stop-time limit) and the latched FAULT.
 #include "CppUTest/TestHarness.h"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
+#include "ztrack/can/messages_generated.hpp"
 #include "ztrack/ecu/supervisor.hpp"
 
 using namespace ztrack::ecu;
@@ -277,6 +280,35 @@ TEST(Supervisor, NamesMatchTheDbcValueTables) {
   CHECK_FALSE(is_fault(Reason::TrajectoryComplete));
   CHECK_FALSE(is_fault(Reason::GoalReached));
   CHECK_TRUE(is_fault(Reason::BusOff));
+}
+
+namespace {
+/// The DBC name of raw value v in table t, "UNKNOWN" if the table has no such value.
+template <std::size_t N>
+const char* dbc_name(const std::array<ztrack::can::ValueName, N>& t, int v) {
+  for (const auto& e : t) {
+    if (e.value == v) return e.name;
+  }
+  return "UNKNOWN";
+}
+}  // namespace
+
+// The names the logs and the status decoder print for a raw value off the bus (any 0..255,
+// also out of the enum): the DBC name, or UNKNOWN. Evaluated at run time, as a log does.
+TEST(Supervisor, EveryRawValueHasItsDbcNameOrUnknown) {
+  namespace gen = ztrack::can::gen;
+  volatile int first = 0;  // keeps the loop a run-time one
+  for (int raw = first; raw <= 255; ++raw) {
+    const auto u = static_cast<std::uint8_t>(raw);
+    STRCMP_EQUAL(dbc_name(gen::kSupervisorStateValueTable, raw), to_string(static_cast<SupervisorState>(u)));
+    STRCMP_EQUAL(dbc_name(gen::kFaultCodeValueTable, raw), to_string(static_cast<Reason>(u)));
+    STRCMP_EQUAL(dbc_name(gen::kEngageReqValueTable, raw), to_string(static_cast<EngageRequest>(u)));
+  }
+  STRCMP_EQUAL("UNKNOWN", to_string(static_cast<SupervisorState>(5)));
+  STRCMP_EQUAL("GOAL_REACHED", to_string(static_cast<Reason>(15)));
+  STRCMP_EQUAL("UNKNOWN", to_string(static_cast<Reason>(16)));
+  STRCMP_EQUAL("INVALID", to_string(static_cast<EngageRequest>(3)));
+  STRCMP_EQUAL("UNKNOWN", to_string(static_cast<EngageRequest>(4)));
 }
 
 // ---- local safe-stop input (SupervisorInputs::local_stop, set by EcuApp::request_safe_stop)
