@@ -866,3 +866,20 @@ TEST(EcuApp, RxCheckersAreThoseOfTheirStreams) {
   LONGS_EQUAL(r.t, r.app.rx_pose_heading().last_accept_us());
   LONGS_EQUAL(r.t - 2 * kT, r.app.rx_vehicle_state().last_accept_us());
 }
+
+// The smallest valid rx resynchronisation (1 good counter) and status period (every step) are
+// accepted and reach the receive checks; 0 for either is refused.
+TEST(EcuApp, ConfigureBoundsOfResyncAndStatusPeriod) {
+  Rig<double> r(false);
+  EcuConfig<double> cfg;
+  cfg.resync_frames = 1;
+  cfg.status_every_n_steps = 1;
+  CHECK(r.app.configure(cfg) == Status::Ok);
+  CHECK_EQUAL(1, r.app.rx_vehicle_state().config().resync_frames);
+  CHECK_EQUAL(1, r.app.rx_pose_xy().config().resync_frames);
+  cfg.resync_frames = 0;
+  CHECK(r.app.configure(cfg) == Status::InvalidArgument);
+  cfg.resync_frames = 1;
+  cfg.status_every_n_steps = 0;
+  CHECK(r.app.configure(cfg) == Status::InvalidArgument);
+}

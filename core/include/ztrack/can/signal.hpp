@@ -30,18 +30,6 @@ struct SignalSpec {
   std::int64_t safe_raw;     ///< raw value written for a non-finite input (DBC GenSigStartValue)
 };
 
-/// Frame payload as one 64-bit little-endian word (byte 0 in bits 0..7).
-constexpr std::uint64_t payload_word(const std::array<std::uint8_t, 8>& data) {
-  std::uint64_t w = 0;
-  for (std::size_t i = 0; i < 8; ++i) w |= static_cast<std::uint64_t>(data[i]) << (8U * i);
-  return w;
-}
-
-/// Writes a 64-bit little-endian word back into 8 payload bytes.
-constexpr void store_payload_word(std::uint64_t w, std::array<std::uint8_t, 8>& data) {
-  for (std::size_t i = 0; i < 8; ++i) data[i] = static_cast<std::uint8_t>((w >> (8U * i)) & 0xFFU);
-}
-
 /// True if the spec describes a representable little-endian signal inside 8 bytes.
 template <class S>
 constexpr bool spec_valid(const SignalSpec<S>& s) {
