@@ -129,7 +129,7 @@ zt_run_fuzz_smoke() {
 # zt_run_coverage: the host suite built with --coverage (preset host-coverage), then the
 # coverage gate scripts/coverage-gate over it (core/ + hal/ lines >= 98 %, branches >= 90 %,
 # core/include/ztrack/can/ and ecu/ lines 100 %; thresholds and counting rules in the script).
-# Report: build/host-coverage/coverage.html (per file) and coverage.txt.
+# Report: build/host-coverage/coverage/index.html (per file) and coverage.txt.
 zt_run_coverage() {
   local rc=0 t0 out=build/host-coverage
   t0=$(date +%s)
@@ -142,6 +142,6 @@ zt_run_coverage() {
     zt_log "coverage: configure or build FAILED"
     rc=1
   fi
-  zt_log "coverage: finished in $(( $(date +%s) - t0 )) s (report: $out/coverage.html)"
+  zt_log "coverage: finished in $(( $(date +%s) - t0 )) s (report: $out/coverage/index.html)"
   return $rc
 }

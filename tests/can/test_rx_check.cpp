@@ -41,6 +41,7 @@ TEST(RxCheck, GoodStreamIsAcceptedAndFresh) {
     const std::int64_t t = i * kT;
     CHECK(chk.check(vs_frame(static_cast<std::uint8_t>(i % 16), 1.0), t) == zc::RxVerdict::Accepted);
     CHECK_TRUE(chk.fresh(t));
+    CHECK(chk.status(t) == ztrack::Status::Ok);
   }
   LONGS_EQUAL(0, chk.counter_errors());
   LONGS_EQUAL(0, chk.crc_errors());
