@@ -101,6 +101,11 @@ app::ControllerParams<S> params_as(const app::ControllerParams<double>& d) {
   p.vehicle.max_accel_m_s2 = static_cast<S>(d.vehicle.max_accel_m_s2);
   p.vehicle.brake_accel_m_s2 = static_cast<S>(d.vehicle.brake_accel_m_s2);
   p.vehicle.v_min_steer_m_s = static_cast<S>(d.vehicle.v_min_steer_m_s);
+  p.compensate_actuators = d.compensate_actuators;
+  p.actuator.delay_steer_s = static_cast<S>(d.actuator.delay_steer_s);
+  p.actuator.tau_steer_s = static_cast<S>(d.actuator.tau_steer_s);
+  p.actuator.delay_accel_s = static_cast<S>(d.actuator.delay_accel_s);
+  p.actuator.tau_accel_s = static_cast<S>(d.actuator.tau_accel_s);
   return p;
 }
 
@@ -140,8 +145,8 @@ struct WallClockProbe {
 /// `ref_s`; the hook logs one row per step, the error always measured against the double
 /// reference `refd`.
 template <class S, class RefS>
-bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, RunResult& out,
-                 std::string& error) {
+bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, std::int64_t lead_us,
+                 RunResult& out, std::string& error) {
   eval::AnyController<S, RefS> ctl;
   const Status st = ctl.configure(params_as<S>(s.app), baselines_as<S>(s.baselines));
   if (st != Status::Ok) {
@@ -149,7 +154,7 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     return false;
   }
   const std::int64_t t0_us = 0;
-  ctl.start(ref_s, t0_us);
+  ctl.start(ref_s, t0_us, lead_us);
   GaussianNoise noise(s.noise.seed);
 
   const std::int64_t T_us = ctl.period_us();
@@ -179,6 +184,7 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     return loop::exact_measurement<S>(measure(ps, s.noise, noise));
   };
   const auto log_row = [&](std::int64_t, std::int64_t t_us, const PlantState& ps, const app::ControllerOutput<S>& o) {
+    if (t_us < t0_us) return;  // the lead-in of a compensating controller (lead_in_us) is not logged
     const app::ActuatorCommand<double> cmd = loop::command_as<double>(o.cmd);
     LogRow r;
     r.t_s = static_cast<double>(t_us - t0_us) * 1e-6;
@@ -216,7 +222,9 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(cmd.steer_rate_rad_s));
     sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(cmd.accel_m_s2));
   };
-  const Status ls = loop::run_closed_loop(loop::LoopTiming{t0_us, T_us, n}, timed, plant, sensor, log_row);
+  const std::int64_t lead_steps = lead_us / T_us;
+  const Status ls = loop::run_closed_loop(loop::LoopTiming{t0_us - lead_steps * T_us, T_us, n + lead_steps}, timed,
+                                          plant, sensor, log_row);
   if (ls != Status::Ok) {
     error = std::string("plant state not finite after t = ") + std::to_string(out.rows.back().t_s) + " s (" +
             to_string(ls) + ")";
@@ -236,6 +244,16 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
 
 }  // namespace
 
+std::int64_t lead_in_us(const Scenario& s) {
+  const bool product = s.app.controller == app::ControllerType::ZeroErrorEps ||
+                       s.app.controller == app::ControllerType::PlainEps;
+  if (!s.start_on_reference || !s.app.compensate_actuators || !product) return 0;
+  const double d = std::max(s.app.actuator.delay_steer_s, s.app.actuator.delay_accel_s);
+  // Whole periods covering the longest dead time, plus two (the lag inversion's previous input).
+  const std::int64_t T_us = s.app.period_us;
+  return (static_cast<std::int64_t>(std::ceil(d * 1e6 / static_cast<double>(T_us))) + 2) * T_us;
+}
+
 bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   auto ref = std::make_unique<SimTrajectory>();
   if (!build_reference(s, *ref, error)) return false;
@@ -244,9 +262,12 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     error = "scenario: plant parameters out of range";
     return false;
   }
+  const std::int64_t lead_us = lead_in_us(s);
   if (s.start_on_reference) {
+    // On x_r at the start of the run: t = 0, or the lead-in's start (t = -lead) for a
+    // controller that compensates dead times (lead_in_us).
     trajectory::TrajectorySample<double> smp;
-    ref->sample(0.0, smp);
+    ref->sample(-static_cast<double>(lead_us) * 1e-6, smp);
     PlantState init;
     init.x_m = smp.d.p_m.x();
     init.y_m = smp.d.p_m.y();
@@ -257,7 +278,7 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   } else {
     plant.reset(s.initial);
   }
-  if (!s.use_float) return closed_loop<double>(s, *ref, *ref, plant, out, error);
+  if (!s.use_float) return closed_loop<double>(s, *ref, *ref, plant, lead_us, out, error);
   // The application in float over the same path, segment by segment (as an ECU with a
   // single-precision FPU would run it); the error is still measured in double.
   using RefF = trajectory::CcTrajectory<float, kPathCapacity, trajectory::profile_capacity(kPathCapacity)>;
@@ -291,7 +312,7 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     error = std::string("scenario: float trajectory could not be built (") + to_string(st) + ")";
     return false;
   }
-  return closed_loop<float>(s, *ref, *reff, plant, out, error);
+  return closed_loop<float>(s, *ref, *reff, plant, lead_us, out, error);
 }
 
 }  // namespace sim

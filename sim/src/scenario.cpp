@@ -40,6 +40,8 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     config::read_vehicle_limits(f, lim);
     f.number("tau_steer_s", s.plant.tau_steer_s, false, 0.0, 1.0, false, "in [0, 1]");
     f.number("tau_accel_s", s.plant.tau_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
+    f.number("delay_steer_s", s.plant.delay_steer_s, false, 0.0, 1.0, false, "in [0, 1]");
+    f.number("delay_accel_s", s.plant.delay_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
     s.plant.wheelbase_m = lim.wheelbase_m;
     s.plant.max_steer_rad = lim.max_steer_rad;
     s.plant.max_steer_rate_rad_s = lim.max_steer_rate_rad_s;

@@ -118,3 +118,88 @@ TEST(BicyclePlant, ReverseGearEngagedAtStandstillOnly) {
   for (int i = 0; i < 100; ++i) pl.advance(app::ActuatorCommand<double>{nan, nan, nan, -1}, 0.01);
   DOUBLES_EQUAL(0.0, pl.state().v_m_s, 0.0);
 }
+
+// Dead time and lag (docs/actuator-dynamics.md). A dead time of 50 ms on the acceleration:
+// the speed stays put for 50 ms after the command, then rises at the commanded rate (the
+// sub-step splits at the switch, so the ramp is exact to rounding).
+TEST(BicyclePlant, AccelerationDeadTimeShiftsTheCommandExactly) {
+  loop::BicyclePlant<double, 64> pl;
+  loop::BicyclePlantParams<double> p;
+  p.delay_accel_s = 0.045;  // not a multiple of the 1 ms sub-step: the split is exercised
+  CHECK_EQUAL(int(Status::Ok), int(pl.configure(p)));
+  loop::BicyclePlantState<double> x0{};
+  x0.v_m_s = 2.0;
+  pl.reset(x0);
+  for (int k = 0; k < 4; ++k) CHECK_EQUAL(int(Status::Ok), int(pl.advance(app::ActuatorCommand<double>{0, 0, 1.0}, 0.01)));
+  DOUBLES_EQUAL(2.0, pl.state().v_m_s, 1e-15);  // t = 0.04 < 0.045
+  for (int k = 0; k < 6; ++k) CHECK_EQUAL(int(Status::Ok), int(pl.advance(app::ActuatorCommand<double>{0, 0, 1.0}, 0.01)));
+  DOUBLES_EQUAL(2.0 + (0.1 - 0.045), pl.state().v_m_s, 1e-12);
+  DOUBLES_EQUAL(1.0, pl.state().accel_m_s2, 0.0);
+}
+
+// The steering servo: the setpoint integrates the commanded rate, the angle follows it with
+// the lag tau: for a rate step xi from rest, phi(t) = xi (t - tau (1 - e^(-t/tau))), and
+// the actual rate xi (1 - e^(-t/tau)); with a dead time d the same curve starts d later.
+TEST(BicyclePlant, SteeringServoLagAndDeadTime) {
+  for (double d : {0.0, 0.1}) {
+    loop::BicyclePlant<double, 64> pl;
+    loop::BicyclePlantParams<double> p;
+    p.tau_steer_s = 0.2;
+    p.delay_steer_s = d;
+    CHECK_EQUAL(int(Status::Ok), int(pl.configure(p)));
+    loop::BicyclePlantState<double> x0{};
+    x0.v_m_s = 1.0;
+    pl.reset(x0);
+    const double xi = 0.4, tau = 0.2;
+    for (int k = 0; k < 100; ++k) pl.advance(app::ActuatorCommand<double>{0, xi, 0}, 0.01);
+    const double t = 1.0 - d;
+    DOUBLES_EQUAL(xi * (t - tau * (1 - std::exp(-t / tau))), pl.state().steer_rad, 1e-9);
+    DOUBLES_EQUAL(xi * (1 - std::exp(-t / tau)), pl.state().steer_rate_rad_s, 1e-9);
+  }
+}
+
+// The actual steering rate is limited, not the commanded one: a large setpoint rate for one
+// period moves the angle at most max_steer_rate afterwards.
+TEST(BicyclePlant, ServoRateLimitIsOnTheAngle) {
+  loop::BicyclePlant<double> pl;
+  loop::BicyclePlantParams<double> p;
+  p.tau_steer_s = 0.1;
+  CHECK_EQUAL(int(Status::Ok), int(pl.configure(p)));
+  pl.reset(loop::BicyclePlantState<double>{});
+  pl.advance(app::ActuatorCommand<double>{0, 30.0, 0}, 0.01);  // setpoint to 0.3 rad
+  for (int k = 0; k < 5; ++k) {
+    const double before = pl.state().steer_rad;
+    pl.advance(app::ActuatorCommand<double>{0, 0, 0}, 0.01);
+    CHECK(pl.state().steer_rad - before <= 2.0 * 0.01 + 1e-12);
+  }
+  DOUBLES_EQUAL(0.3, pl.steer_setpoint_rad(), 1e-12);
+}
+
+// Dead times need a delay line: a plant without one refuses them; a full line is a
+// Status (nothing advanced), never an overwrite.
+TEST(BicyclePlant, DelayLineCapacityIsAStatus) {
+  loop::BicyclePlantParams<double> p;
+  p.delay_steer_s = 0.5;
+  loop::BicyclePlant<double> none;
+  CHECK_EQUAL(int(Status::CapacityExceeded), int(none.configure(p)));
+  loop::BicyclePlant<double, 4> small;
+  CHECK_EQUAL(int(Status::Ok), int(small.configure(p)));
+  small.reset(loop::BicyclePlantState<double>{});
+  Status st = Status::Ok;
+  int k = 0;
+  for (; k < 10 && st == Status::Ok; ++k) {
+    st = small.advance(app::ActuatorCommand<double>{0, 0.01 * (k % 2), 0}, 0.01);
+  }
+  CHECK_EQUAL(int(Status::CapacityExceeded), int(st));
+  LONGS_EQUAL(5, k);  // four commands fit within the 0.5 s the line must remember
+  LONGS_EQUAL(4, small.delay_line_size());
+  // A repeated command takes no entry.
+  loop::BicyclePlant<double, 4> same;
+  CHECK_EQUAL(int(Status::Ok), int(same.configure(p)));
+  same.reset(loop::BicyclePlantState<double>{});
+  for (int i = 0; i < 100; ++i) CHECK_EQUAL(int(Status::Ok), int(same.advance(app::ActuatorCommand<double>{0, 0.1, 0}, 0.01)));
+  LONGS_EQUAL(1, same.delay_line_size());
+  // Out of range: a dead time or lag beyond 1 s.
+  p.delay_steer_s = 1.5;
+  CHECK_EQUAL(int(Status::InvalidArgument), int(small.configure(p)));
+}

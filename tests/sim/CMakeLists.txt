@@ -2,7 +2,7 @@
 # shipped scenarios (label sim), and tests driving the ztrack-sim binary (label cli).
 ztrack_add_cpputest(test_sim
   SOURCES test_plant.cpp test_scenario.cpp test_closed_loop.cpp test_ecu_config_agreement.cpp
-          test_profile_runs.cpp
+          test_profile_runs.cpp test_actuator_dynamics.cpp
   LIBS ztrack_sim
   LABELS sim
   TIMEOUT 600)

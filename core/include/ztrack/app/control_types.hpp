@@ -101,6 +101,17 @@ struct EpsGains {
   S v_min_ref_m_s{c<S>(0.1)};  ///< references slower than this are refused (NOTES 7)
 };
 
+/// The controller's model of its actuators (docs/actuator-dynamics.md): each channel follows
+/// its command through a dead time and a first-order lag, e^(-d s) / (tau s + 1); every field
+/// in [0, 1] s. Used by the product controller when ControllerParams::compensate_actuators.
+template <class S>
+struct ActuatorModel {
+  S delay_steer_s{S(0)};  ///< dead time of the steering command
+  S tau_steer_s{S(0)};    ///< lag of the steering angle behind its (delayed) setpoint
+  S delay_accel_s{S(0)};  ///< dead time of the acceleration command
+  S tau_accel_s{S(0)};    ///< lag of the acceleration behind its (delayed) command
+};
+
 /// Everything a controller is configured with, once, before start(). The product uses
 /// all of it (controller: ZeroErrorEps or its variant PlainEps); the baselines use the
 /// period and the vehicle limits (their gains: eval::BaselineParams).
@@ -111,6 +122,9 @@ struct ControllerParams {
   std::int64_t period_us{10000};  ///< task period T (the controller runs every period_us)
   EpsGains<S> eps{};              ///< eps controllers only
   VehicleLimits<S> vehicle{};
+  /// Compensate `actuator` (controller.actuator_model given); false: nothing compensated.
+  bool compensate_actuators{false};
+  ActuatorModel<S> actuator{};    ///< eps controllers only, when compensate_actuators
 };
 
 /// What a controller measures each period (rear axle, heading, speed, steering angle).

@@ -30,6 +30,11 @@
 // rate 0, braking at brake_accel, ControllerOutput::standstill set), so the vehicle stays
 // where it stopped and never creeps toward a residual error; diag.goal_reached reports it.
 //
+// Actuator dynamics (ControllerParams::compensate_actuators, docs/actuator-dynamics.md): the
+// law above is evaluated a dead time ahead, on the state predicted with the commands already
+// sent, and its input is passed through the inverse of the actuator lag
+// (app/actuator_compensation.hpp); without an actuator model the step is the one above.
+//
 // Saturation and the safe command: app/command_saturation.hpp. Bad input (non-finite
 // measurement, step before start or unconfigured) gives the safe command: zero steering
 // rate, braking deceleration, steering angle held, and a Status.
@@ -41,6 +46,7 @@
 
 #include <cstdint>
 
+#include "ztrack/app/actuator_compensation.hpp"
 #include "ztrack/app/command_saturation.hpp"
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/control/bicycle_mapping.hpp"
@@ -72,8 +78,12 @@ class TrackingController {
   /// is out of range or p.controller is not ZeroErrorEps / PlainEps.
   Status configure(const ControllerParams<S>& p);
 
-  /// Binds the reference (kept by pointer, must outlive the controller) and the start time t0_us.
-  Status start(const Ref& ref, std::int64_t t0_us);
+  /// Binds the reference (kept by pointer, must outlive the controller) and the start time t0_us
+  /// (the reference's t = 0); steps are accepted from t0_us - lead_in_us on, the reference's
+  /// lead-in (a CcTrajectory's line before its start): a controller compensating dead times
+  /// engages that early so its commands are in the actuators' pipeline when the path begins.
+  /// InvalidArgument if lead_in_us is negative or above 10 s, NotReady if unconfigured.
+  Status start(const Ref& ref, std::int64_t t0_us, std::int64_t lead_in_us = 0);
 
   /// Task period T in microseconds (the controller is scheduled every period_us).
   std::int64_t period_us() const { return p_.period_us; }
@@ -86,10 +96,26 @@ class TrackingController {
 
   /// One control step at time t_us for measurement `meas`: the saturated command to hold
   /// over [t_us, t_us + T) (thm:eps-path-tracking, eq:bicycle-angular-accel). Cost: one
-  /// tracker evaluation (two with Midpoint, plus one RK4 step and one reference evaluation).
+  /// tracker evaluation (two with Midpoint, plus one RK4 step and one reference evaluation);
+  /// with an actuator model, that law once or twice (once if both dead times are equal) plus
+  /// the prediction over the longer dead time (about d / T RK4 steps of the 7-state model).
   ControllerOutput<S> step(std::int64_t t_us, const Measurement<S>& meas);
 
+  /// The actuator compensator (its model, history and estimates), for diagnostics and tests.
+  const ActuatorCompensator<S>& actuator_compensator() const { return comp_; }
+
  private:
+  /// The lag-free law at (t_s, x): the tracker's output `to` mapped to the bicycle in `bc`,
+  /// re-evaluated at the midpoint with Discretisation::Midpoint; false if the tracker or the
+  /// mapping is not usable (to and bc then hold the failing evaluation).
+  bool law_command(S t_s, const control::VehicleState<S>& x, control::TrackerOutput<S>& to,
+                   control::BicycleCommand<S>& bc) const;
+
+  /// The step with actuator compensation (docs/actuator-dynamics.md): prediction over each
+  /// channel's dead time, the law there, lag inversion; the commands are recorded.
+  ControllerOutput<S>& compensated_step(S t_s, const control::VehicleState<S>& x, const Measurement<S>& meas,
+                                        ControllerOutput<S>& out);
+
   /// The configured eps tracker's unicycle inputs at (t_s, x) (eq:a_bar_control_input).
   control::TrackerOutput<S> track(S t_s, const control::VehicleState<S>& x) const;
 
@@ -125,7 +151,9 @@ class TrackingController {
   /// a cache, the answers are the reference's).
   mutable reference::ReferenceCache<S, Ref> ref_cache_{};
   std::int64_t t0_us_{0};
+  std::int64_t lead_in_us_{0};  ///< steps accepted from t0_us_ - lead_in_us_ on (t_s < 0 there)
   S period_s_{c<S>(0.01)};
+  ActuatorCompensator<S> comp_{};
   S last_steer_rad_{};
   bool configured_{false};
   bool goal_reached_{false};
@@ -147,6 +175,9 @@ Status TrackingController<S, Ref>::configure(const ControllerParams<S>& p) {
   if (p.controller == ControllerType::ZeroErrorEps) st = zero_error_.configure(ep);
   if (p.controller == ControllerType::PlainEps) st = plain_.configure(ep);
   if (st != Status::Ok) return Status::InvalidArgument;
+  if (p.compensate_actuators && comp_.configure(p.actuator, p.vehicle, period_s) != Status::Ok) {
+    return Status::InvalidArgument;
+  }
   p_ = p;
   bicycle_ = bp;
   period_s_ = period_s;
@@ -155,13 +186,16 @@ Status TrackingController<S, Ref>::configure(const ControllerParams<S>& p) {
 }
 
 template <class S, class Ref>
-Status TrackingController<S, Ref>::start(const Ref& ref, std::int64_t t0_us) {
+Status TrackingController<S, Ref>::start(const Ref& ref, std::int64_t t0_us, std::int64_t lead_in_us) {
   if (!configured_) return Status::NotReady;
+  if (lead_in_us < 0 || lead_in_us > 10000000) return Status::InvalidArgument;
+  lead_in_us_ = lead_in_us;
   ref_ = &ref;
   ref_cache_.reset(&ref);
   t0_us_ = t0_us;
   last_steer_rad_ = S(0);
   goal_reached_ = false;
+  comp_.reset();
   return Status::Ok;
 }
 
@@ -228,41 +262,12 @@ bool TrackingController<S, Ref>::interval_mean_correction(S t_s, const control::
 }
 
 template <class S, class Ref>
-ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Measurement<S>& meas) {
-  ControllerOutput<S> out;
-  S t_s{};
-  control::VehicleState<S> x{};
-  const Status in = begin_step<S>(configured_ && ref_ != nullptr, t_us, t0_us_, meas, p_.vehicle, t_s, x);
-  if (in != Status::Ok) return safe(out, meas, in);
-  out.diag.t_s = t_s;
-  if (!goal_reached_) {
-    ReferenceDerivatives<S> d;
-    goal_reached_ = ref_->evaluate(t_s, d) == Status::Ok && d.at_goal &&
-                    m::abs(meas.v_m_s) < static_cast<S>(kGoalStopSpeed_m_s);
-  }
-  if (goal_reached_) {
-    // Standstill on the goal: held brake and steering, Ok (the run's intended end).
-    safe(out, meas, Status::Ok);
-    out.standstill = true;
-    out.diag.goal_reached = true;
-    out.diag.in_proven_region = true;
-    ReferenceDerivatives<S> d;
-    ref_->evaluate(t_s, d);
-    out.diag.x_r_m = d.p_m;
-    out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - d.p_m).norm();
-    return out;
-  }
+bool TrackingController<S, Ref>::law_command(S t_s, const control::VehicleState<S>& x, control::TrackerOutput<S>& to,
+                                             control::BicycleCommand<S>& bc) const {
   // Tracker (thm:eps-path-tracking or lem:converge_unicycle), bicycle mapping (eq:bicycle-angular-accel).
-  const control::TrackerOutput<S> to = track(t_s, x);
-  control::BicycleCommand<S> bc = control::map_to_bicycle<S>(to, x, bicycle_);
-  out.diag.x_r_m = to.x_r_m;
-  out.diag.q_eps_m = to.q_eps_m;
-  out.diag.q_eps_r_m = to.q_eps_r_m;
-  out.diag.in_proven_region = to.in_proven_region;
-  out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - to.x_r_m).norm();
-  if (to.status != Status::Ok || !usable(bc.status)) {
-    return safe(out, meas, to.status != Status::Ok ? to.status : bc.status);
-  }
+  to = track(t_s, x);
+  bc = control::map_to_bicycle<S>(to, x, bicycle_);
+  if (to.status != Status::Ok || !usable(bc.status)) return false;
   if (p_.discretisation == Discretisation::Midpoint) {
     // Midpoint re-evaluation with the interval-mean feed-forward (docs/discretisation.md).
     const S h = c<S>(0.5) * period_s_;
@@ -291,6 +296,126 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
       bc = bm;
     }
   }
+  return true;
+}
+
+template <class S, class Ref>
+ControllerOutput<S>& TrackingController<S, Ref>::compensated_step(S t_s, const control::VehicleState<S>& x,
+                                                                  const Measurement<S>& meas,
+                                                                  ControllerOutput<S>& out) {
+  // Step 1: the actuators' states now, from the commands sent.
+  comp_.update_estimate(t_s);
+  const ActuatedStateVec<S> z0 = comp_.state_now(x.x_m, x.y_m, x.psi_rad, x.v_m_s, x.phi_rad);
+  // Step 2: the channel with the shorter dead time first (its command is queued k periods),
+  // each on the state predicted to its design point with the commands already computed.
+  const ActuatorChannel ch1 = comp_.first_channel();
+  const ActuatorChannel ch2 = comp_.second_channel();
+  const S t1 = comp_.design_time_s(ch1, t_s);
+  const S t2 = comp_.design_time_s(ch2, t_s);
+  const S L = p_.vehicle.wheelbase_m;
+  const auto input_of = [](ActuatorChannel ch, const control::BicycleCommand<S>& b) {
+    return ch == ActuatorChannel::Steer ? b.xi_rad_s : b.a_m_s2;
+  };
+  const ActuatedStateVec<S> z1 = comp_.predict(z0, t_s, t1);
+  control::TrackerOutput<S> to1;
+  control::BicycleCommand<S> bc1;
+  bool ok = law_command(t1, control::bicycle_vehicle_state<S>(z1[0], z1[1], z1[2], z1[3], z1[4], L), to1, bc1) &&
+            m::isfinite(bc1.a_m_s2) && m::isfinite(bc1.xi_rad_s);
+  bool first_ok = ok;
+  control::TrackerOutput<S> to2 = to1;
+  control::BicycleCommand<S> bc2 = bc1;
+  ActuatedStateVec<S> z2 = z1;
+  S c1 = S(0), c2 = S(0);
+  if (ok) {
+    // Step 3: lag inversion of the first channel; recorded before the second prediction needs it.
+    c1 = comp_.command_for(ch1, input_of(ch1, bc1), z1);
+    comp_.record(ch1, t_s, c1);
+    if (t2 > t1) {
+      z2 = comp_.predict(z1, t1, t2);
+      ok = law_command(t2, control::bicycle_vehicle_state<S>(z2[0], z2[1], z2[2], z2[3], z2[4], L), to2, bc2) &&
+           m::isfinite(bc2.a_m_s2) && m::isfinite(bc2.xi_rad_s);
+    }
+    if (ok) {
+      c2 = comp_.command_for(ch2, input_of(ch2, bc2), z2);
+      comp_.record(ch2, t_s, c2);
+    }
+  }
+  const bool steer_second = ch2 == ActuatorChannel::Steer;
+  const control::TrackerOutput<S>& ts = steer_second ? to2 : to1;
+  const control::BicycleCommand<S>& bs = steer_second ? bc2 : bc1;
+  const ActuatedStateVec<S>& zs = steer_second ? z2 : z1;
+  // Diagnostics: the reference now; the eps-points at the steering design point.
+  ReferenceDerivatives<S> d;
+  out.diag.x_r_m = ref_->evaluate(t_s, d) == Status::Ok ? d.p_m : ts.x_r_m;
+  out.diag.q_eps_m = ts.q_eps_m;
+  out.diag.q_eps_r_m = ts.q_eps_r_m;
+  out.diag.in_proven_region = ts.in_proven_region;
+  out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - out.diag.x_r_m).norm();
+  const S xi_c = comp_.to_send(ActuatorChannel::Steer, t_s);
+  const S a_c = comp_.to_send(ActuatorChannel::Accel, t_s);
+  if (!ok || !(m::isfinite(xi_c) && m::isfinite(a_c))) {
+    // The evaluation that failed (the second if the first was usable) gives the reason;
+    // the safe command is sent now and recorded for the channels not recorded yet.
+    const control::TrackerOutput<S>& tf = first_ok ? to2 : to1;
+    const control::BicycleCommand<S>& bf = first_ok ? bc2 : bc1;
+    const Status why = tf.status != Status::Ok ? tf.status : (usable(bf.status) ? Status::NotFinite : bf.status);
+    safe(out, meas, why);
+    if (!first_ok) comp_.record(ch1, t_s, ch1 == ActuatorChannel::Steer ? out.cmd.steer_rate_rad_s : out.cmd.accel_m_s2);
+    comp_.record(ch2, t_s, ch2 == ActuatorChannel::Steer ? out.cmd.steer_rate_rad_s : out.cmd.accel_m_s2);
+    return out;
+  }
+  out.diag.steering_mapped = bs.steering_mapped;
+  out.diag.steer_saturated = bs.saturated;
+  out.diag.accel_saturated = m::abs(a_c) >= p_.vehicle.max_accel_m_s2;
+  out.cmd.steer_rate_rad_s = xi_c;
+  out.cmd.accel_m_s2 = a_c;
+  // The servo's angle setpoint at the end of this period (phi + tau xi at the design point).
+  const S phi_c = zs[4] + p_.actuator.tau_steer_s * zs[5];
+  out.cmd.steer_rad = m::clamp(phi_c + xi_c * period_s_, -p_.vehicle.max_steer_rad, p_.vehicle.max_steer_rad);
+  out.cmd.gear = ts.direction;
+  out.status = !ts.in_proven_region ? Status::OutsideProvenRegion : bs.status;
+  last_steer_rad_ = out.cmd.steer_rad;
+  return out;
+}
+
+template <class S, class Ref>
+ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Measurement<S>& meas) {
+  ControllerOutput<S> out;
+  S t_s{};
+  control::VehicleState<S> x{};
+  const Status in =
+      begin_step<S>(configured_ && ref_ != nullptr, t_us, t0_us_ - lead_in_us_, meas, p_.vehicle, t_s, x);
+  if (in != Status::Ok) return safe(out, meas, in);
+  if (lead_in_us_ != 0) t_s = static_cast<S>(t_us - t0_us_) * c<S>(1e-6);  // negative on the lead-in
+  out.diag.t_s = t_s;
+  if (!goal_reached_) {
+    ReferenceDerivatives<S> d;
+    goal_reached_ = ref_->evaluate(t_s, d) == Status::Ok && d.at_goal &&
+                    m::abs(meas.v_m_s) < static_cast<S>(kGoalStopSpeed_m_s);
+  }
+  if (goal_reached_) {
+    // Standstill on the goal: held brake and steering, Ok (the run's intended end).
+    safe(out, meas, Status::Ok);
+    out.standstill = true;
+    out.diag.goal_reached = true;
+    out.diag.in_proven_region = true;
+    ReferenceDerivatives<S> d;
+    ref_->evaluate(t_s, d);
+    out.diag.x_r_m = d.p_m;
+    out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - d.p_m).norm();
+    return out;
+  }
+  if (p_.compensate_actuators) return compensated_step(t_s, x, meas, out);
+  // Tracker (thm:eps-path-tracking or lem:converge_unicycle), bicycle mapping (eq:bicycle-angular-accel).
+  control::TrackerOutput<S> to;
+  control::BicycleCommand<S> bc;
+  const bool ok = law_command(t_s, x, to, bc);
+  out.diag.x_r_m = to.x_r_m;
+  out.diag.q_eps_m = to.q_eps_m;
+  out.diag.q_eps_r_m = to.q_eps_r_m;
+  out.diag.in_proven_region = to.in_proven_region;
+  out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - to.x_r_m).norm();
+  if (!ok) return safe(out, meas, to.status != Status::Ok ? to.status : bc.status);
   if (!(m::isfinite(bc.a_m_s2) && m::isfinite(bc.xi_rad_s))) return safe(out, meas, Status::NotFinite);
   out.diag.steering_mapped = bc.steering_mapped;
   out.diag.steer_saturated = bc.saturated;

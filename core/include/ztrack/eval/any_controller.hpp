@@ -41,13 +41,16 @@ class AnyController {
     return Status::Ok;
   }
 
-  /// Starts the selected controller on ref at t0_us; NotReady if unconfigured.
-  Status start(const Ref& ref, std::int64_t t0_us) {
+  /// Starts the selected controller on ref at t0_us, accepting steps from t0_us - lead_in_us
+  /// on (the product only: InvalidArgument for a baseline with a lead-in); NotReady if unconfigured.
+  Status start(const Ref& ref, std::int64_t t0_us, std::int64_t lead_in_us = 0) {
     if (!configured_) return Status::NotReady;
     switch (type_) {
-      case app::ControllerType::PurePursuit: return pure_pursuit_.start(ref, t0_us);
-      case app::ControllerType::Stanley: return stanley_.start(ref, t0_us);
-      default: return tracking_.start(ref, t0_us);
+      case app::ControllerType::PurePursuit:
+        return lead_in_us == 0 ? pure_pursuit_.start(ref, t0_us) : Status::InvalidArgument;
+      case app::ControllerType::Stanley:
+        return lead_in_us == 0 ? stanley_.start(ref, t0_us) : Status::InvalidArgument;
+      default: return tracking_.start(ref, t0_us, lead_in_us);
     }
   }
 

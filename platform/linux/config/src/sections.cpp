@@ -47,6 +47,16 @@ void read_controller_law(JsonFields& f, app::ControllerParams<double>& app, bool
   if (f.string("discretisation", disc, false) && !app::parse_discretisation(disc.c_str(), app.discretisation)) {
     f.fail(f.name("discretisation") + " must be \"zoh\" or \"midpoint\" (got \"" + disc + "\")");
   }
+  // The actuator model the product compensates (docs/actuator-dynamics.md); absent: none.
+  if (const nlohmann::json* am = f.has("actuator_model") ? f.object("actuator_model", true) : nullptr) {
+    JsonFields g = f.child(*am, "actuator_model");
+    app::ActuatorModel<double>& m = app.actuator;
+    g.number("delay_steer_s", m.delay_steer_s, false, 0.0, 1.0, false, "in [0, 1]");
+    g.number("tau_steer_s", m.tau_steer_s, false, 0.0, 1.0, false, "in [0, 1]");
+    g.number("delay_accel_s", m.delay_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
+    g.number("tau_accel_s", m.tau_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
+    app.compensate_actuators = g.ok();
+  }
 }
 
 void read_baseline_params(JsonFields& f, eval::BaselineParams<double>& b) {

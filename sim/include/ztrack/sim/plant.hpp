@@ -3,6 +3,7 @@
 // RK4 sub-steps) in double, and the host-side seeded Gaussian measurement noise.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "ztrack/app/control_types.hpp"
@@ -12,6 +13,10 @@
 namespace ztrack {
 namespace sim {
 
+/// Delay-line capacity of the host plant: 1 s of commands at the plant's 1 ms sub-step
+/// (one entry per advance() whose command changed; the CAN vehicle advances in 1 ms steps).
+constexpr std::size_t kPlantDelayCapacity = 1024;
+
 /// Vehicle limits and actuator dynamics of the plant (loop::BicyclePlantParams in double).
 using PlantParams = loop::BicyclePlantParams<double>;
 
@@ -19,10 +24,12 @@ using PlantParams = loop::BicyclePlantParams<double>;
 using PlantState = loop::BicyclePlantState<double>;
 
 /// The core's bicycle plant in double, with configure() answering true/false.
-class Plant : public loop::BicyclePlant<double> {
+class Plant : public loop::BicyclePlant<double, kPlantDelayCapacity> {
  public:
   /// Stores the parameters; false (previous kept) if any is out of range (BicyclePlant::configure).
-  bool configure(const PlantParams& p) { return loop::BicyclePlant<double>::configure(p) == Status::Ok; }
+  bool configure(const PlantParams& p) {
+    return loop::BicyclePlant<double, kPlantDelayCapacity>::configure(p) == Status::Ok;
+  }
 };
 
 /// Standard deviations of the measurement noise; all zero = exact measurements.

@@ -64,6 +64,11 @@ struct RunResult {
 /// or the configuration is refused by the app or the plant.
 bool run_scenario(const Scenario& s, RunResult& out, std::string& error);
 
+/// The lead-in of a run (microseconds, whole periods): the longest modelled dead time plus two
+/// periods when the scenario starts on the reference with a product controller compensating
+/// its actuators (it engages on the reference's lead-in line that long before t = 0), else 0.
+std::int64_t lead_in_us(const Scenario& s);
+
 /// Fills the error figures of `sum` from the rows (settle threshold 1 cm).
 void summarise(const std::vector<LogRow>& rows, double path_end_s, Summary& sum);
 

@@ -16,7 +16,8 @@ namespace config {
 /// brake_accel_m_s2 (default max_accel / 2), v_min_steer_m_s (default 0.1).
 void read_vehicle_limits(JsonFields& f, app::VehicleLimits<double>& out);
 
-/// controller.{type (required), eps_m, k_p, k_d, v_min_ref_m_s, discretisation} into `app`
+/// controller.{type (required), eps_m, k_p, k_d, v_min_ref_m_s, discretisation, actuator_model
+/// {delay_steer_s, tau_steer_s, delay_accel_s, tau_accel_s} (optional, each in [0, 1] s)} into `app`
 /// (not the period). type: zero_error_eps or plain_eps (the product, an ECU configuration),
 /// or also pure_pursuit / stanley when allow_baselines (a simulator scenario).
 void read_controller_law(JsonFields& f, app::ControllerParams<double>& app, bool allow_baselines);

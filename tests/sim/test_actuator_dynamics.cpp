@@ -1,0 +1,121 @@
+// Actuator dynamics (docs/actuator-dynamics.md, issue 11): the scenario and configuration
+// fields, and the targets of the compensation on the paper's route at 100 Hz, started on
+// the reference: exact model <= 1 cm; >= 20x better than uncompensated; a model off by 30 %
+// stays stable. Each run is a full 60 s scenario (about 0.2 s of wall time).
+#include <string>
+
+#include "ztrack/sim/run.hpp"
+#include "ztrack/sim/scenario.hpp"
+
+#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+
+using namespace ztrack;
+using namespace ztrack::sim;
+
+static const std::string kSrc = ZTRACK_SOURCE_DIR;
+
+TEST_GROUP(ActuatorDynamics){};
+
+namespace {
+
+Scenario paper_actuators() {
+  Scenario s;
+  std::string err;
+  CHECK_TRUE_TEXT(load_scenario(kSrc + "/scenarios/paper_actuators.json", s, err), err.c_str());
+  s.start_on_reference = true;
+  return s;
+}
+
+/// Plant dead times and lags (steer, accel) of s.
+void set_plant(Scenario& s, double ds, double ts, double da, double ta) {
+  s.plant.delay_steer_s = ds;
+  s.plant.tau_steer_s = ts;
+  s.plant.delay_accel_s = da;
+  s.plant.tau_accel_s = ta;
+}
+
+/// The controller's actuator model of s.
+void set_model(Scenario& s, double ds, double ts, double da, double ta) {
+  s.app.compensate_actuators = true;
+  s.app.actuator = app::ActuatorModel<double>{ds, ts, da, ta};
+}
+
+Summary run_summary(const Scenario& s) {
+  RunResult r;
+  std::string err;
+  CHECK_TRUE_TEXT(run_scenario(s, r, err), err.c_str());
+  return r.summary;
+}
+
+}  // namespace
+
+TEST(ActuatorDynamics, ScenarioAndModelFieldsParse) {
+  const Scenario s = paper_actuators();
+  DOUBLES_EQUAL(0.24, s.plant.delay_steer_s, 0.0);
+  DOUBLES_EQUAL(0.3, s.plant.tau_steer_s, 0.0);
+  DOUBLES_EQUAL(0.17, s.plant.delay_accel_s, 0.0);
+  DOUBLES_EQUAL(0.2, s.plant.tau_accel_s, 0.0);
+  CHECK_TRUE(s.app.compensate_actuators);
+  DOUBLES_EQUAL(0.24, s.app.actuator.delay_steer_s, 0.0);
+  DOUBLES_EQUAL(0.2, s.app.actuator.tau_accel_s, 0.0);
+  Scenario p;
+  std::string err;
+  CHECK_TRUE(load_scenario(kSrc + "/scenarios/paper.json", p, err));
+  CHECK_FALSE(p.app.compensate_actuators);  // absent: nothing compensated
+  DOUBLES_EQUAL(0.0, p.plant.delay_steer_s, 0.0);
+  std::string text = R"({"name": "m", "duration_s": 5,
+    "vehicle": {"wheelbase_m": 2.5, "max_steer_rad": 0.6, "max_steer_rate_rad_s": 2, "max_accel_m_s2": 4, "delay_steer_s": 1.5},
+    "trajectory": {"waypoints": [[0,0,0],[10,0,0]], "speed_m_s": 2, "kappa_max_per_m": 0.2, "sigma_max_per_m2": 0.05},
+    "controller": {"type": "zero_error_eps", "rate_hz": 50},
+    "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
+  CHECK_FALSE(parse_scenario(text, p, err));
+  STRCMP_CONTAINS("vehicle.delay_steer_s must be in [0, 1]", err.c_str());
+  const std::string bad_model = R"({"name": "m", "duration_s": 5,
+    "vehicle": {"wheelbase_m": 2.5, "max_steer_rad": 0.6, "max_steer_rate_rad_s": 2, "max_accel_m_s2": 4},
+    "trajectory": {"waypoints": [[0,0,0],[10,0,0]], "speed_m_s": 2, "kappa_max_per_m": 0.2, "sigma_max_per_m2": 0.05},
+    "controller": {"type": "zero_error_eps", "rate_hz": 50, "actuator_model": {"tau_steer_s": -0.1}},
+    "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
+  CHECK_FALSE(parse_scenario(bad_model, p, err));
+  STRCMP_CONTAINS("controller.actuator_model.tau_steer_s must be in [0, 1]", err.c_str());
+}
+
+// Steering 0.24 s + 0.3 s, acceleration 0.17 s + 0.2 s, model exact: measured 3.2e-4 m
+// (the lag-free loop: 2.6e-4 m); uncompensated the same plant leaves 26 m.
+TEST(ActuatorDynamics, ExactModelUnderOneCentimetreOnThePaperRoute) {
+  Scenario s = paper_actuators();
+  const double comp = run_summary(s).max_error_on_path_m;
+  CHECK_TEXT(comp <= 0.01, std::to_string(comp).c_str());
+  s.app.compensate_actuators = false;
+  const double unc = run_summary(s).max_error_on_path_m;
+  CHECK_TEXT(unc >= 20.0 * comp, std::to_string(unc).c_str());
+}
+
+// A few points of the tau x delay grid (both channels equal), exact model: >= 20x better.
+TEST(ActuatorDynamics, TwentyTimesBetterThanUncompensatedOnTheGrid) {
+  const double cases[][2] = {{0.05, 0.0}, {0.1, 0.1}, {0.3, 0.24}};
+  for (const auto& c : cases) {
+    Scenario s = paper_actuators();
+    set_plant(s, c[1], c[0], c[1], c[0]);
+    set_model(s, c[1], c[0], c[1], c[0]);
+    const double comp = run_summary(s).max_error_on_path_m;
+    s.app.compensate_actuators = false;
+    const double unc = run_summary(s).max_error_on_path_m;
+    CHECK_TEXT(comp <= 0.01 && unc >= 20.0 * comp,
+               (std::to_string(c[0]) + " " + std::to_string(c[1]) + ": " + std::to_string(comp) + " vs " +
+                std::to_string(unc))
+                   .c_str());
+  }
+}
+
+// The model off by +30 % in dead time and -30 % in lag, and the reverse: stable (the error
+// at the end of the path back to the lag-free level) and bounded.
+TEST(ActuatorDynamics, MismatchedModelStaysStable) {
+  const double f[][2] = {{1.3, 0.7}, {0.7, 1.3}};
+  for (const auto& k : f) {
+    Scenario s = paper_actuators();
+    set_model(s, 0.24 * k[0], 0.3 * k[1], 0.17 * k[0], 0.2 * k[1]);
+    const Summary sum = run_summary(s);
+    CHECK_TEXT(sum.max_error_on_path_m <= 0.2, std::to_string(sum.max_error_on_path_m).c_str());
+    CHECK_TEXT(sum.max_error_last_5s_m <= 1e-6, std::to_string(sum.max_error_last_5s_m).c_str());
+  }
+}
