@@ -72,6 +72,16 @@ std::string disagreement(const Scenario& s, const config::EcuProgramConfig& c) {
   k.num("controller.k_p", c.app.eps.k_p, "controller.k_p", s.app.eps.k_p);
   k.num("controller.k_d", c.app.eps.k_d, "controller.k_d", s.app.eps.k_d);
   k.num("controller.v_min_ref_m_s", c.app.eps.v_min_ref_m_s, "controller.v_min_ref_m_s", s.app.eps.v_min_ref_m_s);
+  k.num("controller.actuator_model (present)", c.app.compensate_actuators ? 1.0 : 0.0,
+        "controller.actuator_model (present)", s.app.compensate_actuators ? 1.0 : 0.0);
+  k.num("controller.actuator_model.delay_steer_s", c.app.actuator.delay_steer_s,
+        "controller.actuator_model.delay_steer_s", s.app.actuator.delay_steer_s);
+  k.num("controller.actuator_model.tau_steer_s", c.app.actuator.tau_steer_s, "controller.actuator_model.tau_steer_s",
+        s.app.actuator.tau_steer_s);
+  k.num("controller.actuator_model.delay_accel_s", c.app.actuator.delay_accel_s,
+        "controller.actuator_model.delay_accel_s", s.app.actuator.delay_accel_s);
+  k.num("controller.actuator_model.tau_accel_s", c.app.actuator.tau_accel_s, "controller.actuator_model.tau_accel_s",
+        s.app.actuator.tau_accel_s);
   k.num("route.waypoints (count)", static_cast<double>(c.route.waypoints.size()), "trajectory.waypoints (count)",
         static_cast<double>(s.waypoints.size()));
   for (std::size_t i = 0; k.first().empty() && i < s.waypoints.size(); ++i) {

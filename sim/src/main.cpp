@@ -142,6 +142,63 @@ int cmd_run(const Options& o) {
   return 0;
 }
 
+/// True if the scenario's plant has actuator dynamics or its controller an actuator model.
+bool has_actuator_dynamics(const Scenario& s) {
+  const PlantParams& p = s.plant;
+  return s.app.compensate_actuators || p.delay_steer_s > 0 || p.tau_steer_s > 0 || p.delay_accel_s > 0 ||
+         p.tau_accel_s > 0;
+}
+
+/// compare's section for a scenario with actuator dynamics (docs/actuator-dynamics.md): each
+/// controller's max error on the path on the same plant, uncompensated (as the baselines
+/// always run) and, for the product, compensated with the scenario's actuator model (or,
+/// without one, the plant's own parameters: the exact model). Exit code in rc.
+std::string actuator_section(const Scenario& base, const std::vector<Summary>& rows, int& rc) {
+  rc = 0;
+  app::ActuatorModel<double> model = base.app.actuator;
+  if (!base.app.compensate_actuators) {
+    model = app::ActuatorModel<double>{base.plant.delay_steer_s, base.plant.tau_steer_s, base.plant.delay_accel_s,
+                                       base.plant.tau_accel_s};
+  }
+  std::ostringstream o;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "\nActuator dynamics: plant steering dead time %.3g s, lag %.3g s, acceleration dead time %.3g s, "
+                "lag %.3g s; model %.3g / %.3g / %.3g / %.3g s. Max error on the path (m):\n\n",
+                base.plant.delay_steer_s, base.plant.tau_steer_s, base.plant.delay_accel_s, base.plant.tau_accel_s,
+                model.delay_steer_s, model.tau_steer_s, model.delay_accel_s, model.tau_accel_s);
+  o << buf << "| controller | uncompensated | compensated | ratio |\n|---|---:|---:|---:|\n";
+  for (const Summary& r : rows) {
+    app::ControllerType t{};
+    app::parse_controller_type(r.controller.c_str(), t);
+    const bool product = t == app::ControllerType::ZeroErrorEps || t == app::ControllerType::PlainEps;
+    double e[2] = {r.max_error_on_path_m, r.max_error_on_path_m};  // [uncompensated, compensated]
+    if (product) {
+      for (int with = 0; with < 2; ++with) {
+        if ((with == 1) == base.app.compensate_actuators) continue;  // the main run is this one
+        Scenario s = base;
+        s.app.controller = t;
+        s.app.compensate_actuators = with == 1;
+        s.app.actuator = model;
+        RunResult res;
+        std::string err;
+        if (!run_scenario(s, res, err)) {
+          std::cerr << err << "\n";
+          rc = 2;
+          return "";
+        }
+        e[with] = res.summary.max_error_on_path_m;
+      }
+      std::snprintf(buf, sizeof buf, "| %s | %.3e | %.3e | %.0f |\n", r.controller.c_str(), e[0], e[1],
+                    e[1] > 0 ? e[0] / e[1] : 0.0);
+    } else {
+      std::snprintf(buf, sizeof buf, "| %s | %.3e | - | - |\n", r.controller.c_str(), e[0]);
+    }
+    o << buf;
+  }
+  return o.str();
+}
+
 int cmd_compare(const Options& o) {
   Scenario base;
   if (int rc = load(o, base)) return rc;
@@ -158,7 +215,12 @@ int cmd_compare(const Options& o) {
     rows.push_back(sum);
     plot_args.push_back(app::to_string(t));
   }
-  const std::string table = compare_table_markdown(rows);
+  std::string table = compare_table_markdown(rows);
+  if (has_actuator_dynamics(base)) {
+    int rc = 0;
+    table += actuator_section(base, rows, rc);
+    if (rc != 0) return rc;
+  }
   {
     std::ofstream f(o.out + "/compare.md", std::ios::binary);
     f << "# " << base.name << ": controllers compared at " << base.rate_hz << " Hz ("

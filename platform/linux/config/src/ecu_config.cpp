@@ -145,6 +145,13 @@ std::string to_json_text(const EcuProgramConfig& c) {
                      {"k_d", c.app.eps.k_d},
                      {"v_min_ref_m_s", c.app.eps.v_min_ref_m_s},
                      {"discretisation", app::to_string(c.app.discretisation)}};
+  if (c.app.compensate_actuators) {
+    const auto& am = c.app.actuator;
+    j["controller"]["actuator_model"] = {{"delay_steer_s", am.delay_steer_s},
+                                         {"tau_steer_s", am.tau_steer_s},
+                                         {"delay_accel_s", am.delay_accel_s},
+                                         {"tau_accel_s", am.tau_accel_s}};
+  }
   j["actuators"] = {{"max_jerk_m_s3", c.max_jerk_m_s3}};
   j["supervisor"] = {{"tracking_error_limit_m", c.tracking_error_limit_m},
                      {"standstill_speed_m_s", c.standstill_speed_m_s},
