@@ -9,7 +9,8 @@ add_library(ztrack_sim STATIC
   src/reference_build.cpp
   src/ecu_config_from_scenario.cpp
   src/run.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/identify.cpp)
 target_include_directories(ztrack_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ztrack_sim PUBLIC ztrack_core ztrack_app_instances ztrack_ecu_config)
 target_compile_definitions(ztrack_sim PRIVATE ZTRACK_SIM_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot")
@@ -21,7 +22,7 @@ target_include_directories(ztrack_sim_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ztrack_sim_can PUBLIC ztrack_sim ztrack_hal)
 ztrack_warnings(ztrack_sim_can)
 
-add_executable(ztrack-sim src/main.cpp src/cmd_ecu_config.cpp vehicle_can.cpp sitl.cpp)
+add_executable(ztrack-sim src/main.cpp src/cmd_ecu_config.cpp src/cmd_identify.cpp vehicle_can.cpp sitl.cpp)
 target_link_libraries(ztrack-sim PRIVATE ztrack_sim ztrack_sim_can ztrack_ecu_program ztrack_platform_linux ztrack_cli)
 ztrack_warnings(ztrack-sim)
 

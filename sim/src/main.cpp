@@ -8,6 +8,7 @@
 //   vehicle ...     the simulated vehicle on SocketCAN (sim/vehicle_can.cpp)
 //   sitl ...        ztrack-ecu's application and loop against the vehicle on a loopback bus (sim/sitl.cpp)
 //   ecu-config ...  the ECU configuration of a scenario, or --check one (src/cmd_ecu_config.cpp)
+//   identify LOG    actuator dead time and lag per channel from a log.csv (src/cmd_identify.cpp)
 // Command lines through CLI11 (ztrack_cli). Exit codes: 0 success, 1 run/I/O failure,
 // 2 bad usage or invalid scenario.
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/cli/cli.hpp"
 #include "ztrack/sim/commands.hpp"
+#include "ztrack/sim/identify.hpp"
 #include "ztrack/sim/output.hpp"
 #include "ztrack/sim/run.hpp"
 #include "ztrack/sim/scenario.hpp"
@@ -40,6 +42,7 @@ const char* kUsage =
     "       ztrack-sim vehicle --can IFACE --scenario FILE [...]   (ztrack-sim vehicle --help)\n"
     "       ztrack-sim sitl --config ECU.json --scenario FILE [...]  (ztrack-sim sitl --help)\n"
     "       ztrack-sim ecu-config SCENARIO.json [--can IFACE] [--out FILE] [--check ECU.json]\n"
+    "       ztrack-sim identify LOG.csv [--out MODEL.json]   (actuator dead time and lag per channel)\n"
     "TYPE: zero_error_eps | plain_eps | pure_pursuit | stanley\n";
 
 struct Options {
@@ -307,6 +310,7 @@ int main(int argc, char** argv) {
   if (cmd == "vehicle") return sim::vehicle_main(argc - 1, argv + 1);
   if (cmd == "sitl") return sim::sitl_main(argc - 1, argv + 1);
   if (cmd == "ecu-config") return sim::ecu_config_main(argc - 1, argv + 1);
+  if (cmd == "identify") return sim::identify_main(argc - 1, argv + 1);
   if (cmd == "-h" || cmd == "--help" || cmd == "help") {
     std::cout << kUsage;
     return 0;

@@ -4,6 +4,7 @@
 // stays stable. Each run is a full 60 s scenario (about 0.2 s of wall time).
 #include <string>
 
+#include "ztrack/sim/identify.hpp"
 #include "ztrack/sim/run.hpp"
 #include "ztrack/sim/scenario.hpp"
 
@@ -118,4 +119,35 @@ TEST(ActuatorDynamics, MismatchedModelStaysStable) {
     CHECK_TEXT(sum.max_error_on_path_m <= 0.2, std::to_string(sum.max_error_on_path_m).c_str());
     CHECK_TEXT(sum.max_error_last_5s_m <= 1e-6, std::to_string(sum.max_error_last_5s_m).c_str());
   }
+}
+
+// Identification (ztrack-sim identify): the step-test scenario (pure pursuit on the plant
+// with Autoware's actuator dynamics and the scenario's measurement noise) gives back each
+// channel's dead time and lag within 10 %. Measured: steering 0.235 s / 0.313 s, acceleration
+// 0.170 s / 0.200 s.
+TEST(ActuatorDynamics, IdentificationWithinTenPercentOnTheStepTest) {
+  Scenario s;
+  std::string err;
+  CHECK_TRUE_TEXT(load_scenario(kSrc + "/scenarios/step_test.json", s, err), err.c_str());
+  RunResult r;
+  CHECK_TRUE_TEXT(run_scenario(s, r, err), err.c_str());
+  ChannelLog steer, accel;
+  for (const LogRow& row : r.rows) {
+    steer.t_s.push_back(row.t_s);
+    steer.u.push_back(row.steer_rate_rad_s);
+    steer.y.push_back(row.steer_rad);
+    accel.t_s.push_back(row.t_s);
+    accel.u.push_back(row.accel_m_s2);
+    accel.y.push_back(row.v_m_s);
+  }
+  steer.use.assign(steer.t_s.size(), true);
+  accel.use.assign(accel.t_s.size(), true);
+  for (std::size_t k = 0; k + 1 < accel.y.size(); ++k) accel.use[k] = accel.y[k] > 0.01 && accel.y[k + 1] > 0.01;
+  const ChannelFit fs = fit_channel(steer, servo_cost);
+  const ChannelFit fa = fit_channel(accel, increment_cost);
+  CHECK_TRUE(fs.ok && fa.ok);
+  DOUBLES_EQUAL(s.plant.delay_steer_s, fs.delay_s, 0.1 * s.plant.delay_steer_s);
+  DOUBLES_EQUAL(s.plant.tau_steer_s, fs.tau_s, 0.1 * s.plant.tau_steer_s);
+  DOUBLES_EQUAL(s.plant.delay_accel_s, fa.delay_s, 0.1 * s.plant.delay_accel_s);
+  DOUBLES_EQUAL(s.plant.tau_accel_s, fa.tau_s, 0.1 * s.plant.tau_accel_s);
 }
