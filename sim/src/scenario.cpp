@@ -67,6 +67,7 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     config::read_controller_law(f, s.app, true);
     double rate = 100.0;
     if (f.number("rate_hz", rate, true, 1.0, 10000.0, false, "in [1, 10000]")) set_rate(s, rate, err);
+    config::check_actuator_model_fits(f, s.app);
     std::string scalar = "double";
     if (f.string("scalar", scalar, false)) {
       if (scalar == "float") {

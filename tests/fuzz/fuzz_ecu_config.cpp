@@ -27,7 +27,7 @@ const char* const kFields[] = {"name", "can", "can.interface", "rates", "rates.c
                                "vehicle.max_steer_rad", "vehicle.max_steer_rate_rad_s", "vehicle.max_accel_m_s2",
                                "vehicle.brake_accel_m_s2", "vehicle.v_min_steer_m_s", "controller", "controller.type",
                                "controller.eps_m", "controller.k_p", "controller.k_d", "controller.v_min_ref_m_s",
-                               "controller.discretisation", "actuators", "actuators.max_jerk_m_s3", "supervisor",
+                               "controller.discretisation", "controller.actuator_model", "controller.actuator_model.delay_steer_s", "controller.actuator_model.tau_steer_s", "controller.actuator_model.delay_accel_s", "controller.actuator_model.tau_accel_s", "actuators", "actuators.max_jerk_m_s3", "supervisor",
                                "supervisor.tracking_error_limit_m", "supervisor.standstill_speed_m_s",
                                "supervisor.max_outside_region_steps", "supervisor.max_consecutive_counter_errors",
                                "supervisor.resync_frames", "timeouts", "timeouts.safe_stop_margin_s",

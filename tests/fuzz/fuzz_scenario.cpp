@@ -24,7 +24,7 @@ namespace {
 const char* const kFields[] = {
     "name", "duration_s", "vehicle", "vehicle.wheelbase_m", "vehicle.max_steer_rad", "vehicle.max_steer_rate_rad_s",
     "vehicle.max_accel_m_s2", "vehicle.brake_accel_m_s2", "vehicle.v_min_steer_m_s", "vehicle.tau_steer_s",
-    "vehicle.tau_accel_s", "trajectory", "trajectory.waypoints", "trajectory.speed_m_s", "trajectory.kappa_max_per_m",
+    "vehicle.tau_accel_s", "vehicle.delay_steer_s", "vehicle.delay_accel_s", "controller.actuator_model", "controller.actuator_model.delay_steer_s", "controller.actuator_model.tau_steer_s", "controller.actuator_model.delay_accel_s", "controller.actuator_model.tau_accel_s", "trajectory", "trajectory.waypoints", "trajectory.speed_m_s", "trajectory.kappa_max_per_m",
     "trajectory.sigma_max_per_m2", "controller", "controller.type", "controller.eps_m", "controller.k_p",
     "controller.k_d", "controller.v_min_ref_m_s", "controller.discretisation", "controller.rate_hz",
     "controller.scalar", "controller.pure_pursuit", "controller.pure_pursuit.k_lookahead_s",

@@ -27,6 +27,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/math/scalar.hpp"
@@ -57,6 +59,36 @@ enum class ActuatorChannel : std::uint8_t { Steer, Accel };
 template <class S>
 using ActuatedStateVec = VecN<S, 7>;
 
+namespace detail {
+template <class S, class = void>
+struct HasExp : std::false_type {};
+template <class S>
+struct HasExp<S, decltype(void(ScalarTraits<S>::exp(std::declval<S>())))> : std::true_type {};
+}  // namespace detail
+
+/// e^(-x) for x >= 0: m::exp where the scalar has it, else (types without exp, the fixed
+/// point) halving x below 1/2, a 12-term Taylor series and squaring back. Cost: one exp, or
+/// about 12 + 2 log2(x) multiplications.
+template <class S>
+S decay(S x) {
+  if constexpr (detail::HasExp<S>::value) {
+    return m::exp(-x);
+  } else {
+    int halvings = 0;
+    while (x > c<S>(0.5) && halvings < 64) {
+      x = x * c<S>(0.5);
+      ++halvings;
+    }
+    S term = S(1), sum = S(1);
+    for (int i = 1; i <= 12; ++i) {
+      term = term * (-x) / c<S>(static_cast<long double>(i));
+      sum = sum + term;
+    }
+    for (int i = 0; i < halvings; ++i) sum = sum * sum;
+    return sum;
+  }
+}
+
 /// Constants of the sampled first-order lag of one channel over a hold of T:
 /// e = exp(-T/tau), beta = (tau/T)(1 - e) (mean of the step response's complement),
 /// rho = (1 - beta)/(1 - e); tau = 0 gives e = beta = 0, rho = 1.
@@ -71,7 +103,7 @@ template <class S>
 SampledLag<S> sampled_lag(S tau_s, S period_s) {
   SampledLag<S> l;
   if (!(tau_s > S(0))) return l;
-  l.e = m::exp(-period_s / tau_s);
+  l.e = decay<S>(period_s / tau_s);
   const S beta = tau_s / period_s * (S(1) - l.e);
   l.rho = (S(1) - beta) / (S(1) - l.e);
   return l;
@@ -149,15 +181,17 @@ class ActuatorCompensator {
   Status configure(const ActuatorModel<S>& a, const VehicleLimits<S>& v, S period_s) {
     if (validate_actuator_model<S>(a) != Status::Ok || !(period_s > S(0))) return Status::InvalidArgument;
     const S d = m::max(a.delay_steer_s, a.delay_accel_s);
-    if (d / period_s + S(3) > static_cast<S>(N)) return Status::CapacityExceeded;
+    if (d / period_s + S(3) > c<S>(static_cast<long double>(N))) return Status::CapacityExceeded;
     a_ = a;
     v_ = v;
     T_ = period_s;
     lag_steer_ = sampled_lag<S>(a.tau_steer_s, period_s);
     lag_accel_ = sampled_lag<S>(a.tau_accel_s, period_s);
     first_ = a.delay_accel_s <= a.delay_steer_s ? ActuatorChannel::Accel : ActuatorChannel::Steer;
-    const S gap = m::abs(a.delay_steer_s - a.delay_accel_s) / period_s;
-    queue_periods_ = static_cast<int>(m::floor(gap + c<S>(1e-6)));
+    // k = floor(|d_s - d_a| / T) whole periods, counted (no conversion of S to an integer).
+    const S gap = m::abs(a.delay_steer_s - a.delay_accel_s) + c<S>(1e-6) * period_s;
+    queue_s_ = S(0);
+    while (queue_s_ + period_s <= gap) queue_s_ = queue_s_ + period_s;
     reset();
     return Status::Ok;
   }
@@ -191,8 +225,8 @@ class ActuatorCompensator {
       const S xi = command(ActuatorChannel::Steer, s);
       const S ac = m::clamp(command(ActuatorChannel::Accel, s), -v_.max_accel_m_s2, v_.max_accel_m_s2);
       const S h = b - s;
-      xi_ = a_.tau_steer_s > S(0) ? xi + (xi_ - xi) * m::exp(-h / a_.tau_steer_s) : xi;
-      accel_ = a_.tau_accel_s > S(0) ? ac + (accel_ - ac) * m::exp(-h / a_.tau_accel_s) : ac;
+      xi_ = a_.tau_steer_s > S(0) ? xi + (xi_ - xi) * decay<S>(h / a_.tau_steer_s) : xi;
+      accel_ = a_.tau_accel_s > S(0) ? ac + (accel_ - ac) * decay<S>(h / a_.tau_accel_s) : ac;
       s = b;
     }
     t_est_s_ = t_s;
@@ -217,12 +251,12 @@ class ActuatorCompensator {
   /// Design point of a channel for the step at t_s: t_s + its dead time, plus the queue's
   /// k T for the first channel (header, step 2).
   S design_time_s(ActuatorChannel ch, S t_s) const {
-    const S q = ch == first_ ? static_cast<S>(queue_periods_) * T_ : S(0);
+    const S q = ch == first_ ? queue_s_ : S(0);
     return t_s + delay_s(ch) + q;
   }
   /// Send time of a command of channel ch computed in the step at t_s (queued k periods for the first channel).
   S send_time_s(ActuatorChannel ch, S t_s) const {
-    return ch == first_ ? t_s + static_cast<S>(queue_periods_) * T_ : t_s;
+    return ch == first_ ? t_s + queue_s_ : t_s;
   }
 
   /// Step 2: the extended state z at t0_s advanced to t1_s under the delayed commands of the
@@ -319,9 +353,9 @@ class ActuatorCompensator {
   /// The command of channel ch acting at time s (sent a dead time earlier).
   S command(ActuatorChannel ch, S s) const { return hist_[index(ch)].sent_at(s + tol() - delay_s(ch)); }
 
-  /// The first time after s at which a delayed command of either channel changes (large if none).
+  /// The first time after s at which a delayed command of either channel changes (1e6 s if none).
   S next_switch(S s) const {
-    const S none = c<S>(1e30);
+    const S none = c<S>(1e6);  // "never": 11 days, within every scalar's range
     S next = none;
     for (ActuatorChannel ch : {ActuatorChannel::Steer, ActuatorChannel::Accel}) {
       const S d = delay_s(ch);
@@ -337,7 +371,7 @@ class ActuatorCompensator {
   SampledLag<S> lag_steer_{}, lag_accel_{};
   CommandHistory<S, N> hist_[2]{};  ///< [steer rate, acceleration]
   ActuatorChannel first_{ActuatorChannel::Accel};
-  int queue_periods_{0};
+  S queue_s_{};  ///< k T: how long the first channel's commands are queued
   bool started_{false};
   bool have_prev_{false};
   S t_est_s_{};

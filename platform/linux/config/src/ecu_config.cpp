@@ -62,6 +62,7 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
   if (const nlohmann::json* ctl = top.object("controller", true)) {
     JsonFields f = top.child(*ctl, "controller");
     read_controller_law(f, c.app, false);
+    check_actuator_model_fits(f, c.app);
   }
 
   if (const nlohmann::json* a = top.object("actuators", false)) {

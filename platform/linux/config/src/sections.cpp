@@ -1,6 +1,8 @@
 // Shared JSON sections of scenarios and ECU configurations (see sections.hpp).
 #include "ztrack/config/sections.hpp"
 
+#include "ztrack/app/actuator_compensation.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -56,6 +58,17 @@ void read_controller_law(JsonFields& f, app::ControllerParams<double>& app, bool
     g.number("delay_accel_s", m.delay_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
     g.number("tau_accel_s", m.tau_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
     app.compensate_actuators = g.ok();
+  }
+}
+
+void check_actuator_model_fits(JsonFields& f, const app::ControllerParams<double>& app) {
+  if (!f.ok() || !app.compensate_actuators) return;
+  const double d = std::fmax(app.actuator.delay_steer_s, app.actuator.delay_accel_s);
+  const double T = static_cast<double>(app.period_us) * 1e-6;
+  const double periods = static_cast<double>(app::kActuatorHistoryCapacity) - 3.0;
+  if (d / T + 3.0 > static_cast<double>(app::kActuatorHistoryCapacity)) {
+    f.fail(f.name("actuator_model") + ": the longest dead time must be at most " + std::to_string(periods) +
+           " control periods (" + std::to_string(periods * T) + " s at this rate)");
   }
 }
 

@@ -22,6 +22,10 @@ void read_vehicle_limits(JsonFields& f, app::VehicleLimits<double>& out);
 /// or also pure_pursuit / stanley when allow_baselines (a simulator scenario).
 void read_controller_law(JsonFields& f, app::ControllerParams<double>& app, bool allow_baselines);
 
+/// Fails with a message naming controller.actuator_model if its longest dead time needs more
+/// commands than the controller keeps (app::kActuatorHistoryCapacity - 3 periods of app.period_us).
+void check_actuator_model_fits(JsonFields& f, const app::ControllerParams<double>& app);
+
 /// controller.{pure_pursuit.*, stanley.*, speed_loop.*} (all optional): the evaluation
 /// baselines' gains, which only simulator scenarios carry.
 void read_baseline_params(JsonFields& f, eval::BaselineParams<double>& b);
