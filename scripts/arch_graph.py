@@ -44,6 +44,7 @@ UNITS = [
     ("sim/vehicle_can_node.", "ztrack_sim_can"),
     ("sim/src/main.cpp", "ztrack-sim"),
     ("sim/src/cmd_ecu_config.cpp", "ztrack-sim"),
+    ("sim/src/cmd_identify.cpp", "ztrack-sim"),
     ("sim/vehicle_can.cpp", "ztrack-sim"),
     ("sim/sitl.cpp", "ztrack-sim"),
     ("sim/", "ztrack_sim"),

@@ -79,9 +79,10 @@ S decay(S x) {
       x = x * c<S>(0.5);
       ++halvings;
     }
-    S term = S(1), sum = S(1);
+    S term = S(1), sum = S(1), k = S(0);
     for (int i = 1; i <= 12; ++i) {
-      term = term * (-x) / c<S>(static_cast<long double>(i));
+      k = k + S(1);  // i in S without a conversion (no floating point on the fixed-point path)
+      term = term * (-x) / k;
       sum = sum + term;
     }
     for (int i = 0; i < halvings; ++i) sum = sum * sum;
@@ -181,7 +182,9 @@ class ActuatorCompensator {
   Status configure(const ActuatorModel<S>& a, const VehicleLimits<S>& v, S period_s) {
     if (validate_actuator_model<S>(a) != Status::Ok || !(period_s > S(0))) return Status::InvalidArgument;
     const S d = m::max(a.delay_steer_s, a.delay_accel_s);
-    if (d / period_s + S(3) > c<S>(static_cast<long double>(N))) return Status::CapacityExceeded;
+    S cap = S(0);  // N in S, counted (no floating point on the fixed-point path)
+    for (std::size_t i = 0; i < N; ++i) cap = cap + S(1);
+    if (d / period_s + S(3) > cap) return Status::CapacityExceeded;
     a_ = a;
     v_ = v;
     T_ = period_s;
