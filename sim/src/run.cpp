@@ -127,6 +127,11 @@ app::ControllerParams<S> params_as(const app::ControllerParams<double>& d) {
   p.vehicle.max_accel_m_s2 = static_cast<S>(d.vehicle.max_accel_m_s2);
   p.vehicle.brake_accel_m_s2 = static_cast<S>(d.vehicle.brake_accel_m_s2);
   p.vehicle.v_min_steer_m_s = static_cast<S>(d.vehicle.v_min_steer_m_s);
+  p.compensate_actuators = d.compensate_actuators;
+  p.actuator.delay_steer_s = static_cast<S>(d.actuator.delay_steer_s);
+  p.actuator.tau_steer_s = static_cast<S>(d.actuator.tau_steer_s);
+  p.actuator.delay_accel_s = static_cast<S>(d.actuator.delay_accel_s);
+  p.actuator.tau_accel_s = static_cast<S>(d.actuator.tau_accel_s);
   return p;
 }
 
@@ -166,8 +171,8 @@ struct WallClockProbe {
 /// `ref_s`; the hook logs one row per step, the error always measured against the double
 /// reference `refd`.
 template <class S, class RefS>
-bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, RunResult& out,
-                 std::string& error) {
+bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s, Plant& plant, std::int64_t lead_us,
+                 RunResult& out, std::string& error) {
   eval::AnyController<S, RefS> ctl;
   const Status st = ctl.configure(params_as<S>(s.app), baselines_as<S>(s.baselines));
   if (st != Status::Ok) {
@@ -175,7 +180,7 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     return false;
   }
   const std::int64_t t0_us = 0;
-  ctl.start(ref_s, t0_us);
+  ctl.start(ref_s, t0_us, lead_us);
   GaussianNoise noise(s.noise.seed);
 
   const std::int64_t T_us = ctl.period_us();
@@ -205,6 +210,7 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     return loop::exact_measurement<S>(measure(ps, s.noise, noise));
   };
   const auto log_row = [&](std::int64_t, std::int64_t t_us, const PlantState& ps, const app::ControllerOutput<S>& o) {
+    if (t_us < t0_us) return;  // the lead-in of a compensating controller (lead_in_us) is not logged
     const app::ActuatorCommand<double> cmd = loop::command_as<double>(o.cmd);
     LogRow r;
     r.t_s = static_cast<double>(t_us - t0_us) * 1e-6;
@@ -242,7 +248,9 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
     sum.max_abs_steer_rate_rad_s = std::max(sum.max_abs_steer_rate_rad_s, std::fabs(cmd.steer_rate_rad_s));
     sum.max_abs_accel_m_s2 = std::max(sum.max_abs_accel_m_s2, std::fabs(cmd.accel_m_s2));
   };
-  const Status ls = loop::run_closed_loop(loop::LoopTiming{t0_us, T_us, n}, timed, plant, sensor, log_row);
+  const std::int64_t lead_steps = lead_us / T_us;
+  const Status ls = loop::run_closed_loop(loop::LoopTiming{t0_us - lead_steps * T_us, T_us, n + lead_steps}, timed,
+                                          plant, sensor, log_row);
   if (ls != Status::Ok) {
     error = std::string("plant state not finite after t = ") + std::to_string(out.rows.back().t_s) + " s (" +
             to_string(ls) + ")";
@@ -273,7 +281,8 @@ bool closed_loop(const Scenario& s, const SimTrajectory& refd, const RefS& ref_s
 /// with a single-precision FPU, or without FPU for Fixed, would receive it: each field rounded
 /// once); the error is still measured against the double reference.
 template <class S>
-bool closed_loop_in(const Scenario& s, const SimTrajectory& refd, Plant& plant, RunResult& out, std::string& error) {
+bool closed_loop_in(const Scenario& s, const SimTrajectory& refd, Plant& plant, std::int64_t lead_us, RunResult& out,
+                    std::string& error) {
   using RefS = trajectory::CcTrajectory<S, kPathCapacity, trajectory::profile_capacity(kPathCapacity)>;
   auto path_s = std::make_unique<planner::CcPath<S, kPathCapacity>>();
   for (const planner::Segment<double>& g : refd.path()) {
@@ -308,10 +317,20 @@ bool closed_loop_in(const Scenario& s, const SimTrajectory& refd, Plant& plant, 
     error = std::string("scenario: ") + to_string(s.scalar) + " trajectory could not be built (" + to_string(st) + ")";
     return false;
   }
-  return closed_loop<S>(s, refd, *ref_s, plant, out, error);
+  return closed_loop<S>(s, refd, *ref_s, plant, lead_us, out, error);
 }
 
 }  // namespace
+
+std::int64_t lead_in_us(const Scenario& s) {
+  const bool product = s.app.controller == app::ControllerType::ZeroErrorEps ||
+                       s.app.controller == app::ControllerType::PlainEps;
+  if (!s.start_on_reference || !s.app.compensate_actuators || !product) return 0;
+  const double d = std::max(s.app.actuator.delay_steer_s, s.app.actuator.delay_accel_s);
+  // Whole periods covering the longest dead time, plus two (the lag inversion's previous input).
+  const std::int64_t T_us = s.app.period_us;
+  return (static_cast<std::int64_t>(std::ceil(d * 1e6 / static_cast<double>(T_us))) + 2) * T_us;
+}
 
 bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   auto ref = std::make_unique<SimTrajectory>();
@@ -321,9 +340,12 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
     error = "scenario: plant parameters out of range";
     return false;
   }
+  const std::int64_t lead_us = lead_in_us(s);
   if (s.start_on_reference) {
+    // On x_r at the start of the run: t = 0, or the lead-in's start (t = -lead) for a
+    // controller that compensates dead times (lead_in_us).
     trajectory::TrajectorySample<double> smp;
-    ref->sample(0.0, smp);
+    ref->sample(-static_cast<double>(lead_us) * 1e-6, smp);
     PlantState init;
     init.x_m = smp.d.p_m.x();
     init.y_m = smp.d.p_m.y();
@@ -338,9 +360,9 @@ bool run_scenario(const Scenario& s, RunResult& out, std::string& error) {
   } else {
     plant.reset(s.initial);
   }
-  if (s.scalar == ControllerScalar::Float) return closed_loop_in<float>(s, *ref, plant, out, error);
-  if (s.scalar == ControllerScalar::Fixed) return closed_loop_in<Fixed>(s, *ref, plant, out, error);
-  return closed_loop<double>(s, *ref, *ref, plant, out, error);
+  if (s.scalar == ControllerScalar::Float) return closed_loop_in<float>(s, *ref, plant, lead_us, out, error);
+  if (s.scalar == ControllerScalar::Fixed) return closed_loop_in<Fixed>(s, *ref, plant, lead_us, out, error);
+  return closed_loop<double>(s, *ref, *ref, plant, lead_us, out, error);
 }
 
 }  // namespace sim

@@ -40,6 +40,8 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     config::read_vehicle_limits(f, lim);
     f.number("tau_steer_s", s.plant.tau_steer_s, false, 0.0, 1.0, false, "in [0, 1]");
     f.number("tau_accel_s", s.plant.tau_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
+    f.number("delay_steer_s", s.plant.delay_steer_s, false, 0.0, 1.0, false, "in [0, 1]");
+    f.number("delay_accel_s", s.plant.delay_accel_s, false, 0.0, 1.0, false, "in [0, 1]");
     s.plant.wheelbase_m = lim.wheelbase_m;
     s.plant.max_steer_rad = lim.max_steer_rad;
     s.plant.max_steer_rate_rad_s = lim.max_steer_rate_rad_s;
@@ -67,6 +69,7 @@ bool parse_scenario(const std::string& text, Scenario& out, std::string& error) 
     config::read_controller_law(f, s.app, true);
     double rate = 100.0;
     if (f.number("rate_hz", rate, true, 1.0, 10000.0, false, "in [1, 10000]")) set_rate(s, rate, err);
+    config::check_actuator_model_fits(f, s.app);
     std::string scalar = "double";
     if (f.string("scalar", scalar, false)) {
       if (!parse_controller_scalar(scalar, s.scalar)) {
