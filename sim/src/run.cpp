@@ -68,11 +68,11 @@ void summarise_cusps(const std::vector<LogRow>& rows, const std::vector<double>&
   sum.cusp_poses = cusp_poses;
   sum.cusp_stop_max_along_m = sum.cusp_stop_max_lateral_m = sum.cusp_stop_max_heading_rad = 0.0;
   for (std::size_t k = 0; k < cusp_poses.size() && k < cusp_t_s.size(); ++k) {
-    // The last row before the restart (the end of the dwell), or the cusp's instant without one.
+    // The last row at or before the restart (the end of the dwell; the cusp's instant without one).
     const LogRow* at = nullptr;
     for (const LogRow& r : rows) {
-      if (r.t_s <= cusp_t_s[k] + dwell_s - 1e-9 || (at == nullptr && r.t_s >= cusp_t_s[k])) at = &r;
-      if (r.t_s > cusp_t_s[k] + dwell_s) break;
+      if (r.t_s > cusp_t_s[k] + dwell_s + 1e-9) break;
+      at = &r;
     }
     if (at == nullptr) continue;
     const Pose2<double>& g = cusp_poses[k];

@@ -15,6 +15,7 @@
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/planner/cc_dubins.hpp"
+#include "ztrack/planner/cc_reeds_shepp.hpp"
 #include "ztrack/reference/analytic.hpp"
 #include "ztrack/trajectory/cc_trajectory.hpp"
 
@@ -36,6 +37,9 @@ struct Plant {
   g::EngageReqValue engage{g::EngageReqValue::kNone};
   double steer_cmd{0}, accel_cmd{0};
   bool steer_active{false}, accel_active{false}, standstill_req{false};
+  int gear{1};       // engaged gear (+1 forward: v >= 0; -1 reverse: v <= 0), changed at standstill only
+  int gear_req{1};   // GEAR_REQ as received
+  int gear_req_against_motion{0};  // REVERSE received while v > 1.5 mm/s, or FORWARD while v < -1.5 mm/s
   int status_state{-1};
   int status_reason{-1};
   double status_error_m{0};
@@ -82,6 +86,9 @@ struct Plant {
         accel_active = zc::decode_raw(g::AccelCmd<double>::kAccelReqActive, f.data).value == 1;
         accel_cmd = zc::decode(g::AccelCmd<double>::kAccelReq, f.data).value;
         standstill_req = zc::decode_raw(g::AccelCmd<double>::kStandstillReq, f.data).value == 1;
+        gear_req = zc::decode_raw(g::AccelCmd<double>::kGearReq, f.data).value == 1 ? -1 : 1;
+        // Beyond the interlock's 1 mm/s plus half the 1 mm/s VEHICLE_SPEED resolution.
+        if ((gear_req < 0 && v > 1.5e-3) || (gear_req > 0 && v < -1.5e-3)) ++gear_req_against_motion;
       } else if (f.id == g::ControllerStatus<double>::kMsg.id) {
         status_state = static_cast<int>(zc::decode_raw(g::ControllerStatus<double>::kSupervisorState, f.data).value);
         status_error_m = zc::decode(g::ControllerStatus<double>::kTrackingError, f.data).value;
@@ -96,14 +103,17 @@ struct Plant {
     const double phi1 = steer_active ? steer_cmd : phi;
     const double a = accel_active ? accel_cmd : 0.0;
     const double h = 1e-3;
+    if (v == 0.0) gear = gear_req;  // the transmission engages the requested gear at rest only
+    // The gear's sign of speed: a braking vehicle stops at v = 0 (the brake holds at rest).
+    const auto in_gear = [this](double s) { return gear > 0 ? std::max(0.0, s) : std::min(0.0, s); };
     for (int k = 0; k < 10; ++k) {
       const double phim = phi0 + (phi1 - phi0) * ((k + 0.5) / 10.0);
-      const double vm = std::max(0.0, v + 0.5 * h * a);  // no reverse (the brake holds at rest)
+      const double vm = in_gear(v + 0.5 * h * a);
       const double psim = psi + 0.5 * h * v * std::tan(phi) / kL;
       x += h * vm * std::cos(psim);
       y += h * vm * std::sin(psim);
       psi += h * vm * std::tan(phim) / kL;
-      v = std::max(0.0, v + h * a);  // no reverse
+      v = in_gear(v + h * a);
       phi = phi0 + (phi1 - phi0) * ((k + 1) / 10.0);
     }
   }
@@ -233,4 +243,71 @@ TEST(EcuClosedLoop, ProfiledRouteStopsAndHoldsOnTheGoal) {
   CHECK(std::fabs(lateral) < 0.01);
   CHECK(std::fabs(m::wrap_pi(plant.psi - g_end.psi_rad)) < 0.5 * 3.14159265358979 / 180.0);
   CHECK(worst < 0.01);
+}
+
+// Issue 12: the ECU on a CC-Reeds-Shepp route with cusps (a 2 m sideways shift: two cusps),
+// the vehicle's transmission engaging GEAR_REQ at rest: the ECU reverses where the route does,
+// never sends a gear against the motion, stops at every cusp and on the goal (GOAL_REACHED).
+TEST(EcuClosedLoop, CuspRouteThroughCanWithTheGear) {
+  using Trj = trajectory::CcTrajectory<double, 64, trajectory::profile_capacity(64)>;
+  planner::CcRsPlanner<double> pl;
+  CHECK(pl.configure({0.25, 0.5}) == Status::Ok);
+  const Pose2<double> wp[2] = {{0, 0, 0}, {0, 2, 0}};
+  planner::CcPath<double, 64> path;
+  CHECK(pl.plan_waypoints(wp, 2, path) == Status::Ok);
+  trajectory::ProfileLimits<double> lim;
+  lim.speed_m_s = 1.5;
+  lim.accel_max_m_s2 = lim.decel_max_m_s2 = lim.jerk_max_m_s3 = 1.0;
+  lim.lat_accel_max_m_s2 = 1.5;
+  Trj ref;
+  CHECK(ref.build(path, lim) == Status::Ok);
+  CHECK(ref.cusps() >= 2);
+  app::TrackingController<double, Trj> ctl;
+  app::ControllerParams<double> p;
+  p.period_us = kT;
+  p.eps.eps_m = 1.0;
+  CHECK(ctl.configure(p) == Status::Ok);
+  ecu::EcuApp<double, app::TrackingController<double, Trj>, Trj, app::Measurement<double>> ecu_app(ctl);
+  ecu::EcuConfig<double> cfg;
+  cfg.limits.max_steer_rate_rad_s = p.vehicle.max_steer_rate_rad_s;  // the vehicle's 2 rad/s (parking sharpness)
+  CHECK(ecu_app.configure(cfg) == Status::Ok);
+  CHECK(ecu_app.load_trajectory(ref, 0) == Status::Ok);
+  hal::LoopbackLink<64> link;
+  Plant plant{0.0, 0.0, 0.0, 0.0, 0.0};
+  std::int64_t t = 0;
+  bool engaged = false;
+  double worst = 0.0;
+  int gear_changes = 0, last_gear = plant.gear;
+  const int n = static_cast<int>((ref.duration_s() + 3.0) / 0.01) + 30;
+  for (int i = 0; i < n; ++i) {
+    t += kT;
+    if (i == 20) plant.engage = g::EngageReqValue::kEngage;
+    plant.send(link.b(), t);
+    ztrack_test::ecu_period<64, 3>(ecu_app, link, t);
+    plant.receive(link.b());
+    if (ecu_app.state() == ecu::SupervisorState::Tracking) {
+      engaged = true;
+      worst = std::fmax(worst, static_cast<double>(ecu_app.diagnostics().tracking_error_m));
+    }
+    if (engaged) plant.move();
+    if (plant.gear != last_gear) {
+      ++gear_changes;
+      last_gear = plant.gear;
+    }
+  }
+  double along = 0, lateral = 0;
+  along = plant.x - 0.0;
+  lateral = plant.y - 2.0;
+  UT_PRINT(StringFromFormat("cusp route through the ECU: %zu cusps, %d gear changes, worst tracking error %.6f m, "
+                            "stop along %.6f m, lateral %.6f m, heading %.5f rad, %u interlocks",
+                            ref.cusps(), gear_changes, worst, along, lateral, m::wrap_pi(plant.psi),
+                            ecu_app.diagnostics().gear_interlocks).asCharString());
+  CHECK(ecu_app.state() == ecu::SupervisorState::SafeStop);
+  CHECK(ecu_app.reason() == ecu::Reason::GoalReached);
+  CHECK(gear_changes >= static_cast<int>(ref.cusps()));
+  CHECK_EQUAL(0, plant.gear_req_against_motion);
+  CHECK(std::fabs(along) < 0.02);
+  CHECK(std::fabs(lateral) < 0.02);
+  CHECK(std::fabs(m::wrap_pi(plant.psi)) < 3.14159265358979 / 180.0);
+  CHECK(worst < 0.02);  // measured 1.0e-2 m: the CAN quantisation (1 mm, 1e-4 rad, 1 mm/s) on a 4 m radius
 }

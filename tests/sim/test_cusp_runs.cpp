@@ -31,8 +31,9 @@ Scenario load(const char* name) {
 }
 
 /// Runs the scenario and checks the figures; returns the summary.
-Summary check_manoeuvre(const char* name, std::int64_t min_cusps) {
-  const Scenario s = load(name);
+Summary check_manoeuvre(const char* name, std::int64_t min_cusps, bool use_float = false) {
+  Scenario s = load(name);
+  s.use_float = use_float;
   CHECK_EQUAL(int(config::RoutePlanner::CcReedsShepp), int(s.planner));
   RunResult r;
   std::string err;
@@ -95,6 +96,8 @@ TEST(CuspRuns, ParallelParking) { check_manoeuvre("parallel_parking", 2); }
 TEST(CuspRuns, ThreePointTurn) { check_manoeuvre("three_point_turn", 2); }
 
 TEST(CuspRuns, ReverseIntoBay) { check_manoeuvre("reverse_into_bay", 1); }
+
+TEST(CuspRuns, ParallelParkingFloat) { check_manoeuvre("parallel_parking", 2, true); }
 
 TEST(CuspRuns, PlannerFieldExactWordsDefaultAndErrors) {
   Scenario s;

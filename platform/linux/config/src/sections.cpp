@@ -92,8 +92,7 @@ void read_route(JsonFields& f, const app::VehicleLimits<double>& vehicle, RouteS
         bool good = w.is_array() && (w.size() == 3 || w.size() == 4);
         for (std::size_t k = 0; good && k < 3; ++k) good = w[k].is_number() && std::isfinite(w[k].get<double>());
         if (!good) {
-          f.fail(f.name("waypoints") + "[" + std::to_string(i) + "] must be [x_m, y_m, psi_rad] (3 finite numbers)" +
-                 " or [x_m, y_m, psi_rad, planner]");
+          f.fail(f.name("waypoints") + "[" + std::to_string(i) + "] must be [x_m, y_m, psi_rad] (3 finite numbers)");
           break;
         }
         // The optional 4th element: the planner of the leg from this waypoint to the next.
