@@ -97,13 +97,18 @@ class CcTrajectory {
     runs_ = 0;
     const Status st = build_path(path, lim.speed_m_s);
     if (st != Status::Ok) return st;
-    const Status ps = profile_.build(path, lim, &run_start_s_, &run_first_);
-    if (ps != Status::Ok) {
-      ready_ = false;
-      return ps;
+    if constexpr (P == 0) {
+      ready_ = false;  // no phase memory: bad limits are still named first
+      return validate<S>(lim) != Status::Ok ? Status::InvalidArgument : Status::CapacityExceeded;
+    } else {
+      const Status ps = profile_.build(path, lim, &run_start_s_, &run_first_);
+      if (ps != Status::Ok) {
+        ready_ = false;
+        return ps;
+      }
+      runs_ = profile_.runs();
+      for (std::size_t k = 0; k < runs_; ++k) run_dir_[k] = direction_from(run_first_[k]);
     }
-    runs_ = profile_.runs();
-    for (std::size_t k = 0; k < runs_; ++k) run_dir_[k] = direction_from(run_first_[k]);
     profiled_ = true;
     duration_s_ = profile_.duration_s();
     return Status::Ok;
@@ -181,7 +186,9 @@ class CcTrajectory {
       out.psi_rad = path_[0].start.psi_rad;
       return Status::NotFinite;
     }
-    if (profiled_) return sample_profiled(t_s, out);
+    if constexpr (P > 0) {
+      if (profiled_) return sample_profiled(t_s, out);
+    }
     const S v = speed_m_s_;
     if (t_s < S(0)) {
       const Pose2<S>& p0 = path_[0].start;
@@ -426,9 +433,11 @@ class CcTrajectory {
   std::array<S, N> s_start_m_{};
   std::array<S, N> cos_start_{};  ///< cos of each segment's start heading (pose_at without trig per call)
   std::array<S, N> sin_start_{};  ///< sin of each segment's start heading
-  std::array<S, N> run_start_s_{};          ///< profiled: time run k begins (the stop on cusp k, 0 for k = 0)
-  std::array<std::size_t, N> run_first_{};  ///< profiled: first segment of run k
-  std::array<std::int8_t, N> run_dir_{};    ///< profiled: direction of travel of run k
+  // Runs of one direction (profiled only: no memory for P = 0, the firmware's constant speed).
+  static constexpr std::size_t kRuns = P > 0 ? N : 1;
+  std::array<S, kRuns> run_start_s_{};          ///< profiled: time run k begins (the stop on cusp k, 0 for k = 0)
+  std::array<std::size_t, kRuns> run_first_{};  ///< profiled: first segment of run k
+  std::array<std::int8_t, kRuns> run_dir_{};    ///< profiled: direction of travel of run k
   std::size_t runs_{0};                     ///< profiled: runs of one direction (cusps + 1)
   Pose2<S> end_pose_{};
   S cos_end_{S(1)};  ///< cos and sin of end_pose_.psi_rad (the run-out line)
