@@ -845,6 +845,7 @@ TEST(EcuApp, SafeStopWhileReversingBrakesInReverse) {
   // Braking a reversing vehicle: a > 0 (toward standstill), gear REVERSE.
   DOUBLES_EQUAL(2.0, r.veh.accel_cmd, 0.5e-3);
   CHECK_EQUAL(1, r.veh.gear_cmd);
+}
 
 TEST(EcuApp, NegativeTrajectoryDurationIsRefusedAndKeepsNoReference) {
   Rig<double> r(false);
