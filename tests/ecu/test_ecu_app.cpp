@@ -93,6 +93,13 @@ struct FakeVehicle {
   bool mismatch_epochs{false};
   g::EngageReqValue engage{g::EngageReqValue::kNone};
   double v{0}, steer{0}, x{0}, y{0}, psi{0};
+  double x_offset{0}, psi_offset{0};  // added to the sent pose only (a localisation jump)
+  double pos_noise_m{0}, psi_noise_rad{0};  // uniform noise amplitude on the sent pose (seeded)
+  std::uint32_t noise_state{12345u};
+  double noise() {  // uniform in [-1, 1), deterministic (LCG)
+    noise_state = noise_state * 1664525u + 1013904223u;
+    return static_cast<double>(noise_state >> 8) / 8388608.0 - 1.0;
+  }
   std::uint8_t c_vs{0}, c_xy{0}, c_hd{0}, c_en{0}, epoch{0};
   StatusSeen status{};
   int frames_seen{0};
@@ -123,14 +130,14 @@ struct FakeVehicle {
     if (send_pose) {
       zc::Frame f = zc::blank_frame(PX::kMsg);
       zc::encode_raw(PX::kPoseEpoch, epoch, f.data);
-      zc::encode(PX::kPoseX, x, f.data);
-      zc::encode(PX::kPoseY, y, f.data);
+      zc::encode(PX::kPoseX, x + x_offset + pos_noise_m * noise(), f.data);
+      zc::encode(PX::kPoseY, y + pos_noise_m * noise(), f.data);
       zc::seal(f, c_xy);
       c_xy = zc::next_counter(c_xy);
       bus_.send(f);
       zc::Frame h = zc::blank_frame(PH::kMsg);
       zc::encode_raw(PH::kPoseEpoch, mismatch_epochs ? (epoch + 1) % 16 : epoch, h.data);
-      zc::encode(PH::kPoseHeading, psi, h.data);
+      zc::encode(PH::kPoseHeading, std::remainder(psi + psi_offset + psi_noise_rad * noise(), 2.0 * M_PI), h.data);
       zc::encode_raw(PH::kPoseValid, 1, h.data);
       zc::seal(h, c_hd);
       c_hd = zc::next_counter(c_hd);
@@ -777,3 +784,125 @@ TEST(EcuApp, RequestSafeStopRejectsOtherReasons) {
   CHECK(r.app.state() == SupervisorState::Tracking);
   CHECK(r.app.clear_safe_stop_request() == Status::Ok);  // nothing to clear: harmless
 }
+
+// Fault matrix row ecu_stall (docs/fault-injection.md): a step that comes more than
+// max_step_gap_us (default 50 ms = 5 periods) after the previous one ends TRACKING in that step
+// with STEP_DEADLINE_MISSED; a gap of exactly the limit keeps tracking.
+TEST(EcuApp, StepGapAboveTheLimitIsStepDeadlineMissed) {
+  Rig<double> r;
+  r.engage();
+  r.run(50);
+  r.t += 40000;  // next step 50 ms after the previous one: at the limit, not above
+  r.period();
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  r.run(5);
+  r.t += 190000;  // the process stopped for 200 ms: the next step comes 200 ms late
+  r.period();
+  CHECK(r.app.state() == SupervisorState::SafeStop);
+  CHECK(r.app.reason() == Reason::StepDeadlineMissed);
+  CHECK_EQUAL(3, r.veh.status.state);
+  CHECK_EQUAL(16, r.veh.status.reason);
+  r.run(40);
+  DOUBLES_EQUAL(-2.0, r.veh.accel_cmd, 0.5e-3);  // braking at the configured deceleration
+  r.run(400);  // a fault reason: FAULT at standstill, latched
+  CHECK_EQUAL(4, r.veh.status.state);
+  CHECK_EQUAL(16, r.veh.status.reason);
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+
+// A gap while not TRACKING (e.g. a stall in READY) does not trip anything.
+TEST(EcuApp, StepGapOutsideTrackingIsNotAFault) {
+  Rig<double> r;
+  r.run(10);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  r.t += 500000;
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  CHECK(r.app.reason() == Reason::None);
+}
+
+// max_step_gap_us must exceed the period; the pose check limits must be positive and finite.
+TEST(EcuApp, StepGapAndPoseCheckConfigurationIsValidated) {
+  FakeController<double> ctl;
+  EcuApp<double, FakeController<double>, Ref, Meas<double>> app{ctl};
+  EcuConfig<double> cfg;
+  cfg.max_step_gap_us = cfg.period_us;
+  CHECK(app.configure(cfg) == Status::InvalidArgument);
+  cfg = EcuConfig<double>{};
+  cfg.pose_check.max_position_dev_m = 0.0;
+  CHECK(app.configure(cfg) == Status::InvalidArgument);
+  cfg = EcuConfig<double>{};
+  cfg.pose_check.max_heading_dev_rad = std::nan("");
+  CHECK(app.configure(cfg) == Status::InvalidArgument);
+  cfg = EcuConfig<double>{};
+  cfg.pose_check.wheelbase_m = -1.0;
+  CHECK(app.configure(cfg) == Status::InvalidArgument);
+  cfg = EcuConfig<double>{};
+  cfg.pose_check.max_interval_us = 0;
+  CHECK(app.configure(cfg) == Status::InvalidArgument);
+  CHECK(app.configure(EcuConfig<double>{}) == Status::Ok);
+}
+
+// Fault matrix row pose_jump: a CRC-valid pose 1 m off the prediction (previous pose advanced
+// with VEHICLE_STATE's speed and steering) ends TRACKING in the step that receives it (POSE_JUMP).
+template <class S>
+static void pose_jump_is_a_fault(double dx_m, double dpsi_rad, bool trips) {
+  Rig<S> r;
+  r.engage();
+  // the fake controller commands steer 0.1 rad: on a curve, so the prediction must use the yaw rate
+  r.run(100);
+  CHECK(r.veh.v > 0.5);
+  r.veh.x_offset = dx_m;
+  r.veh.psi_offset = dpsi_rad;
+  r.period();
+  if (trips) {
+    CHECK(r.app.state() == SupervisorState::SafeStop);
+    CHECK(r.app.reason() == Reason::PoseJump);
+    CHECK_EQUAL(17, r.veh.status.reason);
+  } else {
+    CHECK(r.app.state() == SupervisorState::Tracking);
+  }
+  CHECK_EQUAL(0, r.veh.bad_frames);
+}
+TEST(EcuApp, PoseJumpOfOneMetreIsPoseJumpDouble) { pose_jump_is_a_fault<double>(1.0, 0.0, true); }
+TEST(EcuApp, PoseJumpOfOneMetreIsPoseJumpFloat) { pose_jump_is_a_fault<float>(1.0, 0.0, true); }
+TEST(EcuApp, PoseJumpBackwardsIsPoseJump) { pose_jump_is_a_fault<double>(-0.6, 0.0, true); }
+TEST(EcuApp, HeadingJumpIsPoseJump) { pose_jump_is_a_fault<double>(0.0, 0.15, true); }
+TEST(EcuApp, PoseStepBelowTheLimitsKeepsTracking) { pose_jump_is_a_fault<double>(0.3, 0.05, false); }
+
+// Normal driving never trips the pose check: accelerating to ~4 m/s, curving both ways at the
+// steering limit of the limiter, braking to a stop and standing, with uniform pose noise of
+// +-5 mm / +-0.002 rad (2.5x the slalom scenario's) and the DBC quantisation, across the +-pi
+// heading wrap, in double and float.
+// tight: without noise and with limits of 1 cm / 2 mrad, which pass only if the prediction uses
+// the speed and the yaw rate (0.0077 rad per step at 4 m/s and 0.45 rad steering).
+template <class S>
+static void normal_driving_never_trips_the_pose_check(bool tight = false) {
+  Rig<S> r;
+  if (tight) {
+    EcuConfig<S> cfg;
+    cfg.pose_check.max_position_dev_m = static_cast<S>(0.01);
+    cfg.pose_check.max_heading_dev_rad = static_cast<S>(0.002);
+    CHECK(r.app.configure(cfg) == Status::Ok);
+  } else {
+    r.veh.pos_noise_m = 0.005;
+    r.veh.psi_noise_rad = 0.002;
+  }
+  r.veh.psi = 3.0;  // drives through the +-pi wrap of POSE_HEADING
+  r.engage();
+  for (int i = 0; i < 3000; ++i) {
+    r.ctl.steer = static_cast<S>(0.45 * std::sin(static_cast<double>(i) * 0.01));
+    r.ctl.accel = static_cast<S>(i < 400 ? 1.0 : (i < 2000 ? 0.0 : -1.5));  // up to 4 m/s, cruise, stop
+    r.period();
+    CHECK_TRUE(r.app.state() == SupervisorState::Tracking);
+    if (r.app.state() != SupervisorState::Tracking) {
+      UT_PRINT(StringFromFormat("left TRACKING at step %d, reason %d", i, static_cast<int>(r.app.reason()))
+                   .asCharString());
+      break;
+    }
+  }
+  CHECK(r.veh.v == 0.0);  // stopped and standing at the end
+}
+TEST(EcuApp, NormalDrivingWithNoiseNeverTripsThePoseCheckDouble) { normal_driving_never_trips_the_pose_check<double>(); }
+TEST(EcuApp, NormalDrivingWithNoiseNeverTripsThePoseCheckFloat) { normal_driving_never_trips_the_pose_check<float>(); }
+TEST(EcuApp, PosePredictionIsAccurateToAFewMillimetres) { normal_driving_never_trips_the_pose_check<double>(true); }

@@ -198,7 +198,7 @@ TEST(DbcEnums, FullTablesAreCompared) {
   CHECK_TRUE(detail::enum_matches_value_table<Reason>(g::kFaultCodeValueTable));
   CHECK_TRUE(detail::enum_matches_value_table<EngageRequest>(g::kEngageReqValueTable));
   LONGS_EQUAL(5, g::kSupervisorStateValueCount);
-  LONGS_EQUAL(16, g::kFaultCodeValueCount);
+  LONGS_EQUAL(18, g::kFaultCodeValueCount);
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kWrongName));
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kExtraEntry));    // DBC has a value the enum lacks
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kMissingEntry));  // enum has a value the DBC lacks

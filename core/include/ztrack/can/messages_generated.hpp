@@ -180,10 +180,12 @@ enum class FaultCodeValue : std::uint8_t {
   kLocalStopRequest = 13,
   kShutdown = 14,
   kGoalReached = 15,
+  kStepDeadlineMissed = 16,
+  kPoseJump = 17,
 };
 /// The same value table as data (value, DBC name), in value order, for full-table checks.
-constexpr std::size_t kFaultCodeValueCount = 16;
-constexpr std::array<ValueName, kFaultCodeValueCount> kFaultCodeValueTable{{{0, "NONE"}, {1, "DISENGAGE_REQUEST"}, {2, "POSE_TIMEOUT"}, {3, "VEHICLE_STATE_TIMEOUT"}, {4, "ENGAGE_REQUEST_TIMEOUT"}, {5, "LOCALISATION_INVALID"}, {6, "TRACKER_ERROR"}, {7, "COMMAND_NOT_FINITE"}, {8, "BUS_OFF"}, {9, "SAFE_STOP_TIMEOUT"}, {10, "INVALID_CONFIG"}, {11, "TRAJECTORY_COMPLETE"}, {12, "ENGAGE_REQUEST_INVALID"}, {13, "LOCAL_STOP_REQUEST"}, {14, "SHUTDOWN"}, {15, "GOAL_REACHED"}}};
+constexpr std::size_t kFaultCodeValueCount = 18;
+constexpr std::array<ValueName, kFaultCodeValueCount> kFaultCodeValueTable{{{0, "NONE"}, {1, "DISENGAGE_REQUEST"}, {2, "POSE_TIMEOUT"}, {3, "VEHICLE_STATE_TIMEOUT"}, {4, "ENGAGE_REQUEST_TIMEOUT"}, {5, "LOCALISATION_INVALID"}, {6, "TRACKER_ERROR"}, {7, "COMMAND_NOT_FINITE"}, {8, "BUS_OFF"}, {9, "SAFE_STOP_TIMEOUT"}, {10, "INVALID_CONFIG"}, {11, "TRAJECTORY_COMPLETE"}, {12, "ENGAGE_REQUEST_INVALID"}, {13, "LOCAL_STOP_REQUEST"}, {14, "SHUTDOWN"}, {15, "GOAL_REACHED"}, {16, "STEP_DEADLINE_MISSED"}, {17, "POSE_JUMP"}}};
 
 /// Value table (DBC VAL_) of signal PoseValid.
 enum class PoseValidValue : std::uint8_t {

@@ -55,6 +55,17 @@ struct NoStageProbe {
   void mark(EcuStage) {}
 };
 
+/// Pose plausibility check: each new pose pair against the one predicted from the previous pair
+/// and VEHICLE_STATE (kinematic bicycle about the rear axle: psi' = v tan(delta) / L, position
+/// advanced along the mid-interval heading); a larger deviation while TRACKING is POSE_JUMP.
+template <class S>
+struct PoseCheckConfig {
+  S max_position_dev_m{c<S>(0.5)};    ///< |predicted - measured| position above this is a jump (> 0)
+  S max_heading_dev_rad{c<S>(0.1)};   ///< |predicted - measured| heading above this is a jump (> 0)
+  S wheelbase_m{c<S>(2.5)};           ///< L of the yaw-rate prediction (> 0)
+  std::int64_t max_interval_us{100000};///< pairs further apart than this are not compared (re-seed, > 0)
+};
+
 /// ECU application parameters.
 template <class S>
 struct EcuConfig {
@@ -66,6 +77,9 @@ struct EcuConfig {
   std::uint8_t max_consecutive_counter_errors{3};///< N of the rx counter check
   std::uint8_t resync_frames{2};                 ///< good counters in a row that revalidate a stream
   std::uint32_t status_every_n_steps{1};         ///< CONTROLLER_STATUS period in steps (>= 1)
+  std::int64_t max_step_gap_us{50000};           ///< step-to-step interval above this while TRACKING:
+                                                 ///< STEP_DEADLINE_MISSED (> period_us)
+  PoseCheckConfig<S> pose_check{};               ///< the pose plausibility check (POSE_JUMP)
 };
 
 /// Counters and last values, for logs and tests.
@@ -113,7 +127,8 @@ class EcuApp {
     const bool ok = cfg.period_us > 0 && cfg.period_us <= 100000 && validate(cfg.limits) &&
                     validate(cfg.supervisor) && m::isfinite(cfg.tracking_error_limit_m) &&
                     cfg.tracking_error_limit_m > S(0) && cfg.status_every_n_steps >= 1 && cfg.resync_frames >= 1 &&
-                    cfg.supervisor.safe_stop_decel_m_s2 <= -cfg.limits.min_accel_m_s2;
+                    cfg.supervisor.safe_stop_decel_m_s2 <= -cfg.limits.min_accel_m_s2 &&
+                    cfg.max_step_gap_us > cfg.period_us && valid_pose_check(cfg.pose_check);
     if (!ok) return Status::InvalidArgument;
     cfg_ = cfg;
     limiter_.configure(cfg.limits);
@@ -170,9 +185,10 @@ class EcuApp {
     ++diag_.steps;
     receive(now_us, rx, n_rx);
     probe_.mark(EcuStage::Receive);
+    const bool step_gap = step_gap_exceeded(now_us);
     const InputsFresh fresh = assess_inputs(now_us);
     probe_.mark(EcuStage::Inputs);
-    supervise(now_us, fresh);
+    supervise(now_us, fresh, step_gap);
     probe_.mark(EcuStage::Supervise);
     const Actuation act = actuate(now_us, fresh);
     probe_.mark(EcuStage::Limit);
@@ -205,6 +221,7 @@ class EcuApp {
     bool pose{false};
     bool vehicle_state{false};
     bool engage{false};
+    bool pose_jump{false};  ///< a new pose pair failed the plausibility check
   };
   /// The step's command and the flags of its frames.
   struct Actuation {
@@ -213,6 +230,48 @@ class EcuApp {
     bool accel_active{false};
     bool standstill_req{false};
   };
+
+  /// True if every field of a pose check configuration is finite and positive.
+  static bool valid_pose_check(const PoseCheckConfig<S>& p) {
+    return m::isfinite(p.max_position_dev_m) && p.max_position_dev_m > S(0) && m::isfinite(p.max_heading_dev_rad) &&
+           p.max_heading_dev_rad > S(0) && m::isfinite(p.wheelbase_m) && p.wheelbase_m > S(0) && p.max_interval_us > 0;
+  }
+
+  /// True if the gap since the previous step exceeds max_step_gap_us (false on the first step); records now_us.
+  bool step_gap_exceeded(std::int64_t now_us) {
+    const bool gap = have_last_step_ && (now_us - last_step_us_) > cfg_.max_step_gap_us;
+    have_last_step_ = true;
+    last_step_us_ = now_us;
+    return gap;
+  }
+
+  /// Compares a new pose pair with the one predicted from the previous pair and the vehicle state over
+  /// the elapsed time; returns true if it deviates beyond the limits (or is not finite). Cost: one
+  /// tan, sin, cos, hypot. Pairs further apart than max_interval_us only re-seed the prediction.
+  bool pose_implausible() {
+    const std::int64_t t_us = pairing_.paired_us();
+    if (!pairing_.has_pair() || (have_prev_pose_ && t_us == prev_pose_us_)) return false;  // no new pair
+    const PoseCheckConfig<S>& pc = cfg_.pose_check;
+    bool jump = false;
+    const std::int64_t dt_us = t_us - prev_pose_us_;
+    if (have_prev_pose_ && dt_us >= 0 && dt_us <= pc.max_interval_us) {
+      const S dt_s = static_cast<S>(dt_us) * c<S>(1e-6);
+      const S v = rx_.values().vehicle.v_m_s;
+      const S yaw_rate = v * m::tan(rx_.values().vehicle.steer_rad) / pc.wheelbase_m;
+      const S psi_mid = prev_psi_rad_ + c<S>(0.5) * yaw_rate * dt_s;
+      const S dx = pairing_.x_m() - (prev_x_m_ + v * m::cos(psi_mid) * dt_s);
+      const S dy = pairing_.y_m() - (prev_y_m_ + v * m::sin(psi_mid) * dt_s);
+      const S dpsi = m::wrap_pi(pairing_.psi_rad() - (prev_psi_rad_ + yaw_rate * dt_s));
+      const S dev_m = m::hypot(dx, dy);
+      jump = !(dev_m <= pc.max_position_dev_m) || !(m::abs(dpsi) <= pc.max_heading_dev_rad);
+    }
+    have_prev_pose_ = true;
+    prev_pose_us_ = t_us;
+    prev_x_m_ = pairing_.x_m();
+    prev_y_m_ = pairing_.y_m();
+    prev_psi_rad_ = pairing_.psi_rad();
+    return jump;
+  }
 
   /// Stage 1: every received frame through its table row (checks, then decoder).
   void receive(std::int64_t now_us, const can::Frame* rx, std::size_t n_rx) {
@@ -244,11 +303,15 @@ class EcuApp {
     diag_.pose_fresh = f.pose;
     diag_.vehicle_state_fresh = f.vehicle_state;
     diag_.engage_fresh = f.engage;
+    f.pose_jump = pose_implausible();
     return f;
   }
 
-  /// Stage 3: the supervisor; starts the controller on engagement.
-  void supervise(std::int64_t now_us, const InputsFresh& fresh) {
+  /// Stage 3: the supervisor; a step gap or a pose jump ends TRACKING before the supervisor's own
+  /// checks (STEP_DEADLINE_MISSED, then POSE_JUMP); starts the controller on engagement.
+  void supervise(std::int64_t now_us, const InputsFresh& fresh, bool step_gap) {
+    if (step_gap) sup_.trip(now_us, Reason::StepDeadlineMissed);
+    if (fresh.pose_jump) sup_.trip(now_us, Reason::PoseJump);
     SupervisorInputs<S> in;
     in.config_valid = configured_;
     in.trajectory_loaded = ref_ != nullptr;
@@ -362,6 +425,13 @@ class EcuApp {
   bool bus_off_{false};
   std::uint32_t overruns_{0};
   std::uint32_t status_step_{0};
+  bool have_last_step_{false};
+  std::int64_t last_step_us_{0};
+  bool have_prev_pose_{false};
+  std::int64_t prev_pose_us_{0};
+  S prev_x_m_{};
+  S prev_y_m_{};
+  S prev_psi_rad_{};
   EcuDiagnostics<S> diag_{};
   Probe probe_{};
 };

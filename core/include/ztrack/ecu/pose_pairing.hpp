@@ -53,6 +53,8 @@ class PosePairing {
   S psi_rad() const { return psi_rad_; }
   /// POSE_VALID of the last pair (false before any).
   bool localisation_valid() const { return valid_; }
+  /// True once a pair has been formed.
+  bool has_pair() const { return have_; }
   /// Time of the last pair: receive time of its older frame.
   std::int64_t paired_us() const { return t_us_; }
 

@@ -3,7 +3,7 @@
 //
 //   INIT --(trajectory loaded, inputs fresh)--> READY --(engage edge)--> TRACKING
 //   READY --(inputs lost)--> INIT
-//   TRACKING --(disengage, stale/invalid input, tracker error, bus-off, end)--> SAFE_STOP
+//   TRACKING --(disengage, stale/invalid input, tracker error, bus-off, end, step gap, pose jump)--> SAFE_STOP
 //   TRACKING --(the controller stopped on the goal of a profiled route)--> SAFE_STOP(GOAL_REACHED)
 //   SAFE_STOP --(standstill, non-fault reason but GOAL_REACHED)--> INIT
 //   SAFE_STOP(GOAL_REACHED) at standstill: holds the standstill until the engage request is
@@ -44,6 +44,8 @@ enum class Reason : std::uint8_t {
   LocalStopRequest = 13,  ///< the platform's stop switch (EcuApp::request_safe_stop), clearable
   Shutdown = 14,          ///< the ECU is shutting down (EcuApp::request_safe_stop), never cleared
   GoalReached = 15,       ///< stopped on the goal of a profiled route: standstill held until released
+  StepDeadlineMissed = 16,///< two consecutive steps further apart than EcuConfig::max_step_gap_us (CPU starvation)
+  PoseJump = 17,          ///< a pose off the one predicted from the previous pose and the vehicle state (EcuConfig::pose_check)
 };
 
 /// Stable upper-case name of a state, as in the DBC value table.
@@ -77,6 +79,8 @@ constexpr const char* to_string(Reason r) {
     case Reason::LocalStopRequest: return "LOCAL_STOP_REQUEST";
     case Reason::Shutdown: return "SHUTDOWN";
     case Reason::GoalReached: return "GOAL_REACHED";
+    case Reason::StepDeadlineMissed: return "STEP_DEADLINE_MISSED";
+    case Reason::PoseJump: return "POSE_JUMP";
   }
   return "UNKNOWN";
 }

@@ -85,6 +85,12 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
     if (f.integer("resync_frames", n, false, 1.0, 15.0, "an integer in [1, 15]")) {
       c.resync_frames = static_cast<std::uint8_t>(n);
     }
+    n = c.max_step_gap_periods;
+    if (f.integer("max_step_gap_periods", n, false, 2.0, 1000.0, "an integer in [2, 1000]")) {
+      c.max_step_gap_periods = static_cast<std::uint32_t>(n);
+    }
+    f.number("pose_jump_max_m", c.pose_jump_max_m, false, 0.0, 100.0, true, "in (0, 100]");
+    f.number("pose_jump_max_rad", c.pose_jump_max_rad, false, 0.0, 3.2, true, "in (0, 3.2]");
   }
 
   if (const nlohmann::json* t = top.object("timeouts", false)) {
@@ -193,6 +199,10 @@ ecu::EcuConfig<double> ecu_app_config(const EcuProgramConfig& c) {
   e.max_consecutive_counter_errors = c.max_consecutive_counter_errors;
   e.resync_frames = c.resync_frames;
   e.status_every_n_steps = c.status_every_n_steps;
+  e.max_step_gap_us = static_cast<std::int64_t>(c.max_step_gap_periods) * c.app.period_us;
+  e.pose_check.max_position_dev_m = c.pose_jump_max_m;
+  e.pose_check.max_heading_dev_rad = c.pose_jump_max_rad;
+  e.pose_check.wheelbase_m = v.wheelbase_m;
   return e;
 }
 

@@ -32,6 +32,9 @@ struct EcuProgramConfig {
   std::uint16_t max_outside_region_steps{100};       ///< supervisor.max_outside_region_steps
   std::uint8_t max_consecutive_counter_errors{3};    ///< supervisor.max_consecutive_counter_errors
   std::uint8_t resync_frames{2};                     ///< supervisor.resync_frames
+  std::uint32_t max_step_gap_periods{5};   ///< supervisor.max_step_gap_periods: STEP_DEADLINE_MISSED above this
+  double pose_jump_max_m{0.5};             ///< supervisor.pose_jump_max_m: POSE_JUMP position deviation
+  double pose_jump_max_rad{0.1};           ///< supervisor.pose_jump_max_rad: POSE_JUMP heading deviation
   std::int64_t safe_stop_margin_us{2000000};  ///< timeouts.safe_stop_margin_s
   std::int64_t shutdown_max_us{5000000};      ///< timeouts.shutdown_s: longest wait for standstill at exit
   RouteSource route_source{RouteSource::Config};  ///< route.source
