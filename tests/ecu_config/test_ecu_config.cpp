@@ -223,3 +223,37 @@ TEST(RoutePlanning, ProfiledRoute) {
   const std::string e = error_for(R"("tracking_s": 10})", R"("tracking_s": 10, "profile": {"v_start_m_s": 0}})");
   STRCMP_CONTAINS("route.profile.stop_at_end is missing", e.c_str());
 }
+
+// supervisor.max_step_gap_periods (STEP_DEADLINE_MISSED) and supervisor.pose_jump_max_m/_rad
+// (POSE_JUMP): defaults 5 periods, 0.5 m, 0.1 rad; the step gap scales with the period, the pose
+// check uses the vehicle's wheelbase; out-of-range values are refused by name.
+TEST(EcuConfigFile, StepGapAndPoseJumpLimits) {
+  EcuProgramConfig c;
+  std::string err;
+  CHECK_TEXT(config::load_ecu_config(kPaper, c, err), err.c_str());
+  ecu::EcuConfig<double> e = config::ecu_app_config(c);
+  CHECK_EQUAL(50000, e.max_step_gap_us);  // 5 periods of 10 ms
+  DOUBLES_EQUAL(0.5, e.pose_check.max_position_dev_m, 0.0);
+  DOUBLES_EQUAL(0.1, e.pose_check.max_heading_dev_rad, 0.0);
+  DOUBLES_EQUAL(2.5, e.pose_check.wheelbase_m, 0.0);
+  std::string text = kMinimal;
+  const std::string name_field = "\"name\": \"t\",";
+  text.replace(text.find(name_field), name_field.size(),
+               "\"name\": \"t\", \"supervisor\": {\"max_step_gap_periods\": 8, \"pose_jump_max_m\": 0.25, "
+               "\"pose_jump_max_rad\": 0.05},");
+  CHECK_TEXT(config::parse_ecu_config(text, c, err), err.c_str());
+  e = config::ecu_app_config(c);
+  CHECK_EQUAL(8 * c.app.period_us, e.max_step_gap_us);
+  DOUBLES_EQUAL(0.25, e.pose_check.max_position_dev_m, 0.0);
+  DOUBLES_EQUAL(0.05, e.pose_check.max_heading_dev_rad, 0.0);
+  EcuProgramConfig back;
+  CHECK_TEXT(config::parse_ecu_config(config::to_json_text(c), back, err), err.c_str());
+  CHECK_EQUAL(8U, back.max_step_gap_periods);
+  DOUBLES_EQUAL(0.25, back.pose_jump_max_m, 0.0);
+  STRCMP_EQUAL("ecu-config: supervisor.max_step_gap_periods must be an integer in [2, 1000]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"supervisor\": {\"max_step_gap_periods\": 1},").c_str());
+  STRCMP_EQUAL("ecu-config: supervisor.pose_jump_max_m must be in (0, 100]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"supervisor\": {\"pose_jump_max_m\": 0},").c_str());
+  STRCMP_EQUAL("ecu-config: supervisor.pose_jump_max_rad must be in (0, 3.2]",
+               error_for("\"name\": \"t\",", "\"name\": \"t\", \"supervisor\": {\"pose_jump_max_rad\": 4},").c_str());
+}

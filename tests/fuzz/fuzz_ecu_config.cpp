@@ -30,7 +30,8 @@ const char* const kFields[] = {"name", "can", "can.interface", "rates", "rates.c
                                "controller.discretisation", "actuators", "actuators.max_jerk_m_s3", "supervisor",
                                "supervisor.tracking_error_limit_m", "supervisor.standstill_speed_m_s",
                                "supervisor.max_outside_region_steps", "supervisor.max_consecutive_counter_errors",
-                               "supervisor.resync_frames", "timeouts", "timeouts.safe_stop_margin_s",
+                               "supervisor.resync_frames", "supervisor.max_step_gap_periods",
+                               "supervisor.pose_jump_max_m", "supervisor.pose_jump_max_rad", "timeouts", "timeouts.safe_stop_margin_s",
                                "timeouts.shutdown_s", "route", "route.source", "route.waypoints", "route.speed_m_s",
                                "route.kappa_max_per_m", "route.sigma_max_per_m2", "route.tracking_s", nullptr};
 
@@ -60,6 +61,10 @@ void check_accepted(const ztrack::config::EcuProgramConfig& c) {
   ZT_FUZZ_CHECK(in_range(c.standstill_speed_m_s, 0, 5, true), "standstill_speed_m_s %g", c.standstill_speed_m_s);
   ZT_FUZZ_CHECK(c.max_consecutive_counter_errors <= 15 && c.resync_frames >= 1 && c.resync_frames <= 15,
                 "counter errors %u resync %u", c.max_consecutive_counter_errors, c.resync_frames);
+  ZT_FUZZ_CHECK(c.max_step_gap_periods >= 2 && c.max_step_gap_periods <= 1000, "max_step_gap_periods %u",
+                c.max_step_gap_periods);
+  ZT_FUZZ_CHECK(in_range(c.pose_jump_max_m, 0, 100, true) && in_range(c.pose_jump_max_rad, 0, 3.2, true),
+                "pose_jump_max %g m %g rad", c.pose_jump_max_m, c.pose_jump_max_rad);
   ZT_FUZZ_CHECK(c.safe_stop_margin_us > 0 && c.safe_stop_margin_us <= 60000000, "safe_stop_margin %lld us",
                 static_cast<long long>(c.safe_stop_margin_us));
   ZT_FUZZ_CHECK(c.shutdown_max_us > 0 && c.shutdown_max_us <= 600000000, "shutdown %lld us",

@@ -156,7 +156,10 @@ std::string to_json_text(const EcuProgramConfig& c) {
                      {"standstill_speed_m_s", c.standstill_speed_m_s},
                      {"max_outside_region_steps", c.max_outside_region_steps},
                      {"max_consecutive_counter_errors", c.max_consecutive_counter_errors},
-                     {"resync_frames", c.resync_frames}};
+                     {"resync_frames", c.resync_frames},
+                     {"max_step_gap_periods", c.max_step_gap_periods},
+                     {"pose_jump_max_m", c.pose_jump_max_m},
+                     {"pose_jump_max_rad", c.pose_jump_max_rad}};
   j["timeouts"] = {{"safe_stop_margin_s", static_cast<double>(c.safe_stop_margin_us) * 1e-6},
                    {"shutdown_s", static_cast<double>(c.shutdown_max_us) * 1e-6}};
   json wps = json::array();
