@@ -55,7 +55,7 @@ struct NoStageProbe {
   void mark(EcuStage) {}
 };
 
-/// Pose plausibility check: each new pose pair against the one predicted from the previous pair
+/// Pose plausibility check: each received pose pair against the one predicted from the previous pair
 /// and VEHICLE_STATE (kinematic bicycle about the rear axle: psi' = v tan(delta) / L, position
 /// advanced along the mid-interval heading); a larger deviation while TRACKING is POSE_JUMP.
 template <class S>
@@ -221,7 +221,7 @@ class EcuApp {
     bool pose{false};
     bool vehicle_state{false};
     bool engage{false};
-    bool pose_jump{false};  ///< a new pose pair failed the plausibility check
+    bool pose_jump{false};  ///< the latest pose pair failed the plausibility check
   };
   /// The step's command and the flags of its frames.
   struct Actuation {
@@ -245,12 +245,12 @@ class EcuApp {
     return gap;
   }
 
-  /// Compares a new pose pair with the one predicted from the previous pair and the vehicle state over
+  /// Compares the latest pose pair with the one predicted from the previous pair and the vehicle state over
   /// the elapsed time; returns true if it deviates beyond the limits (or is not finite). Cost: one
   /// tan, sin, cos, hypot. Pairs further apart than max_interval_us only re-seed the prediction.
   bool pose_implausible() {
     const std::int64_t t_us = pairing_.paired_us();
-    if (!pairing_.has_pair() || (have_prev_pose_ && t_us == prev_pose_us_)) return false;  // no new pair
+    if (!pairing_.has_pair() || (have_prev_pose_ && t_us == prev_pose_us_)) return false;  // no further pair
     const PoseCheckConfig<S>& pc = cfg_.pose_check;
     bool jump = false;
     const std::int64_t dt_us = t_us - prev_pose_us_;
