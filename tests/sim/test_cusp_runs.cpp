@@ -33,7 +33,7 @@ Scenario load(const char* name) {
 /// Runs the scenario and checks the figures; returns the summary.
 Summary check_manoeuvre(const char* name, std::int64_t min_cusps, bool use_float = false) {
   Scenario s = load(name);
-  s.use_float = use_float;
+  s.scalar = use_float ? ControllerScalar::Float : ControllerScalar::Double;
   CHECK_EQUAL(int(config::RoutePlanner::CcReedsShepp), int(s.planner));
   RunResult r;
   std::string err;
