@@ -306,7 +306,9 @@ TEST(Supervisor, EveryRawValueHasItsDbcNameOrUnknown) {
   }
   STRCMP_EQUAL("UNKNOWN", to_string(static_cast<SupervisorState>(5)));
   STRCMP_EQUAL("GOAL_REACHED", to_string(static_cast<Reason>(15)));
-  STRCMP_EQUAL("UNKNOWN", to_string(static_cast<Reason>(16)));
+  STRCMP_EQUAL("STEP_DEADLINE_MISSED", to_string(static_cast<Reason>(16)));
+  STRCMP_EQUAL("POSE_JUMP", to_string(static_cast<Reason>(17)));
+  STRCMP_EQUAL("UNKNOWN", to_string(static_cast<Reason>(18)));
   STRCMP_EQUAL("INVALID", to_string(static_cast<EngageRequest>(3)));
   STRCMP_EQUAL("UNKNOWN", to_string(static_cast<EngageRequest>(4)));
 }

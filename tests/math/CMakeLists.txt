@@ -71,8 +71,12 @@ set_source_files_properties(${_m3_loop}/src/loop_plant.cpp PROPERTIES COMPILE_OP
 add_executable(ztrack-gen-m3-path-table ${_m3_loop}/tools/gen_path_table.cpp)
 target_link_libraries(ztrack-gen-m3-path-table PRIVATE ztrack_core)
 ztrack_warnings(ztrack-gen-m3-path-table)
-add_test(NAME fw.m3.path_table_drift
-  COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:ztrack-gen-m3-path-table>
-    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper_path_table.hpp
-    -DREF=${_m3_loop}/include/ztrack_fw_m3/paper_path_table.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/path_table_drift.cmake)
-set_tests_properties(fw.m3.path_table_drift PROPERTIES LABELS "unit;fixed" TIMEOUT 60)
+# The generator is a build-host program: the drift check runs where the build runs (not under
+# the cross builds' emulators, where CMake would execute the target binary directly).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME fw.m3.path_table_drift
+    COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:ztrack-gen-m3-path-table>
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper_path_table.hpp
+      -DREF=${_m3_loop}/include/ztrack_fw_m3/paper_path_table.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/path_table_drift.cmake)
+  set_tests_properties(fw.m3.path_table_drift PROPERTIES LABELS "unit;fixed" TIMEOUT 60)
+endif()

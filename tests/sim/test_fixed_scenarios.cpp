@@ -67,7 +67,10 @@ void check_fixed_against_double(const char* name) {
   print_row(name, "fixed", q);
   CHECK(q.scalar == "fixed");
   LONGS_EQUAL(d.steps, q.steps);
-  LONGS_EQUAL(d.steps_not_ok, q.steps_not_ok);
+  // The steps that are not Ok are those at rest on the reference (start, goal): the one whose
+  // speed is on the threshold may fall either side between scalars and targets (double gives 35
+  // on x86-64 and 36 on aarch64 on paper_profile_offpath), so the counts agree within one.
+  CHECK_TEXT(d.steps_not_ok - q.steps_not_ok <= 1 && q.steps_not_ok - d.steps_not_ok <= 1, name);
   // The acceptance figures.
   CHECK_TEXT(q.max_error_last_5s_m <= 1e-3, name);
   CHECK_TEXT(d.settle_time_s.has_value() && q.settle_time_s.has_value(), name);
