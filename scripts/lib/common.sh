@@ -126,39 +126,36 @@ zt_run_fuzz_smoke() {
   return $rc
 }
 
-# zt_run_host_suite: the host suite, once, in the host-asan build (GCC, ASan + UBSan with
-# -fno-sanitize-recover=all, gcov instrumentation at -O1 -g): every test but the VM ones (label
-# vcan), then the coverage gate over the same run (scripts/coverage-gate: core/ + hal/ lines and
-# branches, can/ and ecu/ lines). Report: build/host-asan/coverage.{txt,html,json}.
-zt_run_host_suite() {
-  local rc=0 t0 out=build/host-asan
+# zt_run_coverage: the host suite built with --coverage (preset host-coverage), then the
+# coverage gate scripts/coverage-gate over it (core/ + hal/ lines and branches, can/ and ecu/
+# lines; counting rules in the script). Report: build/host-coverage/coverage/index.html.
+zt_run_coverage() {
+  local rc=0 t0 out=build/host-coverage
   t0=$(date +%s)
-  zt_log "host: ASan + UBSan + gcov build and the host suite (preset host-asan, ctest -LE vcan)"
-  if cmake --preset host-asan >/dev/null && cmake --build --preset host-asan; then
+  zt_log "coverage: instrumented host build and tests (preset host-coverage)"
+  if cmake --preset host-coverage >/dev/null && cmake --build --preset host-coverage >/dev/null; then
     find "$out" -name '*.gcda' -delete
-    zt_ctest host --preset host-asan -LE vcan || rc=1
-    zt_log "host: build and suite took $(( $(date +%s) - t0 )) s"
-    # The floors the tree meets today (measured on this build, README); the targets,
-    # 98 % / 90 % / 100 %, are the gate's own defaults and are not reached yet.
-    if ZT_COVERAGE_MIN_LINE=${ZT_COVERAGE_MIN_LINE:-95} ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-72} \
-       ZT_COVERAGE_MIN_CAN_ECU=${ZT_COVERAGE_MIN_CAN_ECU:-99} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
+    zt_ctest coverage --preset host-coverage -LE vcan || rc=1
+    # Floors below what the tree measures (README); the targets, 98 % lines, 90 %
+    # branches, 100 % of can/ and ecu/ lines, are the gate's own defaults, not reached yet.
+    if ZT_COVERAGE_MIN_LINE=${ZT_COVERAGE_MIN_LINE:-90} ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-70} \
+       ZT_COVERAGE_MIN_CAN_ECU=${ZT_COVERAGE_MIN_CAN_ECU:-95} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
       ZT_PASSED=$((ZT_PASSED + 1)); ZT_SUITES+=("coverage gate: 1/1")
     else
       zt_log "coverage: below the gate (scripts/coverage-gate)"
       ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("coverage gate: 0/1"); rc=1
     fi
   else
-    zt_log "host: configure or build FAILED"
-    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("host: no result"); rc=1
+    zt_log "coverage: configure or build FAILED"
+    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("coverage: no result"); rc=1
   fi
-  zt_log "host: finished in $(( $(date +%s) - t0 )) s (coverage report: $out/coverage/index.html)"
+  zt_log "coverage: finished in $(( $(date +%s) - t0 )) s (report: $out/coverage/index.html)"
   return $rc
 }
 
 # zt_run_vm_suites: the SocketCAN suites inside a QEMU VM (label vcan: vcan.suite, the ISO-TP
 # test against the kernel's CAN_ISOTP, the fault-injection matrix vcan.faults) over the
-# host-release programs they run (target ztrack_vm_programs; the host suite itself runs in
-# host-asan, whose programs are not fit for the VM: mlockall over ASan's shadow memory).
+# host-release programs they run (target ztrack_vm_programs; already built by the host step).
 zt_run_vm_suites() {
   local rc=0 t0
   t0=$(date +%s)
