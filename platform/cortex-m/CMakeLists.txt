@@ -58,7 +58,8 @@ set_tests_properties(fw.heap_link_rejected PROPERTIES LABELS firmware TIMEOUT 12
   PASS_REGULAR_EXPRESSION "heap allocator linked")
 
 # The paper's closed loop in float (ztrack_fw/paper_loop.hpp, shared with tests/firmware).
-ztrack_add_firmware(ztrack-fw-paper SOURCES src/paper_main.cpp LIBS ztrack_core)
+# Without the actuator compensation's code (app/tracking_controller.hpp): it does not fit the budget.
+ztrack_add_firmware(ztrack-fw-paper SOURCES src/paper_main.cpp LIBS ztrack_core DEFINITIONS ZTRACK_ACTUATOR_COMPENSATION=0)
 
 # Flash/RAM budget of the firmware with its 64-segment trajectory.
 set(ZTRACK_FW_FLASH_BUDGET 65536 CACHE STRING "ztrack-fw-paper flash budget, bytes")

@@ -89,6 +89,8 @@ set_tests_properties(fw.m3.size_budget PROPERTIES LABELS firmware TIMEOUT 30)
 add_library(ztrack_fw_m3_loop_control OBJECT src/loop_control.cpp)
 target_include_directories(ztrack_fw_m3_loop_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ZT_CM}/include)
 target_link_libraries(ztrack_fw_m3_loop_control PRIVATE ztrack_core)
+# Without the actuator compensation (app/tracking_controller.hpp): the 64 KiB flash budget.
+target_compile_definitions(ztrack_fw_m3_loop_control PRIVATE ZTRACK_ACTUATOR_COMPENSATION=0)
 ztrack_warnings(ztrack_fw_m3_loop_control)
 # Plant TU (double, soft-float on the M3): not checked, by design. No FMA contraction, so that
 # its double arithmetic gives the same bits on every target (aarch64 would fuse a*b+c).

@@ -50,6 +50,14 @@
 #include <cstdint>
 
 #include "ztrack/app/actuator_compensation.hpp"
+
+// ZTRACK_ACTUATOR_COMPENSATION (default 1): 0 builds the controller without the actuator
+// compensation's code (configure() then refuses compensate_actuators with InvalidArgument).
+// The Cortex-M4F paper image and the Cortex-M3 loop are built so: with it they exceed their
+// 64 KiB flash budgets (73,712 B measured for ztrack-fw-paper; docs/actuator-dynamics.md).
+#ifndef ZTRACK_ACTUATOR_COMPENSATION
+#define ZTRACK_ACTUATOR_COMPENSATION 1
+#endif
 #include "ztrack/app/command_saturation.hpp"
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/control/bicycle_mapping.hpp"
@@ -178,9 +186,13 @@ Status TrackingController<S, Ref>::configure(const ControllerParams<S>& p) {
   if (p.controller == ControllerType::ZeroErrorEps) st = zero_error_.configure(ep);
   if (p.controller == ControllerType::PlainEps) st = plain_.configure(ep);
   if (st != Status::Ok) return Status::InvalidArgument;
+#if ZTRACK_ACTUATOR_COMPENSATION
   if (p.compensate_actuators && comp_.configure(p.actuator, p.vehicle, period_s) != Status::Ok) {
     return Status::InvalidArgument;
   }
+#else
+  if (p.compensate_actuators) return Status::InvalidArgument;
+#endif
   p_ = p;
   bicycle_ = bp;
   period_s_ = period_s;
@@ -424,7 +436,9 @@ ControllerOutput<S> TrackingController<S, Ref>::step(std::int64_t t_us, const Me
     out.diag.error_m = (Vec2<S>(x.x_m, x.y_m) - d.p_m).norm();
     return out;
   }
+#if ZTRACK_ACTUATOR_COMPENSATION
   if (p_.compensate_actuators) return compensated_step(t_s, x, meas, out);
+#endif
   // Tracker (thm:eps-path-tracking or lem:converge_unicycle), bicycle mapping (eq:bicycle-angular-accel).
   control::TrackerOutput<S> to;
   control::BicycleCommand<S> bc;
