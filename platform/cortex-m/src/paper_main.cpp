@@ -12,7 +12,22 @@
 #include <cstdint>
 #include <new>
 
-#include "ztrack_fw/fmt.hpp"
+// The simulated vehicle (loop/bicycle_plant.hpp: soft-float double, the test harness, not the
+// product) is compiled for size, so that the image keeps its 64 KiB flash budget with the
+// plant's actuator dynamics: its dependencies first, at the image's -O2 (the controller uses
+// them), then only the plant's own definitions under -Os.
+#include "ztrack/app/control_types.hpp"
+#include "ztrack/math/scalar.hpp"
+#include "ztrack/math/vec.hpp"
+#include "ztrack/model/bicycle.hpp"
+#include "ztrack/model/rk4.hpp"
+#include "ztrack/status.hpp"
+#pragma GCC push_options
+#pragma GCC optimize("Os")
+#include "ztrack/loop/bicycle_plant.hpp"
+#include "ztrack_fw/fmt.hpp"  // the report's number formatting, also for size
+#pragma GCC pop_options
+
 #include "ztrack_fw/paper_loop.hpp"
 #include "ztrack_fw/runtime.hpp"
 #include "ztrack_fw/semihosting.hpp"

@@ -178,6 +178,9 @@ ztrack::Status run_paper_loop(const PaperScenario<S>& sc, PaperWorkspace<S, N>& 
 /// Writes the figures as "key=value" lines through sink(const char* line) (no printf;
 /// identical text on the MCU and the host; compared by platform/cortex-m/compare_figures.py).
 template <class S, class Sink>
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("Os")))  // the report, not the loop: compiled for size (flash budget)
+#endif
 void print_figures(const PaperFigures<S>& f, Sink&& sink) {
   KeyValueLines<Sink> out(sink);
   out.text("status", ztrack::to_string(f.status));
