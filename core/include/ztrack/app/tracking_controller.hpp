@@ -56,7 +56,7 @@
 // The Cortex-M4F paper image and the Cortex-M3 loop are built so: with it they exceed their
 // 64 KiB flash budgets (73,712 B measured for ztrack-fw-paper; docs/actuator-dynamics.md).
 #ifndef ZTRACK_ACTUATOR_COMPENSATION
-#define ZTRACK_ACTUATOR_COMPENSATION 1
+#define ZTRACK_ACTUATOR_COMPENSATION 1  // NOLINT(cppcoreguidelines-macro-usage): a build switch set with -D
 #endif
 #include "ztrack/app/command_saturation.hpp"
 #include "ztrack/app/control_types.hpp"
