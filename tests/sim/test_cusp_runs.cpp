@@ -14,21 +14,16 @@
 #include "ztrack/sim/scenario.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+#include "shipped_scenario.hpp"  // after CppUTest: it checks with CHECK_TRUE_TEXT
 
 using namespace ztrack;
 using namespace ztrack::sim;
 
 namespace {
 
-const std::string kSrc = ZTRACK_SOURCE_DIR;
 constexpr double kDeg = M_PI / 180.0;
 
-Scenario load(const char* name) {
-  Scenario s;
-  std::string err;
-  CHECK_TRUE_TEXT(load_scenario(kSrc + "/scenarios/" + name + ".json", s, err), err.c_str());
-  return s;
-}
+Scenario load(const char* name) { return ztrack_test::shipped_scenario(name); }
 
 /// Runs the scenario and checks the figures; returns the summary.
 Summary check_manoeuvre(const char* name, std::int64_t min_cusps, bool use_float = false) {

@@ -16,20 +16,15 @@
 #include "ztrack/sim/scenario.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+#include "shipped_scenario.hpp"  // after CppUTest: it checks with CHECK_TRUE_TEXT
 
 using namespace ztrack;
 using namespace ztrack::sim;
 
 namespace {
 
-const std::string kSrc = ZTRACK_SOURCE_DIR;
 
-Scenario load(const char* name) {
-  Scenario s;
-  std::string err;
-  CHECK_TRUE_TEXT(load_scenario(kSrc + "/scenarios/" + name + ".json", s, err), err.c_str());
-  return s;
-}
+Scenario load(const char* name) { return ztrack_test::shipped_scenario(name); }
 
 Summary run_in(Scenario s, ControllerScalar k) {
   s.scalar = k;

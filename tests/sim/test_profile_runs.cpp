@@ -12,21 +12,16 @@
 #include "ztrack/sim/scenario.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+#include "shipped_scenario.hpp"  // after CppUTest: it checks with CHECK_TRUE_TEXT
 
 using namespace ztrack;
 using namespace ztrack::sim;
 
 namespace {
 
-const std::string kSrc = ZTRACK_SOURCE_DIR;
 constexpr double kDeg = M_PI / 180.0;
 
-Scenario load(const char* name) {
-  Scenario s;
-  std::string err;
-  CHECK_TRUE_TEXT(load_scenario(kSrc + "/scenarios/" + name + ".json", s, err), err.c_str());
-  return s;
-}
+Scenario load(const char* name) { return ztrack_test::shipped_scenario(name); }
 
 RunResult run_profile(const Scenario& s) {
   RunResult r;
