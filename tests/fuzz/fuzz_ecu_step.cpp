@@ -66,8 +66,14 @@ bool edge_allowed(SupervisorState a, SupervisorState b, Reason r) {
   }
   // READY -> TRACKING -> SAFE_STOP within one step: the controller refused to start, or its first
   // output was judged unusable (EcuApp trips the supervisor after its step).
-  return a == SupervisorState::Ready && b == SupervisorState::SafeStop &&
-         (r == Reason::TrackerError || r == Reason::CommandNotFinite);
+  if (a == SupervisorState::Ready && b == SupervisorState::SafeStop &&
+      (r == Reason::TrackerError || r == Reason::CommandNotFinite)) {
+    return true;
+  }
+  // TRACKING -> SAFE_STOP -> FAULT within one step: a step gap or a pose jump ends TRACKING before
+  // the supervisor's step (EcuApp::supervise), which then finds the vehicle at standstill.
+  return a == SupervisorState::Tracking && b == SupervisorState::Fault &&
+         (r == Reason::StepDeadlineMissed || r == Reason::PoseJump);
 }
 
 /// The route, the ECU configuration and its limits: built once from config/ecu/paper.json.
@@ -379,7 +385,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const SupervisorState from = reset ? SupervisorState::Init : prev;
     ZT_FUZZ_CHECK(edge_allowed(from, cur, reason), "step %u: %s -> %s (reason %s) is not a documented edge", step,
                   ztrack::ecu::to_string(from), ztrack::ecu::to_string(cur), ztrack::ecu::to_string(reason));
-    ZT_FUZZ_CHECK(static_cast<unsigned>(reason) <= 14U, "reason %u", static_cast<unsigned>(reason));
+    // PoseJump is the last enumerator of Reason (supervisor.hpp): a value past it is not a DBC reason.
+    ZT_FUZZ_CHECK(static_cast<unsigned>(reason) <= static_cast<unsigned>(Reason::PoseJump), "reason %u",
+                  static_cast<unsigned>(reason));
     if (cur == SupervisorState::Fault) ZT_FUZZ_CHECK(ztrack::ecu::is_fault(reason), "FAULT with reason %s",
                                                      ztrack::ecu::to_string(reason));
     if (cur == SupervisorState::Tracking) {
