@@ -153,3 +153,13 @@ ztrack_add_firmware(ztrack-fw-profile SOURCES src/profile_main.cpp LIBS ztrack_c
 add_test(NAME fw.profile COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-profile>)
 set_tests_properties(fw.profile PROPERTIES LABELS firmware TIMEOUT 120
   PASS_REGULAR_EXPRESSION "instr_control_step_zoh=[0-9]+")
+
+# ztrack-fw-actuator-bench: instructions per control step with the actuator compensation on
+# and off in the same image (src/actuator_bench_main.cpp, docs/actuator-dynamics.md); not
+# size-budgeted (the compensation does not fit ztrack-fw-paper's 64 KiB).
+ztrack_add_firmware(ztrack-fw-actuator-bench SOURCES src/actuator_bench_main.cpp LIBS ztrack_core
+  DEFINITIONS ZTRACK_ACTUATOR_COMPENSATION=1)
+add_test(NAME fw.actuator_bench COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-actuator-bench>)
+set_tests_properties(fw.actuator_bench PROPERTIES LABELS firmware TIMEOUT 600
+  ENVIRONMENT ZT_QEMU_TIMEOUT=580
+  PASS_REGULAR_EXPRESSION "actuator_bench=PASS" FAIL_REGULAR_EXPRESSION "actuator_bench=FAIL")
