@@ -9,6 +9,7 @@
 #include "ztrack/sim/scenario.hpp"
 
 #include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+#include "shipped_scenario.hpp"
 
 using namespace ztrack;
 using namespace ztrack::sim;
@@ -109,15 +110,53 @@ TEST(ActuatorDynamics, TwentyTimesBetterThanUncompensatedOnTheGrid) {
 }
 
 // The model off by +30 % in dead time and -30 % in lag, and the reverse: stable (the error
-// at the end of the path back to the lag-free level) and bounded.
+// at the end of the path back to the lag-free level) and bounded. Measured 0.154 m and
+// 0.147 m: the 5 cm is not met (docs/actuator-dynamics.md, "Model error").
 TEST(ActuatorDynamics, MismatchedModelStaysStable) {
   const double f[][2] = {{1.3, 0.7}, {0.7, 1.3}};
   for (const auto& k : f) {
     Scenario s = paper_actuators();
     set_model(s, 0.24 * k[0], 0.3 * k[1], 0.17 * k[0], 0.2 * k[1]);
     const Summary sum = run_summary(s);
-    CHECK_TEXT(sum.max_error_on_path_m <= 0.2, std::to_string(sum.max_error_on_path_m).c_str());
+    CHECK_TEXT(sum.max_error_on_path_m <= 0.17, std::to_string(sum.max_error_on_path_m).c_str());
     CHECK_TEXT(sum.max_error_last_5s_m <= 1e-6, std::to_string(sum.max_error_last_5s_m).c_str());
+  }
+}
+
+// Which channel: the same mismatches in the acceleration channel alone leave the paper route
+// at the exact model's level (measured 3.5e-4 m and 2.9e-4 m: the speed is constant), in the
+// steering channel alone they give the whole error (0.155 m and 0.144 m).
+TEST(ActuatorDynamics, MismatchErrorIsTheSteeringChannels) {
+  const double f[][2] = {{1.3, 0.7}, {0.7, 1.3}};
+  for (const auto& k : f) {
+    Scenario s = paper_actuators();
+    set_model(s, 0.24, 0.3, 0.17 * k[0], 0.2 * k[1]);
+    const double accel_only = run_summary(s).max_error_on_path_m;
+    CHECK_TEXT(accel_only <= 1e-3, std::to_string(accel_only).c_str());
+    set_model(s, 0.24 * k[0], 0.3 * k[1], 0.17, 0.2);
+    const double steer_only = run_summary(s).max_error_on_path_m;
+    CHECK_TEXT(steer_only >= 0.1 && steer_only <= 0.17, std::to_string(steer_only).c_str());
+  }
+}
+
+// With a speed profile (scenarios/paper_profile.json: from rest to rest on the paper's
+// waypoints) on the same plant: exact model <= 1 cm (measured 1.1e-4 m); the model off by
+// +-30 % stays stable, the vehicle stops on the goal, and the error on the path stays
+// bounded (measured 0.054 m both ways: the 5 cm target is not met).
+TEST(ActuatorDynamics, MismatchedModelOnTheSpeedProfile) {
+  Scenario s = ztrack_test::shipped_scenario("paper_profile");
+  s.start_on_reference = true;
+  set_plant(s, 0.24, 0.3, 0.17, 0.2);
+  set_model(s, 0.24, 0.3, 0.17, 0.2);
+  const double exact = run_summary(s).max_error_on_path_m;
+  CHECK_TEXT(exact <= 0.01, std::to_string(exact).c_str());
+  const double f[][2] = {{1.3, 0.7}, {0.7, 1.3}};
+  for (const auto& k : f) {
+    set_model(s, 0.24 * k[0], 0.3 * k[1], 0.17 * k[0], 0.2 * k[1]);
+    const Summary sum = run_summary(s);
+    CHECK_TEXT(sum.max_error_on_path_m <= 0.07, std::to_string(sum.max_error_on_path_m).c_str());
+    CHECK_TEXT(sum.max_error_last_5s_m <= 0.05, std::to_string(sum.max_error_last_5s_m).c_str());
+    CHECK_TRUE(sum.goal_reached);
   }
 }
 
