@@ -108,7 +108,8 @@ class TrackingController {
   /// One control step at time t_us for measurement `meas`: the saturated command to hold
   /// over [t_us, t_us + T) (thm:eps-path-tracking, eq:bicycle-angular-accel). Cost: one
   /// tracker evaluation (two with Midpoint, plus one RK4 step and one reference evaluation);
-  /// with an actuator model, that law once or twice (once if both dead times are equal) plus
+  /// with an actuator model, that law once or twice (once if the dead times differ by whole
+  /// periods, within 1e-3 T) plus
   /// the prediction over the longer dead time (about d / T RK4 steps of the 7-state model).
   ControllerOutput<S> step(std::int64_t t_us, const Measurement<S>& meas);
 
@@ -345,7 +346,9 @@ ControllerOutput<S>& TrackingController<S, Ref>::compensated_step(S t_s, const c
     // Step 3: lag inversion of the first channel; recorded before the second prediction needs it.
     c1 = comp_.command_for(ch1, input_of(ch1, bc1), z1);
     comp_.record(ch1, t_s, c1);
-    if (t2 > t1) {
+    // A second design point within the time tolerance of the first (dead times that differ by
+    // whole periods, as Autoware's values) is the same point: the first law evaluation serves.
+    if (t2 > t1 + c<S>(1e-3) * period_s_) {
       z2 = comp_.predict(z1, t1, t2);
       ok = law_command(t2, control::bicycle_vehicle_state<S>(z2[0], z2[1], z2[2], z2[3], z2[4], L), to2, bc2) &&
            m::isfinite(bc2.a_m_s2) && m::isfinite(bc2.xi_rad_s);
