@@ -45,3 +45,9 @@ add_test(NAME fuzz.fuzz_ecu_step.oracle_fires
          COMMAND fuzz_ecu_step ${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_ecu_step/engage_pose_lost)
 set_tests_properties(fuzz.fuzz_ecu_step.oracle_fires PROPERTIES LABELS fuzz TIMEOUT 60
   ENVIRONMENT ZT_FUZZ_ORACLE_MARGIN_US=20000 PASS_REGULAR_EXPRESSION "PROPERTY VIOLATED.*TRACKING with 0x11[01]")
+
+# The route upload path (ISO-TP receiver + SecOC check with the mbedTLS CMAC): only where the
+# Linux SecOC backend is built.
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_fuzzer(fuzz_route_rx SOURCES fuzz_route_rx.cpp LIBS ztrack_platform_linux_secoc ztrack_core)
+endif()

@@ -141,14 +141,43 @@ def planner_seeds():
         put("fuzz_planner", "s%02d_%s" % (i, "rs" if i & 1 else "dubins"), bytes([i & 1]) + struct.pack("<9H", *vals))
 
 
+def route_seeds():
+    """fuzz_route_rx: byte 0 the receiver's block size; then events (op byte: bits 0-1 kind,
+    genuine route 0 with bit 2 unsealed, bit 3 counter reused, bit 4 with transfer faults)."""
+    def route(n, arbitrary=False):
+        b = bytes([0x80 if arbitrary else 0]) + struct.pack("<HBIIH", 42, 0, 200000, 50000, 5000)
+        b += struct.pack("<5H", 0, 0, 0, 0, 0) + bytes([n if arbitrary else n - 2])
+        for i in range(n):
+            b += struct.pack("<iihHB", i * 10000, (i % 2) * 5000, 0, 0, 0)
+        return b
+    seeds = {
+        "clean_paper_route": bytes([0, 0x00]) + route(3),
+        "clean_16_waypoints_bs4": bytes([4, 0x00]) + route(16),
+        "two_routes_second_replayed": bytes([0, 0x08]) + route(3) + bytes([0x00]) + route(3),
+        "faulty_drop_cf": bytes([0, 0x10]) + route(3) + bytes([0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0]),
+        "unsealed_route": bytes([0, 0x04]) + route(5),
+        "seventeen_waypoints": bytes([0, 0x00]) + route(17, True),
+        "direct_message_crc_fixed": bytes([0, 0x07]) + struct.pack("<H", 76) + bytes([1, 0, 42, 0, 2, 0]) + bytes(70),
+        "raw_frames_and_timeout": bytes([0, 0x01, 0x02, 8, 0x10, 0x20, 1, 2, 3, 4, 5, 6, 0, 0, 0x02])
+        + struct.pack("<I", 1500000),
+    }
+    for k, v in seeds.items():
+        put("fuzz_route_rx", k, v)
+
+
 def main():
+    # Regression inputs (regress_*: inputs that once violated a property) are kept; the rest is rewritten.
     if os.path.isdir(OUT):
-        shutil.rmtree(OUT)
+        for d in os.listdir(OUT):
+            for f in os.listdir(os.path.join(OUT, d)):
+                if not f.startswith("regress_"):
+                    os.remove(os.path.join(OUT, d, f))
     for k, v in ecu_sequences().items():
         put("fuzz_ecu_step", k, v)
     config_seeds()
     plan_line_seeds()
     planner_seeds()
+    route_seeds()
 
 
 if __name__ == "__main__":
