@@ -38,6 +38,7 @@ UNITS = [
     ("platform/cortex-m/src/ecu_main.cpp", "ztrack-fw-ecu"),
     ("platform/cortex-m/include/ztrack_fw/ecu_", "ztrack-fw-ecu"),
     ("platform/cortex-m/src/profile_main.cpp", "ztrack-fw-profile"),
+    ("platform/cortex-m/src/actuator_bench_main.cpp", "ztrack-fw-actuator-bench"),
     ("platform/cortex-m/src/selftest_main.cpp", "fw/self-tests"),
     ("platform/cortex-m/src/heap_probe.cpp", "fw/self-tests"),
     ("platform/cortex-m/", "fw/runtime"),
