@@ -19,8 +19,12 @@ option(ZTRACK_COVERAGE "Instrument project code for gcov/gcovr" OFF)
 option(ZTRACK_FUZZ "Build the libFuzzer fuzzers of tests/fuzz (clang; every target with ASan + UBSan and fuzzer coverage)" OFF)
 option(ZTRACK_VCAN_TESTS "Register the SocketCAN tests that run inside a QEMU VM (label vcan)" OFF)
 
+# How gcov updates its counters: atomic (thread-safe, the default) or single (plain increments,
+# about 20x faster in the Eigen-heavy closed-loop tests; host-asan uses it: no host test starts
+# a thread, and a lost increment could only change a count, not whether a line ran).
+set(ZTRACK_COVERAGE_UPDATE atomic CACHE STRING "gcov counter update mode (-fprofile-update): atomic or single")
 if(ZTRACK_COVERAGE)
-  add_compile_options(--coverage -fprofile-update=atomic)
+  add_compile_options(--coverage -fprofile-update=${ZTRACK_COVERAGE_UPDATE})
   add_link_options(--coverage)
 endif()
 

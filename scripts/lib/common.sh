@@ -3,9 +3,21 @@
 ZT_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 zt_log() { printf '[ztrack] %s\n' "$*" >&2; }
 
+# zt_use_ccache: every build of the scripts goes through ccache when it is installed (it is in
+# ZT_PACKAGES; call this after zt_ensure_packages), keyed relative to the checkout
+# (CCACHE_BASEDIR), so a rerun or a second clone on the same machine recompiles only what
+# changed. ZT_NO_CCACHE=1 turns it off.
+zt_use_ccache() {
+  if [ -z "${ZT_NO_CCACHE:-}" ] && command -v ccache >/dev/null 2>&1; then
+    export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
+    export CMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER:-ccache}
+    export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$ZT_ROOT}
+  fi
+}
+
 # Debian packages the host build, tests, demo and VM tests need.
 ZT_PACKAGES=(
-  cmake make g++ pkg-config
+  cmake make g++ pkg-config ccache
   cpputest libeigen3-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev
   python3 python3-matplotlib python3-can python3-canmatrix
   can-utils gcovr libmbedtls-dev
@@ -126,18 +138,22 @@ zt_run_fuzz_smoke() {
   return $rc
 }
 
-# zt_run_coverage: the host suite built with --coverage (preset host-coverage), then the
-# coverage gate scripts/coverage-gate over it (core/ + hal/ lines and branches, can/ and ecu/
-# lines; counting rules in the script). Report: build/host-coverage/coverage/index.html.
-zt_run_coverage() {
-  local rc=0 t0 out=build/host-coverage
+# zt_run_host_asan: THE host suite of scripts/test: every host test (label vcan aside) built
+# with AddressSanitizer + UndefinedBehaviorSanitizer (-fno-sanitize-recover=all: a report fails
+# its test) and gcov (preset host-asan), then the coverage gate scripts/coverage-gate over the
+# same run (core/ + hal/ lines and branches, can/ and ecu/ lines; counting rules in the script).
+# One instrumented build serves both: the sanitizers and the coverage figure see the same tests.
+# Report: build/host-asan/coverage/index.html.
+zt_run_host_asan() {
+  local rc=0 t0 out=build/host-asan
   t0=$(date +%s)
-  zt_log "coverage: instrumented host build and tests (preset host-coverage)"
-  if cmake --preset host-coverage >/dev/null && cmake --build --preset host-coverage >/dev/null; then
+  zt_log "host: the host suite under ASan + UBSan with gcov (preset host-asan)"
+  if cmake --preset host-asan >/dev/null && cmake --build --preset host-asan >/dev/null; then
+    zt_log "host: built in $(( $(date +%s) - t0 )) s"
     find "$out" -name '*.gcda' -delete
-    zt_ctest coverage --preset host-coverage -LE vcan || rc=1
-    # Floors below what the tree measures (README); the issue's targets, 98 % lines, 90 %
-    # branches, 100 % of can/ and ecu/ lines, are the gate's own defaults, not reached yet.
+    zt_ctest "host (ASan+UBSan)" --preset host-asan -LE vcan || rc=1
+    # Floors at or below what the tree measures (README); the issue's targets, 98 % lines, 90 %
+    # branches, 100 % of can/ and ecu/ lines, are the gate's own defaults.
     if ZT_COVERAGE_MIN_LINE=${ZT_COVERAGE_MIN_LINE:-90} ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-70} \
        ZT_COVERAGE_MIN_CAN_ECU=${ZT_COVERAGE_MIN_CAN_ECU:-95} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
       ZT_PASSED=$((ZT_PASSED + 1)); ZT_SUITES+=("coverage gate: 1/1")
@@ -146,11 +162,26 @@ zt_run_coverage() {
       ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("coverage gate: 0/1"); rc=1
     fi
   else
-    zt_log "coverage: configure or build FAILED"
-    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("coverage: no result"); rc=1
+    zt_log "host: host-asan configure or build FAILED"
+    ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("host (ASan+UBSan): no result"); rc=1
   fi
-  zt_log "coverage: finished in $(( $(date +%s) - t0 )) s (report: $out/coverage/index.html)"
+  zt_log "host: finished in $(( $(date +%s) - t0 )) s (coverage report: $out/coverage/index.html)"
   return $rc
+}
+
+# zt_build_release_programs: the optimised host programs the later suites run (preset
+# host-release with the VM tests registered: target ztrack_vm_programs) and the benchmarks
+# (ztrack_bench, so that they keep compiling); not the unit tests, which run in host-asan.
+zt_build_release_programs() {
+  local t0
+  t0=$(date +%s)
+  zt_log "host-release: the programs of the VM suites and the benchmarks (preset host-release)"
+  cmake --preset host-release -DZTRACK_VCAN_TESTS=ON >/dev/null &&
+    cmake --build --preset host-release --target ztrack_vm_programs ztrack_bench || {
+      zt_log "host-release: configure or build FAILED"
+      return 1
+    }
+  zt_log "host-release: built in $(( $(date +%s) - t0 )) s"
 }
 
 # zt_run_vm_suites: the SocketCAN suites inside a QEMU VM (label vcan: vcan.suite, the ISO-TP
