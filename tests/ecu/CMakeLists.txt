@@ -30,3 +30,12 @@ ztrack_add_cortex_m_compile_check(test_ecu_cortex_m4f_build SOURCE ${CMAKE_CURRE
 # No heap use in the ECU step (plain program with the shared allocation counter).
 ztrack_add_no_alloc_test(test_ecu_no_alloc TARGET test_ecu_no_alloc SOURCE test_ecu_no_alloc.cpp
   LIBS ztrack_hal ztrack_core LABELS unit ecu)
+
+# The ECU's route channel (ecu/route_node.hpp, ecu/route_plan.hpp) in the closed loop with the
+# vehicle node and the bicycle plant, with the real AES-128-CMAC (mbedTLS).
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_cpputest(test_route_ecu
+    SOURCES test_route_node.cpp
+    LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
+    LABELS ecu route)
+endif()

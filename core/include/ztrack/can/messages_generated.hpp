@@ -144,6 +144,26 @@ struct ControllerStatus {
   static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kSupervisorState, kFaultCode, kTrackingError, kOverrunCount, kPoseOk, kVehicleStateOk, kEngageRequestOk}};
 };
 
+/// ROUTE_STATUS (0x212): ZTRACK_ECU -> PLANNER, period 100 ms. Answer to every route message (sent at once) and route progress (every 100 ms).
+template <class S>
+struct RouteStatus {
+  static constexpr MessageSpec kMsg{"ROUTE_STATUS", 0x212U, 8U, 100000, 0};
+  /// CRC8: 0|8@1+ (1,0) [0|255] - CRC-8/SAE-J1850 over id low byte, id high byte, data bytes 1..7.
+  static constexpr SignalSpec<S> kCrc8{"CRC8", 0U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(255.0L), 0, 255, 0};
+  /// ALIVE_COUNTER: 8|4@1+ (1,0) [0|15] - Alive counter, +1 mod 16 per frame.
+  static constexpr SignalSpec<S> kAliveCounter{"ALIVE_COUNTER", 8U, 4U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(15.0L), 0, 15, 0};
+  /// ROUTE_RESULT: 16|8@1+ (1,0) [0|11] - Result of the last route message received (route::RouteResult).
+  static constexpr SignalSpec<S> kRouteResult{"ROUTE_RESULT", 16U, 8U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(11.0L), 0, 11, 0};
+  /// ROUTE_ID: 24|16@1+ (1,0) [0|65535] - Route id of the last route message received (0 if none or unreadable).
+  static constexpr SignalSpec<S> kRouteId{"ROUTE_ID", 24U, 16U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(65535.0L), 0, 65535, 0};
+  /// ACTIVE_ROUTE_ID: 40|16@1+ (1,0) [0|65535] - Route id of the route being driven (0: none, or the configuration file's route).
+  static constexpr SignalSpec<S> kActiveRouteId{"ACTIVE_ROUTE_ID", 40U, 16U, false, c<S>(1.0L), c<S>(0.0L), c<S>(0.0L), c<S>(65535.0L), 0, 65535, 0};
+  /// ROUTE_PROGRESS: 56|8@1+ (0.5,0) [0|100] "%" - Progress along the active route, by path length.
+  static constexpr SignalSpec<S> kRouteProgress{"ROUTE_PROGRESS", 56U, 8U, false, c<S>(0.5L), c<S>(0.0L), c<S>(0.0L), c<S>(100.0L), 0, 200, 0};
+  static constexpr std::size_t kSignalCount = 6;
+  static constexpr std::array<SignalSpec<S>, kSignalCount> kSignals{{kCrc8, kAliveCounter, kRouteResult, kRouteId, kActiveRouteId, kRouteProgress}};
+};
+
 /// Value table (DBC VAL_) of signal AccelReqActive.
 enum class AccelReqActiveValue : std::uint8_t {
   kInactive = 0,
@@ -207,6 +227,25 @@ enum class PoseValidValue : std::uint8_t {
 constexpr std::size_t kPoseValidValueCount = 2;
 constexpr std::array<ValueName, kPoseValidValueCount> kPoseValidValueTable{{{0, "INVALID"}, {1, "VALID"}}};
 
+/// Value table (DBC VAL_) of signal RouteResult.
+enum class RouteResultValue : std::uint8_t {
+  kAccepted = 0,
+  kBadCrc = 1,
+  kBadLength = 2,
+  kTooManyWaypoints = 3,
+  kOutOfRange = 4,
+  kInfeasible = 5,
+  kBusy = 6,
+  kAuthFailed = 7,
+  kReplayed = 8,
+  kBadVersion = 9,
+  kTransportError = 10,
+  kSecurityUnavailable = 11,
+};
+/// The same value table as data (value, DBC name), in value order, for full-table checks.
+constexpr std::size_t kRouteResultValueCount = 12;
+constexpr std::array<ValueName, kRouteResultValueCount> kRouteResultValueTable{{{0, "ACCEPTED"}, {1, "BAD_CRC"}, {2, "BAD_LENGTH"}, {3, "TOO_MANY_WAYPOINTS"}, {4, "OUT_OF_RANGE"}, {5, "INFEASIBLE"}, {6, "BUSY"}, {7, "AUTH_FAILED"}, {8, "REPLAYED"}, {9, "BAD_VERSION"}, {10, "TRANSPORT_ERROR"}, {11, "SECURITY_UNAVAILABLE"}}};
+
 /// Value table (DBC VAL_) of signal StandstillReq.
 enum class StandstillReqValue : std::uint8_t {
   kRelease = 0,
@@ -238,7 +277,7 @@ constexpr std::size_t kSupervisorStateValueCount = 5;
 constexpr std::array<ValueName, kSupervisorStateValueCount> kSupervisorStateValueTable{{{0, "INIT"}, {1, "READY"}, {2, "TRACKING"}, {3, "SAFE_STOP"}, {4, "FAULT"}}};
 
 /// Number of messages in the protocol.
-constexpr std::size_t kMessageCount = 7;
+constexpr std::size_t kMessageCount = 8;
 
 /// Every message with its signal table, sorted by id (for table-driven tools).
 template <class S>
@@ -251,6 +290,7 @@ constexpr std::array<MessageLayout<S>, kMessageCount> all_messages() {
       {SteeringCmd<S>::kMsg, SteeringCmd<S>::kSignals.data(), SteeringCmd<S>::kSignalCount},
       {AccelCmd<S>::kMsg, AccelCmd<S>::kSignals.data(), AccelCmd<S>::kSignalCount},
       {ControllerStatus<S>::kMsg, ControllerStatus<S>::kSignals.data(), ControllerStatus<S>::kSignalCount},
+      {RouteStatus<S>::kMsg, RouteStatus<S>::kSignals.data(), RouteStatus<S>::kSignalCount},
   }};
 }
 

@@ -165,6 +165,27 @@ class EcuApp {
     return Status::Ok;
   }
 
+  /// Replaces the trajectory while TRACKING, at the step boundary (the route channel's join,
+  /// ecu/route_node.hpp): ref's t = 0 is t0_us, duration_us as load_trajectory's, counted from t0_us;
+  /// the controller is restarted on ref at t0_us (Controller::start). The caller makes ref equal to
+  /// the current reference from now on up to its join point (ecu/route_plan.hpp). NotReady
+  /// (nothing changed) outside TRACKING, InvalidArgument for a negative duration, or the
+  /// controller's start() error (nothing changed).
+  Status join_trajectory(const Ref& ref, std::int64_t t0_us, std::int64_t duration_us) {
+    if (duration_us < 0) return Status::InvalidArgument;
+    if (sup_.state() != SupervisorState::Tracking) return Status::NotReady;
+    const Status st = ctl_.start(ref, t0_us);
+    if (st != Status::Ok) return st;
+    ref_ = &ref;
+    duration_us_ = duration_us;
+    t0_us_ = t0_us;
+    return Status::Ok;
+  }
+  /// The time of the trajectory's t = 0 (the engagement, or the last join's t0_us) while TRACKING.
+  std::int64_t trajectory_t0_us() const { return t0_us_; }
+  /// The loaded trajectory (null before load_trajectory).
+  const Ref* trajectory() const { return ref_; }
+
   /// The platform's CAN controller state: true while bus-off (or down).
   void set_bus_off(bool off) { bus_off_ = off; }
   /// The platform's total count of missed control deadlines (reported, saturating, in the status frame).
