@@ -10,7 +10,7 @@
 # Each violation is one line "<file>: <rule>"; any violation fails.
 cmake_minimum_required(VERSION 3.25)
 set(core_std_allowed cstddef cstdint climits cfloat limits type_traits utility array initializer_list
-    algorithm numeric iterator tuple optional cmath cstring bitset ratio)
+    algorithm numeric iterator tuple optional cmath cstring bitset ratio atomic)
 set(n_bad 0)
 macro(violation text)
   message(STATUS "include rule violated: ${text}")

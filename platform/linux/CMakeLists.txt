@@ -9,25 +9,12 @@ add_library(ztrack_platform_linux STATIC
   src/latency_histogram.cpp
   src/fixed_rate_loop.cpp
   src/process_cli.cpp
-  src/candump_log.cpp)
+  src/candump_log.cpp
+  src/isotp_socket.cpp)
 add_library(ztrack::platform_linux ALIAS ztrack_platform_linux)
 target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)
 ztrack_warnings(ztrack_platform_linux)
-
-add_subdirectory(cli)
-add_subdirectory(config)
-add_subdirectory(ecu_program)
-
-# ztrack-ecu: the composition root of the ECU process (main only wires).
-add_executable(ztrack-ecu ecu_main.cpp)
-target_link_libraries(ztrack-ecu PRIVATE ztrack_ecu_program ztrack_cli)
-ztrack_warnings(ztrack-ecu)
-
-# ztrack-replay: an ECU candump log back through the ECU step, offline (docs/replay.md).
-add_executable(ztrack-replay replay_main.cpp)
-target_link_libraries(ztrack-replay PRIVATE ztrack_ecu_program ztrack_cli)
-ztrack_warnings(ztrack-replay)
 
 # Route security backends (docs/protocol.md "Routes"): AES-128-CMAC with mbedTLS behind
 # hal::MessageAuthenticator, and the file-backed freshness counter behind hal::CounterStore.
@@ -43,3 +30,18 @@ if(ZTRACK_MBEDTLS_INCLUDE AND ZTRACK_MBEDCRYPTO)
 else()
   message(STATUS "mbedTLS not found: ztrack_platform_linux_secoc (route CMAC) not built")
 endif()
+
+add_subdirectory(cli)
+add_subdirectory(config)
+add_subdirectory(ecu_program)
+
+# ztrack-ecu: the composition root of the ECU process (main only wires).
+add_executable(ztrack-ecu ecu_main.cpp)
+target_link_libraries(ztrack-ecu PRIVATE ztrack_ecu_program ztrack_cli)
+ztrack_warnings(ztrack-ecu)
+
+# ztrack-replay: an ECU candump log back through the ECU step, offline (docs/replay.md).
+add_executable(ztrack-replay replay_main.cpp)
+target_link_libraries(ztrack-replay PRIVATE ztrack_ecu_program ztrack_cli)
+ztrack_warnings(ztrack-replay)
+

@@ -12,11 +12,15 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "ztrack/cli/cli.hpp"
 #include "ztrack/config/ecu_config.hpp"
 #include "ztrack/ecu_program/ecu_candump.hpp"
+#if ZTRACK_HAVE_ROUTES
+#include "ztrack/ecu_program/ecu_routes.hpp"
+#endif
 #include "ztrack/ecu_program/ecu_stack.hpp"
 #include "ztrack/ecu_program/ecu_task.hpp"
 #include "ztrack/platform/linux/candump_log.hpp"
@@ -92,11 +96,36 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", kProgram, err.c_str());
     return 2;
   }
-  std::fprintf(stderr, "%s: config %s: %s at %.1f Hz, trajectory %.2f m / %.2f s, track for %.2f s, "
-               "tracking-error trip %.2f m\n", kProgram,
-               cfg.name.c_str(), app::to_string(cfg.app.controller), 1e6 / static_cast<double>(cfg.app.period_us),
-               stack.trajectory->length_m(), stack.trajectory->duration_s(), cfg.tracking_s,
-               stack.ecu_config.tracking_error_limit_m);
+  if (cfg.has_start_route) {
+    std::fprintf(stderr, "%s: config %s: %s at %.1f Hz, trajectory %.2f m / %.2f s, track for %.2f s, "
+                 "tracking-error trip %.2f m\n", kProgram,
+                 cfg.name.c_str(), app::to_string(cfg.app.controller), 1e6 / static_cast<double>(cfg.app.period_us),
+                 stack.trajectory->length_m(), stack.trajectory->duration_s(), cfg.tracking_s,
+                 stack.ecu_config.tracking_error_limit_m);
+  } else {
+    std::fprintf(stderr, "%s: config %s: %s at %.1f Hz, no start-up route: waiting in INIT for a route over CAN, "
+                 "tracking-error trip %.2f m\n", kProgram, cfg.name.c_str(), app::to_string(cfg.app.controller),
+                 1e6 / static_cast<double>(cfg.app.period_us), stack.ecu_config.tracking_error_limit_m);
+  }
+#if ZTRACK_HAVE_ROUTES
+  std::unique_ptr<ecu_program::EcuRoutes> routes;
+  if (cfg.routes.enabled) {
+    routes = std::make_unique<ecu_program::EcuRoutes>(cfg.routes.counter_file);
+    std::string warning;
+    if (!routes->open(cfg, cfg.has_start_route ? stack.trajectory.get() : nullptr, cfg.can_interface, err, warning)) {
+      std::fprintf(stderr, "%s: %s\n", kProgram, err.c_str());
+      return 1;
+    }
+    if (!warning.empty()) std::fprintf(stderr, "%s: warning: %s\n", kProgram, warning.c_str());
+    std::fprintf(stderr, "%s: routes over CAN on %s: ISO-TP 0x6A0 (flow control 0x6A8), ROUTE_STATUS 0x212\n",
+                 kProgram, cfg.can_interface.c_str());
+  }
+#else
+  if (cfg.routes.enabled) {
+    std::fprintf(stderr, "%s: routes.enabled: this build has no route authentication (mbedTLS not found)\n", kProgram);
+    return 2;
+  }
+#endif
 
   std::FILE* log = nullptr;
   if (!a.log.empty() && (log = ecu_program::open_step_log(a.log, err)) == nullptr) {
@@ -136,13 +165,25 @@ int main(int argc, char** argv) {
   ecu_program::EcuTask task(*stack.ecu, bus, cfg.app.period_us, cfg.shutdown_max_us, log, kProgram);
   if (dump.is_open()) task.set_candump(&recorder);
   if (a.duration_s > 0) task.set_deadline(static_cast<std::int64_t>(a.duration_s * 1e6));
+#if ZTRACK_HAVE_ROUTES
+  if (routes) {
+    task.set_extension(routes.get());
+    routes->start();  // the planning thread, at the normal priority the process has before setup_realtime()
+  }
+#endif
   platform::FixedRateLoop loop(task);
   task.set_loop(&loop);
   loop.setup_realtime();
   loop.run(nullptr);  // the task itself ends the loop (stop flag handled inside, after the safe stop)
+#if ZTRACK_HAVE_ROUTES
+  if (routes) routes->stop();
+#endif
   if (log != nullptr) std::fclose(log);
   if (dump.is_open() && !dump.close()) std::fprintf(stderr, "%s: writing %s failed\n", kProgram, a.candump.c_str());
   loop.print_stats();
   task.print_summary(stderr);
+#if ZTRACK_HAVE_ROUTES
+  if (routes) routes->print_summary(stderr);
+#endif
   return 0;
 }

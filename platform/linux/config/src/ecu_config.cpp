@@ -107,7 +107,29 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
     }
   }
 
-  if (const nlohmann::json* r = top.object("route", true)) {
+  if (const nlohmann::json* rs = top.object("routes", false)) {
+    JsonFields f = top.child(*rs, "routes");
+    RoutesConfig& q = c.routes;
+    f.boolean("enabled", q.enabled, false);
+    f.string("key_file", q.key_file, q.enabled);
+    f.string("counter_file", q.counter_file, q.enabled);
+    double n = q.block_size;
+    if (f.integer("isotp_block_size", n, false, 0.0, 255.0, "an integer in [0, 255]")) {
+      q.block_size = static_cast<std::uint8_t>(n);
+    }
+    n = static_cast<double>(q.stmin_us);
+    if (f.integer("isotp_stmin_us", n, false, 0.0, 127000.0, "an integer in [0, 127000]")) {
+      q.stmin_us = static_cast<std::int64_t>(n);
+    }
+    f.boolean("engage_from_anywhere", q.plan.engage_from_anywhere, false);
+    f.number("on_start_max_m", q.plan.on_start_max_m, false, 0.0, 100.0, true, "in (0, 100]");
+    f.number("on_start_max_rad", q.plan.on_start_max_rad, false, 0.0, 3.2, true, "in (0, 3.2]");
+    f.number("join_lead_s", q.plan.join_lead_s, false, 0.0, 60.0, false, "in [0, 60]");
+    f.number("join_lead_min_m", q.plan.join_lead_min_m, false, 0.0, 1000.0, true, "in (0, 1000]");
+  }
+
+  // With routes over CAN the start-up route is optional: without waypoints the ECU waits in INIT.
+  if (const nlohmann::json* r = top.object("route", !c.routes.enabled)) {
     JsonFields f = top.child(*r, "route");
     std::string source = "config";
     if (f.string("source", source, false) && source != "config") {
@@ -115,8 +137,17 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
              " must be \"config\" (the waypoints of this file are the only route source of this ECU; got \"" +
              source + "\")");
     }
-    read_route(f, c.app.vehicle, c.route);
-    f.number("tracking_s", c.tracking_s, true, 0.0, 3600.0, true, "in (0, 3600]");
+    const bool no_waypoints = c.routes.enabled && (!f.has("waypoints") || (f.at("waypoints").is_array() &&
+                                                                           f.at("waypoints").empty()));
+    if (no_waypoints) {
+      c.has_start_route = false;
+      f.number("tracking_s", c.tracking_s, false, 0.0, 3600.0, true, "in (0, 3600]");
+    } else {
+      read_route(f, c.app.vehicle, c.route);
+      f.number("tracking_s", c.tracking_s, true, 0.0, 3600.0, true, "in (0, 3600]");
+    }
+  } else {
+    c.has_start_route = false;
   }
 
   if (!err.empty()) {
@@ -171,7 +202,7 @@ std::string to_json_text(const EcuProgramConfig& c) {
   j["timeouts"] = {{"safe_stop_margin_s", static_cast<double>(c.safe_stop_margin_us) * 1e-6},
                    {"shutdown_s", static_cast<double>(c.shutdown_max_us) * 1e-6}};
   json wps = json::array();
-  for (std::size_t i = 0; i < c.route.waypoints.size(); ++i) {
+  for (std::size_t i = 0; c.has_start_route && i < c.route.waypoints.size(); ++i) {
     const auto& w = c.route.waypoints[i];
     json e = {w.x_m, w.y_m, w.psi_rad};
     if (i < c.route.leg_planners.size()) e.push_back(to_string(c.route.leg_planners[i]));
@@ -193,6 +224,19 @@ std::string to_json_text(const EcuProgramConfig& c) {
     if (p.cusp_dwell_s != trajectory::ProfileLimits<double>{}.cusp_dwell_s) {
       j["route"]["profile"]["cusp_dwell_s"] = p.cusp_dwell_s;
     }
+  }
+  if (c.routes.enabled) {
+    const RoutesConfig& q = c.routes;
+    j["routes"] = {{"enabled", true},
+                   {"key_file", q.key_file},
+                   {"counter_file", q.counter_file},
+                   {"isotp_block_size", q.block_size},
+                   {"isotp_stmin_us", q.stmin_us},
+                   {"engage_from_anywhere", q.plan.engage_from_anywhere},
+                   {"on_start_max_m", q.plan.on_start_max_m},
+                   {"on_start_max_rad", q.plan.on_start_max_rad},
+                   {"join_lead_s", q.plan.join_lead_s},
+                   {"join_lead_min_m", q.plan.join_lead_min_m}};
   }
   return j.dump(2) + "\n";
 }

@@ -23,18 +23,20 @@ const char* stage_text(config::RouteStage s) {
 }  // namespace
 
 bool build_ecu_stack(const config::EcuProgramConfig& c, EcuStack& out, std::string& error) {
-  out.trajectory = std::make_unique<Trajectory>();
-  const config::RouteResult r = config::plan_route(c.route, *out.trajectory);
-  if (!r.ok()) {
-    error = std::string("ecu-config: ") + stage_text(r.stage) + " (" + to_string(r.status) + ")";
-    return false;
+  out.trajectory = std::make_unique<Trajectory>();  // stays unbuilt without a start-up route
+  if (c.has_start_route) {
+    const config::RouteResult r = config::plan_route(c.route, *out.trajectory);
+    if (!r.ok()) {
+      error = std::string("ecu-config: ") + stage_text(r.stage) + " (" + to_string(r.status) + ")";
+      return false;
+    }
   }
   out.controller = std::make_unique<Controller>();
   out.ecu = std::make_unique<Ecu>(*out.controller);
   out.ecu_config = config::ecu_app_config(c);
   Status st = out.controller->configure(c.app);
   if (st == Status::Ok) st = out.ecu->configure(out.ecu_config);
-  if (st == Status::Ok) {
+  if (st == Status::Ok && c.has_start_route) {
     st = out.ecu->load_trajectory(*out.trajectory, static_cast<std::int64_t>(std::llround(c.tracking_s * 1e6)));
   }
   if (st != Status::Ok) {

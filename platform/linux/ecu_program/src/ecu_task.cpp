@@ -69,9 +69,20 @@ bool EcuTask::step(std::int64_t now_us) {
   in.bus_off = bus_.state() == hal::BusState::BusOff || bus_.state() == hal::BusState::Down;
   in.overruns = loop_ != nullptr ? static_cast<std::uint32_t>(loop_->stats().overruns) : 0U;
   in.local_stop = ecu_.safe_stop_request();
+  if (ext_ != nullptr) ext_->before_step(ecu_, now_us);
   const std::size_t n_tx = run_ecu_step(ecu_, in, rx_, n_rx, tx_, Ecu::kMaxTxPerStep);
   const std::uint8_t failed = send_and_log(now_us, n_tx);
   if (rec_ != nullptr) rec_->step(in, rx_, n_rx, tx_, n_tx, failed);
+  if (ext_ != nullptr) {
+    const std::size_t n_ext = ext_->after_step(ecu_, now_us, ext_tx_, StepExtension::kMaxTx);
+    for (std::size_t i = 0; i < n_ext; ++i) {
+      if (bus_.send(ext_tx_[i]) == Status::Ok) {
+        ++tx_ok_;
+      } else {
+        ++tx_failed_;
+      }
+    }
+  }
   track(now_us);
   if (stopping_) {
     if (!in_control()) return false;

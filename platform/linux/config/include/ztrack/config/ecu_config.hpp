@@ -12,12 +12,25 @@
 #include "ztrack/app/control_types.hpp"
 #include "ztrack/config/route.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/ecu/route_plan.hpp"
 
 namespace ztrack {
 namespace config {
 
 /// Where the ECU's route comes from. Only "config" (the file's own route) exists today.
 enum class RouteSource : std::uint8_t { Config };
+
+/// Routes over CAN (section `routes`, docs/ecu-config.md, docs/routes.md): the kernel's
+/// CAN_ISOTP socket on ROUTE_REQUEST 0x6A0 / ROUTE_FLOW_CONTROL 0x6A8, the AES-128-CMAC key
+/// file and the persisted route counter, and the planning thresholds.
+struct RoutesConfig {
+  bool enabled{false};                 ///< routes.enabled: accept routes over CAN
+  std::string key_file;                ///< routes.key_file: 32 hex digits, mode 0600 (load_key_file)
+  std::string counter_file;            ///< routes.counter_file: the freshness record (FileCounterStore)
+  std::uint8_t block_size{0};          ///< routes.isotp_block_size: BS of the ECU's flow control
+  std::int64_t stmin_us{0};            ///< routes.isotp_stmin_us: STmin asked of the planner
+  ecu::RoutePlanConfig<double> plan{}; ///< routes.engage_from_anywhere, .on_start_max_m, .on_start_max_rad, .join_lead_s, .join_lead_min_m
+};
 
 /// One ECU configuration, everything validated.
 struct EcuProgramConfig {
@@ -40,6 +53,8 @@ struct EcuProgramConfig {
   RouteSource route_source{RouteSource::Config};  ///< route.source
   RouteSpec route{};                          ///< route.{waypoints, speed_m_s, kappa_max_per_m, sigma_max_per_m2}
   double tracking_s{60.0};                    ///< route.tracking_s: TRAJECTORY_COMPLETE this long after engagement
+  bool has_start_route{true};                 ///< route.waypoints given (optional with routes.enabled: the ECU waits in INIT)
+  RoutesConfig routes{};                      ///< routes.*
 };
 
 /// Parses and validates an ECU configuration from JSON text; false with a message naming

@@ -33,7 +33,8 @@ struct EcuStack {
 };
 
 /// Plans the configuration's route, configures TrackingController and EcuApp and loads the
-/// trajectory with route.tracking_s as tracking time; false with a message naming the
+/// trajectory with route.tracking_s as tracking time (without a start-up route, routes over
+/// CAN: the trajectory stays unbuilt and unloaded, the ECU waits in INIT for a route); false with a message naming the
 /// problem ("ecu-config: route.waypoints cannot be connected (...)", "configuration
 /// rejected: ...").
 bool build_ecu_stack(const config::EcuProgramConfig& c, EcuStack& out, std::string& error);

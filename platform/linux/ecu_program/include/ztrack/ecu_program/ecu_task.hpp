@@ -21,6 +21,18 @@
 namespace ztrack {
 namespace ecu_program {
 
+/// What EcuTask runs around each EcuApp::step besides the bus (the route channel, EcuRoutes):
+/// before_step at the step boundary, after_step with room for its frames, which are sent after
+/// the step's own (and are not in the step log nor the candump step record).
+class StepExtension {
+ public:
+  /// Frames after_step may write.
+  static constexpr std::size_t kMaxTx = 8;
+  virtual ~StepExtension() = default;
+  virtual void before_step(Ecu& ecu, std::int64_t now_us) = 0;
+  virtual std::size_t after_step(const Ecu& ecu, std::int64_t now_us, can::Frame* tx, std::size_t cap) = 0;
+};
+
 /// Opens `path` for the per-step CSV log (large buffer, header row written); nullptr with
 /// a message on failure.
 std::FILE* open_step_log(const std::string& path, std::string& error);
@@ -44,6 +56,8 @@ class EcuTask final : public platform::PeriodicTask {
   void set_loop(const platform::FixedRateLoop* loop) { loop_ = loop; }
   /// Records every step into this candump log (may stay unset; docs/replay.md).
   void set_candump(EcuCandumpRecorder* rec) { rec_ = rec; }
+  /// Runs ext around every step (may stay unset: the ECU without routes over CAN).
+  void set_extension(StepExtension* ext) { ext_ = ext; }
   /// Stop (as on SIGTERM) this long after the first activation (0: never).
   void set_deadline(std::int64_t stop_after_us) { stop_after_us_ = stop_after_us; }
   /// True while the vehicle is under the ECU's control (TRACKING or SAFE_STOP).
@@ -67,6 +81,8 @@ class EcuTask final : public platform::PeriodicTask {
   const char* who_;
   const platform::FixedRateLoop* loop_{nullptr};
   EcuCandumpRecorder* rec_{nullptr};
+  StepExtension* ext_{nullptr};
+  can::Frame ext_tx_[StepExtension::kMaxTx]{};
   can::Frame rx_[kMaxRx]{};
   can::Frame tx_[Ecu::kMaxTxPerStep]{};
   std::int64_t t_first_us_{-1};
