@@ -43,3 +43,9 @@ endif()
 # The routes section of the ECU configuration (platform/linux/config).
 ztrack_add_cpputest(test_route_config SOURCES test_route_config.cpp LIBS ztrack_ecu_config LABELS ecu route)
 target_compile_definitions(test_route_config PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_cpputest(test_route_join
+    SOURCES test_route_join.cpp
+    LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
+    LABELS ecu route)
+endif()

@@ -97,6 +97,8 @@ struct Loop {
   std::vector<can::Frame> commands;       ///< every STEERING_CMD / ACCEL_CMD the ECU sent
   double max_error_m{0};                  ///< max tracking error while TRACKING
   bool use_node{true};                    ///< false: the ECU alone (no route channel frames)
+  bool hold_until_tracking{false};        ///< the plant stands still until the ECU first tracks
+  bool tracked{false};                    ///< the ECU has been TRACKING
 
   explicit Loop(const std::vector<Pose2<double>>* start_route = nullptr, std::int64_t tracking_us = 0) {
     app::ControllerParams<double> p;
@@ -222,7 +224,8 @@ struct Loop {
     cmd.steer_rate_rad_s = c.steer_rate_rad_s;
     cmd.accel_m_s2 = c.accel_m_s2;
     cmd.gear = c.gear;
-    (void)plant.advance(cmd, 1e-6 * static_cast<double>(kT));
+    tracked = tracked || ecu->state() == ecu::SupervisorState::Tracking;
+    if (!hold_until_tracking || tracked) (void)plant.advance(cmd, 1e-6 * static_cast<double>(kT));
     if (use_node && plan_each_step) (void)node->plan_pending();
   }
 
