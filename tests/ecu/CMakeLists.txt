@@ -35,7 +35,7 @@ ztrack_add_no_alloc_test(test_ecu_no_alloc TARGET test_ecu_no_alloc SOURCE test_
 # vehicle node and the bicycle plant, with the real AES-128-CMAC (mbedTLS).
 if(TARGET ztrack_platform_linux_secoc)
   ztrack_add_cpputest(test_route_ecu
-    SOURCES test_route_node.cpp
+    SOURCES test_route_node.cpp test_route_units.cpp
     LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
     LABELS ecu route)
 endif()
@@ -49,3 +49,8 @@ if(TARGET ztrack_platform_linux_secoc)
     LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
     LABELS ecu route)
 endif()
+
+# The planning time of a 16-waypoint route (a figure, not a test; docs/routes.md).
+add_executable(ztrack-route-plan-time route_plan_time.cpp)
+target_link_libraries(ztrack-route-plan-time PRIVATE ztrack_core)
+ztrack_warnings(ztrack-route-plan-time)

@@ -202,7 +202,8 @@ class RouteNode {
       }
     }
     const bool idle_state = obs_.state == SupervisorState::Init || obs_.state == SupervisorState::Ready;
-    if (cfg_.plan.engage_from_anywhere && idle_state && obs_.pose_fresh && active_id_ != 0 &&
+    const bool pose_finite = m::isfinite(obs_.pose.x_m) && m::isfinite(obs_.pose.y_m) && m::isfinite(obs_.pose.psi_rad);
+    if (cfg_.plan.engage_from_anywhere && idle_state && obs_.pose_fresh && pose_finite && active_id_ != 0 &&
         job_.load(std::memory_order_acquire) == kIdle && !planner_.on_pose(obs_.pose, active_start_) &&
         !(have_attempt_ && planner_.on_pose(obs_.pose, attempt_pose_))) {
       have_attempt_ = true;

@@ -33,6 +33,7 @@
 #include "ztrack/route/route_codec.hpp"
 #include "ztrack/route/route_result.hpp"
 #include "ztrack/status.hpp"
+#include "ztrack/trajectory/speed_profile.hpp"
 #include "ztrack/trajectory/trajectory_sample.hpp"
 
 namespace ztrack {
@@ -233,10 +234,9 @@ class RoutePlanner {
       const S end_k = s_k + seg.length_m;
       const S from = m::max(s_k, s_cut);  // the cut is inside segment `first` (or before it)
       S join = S(-1);
+      // (A turn starting at kappa = 0 follows a line or a turn ending at 0: those are found first.)
       if (seg.type == planner::SegmentType::Line && end_k >= s_min) {
         join = m::max(s_min, from);
-      } else if (m::abs(seg.kappa_start_per_m) <= tiny && s_k >= s_min) {
-        join = s_k;
       } else if (m::abs(planner::kappa_at(seg, seg.length_m)) <= tiny && end_k >= s_min) {
         join = end_k;
       }
