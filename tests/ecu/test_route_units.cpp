@@ -431,3 +431,13 @@ TEST(RouteUnits, PlannerCases) {
   CHECK(small_pl->plan_join(*s1, 1.0, make_route(2, {{30, 10, 0}, {60, 10, 0}}), *s2, si) ==
         route::RouteResult::Infeasible);  // kept line + the join's CC turns exceed 3 segments
 }
+
+TEST(RouteUnits, EcuAppJoinHookRefusesOutsideTracking) {
+  route_loop::Loop l;
+  const route_loop::Traj* none = l.ecu->trajectory();
+  CHECK(none == nullptr);
+  route_loop::Traj t;
+  CHECK(l.ecu->join_trajectory(t, 0, -1) == Status::InvalidArgument);
+  CHECK(l.ecu->join_trajectory(t, 0, 0) == Status::NotReady);  // INIT: load_trajectory is the way
+  CHECK(l.ecu->trajectory() == nullptr);
+}

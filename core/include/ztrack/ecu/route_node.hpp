@@ -257,8 +257,8 @@ class RouteNode {
       }
       job_freshness_ = fv;
     }
-    Traj& out = bufs_[spare_];
     if (r == route::RouteResult::Accepted) {
+      Traj& out = bufs_[spare_];
       if (job_tracking_ && job_ref_ != nullptr) {
         r = planner_.plan_join(*job_ref_, job_t_cut_s_, job_raw_, out, job_plan_);
       } else {

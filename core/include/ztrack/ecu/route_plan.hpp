@@ -272,20 +272,15 @@ class RoutePlanner {
   route::RouteResult build(const route::RouteRaw& r, Traj& out, PlannedRoute<S>& info) {
     const route::RouteLimits<S> lim = route::limits_of<S>(r);
     const S v = route_speed_m_s<S>(r);
-    Status st = Status::InvalidArgument;
-    if (lim.profile) {
-      trajectory::ProfileLimits<S> pl;
-      pl.speed_m_s = v;
-      pl.v_start_m_s = m::min(lim.v_start_m_s, v);
-      pl.accel_max_m_s2 = lim.accel_max_m_s2;
-      pl.decel_max_m_s2 = lim.decel_max_m_s2;
-      pl.jerk_max_m_s3 = lim.jerk_max_m_s3;
-      pl.lat_accel_max_m_s2 = lim.lat_accel_max_m_s2;
-      pl.stop_at_end = lim.stop_at_end;
-      st = out.build(path_, pl);
-    } else {
-      st = out.build(path_, v);
-    }
+    trajectory::ProfileLimits<S> pl;
+    pl.speed_m_s = v;
+    pl.v_start_m_s = m::min(lim.v_start_m_s, v);
+    pl.accel_max_m_s2 = lim.accel_max_m_s2;
+    pl.decel_max_m_s2 = lim.decel_max_m_s2;
+    pl.jerk_max_m_s3 = lim.jerk_max_m_s3;
+    pl.lat_accel_max_m_s2 = lim.lat_accel_max_m_s2;
+    pl.stop_at_end = lim.stop_at_end;
+    const Status st = lim.profile ? out.build(path_, pl) : out.build(path_, v);
     if (st != Status::Ok) return fail(out);
     info.duration_us = lim.stop_at_end ? 0 : m::us_from_seconds<S>(out.duration_s());
     return route::RouteResult::Accepted;
