@@ -153,3 +153,10 @@ ztrack_add_firmware(ztrack-fw-profile SOURCES src/profile_main.cpp LIBS ztrack_c
 add_test(NAME fw.profile COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-profile>)
 set_tests_properties(fw.profile PROPERTIES LABELS firmware TIMEOUT 120
   PASS_REGULAR_EXPRESSION "instr_control_step_zoh=[0-9]+")
+
+# The route planning's instruction counts on the M4F (docs/routes.md): a figure, printed.
+ztrack_add_firmware(ztrack-fw-route-plan SOURCES src/route_plan_main.cpp LIBS ztrack_core)
+add_test(NAME fw.route_plan_instructions COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-route-plan>)
+set_tests_properties(fw.route_plan_instructions PROPERTIES LABELS firmware TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "results=0")
+
