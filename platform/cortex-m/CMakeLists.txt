@@ -154,6 +154,12 @@ add_test(NAME fw.profile COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-profil
 set_tests_properties(fw.profile PROPERTIES LABELS firmware TIMEOUT 120
   PASS_REGULAR_EXPRESSION "instr_control_step_zoh=[0-9]+")
 
+# The route planning's instruction counts on the M4F (docs/routes.md): a figure, printed.
+ztrack_add_firmware(ztrack-fw-route-plan SOURCES src/route_plan_main.cpp LIBS ztrack_core)
+add_test(NAME fw.route_plan_instructions COMMAND ${ZTRACK_FW_RUN} $<TARGET_FILE:ztrack-fw-route-plan>)
+set_tests_properties(fw.route_plan_instructions PROPERTIES LABELS firmware TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "results=0")
+
 # ztrack-fw-actuator-bench: instructions per control step with the actuator compensation on
 # and off in the same image (src/actuator_bench_main.cpp, docs/actuator-dynamics.md); not
 # size-budgeted (the compensation does not fit ztrack-fw-paper's 64 KiB).

@@ -30,3 +30,27 @@ ztrack_add_cortex_m_compile_check(test_ecu_cortex_m4f_build SOURCE ${CMAKE_CURRE
 # No heap use in the ECU step (plain program with the shared allocation counter).
 ztrack_add_no_alloc_test(test_ecu_no_alloc TARGET test_ecu_no_alloc SOURCE test_ecu_no_alloc.cpp
   LIBS ztrack_hal ztrack_core LABELS unit ecu)
+
+# The ECU's route channel (ecu/route_node.hpp, ecu/route_plan.hpp) in the closed loop with the
+# vehicle node and the bicycle plant, with the real AES-128-CMAC (mbedTLS).
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_cpputest(test_route_ecu
+    SOURCES test_route_node.cpp test_route_units.cpp
+    LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
+    LABELS ecu route)
+endif()
+
+# The routes section of the ECU configuration (platform/linux/config).
+ztrack_add_cpputest(test_route_config SOURCES test_route_config.cpp LIBS ztrack_ecu_config LABELS ecu route)
+target_compile_definitions(test_route_config PRIVATE ZTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_cpputest(test_route_join
+    SOURCES test_route_join.cpp
+    LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
+    LABELS ecu route)
+endif()
+
+# The planning time of a 16-waypoint route (a figure, not a test; docs/routes.md).
+add_executable(ztrack-route-plan-time route_plan_time.cpp)
+target_link_libraries(ztrack-route-plan-time PRIVATE ztrack_core)
+ztrack_warnings(ztrack-route-plan-time)
