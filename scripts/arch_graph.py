@@ -31,6 +31,8 @@ UNITS = [
     ("platform/linux/ecu_program/", "linux/ecu_program"),
     ("platform/linux/ecu_main.cpp", "ztrack-ecu"),
     ("platform/linux/replay_main.cpp", "ztrack-replay"),
+    ("platform/linux/route_tool/", "linux/route_tool"),
+    ("platform/linux/route_main.cpp", "ztrack-route"),
     ("platform/linux/", "linux/platform"),
     ("platform/cortex-m/m3/", "fw/m3 images"),
     ("platform/cortex-m/src/paper_main.cpp", "ztrack-fw-paper"),
@@ -58,7 +60,8 @@ TARGETS = {
     "ztrack_core": "core", "ztrack_app_instances": "core/instances", "ztrack_hal": "hal",
     "ztrack_platform_linux": "linux/platform", "ztrack_cli": "linux/cli",
     "ztrack_ecu_config": "linux/config", "ztrack_ecu_program": "linux/ecu_program",
-    "ztrack-ecu": "ztrack-ecu", "ztrack-replay": "ztrack-replay", "ztrack_sim": "ztrack_sim", "ztrack_sim_can": "ztrack_sim_can",
+    "ztrack-ecu": "ztrack-ecu", "ztrack-replay": "ztrack-replay",
+    "ztrack_route_tool": "linux/route_tool", "ztrack-route": "ztrack-route", "ztrack_sim": "ztrack_sim", "ztrack_sim_can": "ztrack_sim_can",
     "ztrack-sim": "ztrack-sim", "ztrack-plan": "ztrack-plan",
     "ztrack-fw-paper": "ztrack-fw-paper", "ztrack-fw-ecu": "ztrack-fw-ecu",
     "ztrack-fw-ecu-stale": "ztrack-fw-ecu", "ztrack-fw-profile": "ztrack-fw-profile",
@@ -70,7 +73,7 @@ EXTERNAL_TARGETS = {"Eigen3::Eigen": "Eigen", "CLI11::CLI11": "CLI11",
 # Include directories, searched in this order after the including file's own directory.
 INCLUDE_DIRS = ["core/include", "core/instances/include", "hal/include", "platform/linux/include",
                 "platform/linux/cli/include", "platform/linux/config/include",
-                "platform/linux/ecu_program/include", "platform/cortex-m/include",
+                "platform/linux/ecu_program/include", "platform/linux/route_tool/include", "platform/cortex-m/include",
                 "platform/cortex-m/m3/include", "sim/include", "sim", "sim/plan", "tests/support"]
 
 STD = set("""algorithm any array atomic bitset cassert cctype cerrno cfloat charconv chrono cinttypes

@@ -43,3 +43,11 @@ if(ZTRACK_MBEDTLS_INCLUDE AND ZTRACK_MBEDCRYPTO)
 else()
   message(STATUS "mbedTLS not found: ztrack_platform_linux_secoc (route CMAC) not built")
 endif()
+
+# ztrack-route: the planner's route upload over ISO-TP (route_tool/, docs/routes-tool.md).
+if(TARGET ztrack_platform_linux_secoc)
+  add_subdirectory(route_tool)
+  add_executable(ztrack-route route_main.cpp)
+  target_link_libraries(ztrack-route PRIVATE ztrack_route_tool ztrack_cli)
+  ztrack_warnings(ztrack-route)
+endif()

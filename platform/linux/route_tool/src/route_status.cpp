@@ -1,0 +1,55 @@
+// ROUTE_STATUS decoding and the choice of the answer (see route_status.hpp).
+#include "ztrack/route_tool/route_status.hpp"
+
+#include "ztrack/can/messages.hpp"
+
+namespace ztrack {
+namespace route_tool {
+
+const char* RouteStatus::result_name() const {
+  return result_code < route::kRouteResultCount ? route::to_string(static_cast<route::RouteResult>(result_code))
+                                                : "UNKNOWN";
+}
+
+bool decode_route_status(const can::Frame& f, RouteStatus& out) {
+  if (f.id != kRouteStatusId || f.extended || f.len != 8 || !can::crc_ok(f)) return false;
+  RouteStatus s;
+  s.counter = can::alive_counter(f);
+  s.result_code = f.data[2];
+  s.route_id = static_cast<std::uint16_t>(f.data[3] | (f.data[4] << 8));
+  s.active_route_id = static_cast<std::uint16_t>(f.data[5] | (f.data[6] << 8));
+  s.progress_raw = f.data[7];
+  s.t_us = f.timestamp_us;
+  out = s;
+  return true;
+}
+
+can::Frame encode_route_status(const RouteStatus& s) {
+  can::Frame f;
+  f.id = kRouteStatusId;
+  f.len = 8;
+  f.data[2] = s.result_code;
+  f.data[3] = static_cast<std::uint8_t>(s.route_id & 0xFFU);
+  f.data[4] = static_cast<std::uint8_t>(s.route_id >> 8);
+  f.data[5] = static_cast<std::uint8_t>(s.active_route_id & 0xFFU);
+  f.data[6] = static_cast<std::uint8_t>(s.active_route_id >> 8);
+  f.data[7] = s.progress_raw;
+  can::seal(f, static_cast<std::uint8_t>(s.counter & 0x0FU));
+  f.timestamp_us = s.t_us;
+  return f;
+}
+
+void AnswerPicker::before(const RouteStatus& s) {
+  baseline_ = s;
+  has_baseline_ = true;
+}
+
+bool AnswerPicker::is_answer(const RouteStatus& s) const {
+  if (!started_ || s.route_id != route_id_) return false;
+  const bool same_as_before = has_baseline_ && s.result_code == baseline_.result_code &&
+                              s.route_id == baseline_.route_id && s.active_route_id == baseline_.active_route_id;
+  return !same_as_before || s.t_us - sent_us_ >= grace_us_;
+}
+
+}  // namespace route_tool
+}  // namespace ztrack
