@@ -320,6 +320,7 @@ TEST(RouteStatus, AnswerPickerTellsTheAnswerFromRepeats) {
   CHECK_FALSE(p.is_answer(st(0, 4, 4, 110000)));  // another route's status
   CHECK_TRUE(p.is_answer(st(0, 5, 5, 120000)));   // differs from the baseline: at once
   CHECK_TRUE(p.is_answer(st(4, 5, 4, 120000)));   // a rejection of route 5
+  CHECK_TRUE(p.is_answer(st(10, 0, 4, 120000)));  // unreadable id: the failed reception of this upload
 
   // the same route id sent again (a replay): the repeated old answer is not taken early
   rt::AnswerPicker q(5, 250000);

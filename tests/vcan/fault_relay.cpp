@@ -4,10 +4,13 @@
 // runs inside the VM; Linux only (raw CAN sockets, ppoll, ioctl).
 //
 //   ztrack-fault-relay --ecu-if vcan0 --vehicle-if vcan1 --fault SPEC [--at S] [--for S]
-//                      [--seed N] [--ecu-pid PID] [--vehicle-pid PID]
+//                      [--seed N] [--ecu-pid PID] [--vehicle-pid PID] [--ids ID,ID...] [--from-start]
 //
 // The fault starts --at seconds after the first CONTROLLER_STATUS reporting TRACKING
-// (engagement) and lasts --for seconds (0: until the relay ends, on SIGTERM). SPEC:
+// (engagement), or after the relay's start with --from-start, and lasts --for seconds (0:
+// until the relay ends, on SIGTERM). --ids (hex) limits the frame faults to those ids, the
+// others pass untouched (the route tests: loss=0.02 --ids 6A0,6A8 on the ISO-TP frames of the
+// upload path, tests/vcan/route_vm.sh). SPEC:
 //   none            forward only
 //   loss=P          drop each frame of every stream, both directions, with probability P
 //   delay=MS        delay each frame by MS ms; delay=A-B by a uniform random A..B ms (jitter; order kept per id)
@@ -47,6 +50,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "ztrack/can/frame.hpp"
 #include "ztrack/can/messages.hpp"
@@ -169,7 +173,7 @@ Frame from_can(const can_frame& c) {
 
 struct Counters {
   unsigned long long forwarded{0}, dropped{0}, duplicated{0}, reordered{0}, modified{0}, babbled{0}, blocked{0},
-      write_errors{0}, error_frames{0};
+      write_errors{0}, error_frames{0}, selected{0};
 };
 
 class Relay {
@@ -191,10 +195,11 @@ class Relay {
       ++c_.error_frames;  // never forwarded: each side has its own controller
       return;
     }
-    if (!active_) {
+    if (!active_ || !selected(raw)) {
       write(to, raw);
       return;
     }
+    ++c_.selected;
     can_frame f = raw;
     const Frame zf = from_can(raw);
     switch (spec_.kind) {
@@ -308,6 +313,8 @@ class Relay {
   }
 
   std::int64_t engaged_us() const { return engaged_us_; }
+  /// Limits the frame faults to these ids (none given: every frame).
+  void select_ids(const std::vector<std::uint32_t>& ids) { ids_ = ids; }
 
   void write(int side, const can_frame& f) {
     if (::write(fd_[side], &f, sizeof f) != static_cast<ssize_t>(sizeof f)) {
@@ -336,6 +343,12 @@ class Relay {
     ++c_.modified;
   }
 
+  bool selected(const can_frame& raw) const {
+    if (ids_.empty()) return true;
+    const std::uint32_t id = raw.can_id & CAN_SFF_MASK;
+    return (raw.can_id & CAN_EFF_FLAG) == 0 && std::find(ids_.begin(), ids_.end(), id) != ids_.end();
+  }
+
   void note_status(const can_frame& raw, std::int64_t t) {
     const Frame f = from_can(raw);
     if (engaged_us_ >= 0 || f.id != ControllerStatus::kMsg.id || f.len != 8) return;
@@ -360,6 +373,7 @@ class Relay {
   bool active_{false};
   std::int64_t next_babble_us_{0};
   std::int64_t engaged_us_{-1};
+  std::vector<std::uint32_t> ids_;
   Counters c_{};
 };
 
@@ -372,7 +386,7 @@ void error_frame(int fd, canid_t cls) {
 
 int usage(const char* msg) {
   std::fprintf(stderr, "ztrack-fault-relay: %s\nusage: ztrack-fault-relay --ecu-if IF --vehicle-if IF --fault SPEC "
-               "[--at S] [--for S] [--seed N] [--ecu-pid PID] [--vehicle-pid PID]\n", msg);
+               "[--at S] [--for S] [--seed N] [--ecu-pid PID] [--vehicle-pid PID] [--ids ID,ID...] [--from-start]\n", msg);
   return 2;
 }
 
@@ -383,8 +397,14 @@ int main(int argc, char** argv) {
   double at_s = 2.0, for_s = 0.0;
   unsigned long seed = 1;
   long ecu_pid = 0, veh_pid = 0;
+  bool from_start = false;
+  std::vector<std::uint32_t> ids;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--from-start") {
+      from_start = true;
+      continue;
+    }
     if (i + 1 >= argc) return usage(("missing value of " + a).c_str());
     const char* v = argv[++i];
     if (a == "--ecu-if") ecu_if = v;
@@ -395,6 +415,15 @@ int main(int argc, char** argv) {
     else if (a == "--seed") seed = std::strtoul(v, nullptr, 10);
     else if (a == "--ecu-pid") ecu_pid = std::atol(v);
     else if (a == "--vehicle-pid") veh_pid = std::atol(v);
+    else if (a == "--ids") {
+      for (const char* p = v; *p != '\0';) {
+        char* end = nullptr;
+        const unsigned long id = std::strtoul(p, &end, 16);
+        if (end == p || id > 0x7FFUL || (*end != ',' && *end != '\0')) return usage("bad --ids (hex ids, comma-separated)");
+        ids.push_back(static_cast<std::uint32_t>(id));
+        p = *end == ',' ? end + 1 : end;
+      }
+    }
     else return usage(("unknown argument " + a).c_str());
   }
   Spec spec;
@@ -413,7 +442,8 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
   Relay relay(ecu_fd, veh_fd, spec, static_cast<std::uint32_t>(seed));
-  std::int64_t start_us = -1, end_us = -1;
+  relay.select_ids(ids);
+  std::int64_t start_us = from_start ? now_us() + static_cast<std::int64_t>(at_s * 1e6) : -1, end_us = -1;
   bool started = false, ended = false;
   while (g_stop == 0) {
     const std::int64_t t = now_us();
@@ -469,9 +499,9 @@ int main(int argc, char** argv) {
   if (spec.kind == Kind::BusDown && started && !ended) set_if_up(ecu_if.c_str(), true);
   const Counters& c = relay.counters();
   std::printf("relay: counters forwarded=%llu dropped=%llu duplicated=%llu reordered=%llu modified=%llu "
-              "babbled=%llu blocked=%llu write_errors=%llu error_frames=%llu\n",
+              "babbled=%llu blocked=%llu write_errors=%llu error_frames=%llu selected=%llu\n",
               c.forwarded, c.dropped, c.duplicated, c.reordered, c.modified, c.babbled, c.blocked, c.write_errors,
-              c.error_frames);
+              c.error_frames, c.selected);
   close(ecu_fd);
   close(veh_fd);
   return 0;

@@ -45,7 +45,8 @@ void AnswerPicker::before(const RouteStatus& s) {
 }
 
 bool AnswerPicker::is_answer(const RouteStatus& s) const {
-  if (!started_ || s.route_id != route_id_) return false;
+  // route id 0: the ECU could not read the message's id (a failed ISO-TP reception)
+  if (!started_ || (s.route_id != route_id_ && s.route_id != 0)) return false;
   const bool same_as_before = has_baseline_ && s.result_code == baseline_.result_code &&
                               s.route_id == baseline_.route_id && s.active_route_id == baseline_.active_route_id;
   return !same_as_before || s.t_us - sent_us_ >= grace_us_;

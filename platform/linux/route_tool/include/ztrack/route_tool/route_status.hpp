@@ -40,6 +40,7 @@ can::Frame encode_route_status(const RouteStatus& s);
 /// and repeats the last answer every 100 ms, so a status seen after the upload may still be
 /// the previous message's: one equal (result, route id, active route id) to the last status
 /// before the upload is taken only after `grace_us` (two periods and a step); one that differs is taken at once.
+/// A status for route id 0 (the ECU could not read the id: a failed reception) answers too.
 class AnswerPicker {
  public:
   AnswerPicker(std::uint16_t route_id, std::int64_t grace_us) : route_id_(route_id), grace_us_(grace_us) {}

@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""route_fixtures.py - the inputs of the route tests in the VM (run_route_tests.sh): route
+files for ztrack-route, payloads made by scripts/make-route-payload (the documented layout,
+independent of the project's code) for isotpsend / ztrack-route --payload, raw ISO-TP frame
+lists for cansend (sequence error, sender stopping mid-message), and bad_routes.txt, one row
+per bad route: name|kind|input|route id|expected (peer)|expected (ECU)|what it is.
+
+Freshness plan (the ECU's last accepted value only grows): route A 1 (isotpsend), route B 2
+(ztrack-route, counter file provisioned at 1), the bad payloads 100 + k (fresh, so each
+reaches the check it is made to fail), the replay re-sends A's bytes (1), the counter-file
+routes (infeasible, the loss test) take 3, 4, ... from the counter file.
+"""
+import argparse
+import json
+import os
+import subprocess
+
+KEY = "route.key"
+
+
+def route(route_id, wps, kappa=0.2, sigma=0.05, speed=5.0, profile=None):
+    d = {"route_id": route_id,
+         "limits": {"kappa_max_per_m": kappa, "sigma_max_per_m2": sigma, "speed_m_s": speed},
+         "waypoints": wps, "key_file": KEY}
+    if profile is not None:
+        d["limits"]["profile"] = profile
+    return d
+
+
+# Route A: the paper's waypoints (the vehicle starts on the first one); B: joins ahead while
+# A is being driven; the loss test's route: B's geometry under new ids.
+ROUTE_A = route(1, [[0, 0, 0], [30, 5, 3.92699], [50, 0, 0.785398]])
+ROUTE_B = route(2, [[80, 30, 0.785398], [140, 60, 0], [400, 60, 0]])
+# well formed and in range, but beyond the vehicle: kappa_max 5 1/m where the ECU's steering
+# reaches tan(0.6) / 2.5 m = 0.27 1/m (config/ecu/paper.json)
+ROUTE_INFEASIBLE = route(40, [[80, 30, 0.785398], [140, 60, 0], [400, 60, 0]], kappa=5.0, sigma=0.5)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--make-route-payload", required=True)
+    a = ap.parse_args()
+    o = a.out
+
+    def dump(name, doc):
+        with open(os.path.join(o, name), "w") as f:
+            json.dump(doc, f, indent=1)
+
+    def payload(name, doc_name, fv, *extra, route_id=None):
+        cmd = [a.make_route_payload, os.path.join(o, doc_name), "--freshness", str(fv),
+               "--out", os.path.join(o, name)] + list(extra)
+        if route_id is not None:
+            cmd += ["--route-id", str(route_id)]
+        subprocess.run(cmd, check=True)
+        return open(os.path.join(o, name)).read().split()
+
+    dump("a_isotpsend.json", ROUTE_A)
+    dump("b_second.json", ROUTE_B)
+    dump("loss.json", dict(ROUTE_B, route_id=1000))
+    dump("infeasible.json", ROUTE_INFEASIBLE)
+    wps17 = [[10.0 * i, 0, 0] for i in range(17)]
+    dump("wp17.json", route(20, wps17))
+    payload("a_isotpsend.hex", "a_isotpsend.json", 1)
+
+    rows = []  # name, kind, input, id, expected peer, expected ECU, what
+
+    def bad(name, fv, extra, rid, exp_peer, exp_ecu, what, doc="b_second.json"):
+        payload(name + ".hex", doc, fv, *extra, route_id=rid)
+        rows.append((name, "payload", name + ".hex", rid, exp_peer, exp_ecu, what))
+
+    bad("bad_crc", 101, ["--corrupt-crc"], 21, "BAD_CRC", "BAD_CRC", "CRC-32 bit 0 flipped")
+    bad("bad_mac", 102, ["--corrupt-tag"], 22, "AUTH_FAILED", "AUTH_FAILED", "CMAC tag bit flipped (CRC valid)")
+    rows.append(("replayed", "payload", "a_isotpsend.hex", 1, "REPLAYED", "REPLAYED",
+                 "route A's recorded bytes again (freshness 1)"))
+    bad("truncated", 103, ["--truncate", "10"], 23, "BAD_LENGTH", "BAD_LENGTH", "last 10 bytes missing")
+    bad("too_many", 104, [], 20, "TOO_MANY_WAYPOINTS", "TOO_MANY_WAYPOINTS", "17 waypoints (CRC, tag valid)",
+        doc="wp17.json")
+    bad("speed_all_ones", 105, ["--set", "speed=0xffff"], 24, "OUT_OF_RANGE", "OUT_OF_RANGE",
+        "cruise speed 0xFFFF (not available)")
+    bad("x_not_available", 106, ["--set", "x1=0x80000000"], 25, "OUT_OF_RANGE", "OUT_OF_RANGE",
+        "x of waypoint 1 = 0x80000000 (the NaN stand-in)")
+    bad("kappa_all_ones", 107, ["--set", "kappa_max=0xffffffff"], 26, "OUT_OF_RANGE", "OUT_OF_RANGE",
+        "kappa_max 0xFFFFFFFF")
+    bad("heading_beyond_pi", 108, ["--set", "heading0=0x7fff"], 27, "OUT_OF_RANGE", "OUT_OF_RANGE",
+        "heading 3.2767 rad > pi")
+    bad("bad_version", 109, ["--set", "version=2"], 28, "BAD_VERSION", "BAD_VERSION", "format version 2")
+    rows.append(("infeasible", "route", "infeasible.json", 40, "ACCEPTED", "INFEASIBLE",
+                 "kappa_max 5 1/m: beyond the steering (0.27 1/m)"))
+
+    # raw ISO-TP frames (classic CAN, padded with 0xCC) of a fresh valid route (id 30)
+    msg = payload("frames_src.hex", "b_second.json", 110, route_id=30)
+    b = [int(x, 16) for x in msg]
+    n = len(b)
+
+    def fr(data):
+        data = data + [0xCC] * (8 - len(data))
+        return "6A0#" + "".join("%02X" % x for x in data)
+
+    ff = fr([0x10 | (n >> 8), n & 0xFF] + b[0:6])
+    cf = [fr([0x20 | ((k + 1) & 0x0F)] + b[6 + 7 * k:13 + 7 * k]) for k in range((n - 6 + 6) // 7)]
+    with open(os.path.join(o, "seq_error.frames"), "w") as f:  # CF 1, then CF 3: sequence error
+        f.write("\n".join([ff, cf[0], cf[2]]) + "\n")
+    rows.append(("isotp_sequence_error", "frames", "seq_error.frames", 30, "TRANSPORT_ERROR", "TRANSPORT_ERROR",
+                 "FF, CF 1, CF 3 (CF 2 missing)"))
+    with open(os.path.join(o, "sender_stops.frames"), "w") as f:  # FF + 2 CFs, then silence: N_Cr
+        f.write("\n".join([ff, cf[0], cf[1]]) + "\n")
+    rows.append(("sender_stops", "frames", "sender_stops.frames", 30, "TRANSPORT_ERROR", "TRANSPORT_ERROR",
+                 "FF + 2 of %d CFs, then silence (N_Cr)" % len(cf)))
+    with open(os.path.join(o, "bad_routes.txt"), "w") as f:
+        f.write("# name|kind|input|route id|expected (peer)|expected (ECU)|what\n")
+        for r in rows:
+            f.write("|".join(str(x) for x in r) + "\n")
+
+
+if __name__ == "__main__":
+    main()
