@@ -2,9 +2,15 @@
 #include "ztrack/route_tool/route_status.hpp"
 
 #include "ztrack/can/messages.hpp"
+#include "ztrack/can/signal.hpp"
 
 namespace ztrack {
 namespace route_tool {
+
+namespace {
+using Msg = can::gen::RouteStatus<double>;  // the DBC's layout (hal/dbc/ztrack.dbc)
+static_assert(Msg::kMsg.id == kRouteStatusId, "ROUTE_STATUS id");
+}  // namespace
 
 const char* RouteStatus::result_name() const {
   return result_code < route::kRouteResultCount ? route::to_string(static_cast<route::RouteResult>(result_code))
@@ -15,10 +21,10 @@ bool decode_route_status(const can::Frame& f, RouteStatus& out) {
   if (f.id != kRouteStatusId || f.extended || f.len != 8 || !can::crc_ok(f)) return false;
   RouteStatus s;
   s.counter = can::alive_counter(f);
-  s.result_code = f.data[2];
-  s.route_id = static_cast<std::uint16_t>(f.data[3] | (f.data[4] << 8));
-  s.active_route_id = static_cast<std::uint16_t>(f.data[5] | (f.data[6] << 8));
-  s.progress_raw = f.data[7];
+  s.result_code = static_cast<std::uint8_t>(can::get_raw(Msg::kRouteResult, f.data));
+  s.route_id = static_cast<std::uint16_t>(can::get_raw(Msg::kRouteId, f.data));
+  s.active_route_id = static_cast<std::uint16_t>(can::get_raw(Msg::kActiveRouteId, f.data));
+  s.progress_raw = static_cast<std::uint8_t>(can::get_raw(Msg::kRouteProgress, f.data));
   s.t_us = f.timestamp_us;
   out = s;
   return true;
@@ -28,12 +34,10 @@ can::Frame encode_route_status(const RouteStatus& s) {
   can::Frame f;
   f.id = kRouteStatusId;
   f.len = 8;
-  f.data[2] = s.result_code;
-  f.data[3] = static_cast<std::uint8_t>(s.route_id & 0xFFU);
-  f.data[4] = static_cast<std::uint8_t>(s.route_id >> 8);
-  f.data[5] = static_cast<std::uint8_t>(s.active_route_id & 0xFFU);
-  f.data[6] = static_cast<std::uint8_t>(s.active_route_id >> 8);
-  f.data[7] = s.progress_raw;
+  can::put_raw(Msg::kRouteResult, s.result_code, f.data);
+  can::put_raw(Msg::kRouteId, s.route_id, f.data);
+  can::put_raw(Msg::kActiveRouteId, s.active_route_id, f.data);
+  can::put_raw(Msg::kRouteProgress, s.progress_raw, f.data);
   can::seal(f, static_cast<std::uint8_t>(s.counter & 0x0FU));
   f.timestamp_us = s.t_us;
   return f;

@@ -1,4 +1,5 @@
-// ROUTE_STATUS (0x212) as the planner reads it (docs/protocol.md "ROUTE_STATUS"): decoding
+// ROUTE_STATUS (0x212) as the planner reads it (docs/protocol.md "ROUTE_STATUS"; layout from the DBC
+// through the generated tables): decoding
 // with the E2E checks of every frame (CRC-8, length), and the choice of THE answer to the
 // route just sent among the periodic repetitions of older answers. Pure functions with
 // explicit time (microseconds); host code.
