@@ -27,19 +27,34 @@ def route(route_id, wps, kappa=0.2, sigma=0.05, speed=5.0, profile=None):
     return d
 
 
-# Route A: the paper's waypoints (the vehicle starts on the first one); B: joins ahead while
-# A is being driven; the loss test's route: B's geometry under new ids.
-ROUTE_A = route(1, [[0, 0, 0], [30, 5, 3.92699], [50, 0, 0.785398]])
-ROUTE_B = route(2, [[80, 30, 0.785398], [140, 60, 0], [400, 60, 0]])
-# well formed and in range, but beyond the vehicle: kappa_max 5 1/m where the ECU's steering
-# reaches tan(0.6) / 2.5 m = 0.27 1/m (config/ecu/paper.json)
-ROUTE_INFEASIBLE = route(40, [[80, 30, 0.785398], [140, 60, 0], [400, 60, 0]], kappa=5.0, sigma=0.5)
+# Route A (isotpsend, phase goal): 40.7 m from the vehicle's start, driven to its goal.
+ROUTE_A = route(1, [[0, 0, 0], [20, 4, 0.4], [40, 6, 0]])
+# Route B (ztrack-route, phase drive): the x axis; C joins it mid-drive with a 10 m lane change
+# onto y = 10 (a CC-Dubins leg from the join point to (60, 10)); the loss test re-sends C's
+# line under new ids (each one joined on the line, so the vehicle drives on straight).
+ROUTE_B = route(2, [[0, 0, 0], [2000, 0, 0]])
+ROUTE_C = route(3, [[60, 10, 0], [2000, 10, 0]])
+# well formed and in range, but not joinable: cruise speed 8 m/s while tracking at 5 m/s (the
+# join keeps the speed continuous, ecu/route_plan.hpp); the peer (no planning) accepts it
+ROUTE_INFEASIBLE = route(40, [[60, 10, 0], [2000, 10, 0]], speed=8.0)
+
+
+def scenario(base, wps, duration_s, name):
+    d = json.load(open(base))
+    d["name"] = name
+    d["duration_s"] = duration_s
+    d["trajectory"]["waypoints"] = wps
+    d["trajectory"]["speed_m_s"] = 5.0
+    d["initial_state"] = {"x_m": 0.0, "y_m": 0.0, "psi_rad": 0.0, "v_m_s": 5.0}
+    return d
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
     ap.add_argument("--make-route-payload", required=True)
+    ap.add_argument("--scenario", required=True, help="scenarios/paper.json (vehicle, controller, noise)")
+    ap.add_argument("--sim", required=True, help="ztrack-sim (ecu-config)")
     a = ap.parse_args()
     o = a.out
 
@@ -57,7 +72,19 @@ def main():
 
     dump("a_isotpsend.json", ROUTE_A)
     dump("b_second.json", ROUTE_B)
-    dump("loss.json", dict(ROUTE_B, route_id=1000))
+    dump("c_join.json", ROUTE_C)
+    dump("loss.json", dict(ROUTE_C, route_id=1000))
+    dump("scenario_goal.json", scenario(a.scenario, ROUTE_A["waypoints"], 20.0, "route-goal"))
+    dump("scenario_drive.json", scenario(a.scenario, ROUTE_B["waypoints"], 300.0, "route-drive"))
+    # the ECU of both runs: the scenario's vehicle and controller, no start-up route, routes
+    # over CAN with the key and the freshness file the VM script provisions
+    subprocess.run([a.sim, "ecu-config", os.path.join(o, "scenario_goal.json"), "--can", "vcan0",
+                    "--out", os.path.join(o, "ecu.json")], check=True, stdout=subprocess.DEVNULL)
+    ecu = json.load(open(os.path.join(o, "ecu.json")))
+    ecu["name"] = "route-vm"
+    ecu["route"] = {"waypoints": [], "tracking_s": 3600.0}
+    ecu["routes"] = {"enabled": True, "key_file": "/tmp/ecu.key", "counter_file": "/tmp/ecu.counter"}
+    dump("ecu.json", ecu)
     dump("infeasible.json", ROUTE_INFEASIBLE)
     wps17 = [[10.0 * i, 0, 0] for i in range(17)]
     dump("wp17.json", route(20, wps17))
@@ -107,6 +134,11 @@ def main():
         f.write("\n".join([ff, cf[0], cf[1]]) + "\n")
     rows.append(("sender_stops", "frames", "sender_stops.frames", 30, "TRANSPORT_ERROR", "TRANSPORT_ERROR",
                  "FF + 2 of %d CFs, then silence (N_Cr)" % len(cf)))
+    # sequence error second (after BAD_CRC), sender stopping last (after INFEASIBLE): each answer
+    # then differs from the status repeated before it, so ztrack-route --listen takes it at once
+    order = ["bad_crc", "isotp_sequence_error", "bad_mac", "replayed", "truncated", "too_many", "speed_all_ones",
+             "x_not_available", "kappa_all_ones", "heading_beyond_pi", "bad_version", "infeasible", "sender_stops"]
+    rows.sort(key=lambda r: order.index(r[0]))
     with open(os.path.join(o, "bad_routes.txt"), "w") as f:
         f.write("# name|kind|input|route id|expected (peer)|expected (ECU)|what\n")
         for r in rows:
