@@ -1,5 +1,5 @@
 // ztrack-route ROUTE.json [--interface IF] [--key FILE] [--counter FILE] [--freshness N] [--route-id N]
-//              [--timeout S] [--dry-run | --hex]
+//              [--timeout S] [--dry-run | --hex] [--repeat N]
 // ztrack-route --payload FILE.hex [--interface IF] [--route-id N]     (prepared bytes, sent as they are)
 // ztrack-route --listen --route-id N [--interface IF]                 (wait for the answer only)
 // ztrack-route --counter FILE --provision-counter N                   (end of line: the counter record)
@@ -43,6 +43,10 @@ int parse_args(int argc, char** argv, ztrack::route_tool::RouteArgs& a) {
   add_number(app, "--grace-ms", grace_ms, {0.0, 10000.0, false, "in [0, 10000] ms"},
              "take a status equal to the one before the upload only after this long (default 250 ms)");
   app.add_flag("--no-pad", no_pad, "do not pad ISO-TP frames to 8 bytes (default: pad with 0xCC)");
+  bool repeat_given = false;
+  add_unsigned(app, "--repeat", a.repeat, repeat_given,
+               "N uploads of the route (ids id .. id + N - 1, a freshness each): one line per try and a summary; "
+               "exit 0 if all were ACCEPTED, else the first other try's status");
   app.footer("Exit status: 0 ACCEPTED; 10 + ROUTE_RESULT code for a rejection (11 BAD_CRC, 12 BAD_LENGTH, "
              "13 TOO_MANY_WAYPOINTS, 14 OUT_OF_RANGE, 15 INFEASIBLE, 16 BUSY, 17 AUTH_FAILED, 18 REPLAYED, "
              "19 BAD_VERSION, 20 TRANSPORT_ERROR, 21 SECURITY_UNAVAILABLE); 2 bad argument or route file; "

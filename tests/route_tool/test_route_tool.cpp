@@ -461,6 +461,16 @@ TEST(RouteCommand, RefusalsAndTheirExitStatus) {
   a.freshness = 0;
   LONGS_EQUAL(rt::kExitUsage, run(a));
   STRCMP_CONTAINS("--freshness must be in [1, 4294967295]", err_text().c_str());
+  a.freshness = 5;
+  a.hex = false;
+  a.repeat = 3;  // --repeat draws its freshness values from the counter file
+  LONGS_EQUAL(rt::kExitUsage, run(a));
+  STRCMP_CONTAINS("--repeat needs N >= 1 and the counter file", err_text().c_str());
+  a.freshness_given = false;
+  a.route_id_given = true;
+  a.route_id = 65534;
+  LONGS_EQUAL(rt::kExitUsage, run(a));
+  STRCMP_CONTAINS("--repeat 3 from route id 65534 passes 65535", err_text().c_str());
   rt::RouteArgs l;
   l.listen = true;
   LONGS_EQUAL(rt::kExitUsage, run(l));

@@ -128,11 +128,19 @@ def goal_phase(j, d, rt):
     ecu_txt = open(os.path.join(p, "ecu.txt")).read() if os.path.exists(os.path.join(p, "ecu.txt")) else ""
     sim = read_csv(os.path.join(p, "sim", "log.csv"))
     goal = (40.0, 6.0)
-    dmin = min((math.hypot(float(r["x_m"]) - goal[0], float(r["y_m"]) - goal[1]) for r in sim), default=float("inf"))
+    # closest approach of the driven path (the vehicle log's positions joined by segments: at
+    # 5 m/s and 100 Hz the samples are 5 cm apart) to the goal
+    pts = [(float(r["x_m"]), float(r["y_m"])) for r in sim]
+    dmin = float("inf")
+    for (ax, ay), (bx, by) in zip(pts, pts[1:]):
+        vx, vy = bx - ax, by - ay
+        l2 = vx * vx + vy * vy
+        u = 0.0 if l2 == 0 else max(0.0, min(1.0, ((goal[0] - ax) * vx + (goal[1] - ay) * vy) / l2))
+        dmin = min(dmin, math.hypot(ax + u * vx - goal[0], ay + u * vy - goal[1]))
     engaged = "TRACKING" in ecu_txt
     complete = "TRAJECTORY_COMPLETE" in ecu_txt
-    j.check(engaged and complete and dmin < 0.02,
-            "goal (a): route A driven to its goal (40, 6): closest approach %.4f m (< 0.02), the ECU ended it "
+    j.check(engaged and complete and dmin < 0.005,
+            "goal (a): route A driven to its goal (40, 6): the driven path passes it at %.4f m (< 0.005), the ECU ended it "
             "TRAJECTORY_COMPLETE (%s)" % (dmin, "yes" if complete else "no"))
     return dmin
 
@@ -142,13 +150,16 @@ REF_COLS = ("ref_s_m", "ref_x_m", "ref_y_m", "ref_psi_rad", "ref_kappa_per_m", "
 
 
 def join_figures(rows, t_from_us, t_to_us, sigma_max):
-    """Continuity of the ECU's logged reference between consecutive steps in [t_from, t_to]:
+    """Continuity of the ECU's logged reference between consecutive steps in [t_from, t_to]: with the
+    arc length travelled ds = (v0 + v1) / 2 dt (the reference's own s restarts at every join's cut),
     position residual |p1 - p0 - ds (cos, sin)(psi_mid)|, heading residual |psi1 - psi0 - ds kappa_mid|,
-    curvature excess |kappa1 - kappa0| - sigma_max ds, speed step |v1 - v0|; a jump of J shows as J."""
+    curvature step beyond the sharpness limit |kappa1 - kappa0| - sigma_max ds, speed step |v1 - v0|;
+    a jump of J in any of them shows as (at least) J."""
     r = [x for x in rows if t_from_us <= int(x["t_us"]) <= t_to_us and x.get("ref_s_m", "") not in ("", "nan")]
     pos = head = kap = spd = 0.0
     for a, b in zip(r, r[1:]):
-        ds = float(b["ref_s_m"]) - float(a["ref_s_m"])
+        dt = (int(b["t_us"]) - int(a["t_us"])) * 1e-6
+        ds = 0.5 * (float(a["ref_v_m_s"]) + float(b["ref_v_m_s"])) * dt
         pa, pb = float(a["ref_psi_rad"]), float(b["ref_psi_rad"])
         dpsi = math.atan2(math.sin(pb - pa), math.cos(pb - pa))
         pm = pa + 0.5 * dpsi
@@ -211,7 +222,7 @@ def drive_phase(j, d, rt, n_loss, md):
     bursts = bursts_of(isotp)
     t_last_upload = isotp[-1] if isotp else 0.0
     j.check(t_track is not None and tracking_to > t_last_upload,
-            "drive: TRACKING from engagement through the last upload (%d uploads seen on vcan0)" % len(bursts))
+            "drive: TRACKING from engagement through the last upload (%d bursts of ISO-TP frames on vcan0)" % len(bursts))
 
     # (b) the join, from the ECU's step log (ref_* columns: the reference it tracked at every step)
     figures = None
@@ -337,8 +348,8 @@ def main():
            "are this run's.", "",
            "## Route A from isotpsend, driven to its goal (phase goal)", "",
            "make-route-payload's bytes (`scripts/make-route-payload`, freshness 1) through can-utils `isotpsend`: "
-           "ACCEPTED in INIT; the vehicle engaged and drove A to its goal: closest approach to (40, 6) "
-           "%.4f m; the ECU ended the route TRAJECTORY_COMPLETE." % dmin, "",
+           "ACCEPTED in INIT; the vehicle engaged and drove A to its goal: its path (the vehicle log) passes "
+           "(40, 6) at %.4f m; the ECU ended the route TRAJECTORY_COMPLETE." % dmin, "",
            "## Route C joined mid-drive (phase drive)", ""]
     if f:
         doc.append("Route B (the x axis) from ztrack-route, then route C (y = 10 from x = 60) sent while B is "

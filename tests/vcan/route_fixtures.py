@@ -113,7 +113,7 @@ def main():
         "heading 3.2767 rad > pi")
     bad("bad_version", 109, ["--set", "version=2"], 28, "BAD_VERSION", "BAD_VERSION", "format version 2")
     rows.append(("infeasible", "route", "infeasible.json", 40, "ACCEPTED", "INFEASIBLE",
-                 "kappa_max 5 1/m: beyond the steering (0.27 1/m)"))
+                 "cruise speed 8 m/s while tracking at 5 m/s (a join keeps the speed)"))
 
     # raw ISO-TP frames (classic CAN, padded with 0xCC) of a fresh valid route (id 30)
     msg = payload("frames_src.hex", "b_second.json", 110, route_id=30)

@@ -112,14 +112,8 @@ ztrack-fault-relay --ecu-if vcan0 --vehicle-if vcan1 --fault loss=0.02 --ids 6A0
   > $D/loss_relay.txt 2>&1 &
 relay=$!
 sleep 0.3
-i=0
-: > $D/loss.txt
-while [ $i -lt $N_LOSS ]; do
-  id=$((1000 + i))
-  out=$(ztrack-route $RT/loss.json --key $K --counter /tmp/planner.counter --route-id $id -i vcan1 --timeout 2.5 2>&1)
-  echo "try=$i rc=$? $out" >> $D/loss.txt
-  i=$((i + 1))
-done
+ztrack-route $RT/loss.json --key $K --counter /tmp/planner.counter --route-id 1000 --repeat $N_LOSS -i vcan1 \
+  --timeout 2.5 > $D/loss.txt 2>&1
 kill -TERM $relay; wait $relay
 sleep 0.5
 kill -TERM $sim; wait_gone $sim 10 || kill -KILL $sim

@@ -33,7 +33,8 @@ std::FILE* open_step_log(const std::string& path, std::string& error) {
   static char buf[1 << 16];
   std::setvbuf(log, buf, _IOFBF, sizeof buf);
   std::fprintf(log, "t_us,state,reason,steer_active,steer_rad,steer_rate_rad_s,accel_active,standstill,"
-                    "accel_m_s2,error_m,steer_frame,accel_frame\n");
+                    "accel_m_s2,error_m,steer_frame,accel_frame,"
+                    "ref_s_m,ref_x_m,ref_y_m,ref_psi_rad,ref_kappa_per_m,ref_v_m_s\n");
   return log;
 }
 
@@ -126,10 +127,20 @@ std::uint8_t EcuTask::send_and_log(std::int64_t now_us, std::size_t n_tx) {
   }
   if (log_ == nullptr) return failed;
   const auto& d = ecu_.diagnostics();
-  std::fprintf(log_, "%lld,%s,%s,%d,%.9g,%.9g,%d,%d,%.9g,%.9g,%s,%s\n", static_cast<long long>(now_us),
+  std::fprintf(log_, "%lld,%s,%s,%d,%.9g,%.9g,%d,%d,%.9g,%.9g,%s,%s,", static_cast<long long>(now_us),
                ecu::to_string(ecu_.state()), ecu::to_string(ecu_.reason()), d.steer_active ? 1 : 0, d.cmd.steer_rad,
                d.cmd.steer_rate_rad_s, d.accel_active ? 1 : 0, d.standstill_req ? 1 : 0, d.cmd.accel_m_s2,
                d.tracking_error_m, steer_hex, accel_hex);
+  // the active reference at this step's time while TRACKING (the join figures of docs/routes-vm.md)
+  trajectory::TrajectorySample<double> r;
+  const Trajectory* ref = ecu_.trajectory();
+  if (ecu_.state() == ecu::SupervisorState::Tracking && ref != nullptr &&
+      ref->sample(static_cast<double>(now_us - ecu_.trajectory_t0_us()) * 1e-6, r) == Status::Ok) {
+    std::fprintf(log_, "%.15g,%.15g,%.15g,%.15g,%.15g,%.15g\n", r.s_m, r.d.p_m.x(), r.d.p_m.y(), r.psi_rad,
+                 r.kappa_per_m, r.d.v_m_s.norm());
+  } else {
+    std::fprintf(log_, ",,,,,\n");
+  }
   return failed;
 }
 

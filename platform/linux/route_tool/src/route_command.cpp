@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 
 #include "ztrack/platform/linux/file_counter_store.hpp"
 #include "ztrack/platform/linux/mbedtls_cmac_authenticator.hpp"
@@ -122,35 +123,61 @@ int run_route_command(const RouteArgs& a, std::FILE* out, std::FILE* err) {
     std::fprintf(err, "%s: key file %s refused: %s\n", kProgram, key.c_str(), auth.last_error());
     return kExitSecrets;
   }
-  std::uint32_t fv = 0;
-  if (a.freshness_given) {
-    if (a.freshness == 0 || a.freshness > 0xFFFFFFFFULL) {
-      std::fprintf(err, "%s: --freshness must be in [1, 4294967295]\n", kProgram);
+  if (a.repeat == 0 || (a.repeat > 1 && (a.freshness_given || a.dry_run || a.hex))) {
+    std::fprintf(err, "%s: --repeat needs N >= 1 and the counter file (not --freshness, --dry-run, --hex)\n", kProgram);
+    return kExitUsage;
+  }
+  if (a.repeat > 1 && static_cast<std::uint64_t>(rf.raw.route_id) + a.repeat - 1 > 65535) {
+    std::fprintf(err, "%s: --repeat %llu from route id %u passes 65535\n", kProgram,
+                 static_cast<unsigned long long>(a.repeat), rf.raw.route_id);
+    return kExitUsage;
+  }
+  const std::uint16_t first_id = rf.raw.route_id;
+  int first_bad = kExitAccepted;
+  std::map<std::string, unsigned> by_code;
+  for (std::uint64_t k = 0; k < a.repeat; ++k) {
+    rf.raw.route_id = static_cast<std::uint16_t>(first_id + k);
+    std::uint32_t fv = 0;
+    if (a.freshness_given) {
+      if (a.freshness == 0 || a.freshness > 0xFFFFFFFFULL) {
+        std::fprintf(err, "%s: --freshness must be in [1, 4294967295]\n", kProgram);
+        return kExitUsage;
+      }
+      fv = static_cast<std::uint32_t>(a.freshness);
+    } else if (counter.empty()) {
+      std::fprintf(err, "%s: no freshness: give --counter FILE, counter_file in %s, or --freshness N\n", kProgram,
+                   a.route_file.c_str());
+      return kExitUsage;
+    } else if (!next_freshness(counter, !a.dry_run, fv, e)) {
+      std::fprintf(err, "%s: %s\n", kProgram, e.c_str());
+      return kExitSecrets;
+    }
+    std::vector<std::uint8_t> msg;
+    if (!build_message(rf.raw, fv, auth, msg, e)) {
+      std::fprintf(err, "%s: %s\n", kProgram, e.c_str());
       return kExitUsage;
     }
-    fv = static_cast<std::uint32_t>(a.freshness);
-  } else if (counter.empty()) {
-    std::fprintf(err, "%s: no freshness: give --counter FILE, counter_file in %s, or --freshness N\n", kProgram,
-                 a.route_file.c_str());
-    return kExitUsage;
-  } else if (!next_freshness(counter, !a.dry_run, fv, e)) {
-    std::fprintf(err, "%s: %s\n", kProgram, e.c_str());
-    return kExitSecrets;
+    if (a.hex) {
+      std::fprintf(out, "%s\n", to_hex(msg).c_str());
+      return kExitAccepted;
+    }
+    if (a.dry_run) {
+      std::fprintf(out, "%s%s\n", describe_message(msg).c_str(), to_hex(msg).c_str());
+      return kExitAccepted;
+    }
+    const UploadOutcome u = upload_and_wait(msg, rf.raw.route_id, a.upload);
+    if (a.repeat == 1) return report(u, rf.raw.route_id, out);
+    std::fprintf(out, "try=%llu rc=%d %s\n", static_cast<unsigned long long>(k), u.exit_code,
+                 format_outcome(u, rf.raw.route_id).c_str());
+    std::fflush(out);
+    ++by_code[u.answered ? u.answer.result_name() : (u.exit_code == kExitTransport ? "SENDER_TRANSFER_FAILED"
+                                                                                    : "NO_ANSWER")];
+    if (first_bad == kExitAccepted && u.exit_code != kExitAccepted) first_bad = u.exit_code;
   }
-  std::vector<std::uint8_t> msg;
-  if (!build_message(rf.raw, fv, auth, msg, e)) {
-    std::fprintf(err, "%s: %s\n", kProgram, e.c_str());
-    return kExitUsage;
-  }
-  if (a.hex) {
-    std::fprintf(out, "%s\n", to_hex(msg).c_str());
-    return kExitAccepted;
-  }
-  if (a.dry_run) {
-    std::fprintf(out, "%s%s\n", describe_message(msg).c_str(), to_hex(msg).c_str());
-    return kExitAccepted;
-  }
-  return report(upload_and_wait(msg, rf.raw.route_id, a.upload), rf.raw.route_id, out);
+  std::fprintf(out, "summary: tries=%llu", static_cast<unsigned long long>(a.repeat));
+  for (const auto& kv : by_code) std::fprintf(out, " %s=%u", kv.first.c_str(), kv.second);
+  std::fprintf(out, "\n");
+  return first_bad;
 }
 
 }  // namespace route_tool

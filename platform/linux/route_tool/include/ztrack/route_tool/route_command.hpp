@@ -28,6 +28,7 @@ struct RouteArgs {
   std::uint64_t provision_value{0};  ///< --provision-counter N: write the counter record, send nothing
   bool dry_run{false};          ///< print the decoded message and its hex; counter not advanced, nothing sent
   bool hex{false};              ///< print the message's hex (isotpsend's input) only; the counter IS advanced
+  std::uint64_t repeat{1};      ///< --repeat N: N uploads of the route, route ids id, id + 1, ..., one line each + a summary
   UploadOptions upload{};
 };
 
