@@ -30,7 +30,7 @@ endforeach()
 # What the VM suites (label vcan) run from the build tree: scripts/test builds only these in
 # host-release (the host suite itself runs in the host-asan build).
 add_custom_target(ztrack_vm_programs)
-foreach(t IN ITEMS ztrack-ecu ztrack-sim test_socketcan_vm isotp_kernel_peer ztrack-replay ztrack-fault-relay ztrack-route ztrack-route-peer)
+foreach(t IN ITEMS ztrack-ecu ztrack-sim test_socketcan_vm isotp_kernel_peer ztrack-replay ztrack-fault-relay ztrack-route)
   if(TARGET ${t})
     add_dependencies(ztrack_vm_programs ${t})
   endif()

@@ -64,13 +64,6 @@ add_executable(ztrack-fault-relay fault_relay.cpp)
 target_link_libraries(ztrack-fault-relay PRIVATE ztrack_core)
 ztrack_warnings(ztrack-fault-relay)
 
-# The route tests in the VM (tests/vcan/route_vm.sh, docs/routes-vm.md): a minimal ECU-side
-# route endpoint on the kernel's CAN_ISOTP for ztrack-route's own checks. Built always.
-if(TARGET ztrack_route_tool)
-  add_executable(ztrack-route-peer route_peer.cpp)
-  target_link_libraries(ztrack-route-peer PRIVATE ztrack_route_tool)
-  ztrack_warnings(ztrack-route-peer)
-endif()
 if(ZTRACK_VCAN_TESTS AND TARGET ztrack-route)
   # Routes over CAN (docs/routes-vm.md): one more VM boot (can-isotp, vcan0 + vcan1).
   add_test(NAME vcan.routes

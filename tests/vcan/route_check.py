@@ -47,8 +47,8 @@ def read_rows(rt):
     for line in open(os.path.join(rt, "bad_routes.txt")):
         if line.startswith("#") or not line.strip():
             continue
-        name, kind, inp, rid, exp_peer, exp_ecu, what = line.rstrip("\n").split("|")
-        rows.append(dict(name=name, kind=kind, input=inp, id=int(rid), peer=exp_peer, ecu=exp_ecu, what=what))
+        name, kind, inp, rid, expected, what = line.rstrip("\n").split("|")
+        rows.append(dict(name=name, kind=kind, input=inp, id=int(rid), ecu=expected, what=what))
     return rows
 
 
@@ -68,24 +68,6 @@ def describe_rc(t):
     if t["result"] != "NONE":
         return t["result"]
     return "no answer: " + LOCAL.get(t["rc"], "exit %d" % t["rc"])
-
-
-def peer_phase(j, d, rt, lines):
-    p = os.path.join(d, "peer")
-    res, rc, _ = tool_result(os.path.join(p, "a_isotpsend.txt"))
-    j.check(res == "ACCEPTED" and rc == 0, "peer (a): isotpsend with make-route-payload's bytes ACCEPTED "
-            "(ztrack-route --listen: %s, exit %s)" % (res, rc))
-    res, rc, f = tool_result(os.path.join(p, "b_second.txt"))
-    j.check(res == "ACCEPTED" and rc == 0 and f.get("active_route_id") == "2",
-            "peer (b): ztrack-route route 2 ACCEPTED, active route 2 (%s, exit %s)" % (res, rc))
-    lines.append("| input | what | expected | answer | exit | pass |")
-    lines.append("|---|---|---|---|---:|---|")
-    for r in read_rows(rt):
-        res, rc, f = tool_result(os.path.join(p, "bad_%s.txt" % r["name"]))
-        ok = res == r["peer"] and rc == EXIT[r["peer"]]
-        j.check(ok, "peer (c) %s: %s -> %s (exit %s), expected %s" % (r["name"], r["what"], res, rc, r["peer"]))
-        lines.append("| %s | %s | %s | %s | %s | %s |" % (r["name"], r["what"], r["peer"], res, rc,
-                                                            "yes" if ok else "NO"))
 
 
 # ---------------------------------------------------------------- candump and signals
@@ -127,7 +109,7 @@ def goal_phase(j, d, rt):
             "ACCEPTED by the ECU in INIT (%s, exit %s)" % (res, rc))
     ecu_txt = open(os.path.join(p, "ecu.txt")).read() if os.path.exists(os.path.join(p, "ecu.txt")) else ""
     sim = read_csv(os.path.join(p, "sim", "log.csv"))
-    goal = (40.0, 6.0)
+    goal = (28.0, 5.0)
     # closest approach of the driven path (the vehicle log's positions joined by segments: at
     # 5 m/s and 100 Hz the samples are 5 cm apart) to the goal
     pts = [(float(r["x_m"]), float(r["y_m"])) for r in sim]
@@ -140,7 +122,7 @@ def goal_phase(j, d, rt):
     engaged = "TRACKING" in ecu_txt
     complete = "TRAJECTORY_COMPLETE" in ecu_txt
     j.check(engaged and complete and dmin < 0.005,
-            "goal (a): route A driven to its goal (40, 6): the driven path passes it at %.4f m (< 0.005), the ECU ended it "
+            "goal (a): route A driven to its goal (28, 5): the driven path passes it at %.4f m (< 0.005), the ECU ended it "
             "TRAJECTORY_COMPLETE (%s)" % (dmin, "yes" if complete else "no"))
     return dmin
 
@@ -332,8 +314,6 @@ def main():
     ap.add_argument("--doc")
     a = ap.parse_args()
     j = Judge()
-    peer = []
-    peer_phase(j, a.dir, a.rt, peer)
     dmin = goal_phase(j, a.dir, a.rt)
     md = []
     dr = drive_phase(j, a.dir, a.rt, a.loss_tries, md)
@@ -349,7 +329,7 @@ def main():
            "## Route A from isotpsend, driven to its goal (phase goal)", "",
            "make-route-payload's bytes (`scripts/make-route-payload`, freshness 1) through can-utils `isotpsend`: "
            "ACCEPTED in INIT; the vehicle engaged and drove A to its goal: its path (the vehicle log) passes "
-           "(40, 6) at %.4f m; the ECU ended the route TRAJECTORY_COMPLETE." % dmin, "",
+           "(28, 5) at %.4f m; the ECU ended the route TRAJECTORY_COMPLETE." % dmin, "",
            "## Route C joined mid-drive (phase drive)", ""]
     if f:
         doc.append("Route B (the x axis) from ztrack-route, then route C (y = 10 from x = 60) sent while B is "
@@ -372,8 +352,7 @@ def main():
             "| STEERING_CMD periods | n | p99 (ms) | max (ms) |", "|---|---:|---:|---:|",
             "| farther than 0.5 s from any upload | %d | %.2f | %.2f |" % (pr["q_n"], pr["q_p99"], pr["q_max"]),
             "| overlapping an upload (ISO-TP frames to 50 ms after) | %d | %.2f | %.2f |" % (
-                pr["up_n"], pr["up_p99"], pr["up_max"]), "",
-            "## ztrack-route against the kernel ISO-TP receiver (phase peer, ztrack-route-peer)", ""] + peer + [
+                pr["up_n"], pr["up_p99"], pr["up_max"]),
             "", "VM wall time %s s; %d checks passed, %d failed." % (a.vm_wall_s, j.passed, j.failed), ""]
     text = "\n".join(doc)
     open(a.table, "w").write(text)

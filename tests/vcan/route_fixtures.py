@@ -2,13 +2,15 @@
 """route_fixtures.py - the inputs of the route tests in the VM (run_route_tests.sh): route
 files for ztrack-route, payloads made by scripts/make-route-payload (the documented layout,
 independent of the project's code) for isotpsend / ztrack-route --payload, raw ISO-TP frame
-lists for cansend (sequence error, sender stopping mid-message), and bad_routes.txt, one row
-per bad route: name|kind|input|route id|expected (peer)|expected (ECU)|what it is.
+lists for cansend (sequence error, sender stopping mid-message), bad_routes.txt (one row per
+bad route: name|kind|input|route id|expected answer|what it is), the scenarios of the simulated
+vehicle and the ECU's configuration (routes over CAN, no start-up route).
 
-Freshness plan (the ECU's last accepted value only grows): route A 1 (isotpsend), route B 2
-(ztrack-route, counter file provisioned at 1), the bad payloads 100 + k (fresh, so each
-reaches the check it is made to fail), the replay re-sends A's bytes (1), the counter-file
-routes (infeasible, the loss test) take 3, 4, ... from the counter file.
+Freshness plan (the ECU's last accepted value only grows, across its restart): route A 1
+(isotpsend, phase goal), then the planner's counter file provisioned at 1: route B 2, route C 3
+(ztrack-route); the bad payloads 100 + k (fresh, so each reaches the check it is made to fail,
+and rejected, so the ECU's value stays); the replay re-sends A's bytes (1); the infeasible route
+and the loss test take 4, 5, ... from the counter file.
 """
 import argparse
 import json
@@ -27,15 +29,15 @@ def route(route_id, wps, kappa=0.2, sigma=0.05, speed=5.0, profile=None):
     return d
 
 
-# Route A (isotpsend, phase goal): 40.7 m from the vehicle's start, driven to its goal.
-ROUTE_A = route(1, [[0, 0, 0], [20, 4, 0.4], [40, 6, 0]])
+# Route A (isotpsend, phase goal): 28.6 m from the vehicle's start, driven to its goal.
+ROUTE_A = route(1, [[0, 0, 0], [15, 3, 0.4], [28, 5, 0]])
 # Route B (ztrack-route, phase drive): the x axis; C joins it mid-drive with a 10 m lane change
 # onto y = 10 (a CC-Dubins leg from the join point to (60, 10)); the loss test re-sends C's
 # line under new ids (each one joined on the line, so the vehicle drives on straight).
 ROUTE_B = route(2, [[0, 0, 0], [2000, 0, 0]])
 ROUTE_C = route(3, [[60, 10, 0], [2000, 10, 0]])
 # well formed and in range, but not joinable: cruise speed 8 m/s while tracking at 5 m/s (the
-# join keeps the speed continuous, ecu/route_plan.hpp); the peer (no planning) accepts it
+# join keeps the speed continuous, ecu/route_plan.hpp)
 ROUTE_INFEASIBLE = route(40, [[60, 10, 0], [2000, 10, 0]], speed=8.0)
 
 
@@ -90,29 +92,29 @@ def main():
     dump("wp17.json", route(20, wps17))
     payload("a_isotpsend.hex", "a_isotpsend.json", 1)
 
-    rows = []  # name, kind, input, id, expected peer, expected ECU, what
+    rows = []  # name, kind, input, id, expected answer, what
 
-    def bad(name, fv, extra, rid, exp_peer, exp_ecu, what, doc="b_second.json"):
+    def bad(name, fv, extra, rid, expected, what, doc="b_second.json"):
         payload(name + ".hex", doc, fv, *extra, route_id=rid)
-        rows.append((name, "payload", name + ".hex", rid, exp_peer, exp_ecu, what))
+        rows.append((name, "payload", name + ".hex", rid, expected, what))
 
-    bad("bad_crc", 101, ["--corrupt-crc"], 21, "BAD_CRC", "BAD_CRC", "CRC-32 bit 0 flipped")
-    bad("bad_mac", 102, ["--corrupt-tag"], 22, "AUTH_FAILED", "AUTH_FAILED", "CMAC tag bit flipped (CRC valid)")
-    rows.append(("replayed", "payload", "a_isotpsend.hex", 1, "REPLAYED", "REPLAYED",
+    bad("bad_crc", 101, ["--corrupt-crc"], 21, "BAD_CRC", "CRC-32 bit 0 flipped")
+    bad("bad_mac", 102, ["--corrupt-tag"], 22, "AUTH_FAILED", "CMAC tag bit flipped (CRC valid)")
+    rows.append(("replayed", "payload", "a_isotpsend.hex", 1, "REPLAYED",
                  "route A's recorded bytes again (freshness 1)"))
-    bad("truncated", 103, ["--truncate", "10"], 23, "BAD_LENGTH", "BAD_LENGTH", "last 10 bytes missing")
-    bad("too_many", 104, [], 20, "TOO_MANY_WAYPOINTS", "TOO_MANY_WAYPOINTS", "17 waypoints (CRC, tag valid)",
+    bad("truncated", 103, ["--truncate", "10"], 23, "BAD_LENGTH", "last 10 bytes missing")
+    bad("too_many", 104, [], 20, "TOO_MANY_WAYPOINTS", "17 waypoints (CRC, tag valid)",
         doc="wp17.json")
-    bad("speed_all_ones", 105, ["--set", "speed=0xffff"], 24, "OUT_OF_RANGE", "OUT_OF_RANGE",
+    bad("speed_all_ones", 105, ["--set", "speed=0xffff"], 24, "OUT_OF_RANGE",
         "cruise speed 0xFFFF (not available)")
-    bad("x_not_available", 106, ["--set", "x1=0x80000000"], 25, "OUT_OF_RANGE", "OUT_OF_RANGE",
+    bad("x_not_available", 106, ["--set", "x1=0x80000000"], 25, "OUT_OF_RANGE",
         "x of waypoint 1 = 0x80000000 (the NaN stand-in)")
-    bad("kappa_all_ones", 107, ["--set", "kappa_max=0xffffffff"], 26, "OUT_OF_RANGE", "OUT_OF_RANGE",
+    bad("kappa_all_ones", 107, ["--set", "kappa_max=0xffffffff"], 26, "OUT_OF_RANGE",
         "kappa_max 0xFFFFFFFF")
-    bad("heading_beyond_pi", 108, ["--set", "heading0=0x7fff"], 27, "OUT_OF_RANGE", "OUT_OF_RANGE",
+    bad("heading_beyond_pi", 108, ["--set", "heading0=0x7fff"], 27, "OUT_OF_RANGE",
         "heading 3.2767 rad > pi")
-    bad("bad_version", 109, ["--set", "version=2"], 28, "BAD_VERSION", "BAD_VERSION", "format version 2")
-    rows.append(("infeasible", "route", "infeasible.json", 40, "ACCEPTED", "INFEASIBLE",
+    bad("bad_version", 109, ["--set", "version=2"], 28, "BAD_VERSION", "format version 2")
+    rows.append(("infeasible", "route", "infeasible.json", 40, "INFEASIBLE",
                  "cruise speed 8 m/s while tracking at 5 m/s (a join keeps the speed)"))
 
     # raw ISO-TP frames (classic CAN, padded with 0xCC) of a fresh valid route (id 30)
@@ -128,11 +130,11 @@ def main():
     cf = [fr([0x20 | ((k + 1) & 0x0F)] + b[6 + 7 * k:13 + 7 * k]) for k in range((n - 6 + 6) // 7)]
     with open(os.path.join(o, "seq_error.frames"), "w") as f:  # CF 1, then CF 3: sequence error
         f.write("\n".join([ff, cf[0], cf[2]]) + "\n")
-    rows.append(("isotp_sequence_error", "frames", "seq_error.frames", 30, "TRANSPORT_ERROR", "TRANSPORT_ERROR",
+    rows.append(("isotp_sequence_error", "frames", "seq_error.frames", 30, "TRANSPORT_ERROR",
                  "FF, CF 1, CF 3 (CF 2 missing)"))
     with open(os.path.join(o, "sender_stops.frames"), "w") as f:  # FF + 2 CFs, then silence: N_Cr
         f.write("\n".join([ff, cf[0], cf[1]]) + "\n")
-    rows.append(("sender_stops", "frames", "sender_stops.frames", 30, "TRANSPORT_ERROR", "TRANSPORT_ERROR",
+    rows.append(("sender_stops", "frames", "sender_stops.frames", 30, "TRANSPORT_ERROR",
                  "FF + 2 of %d CFs, then silence (N_Cr)" % len(cf)))
     # sequence error second (after BAD_CRC), sender stopping last (after INFEASIBLE): each answer
     # then differs from the status repeated before it, so ztrack-route --listen takes it at once
@@ -140,7 +142,7 @@ def main():
              "x_not_available", "kappa_all_ones", "heading_beyond_pi", "bad_version", "infeasible", "sender_stops"]
     rows.sort(key=lambda r: order.index(r[0]))
     with open(os.path.join(o, "bad_routes.txt"), "w") as f:
-        f.write("# name|kind|input|route id|expected (peer)|expected (ECU)|what\n")
+        f.write("# name|kind|input|route id|expected answer|what\n")
         for r in rows:
             f.write("|".join(str(x) for x in r) + "\n")
 

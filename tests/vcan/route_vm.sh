@@ -1,14 +1,11 @@
 #!/bin/sh
 # route_vm.sh - runs INSIDE the QEMU VM (dash + busybox; run-in-vm.sh -m can-isotp, vcan0 +
 # vcan1), started by run_route_tests.sh: route uploads with ztrack-route, can-utils isotpsend
-# and raw cansend frames. Needs in /bin: ztrack-route ztrack-route-peer ztrack-fault-relay
+# and raw cansend frames. Needs in /bin: ztrack-ecu ztrack-sim ztrack-route ztrack-fault-relay
 # isotpsend cansend candump; /rt (fixtures of run_route_tests.sh: route.key, *.json, *.hex,
 # *.frames, bad_routes.txt). Leaves everything in /out for the host-side judge (route_check.py).
 #
-# Phase "peer": ztrack-route against ztrack-route-peer (the kernel's ISO-TP receiver + the
-# route check, no planning): isotpsend, ztrack-route, the answers and exit status of every
-# bad route. Phase "goal": ztrack-ecu waiting in INIT for a route and
-# ztrack-sim vehicle on vcan0; route A from isotpsend, driven to its goal. Phase "drive": the
+# Phase "goal": ztrack-ecu waiting in INIT for a route and ztrack-sim vehicle on vcan0; route A from isotpsend, driven to its goal. Phase "drive": the
 # ECU restarted (same freshness file), route B from ztrack-route, route C joined mid-drive,
 # the bad routes while C is driven, then N_LOSS uploads through ztrack-fault-relay with 2 %
 # loss (planner on vcan1, ECU and vehicle on vcan0); candump -L of vcan0 throughout.
@@ -20,23 +17,7 @@ cp $RT/route.key /tmp/route.key && chmod 600 /tmp/route.key
 K=/tmp/route.key
 echo "vm: $(uname -r)"
 
-# ---------------------------------------------------------------- phase peer
-mkdir -p $O/peer
-t0=$(now_ms)
-ztrack-route-peer --if vcan0 --key $K > $O/peer/peer.txt 2>&1 &
-peer=$!
-sleep 0.3
-# (a) isotpsend with the script's payload (freshness 1)
-ztrack-route --listen --route-id 1 -i vcan0 --timeout 3 > $O/peer/a_isotpsend.txt 2>&1 &
-l=$!
-sleep 0.2
-isotpsend -s 6A0 -d 6A8 -p CC:CC vcan0 < $RT/a_isotpsend.hex
-wait $l; echo "rc=$?" >> $O/peer/a_isotpsend.txt
-# (b) ztrack-route with the counter file (provisioned at 1)
-ztrack-route --counter /tmp/planner.counter --provision-counter 1 > /dev/null
-ztrack-route $RT/b_second.json --key $K --counter /tmp/planner.counter -i vcan0 > $O/peer/b_second.txt 2>&1
-echo "rc=$?" >> $O/peer/b_second.txt
-# (c) the bad routes: NAME|KIND|ARG|... (bad_routes.txt, written by run_route_tests.sh)
+# (c) the bad routes: NAME|KIND|INPUT|ID|... (bad_routes.txt, written by route_fixtures.py)
 bad_routes() {  # bad_routes DIR
   grep -v '^#' $RT/bad_routes.txt | while IFS='|' read -r name kind arg id expect what; do
     f=$1/bad_$name.txt
@@ -53,9 +34,6 @@ bad_routes() {  # bad_routes DIR
     sleep 0.2
   done
 }
-bad_routes $O/peer
-kill $peer; wait $peer 2>/dev/null
-echo "phase peer: $(( $(now_ms) - t0 )) ms" | tee $O/peer/time.txt
 
 # ---------------------------------------------------------------- phase goal
 wait_gone() {  # wait_gone PID SECS
@@ -103,7 +81,7 @@ sim=$!
 sleep 1
 ztrack-route $RT/b_second.json --key $K --counter /tmp/planner.counter -i vcan0 > $D/b_first.txt 2>&1
 echo "rc=$?" >> $D/b_first.txt
-sleep ${QUIET_S:-4}   # engagement, then a stretch without uploads (the period's baseline)
+sleep ${QUIET_S:-3}   # engagement, then a stretch without uploads (the period's baseline)
 ztrack-route $RT/c_join.json --key $K --counter /tmp/planner.counter -i vcan0 > $D/c_join.txt 2>&1
 echo "rc=$?" >> $D/c_join.txt
 sleep ${JOIN_S:-9}   # C's join leg driven: on C's line

@@ -28,9 +28,8 @@ OUT=${OUT:-$BUILD/route-artifacts}
 ROUTE=$BUILD/platform/linux/ztrack-route
 ECU=$BUILD/platform/linux/ztrack-ecu
 SIM=$BUILD/sim/ztrack-sim
-PEER=$BUILD/tests/vcan/ztrack-route-peer
 RELAY=$BUILD/tests/vcan/ztrack-fault-relay
-for b in "$ROUTE" "$PEER" "$RELAY" "$ECU" "$SIM"; do
+for b in "$ROUTE" "$RELAY" "$ECU" "$SIM"; do
   [ -x "$b" ] || { echo "FAIL: missing $b (build the project first)"; echo "0 passed, 1 failed"; exit 1; }
 done
 PY=/usr/bin/python3
@@ -47,7 +46,7 @@ echo 2b7e151628aed2a6abf7158809cf4f3c > "$RT/route.key"
 echo "VM timing: ${QEMU_ARGS:-plain TCG (guest time = host time)}"
 t0=$(date +%s.%N)
 VCAN_QEMU_ARGS=$QEMU_ARGS "$ROOT/toolchain/vm/run-in-vm.sh" -t 600 -m can-isotp -i "vcan0 vcan1" -p can-utils \
-  -b "$ROUTE" -b "$PEER" -b "$RELAY" -b "$ECU" -b "$SIM" -b isotpsend -b cansend -b candump \
+  -b "$ROUTE" -b "$RELAY" -b "$ECU" -b "$SIM" -b isotpsend -b cansend -b candump \
   -f "$RT:/rt" -f "$ROOT/tests/vcan/route_vm.sh:/route_vm.sh" \
   -o "$OUT/vm" sh -c "N_LOSS=$N_LOSS sh /route_vm.sh" > "$OUT/console.log" 2>&1
 vmrc=$?

@@ -133,6 +133,11 @@ int run_route_command(const RouteArgs& a, std::FILE* out, std::FILE* err) {
     return kExitUsage;
   }
   const std::uint16_t first_id = rf.raw.route_id;
+  UploadSession session;  // --repeat: one connection, each answer the next upload's baseline
+  if (a.repeat > 1 && !session.open(a.upload, e)) {
+    std::fprintf(err, "%s: %s\n", kProgram, e.c_str());
+    return kExitTransport;
+  }
   int first_bad = kExitAccepted;
   std::map<std::string, unsigned> by_code;
   for (std::uint64_t k = 0; k < a.repeat; ++k) {
@@ -165,8 +170,8 @@ int run_route_command(const RouteArgs& a, std::FILE* out, std::FILE* err) {
       std::fprintf(out, "%s%s\n", describe_message(msg).c_str(), to_hex(msg).c_str());
       return kExitAccepted;
     }
-    const UploadOutcome u = upload_and_wait(msg, rf.raw.route_id, a.upload);
-    if (a.repeat == 1) return report(u, rf.raw.route_id, out);
+    if (a.repeat == 1) return report(upload_and_wait(msg, rf.raw.route_id, a.upload), rf.raw.route_id, out);
+    const UploadOutcome u = session.upload(msg, rf.raw.route_id);
     std::fprintf(out, "try=%llu rc=%d %s\n", static_cast<unsigned long long>(k), u.exit_code,
                  format_outcome(u, rf.raw.route_id).c_str());
     std::fflush(out);
