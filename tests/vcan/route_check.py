@@ -349,6 +349,9 @@ def main():
                 lo["tries"], lo["dropped"], lo["selected"],
                 ", ".join("%s %d" % kv for kv in sorted(lo["counts"].items())), lo["accepted"]), "",
             "## The 100 Hz command stream (candump -L timestamps inside the VM)", "",
+            "The guest's clock under `-icount shift=2,sleep=off` advances with the instructions it executes, so "
+            "these periods show what the uploads and the planning thread do to the ECU's SCHED_FIFO loop inside "
+            "the guest, not the host's load.", "",
             "| STEERING_CMD periods | n | p99 (ms) | max (ms) |", "|---|---:|---:|---:|",
             "| farther than 0.5 s from any upload | %d | %.2f | %.2f |" % (pr["q_n"], pr["q_p99"], pr["q_max"]),
             "| overlapping an upload (ISO-TP frames to 50 ms after) | %d | %.2f | %.2f |" % (
