@@ -63,3 +63,12 @@ endif()
 add_executable(ztrack-fault-relay fault_relay.cpp)
 target_link_libraries(ztrack-fault-relay PRIVATE ztrack_core)
 ztrack_warnings(ztrack-fault-relay)
+
+if(ZTRACK_VCAN_TESTS AND TARGET ztrack-route)
+  # Routes over CAN (docs/routes-vm.md): one more VM boot (can-isotp, vcan0 + vcan1).
+  add_test(NAME vcan.routes
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_route_tests.sh --build-dir ${CMAKE_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/route-artifacts)
+  set_tests_properties(vcan.routes PROPERTIES LABELS "vcan;routes" TIMEOUT 600
+    FAIL_REGULAR_EXPRESSION "FAIL:" PASS_REGULAR_EXPRESSION "[0-9]+ passed, 0 failed")
+endif()
