@@ -137,3 +137,109 @@ TEST(Geometric, NearestStopsAtTheEndOfAFiniteReference) {
   DOUBLES_EQUAL(2.0, pp.t_s, 1e-6);
   DOUBLES_EQUAL(std::hypot(0.5, 1.0), pp.dist_m, 1e-5);
 }
+
+namespace {
+// Line along +x at 5 m/s defined for t in [0, t_end_s] (OutOfRange outside); at t_nan_s and later
+// its position is NaN (a broken reference, not a crash); `rest` makes it a reference standing
+// still at the origin without path fields (its heading is undefined).
+struct ProbeRef {
+  double t_end_s{10.0};
+  double t_nan_s{1e9};
+  bool rest{false};
+  Status evaluate(double t, ReferenceDerivatives<double>& d) const {
+    if (t < 0.0 || t > t_end_s) return Status::OutOfRange;
+    d.p_m = rest ? Vec2<double>(0.0, 0.0) : Vec2<double>(5.0 * t, 0.0);
+    d.v_m_s = rest ? Vec2<double>(0.0, 0.0) : Vec2<double>(5.0, 0.0);
+    if (t >= t_nan_s) d.p_m.x() = std::nan("");
+    d.a_m_s2.setZero();
+    d.j_m_s3.setZero();
+    return Status::Ok;
+  }
+};
+}  // namespace
+
+// A reference whose position is not finite gives NotFinite, never a NaN path point; one at rest
+// without path fields keeps its position and distance but has no tangent (ReferenceSpeedTooLow).
+TEST(Geometric, PathPointOfABrokenOrRestingReference) {
+  control::PathPoint<double> pp;
+  ProbeRef nan_ref;
+  nan_ref.t_nan_s = 0.0;
+  CHECK_EQUAL(int(Status::NotFinite), int(control::path_point_at(nan_ref, 1.0, Vec2<double>(0, 0), pp)));
+  CHECK_EQUAL(int(Status::NotFinite), int(pp.status));
+  ProbeRef rest;
+  rest.rest = true;
+  CHECK_EQUAL(int(Status::ReferenceSpeedTooLow), int(control::path_point_at(rest, 1.0, Vec2<double>(3, 4), pp)));
+  DOUBLES_EQUAL(5.0, pp.dist_m, 1e-12);
+  DOUBLES_EQUAL(0.0, pp.v_m_s, 0.0);
+  CHECK_FALSE(control::searchable(Status::NotFinite));
+  CHECK_TRUE(control::searchable(Status::ReferenceSpeedTooLow));
+  CHECK_EQUAL(int(Status::OutOfRange), int(control::path_point_at(ProbeRef{}, 11.0, Vec2<double>(0, 0), pp)));
+  CHECK_EQUAL(int(Status::OutOfRange), int(pp.status));
+}
+
+// The nearest-point search refuses a non-finite query or window and an empty window, and says
+// OutOfRange when the reference is defined nowhere in the window.
+TEST(Geometric, NearestRefusesBadWindowsAndAnUndefinedReference) {
+  ProbeRef ref;
+  control::PathPoint<double> pp;
+  const double nan = std::nan("");
+  CHECK_EQUAL(int(Status::NotFinite), int(control::nearest_on_reference(ref, Vec2<double>(nan, 0), 0.0, 1.0, pp)));
+  CHECK_EQUAL(int(Status::NotFinite), int(control::nearest_on_reference(ref, Vec2<double>(0, nan), 0.0, 1.0, pp)));
+  CHECK_EQUAL(int(Status::NotFinite), int(control::nearest_on_reference(ref, Vec2<double>(0, 0), nan, 1.0, pp)));
+  CHECK_EQUAL(int(Status::NotFinite), int(control::nearest_on_reference(ref, Vec2<double>(0, 0), 0.0, nan, pp)));
+  CHECK_EQUAL(int(Status::InvalidArgument), int(control::nearest_on_reference(ref, Vec2<double>(0, 0), 1.0, 1.0, pp)));
+  CHECK_EQUAL(int(Status::InvalidArgument), int(control::nearest_on_reference(ref, Vec2<double>(0, 0), 2.0, 1.0, pp)));
+  CHECK_EQUAL(int(Status::OutOfRange), int(control::nearest_on_reference(ref, Vec2<double>(0, 0), 20.0, 30.0, pp)));
+  CHECK_EQUAL(int(Status::OutOfRange), int(pp.status));
+  // A reference that is NaN from t = 1 s on: the foot point is found among the finite samples.
+  ProbeRef half;
+  half.t_nan_s = 1.0;
+  CHECK_EQUAL(int(Status::Ok), int(control::nearest_on_reference(half, Vec2<double>(20, 1), 0.0, 2.0, pp)));
+  CHECK(pp.t_s < 1.0);
+  DOUBLES_EQUAL(5.0 * pp.t_s, pp.p_m.x(), 1e-12);
+}
+
+// The goal-point search: bad distance or step refused; a start point that cannot be evaluated
+// returns its status; a start already far enough is the goal; a reference that ends (or breaks)
+// before the distance is reached returns that status with the last good point; and a reference
+// that never gets far enough within the bounded march is OutOfRange.
+TEST(Geometric, PointAheadEdgeCases) {
+  ProbeRef ref;
+  control::PathPoint<double> pp;
+  const Vec2<double> q(0, 0);
+  const double nan = std::nan("");
+  CHECK_EQUAL(int(Status::InvalidArgument), int(control::point_at_distance_ahead(ref, q, 0.0, 0.0, 0.1, pp)));
+  CHECK_EQUAL(int(Status::InvalidArgument), int(control::point_at_distance_ahead(ref, q, 0.0, 1.0, 0.0, pp)));
+  CHECK_EQUAL(int(Status::InvalidArgument), int(control::point_at_distance_ahead(ref, q, 0.0, nan, 0.1, pp)));
+  CHECK_EQUAL(int(Status::InvalidArgument), int(control::point_at_distance_ahead(ref, q, 0.0, 1.0, nan, pp)));
+  CHECK_EQUAL(int(Status::OutOfRange), int(control::point_at_distance_ahead(ref, q, 12.0, 1.0, 0.1, pp)));
+  CHECK_EQUAL(int(Status::OutOfRange), int(pp.status));
+  // Start at t = 2 s, 10 m from the query: already beyond 3 m, it is the goal itself.
+  CHECK_EQUAL(int(Status::Ok), int(control::point_at_distance_ahead(ref, q, 2.0, 3.0, 0.1, pp)));
+  DOUBLES_EQUAL(2.0, pp.t_s, 0.0);
+  DOUBLES_EQUAL(10.0, pp.dist_m, 1e-12);
+  // The reference ends at 10 s (50 m): 60 m is never reached, the last point before the end is kept.
+  CHECK_EQUAL(int(Status::OutOfRange), int(control::point_at_distance_ahead(ref, q, 9.0, 60.0, 0.25, pp)));
+  DOUBLES_EQUAL(10.0, pp.t_s, 1e-12);
+  CHECK_EQUAL(int(Status::Ok), int(pp.status));
+  ProbeRef breaks;
+  breaks.t_nan_s = 1.0;
+  CHECK_EQUAL(int(Status::NotFinite), int(control::point_at_distance_ahead(breaks, q, 0.0, 8.0, 0.3, pp)));
+  DOUBLES_EQUAL(0.9, pp.t_s, 1e-12);
+  // 256 steps of 1 ms cover 1.28 m < 2 m: OutOfRange after the bounded march, at its last point.
+  CHECK_EQUAL(int(Status::OutOfRange), int(control::point_at_distance_ahead(ref, q, 0.0, 2.0, 0.001, pp)));
+  DOUBLES_EQUAL(0.256, pp.t_s, 1e-12);
+}
+
+// A look-ahead below the Scalar's resolution (l_min tiny, at rest on the path's start, where the
+// march resolves 1e-20 m) is refused (InvalidArgument) instead of dividing by a distance of ~0.
+TEST(Geometric, PurePursuitRefusesAVanishingLookahead) {
+  LineRef<double> ref;
+  control::PurePursuit<double> pp;
+  control::PurePursuitParams<double> p;
+  p.k_lookahead_s = 0.0;
+  p.l_min_m = 1e-20;
+  CHECK_EQUAL(int(Status::Ok), int(pp.configure(p, 2.5, 0.6)));
+  const control::GeometricSteer<double> g = pp.step(ref, 0.0, 0.0, Vec2<double>(0.0, 0.0), 0.0, 0.0);
+  CHECK_EQUAL(int(Status::InvalidArgument), int(g.status));
+}

@@ -31,6 +31,19 @@ TEST(IsoTp, StminCoding) {
   for (unsigned b : {0x80U, 0xA0U, 0xF0U, 0xFAU, 0xFFU}) LONGS_EQUAL(127000, zi::decode_stmin_us(static_cast<std::uint8_t>(b)));
 }
 
+// The error names logs and the CLI print: one stable name per error (ISO 15765-2 N_Result in the
+// enum's comments), and "unknown" for a value outside the enum.
+TEST(IsoTp, ErrorNamesAreStable) {
+  const char* const names[] = {"none",  "sequence_error",   "timeout_cr", "timeout_bs", "overflow",
+                               "unexpected_frame", "interrupted", "bad_frame", "wait_limit", "busy"};
+  for (unsigned i = 0; i < sizeof(names) / sizeof(names[0]); ++i) {
+    STRCMP_EQUAL(names[i], zi::to_string(static_cast<zi::Error>(i)));
+  }
+  STRCMP_EQUAL("busy", zi::to_string(zi::Error::Busy));
+  STRCMP_EQUAL("unknown", zi::to_string(static_cast<zi::Error>(10)));
+  STRCMP_EQUAL("unknown", zi::to_string(static_cast<zi::Error>(0xFF)));
+}
+
 TEST(IsoTp, ConfigureRejectsBadValues) {
   zi::Receiver<64> rx;
   zi::RxConfig c = Link<64, 64>::rx_config();
