@@ -288,3 +288,44 @@ TEST(FixedArith, MulDivMatchExactRoundingOnRandomOperands) {
     }
   }
 }
+
+// A saturated (non-finite) operand never yields a number that looks valid: sin, cos, sincos, tan
+// and fmod give 0 with kDomain, sqrt and hypot +inf with kOverflow (sqrt of a negative value: 0,
+// kDomain), a time of +-inf s +-INT64_MAX us with kOverflow; fixed::status() maps the flags.
+TEST(FixedArith, ElementaryFunctionsOfANonFiniteOperand) {
+  const Fixed inf = Fixed::inf();
+  const Fixed ninf = -inf;  // negating a saturated value raises kOverflow itself: done before clearing
+  const Fixed one(1);
+  for (const Fixed x : {inf, ninf}) {
+    fx::clear_flags();
+    LONGS_EQUAL(0, fx::sin(x).raw());
+    LONGS_EQUAL(0, fx::cos(x).raw());
+    LONGS_EQUAL(0, fx::tan(x).raw());
+    Fixed s = one, c = one;
+    fx::sincos(x, s, c);
+    LONGS_EQUAL(0, s.raw());
+    LONGS_EQUAL(0, c.raw());
+    LONGS_EQUAL(0, fx::fmod(x, one).raw());
+    LONGS_EQUAL(0, fx::fmod(one, x).raw());
+    LONGS_EQUAL(fx::kDomain, fx::flags());
+    CHECK(fx::status() == Status::InvalidArgument);
+    fx::clear_flags();
+    CHECK_FALSE(fx::hypot(x, one).finite());
+    CHECK_FALSE(fx::hypot(one, x).finite());
+    CHECK(fx::hypot(one, x).raw() > 0);
+    LONGS_EQUAL(fx::kOverflow, fx::flags());
+    CHECK(fx::status() == Status::NotFinite);
+  }
+  fx::clear_flags();
+  CHECK_FALSE(fx::sqrt(inf).finite());
+  CHECK(fx::sqrt(inf).raw() > 0);
+  LONGS_EQUAL(fx::kOverflow, fx::flags());
+  fx::clear_flags();
+  LONGS_EQUAL(0, fx::sqrt(ninf).raw());
+  LONGS_EQUAL(0, fx::sqrt(raw(-1)).raw());
+  LONGS_EQUAL(fx::kDomain, fx::flags());
+  fx::clear_flags();
+  CHECK(fx::to_microseconds(inf) == std::numeric_limits<std::int64_t>::max());
+  CHECK(fx::to_microseconds(ninf) == -std::numeric_limits<std::int64_t>::max());
+  LONGS_EQUAL(fx::kOverflow, fx::flags());
+}
