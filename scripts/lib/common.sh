@@ -136,10 +136,11 @@ zt_run_coverage() {
   if cmake --preset host-coverage >/dev/null && cmake --build --preset host-coverage >/dev/null; then
     find "$out" -name '*.gcda' -delete
     zt_ctest coverage --preset host-coverage -LE vcan || rc=1
-    # Floors below what the tree measures (README); the targets, 98 % lines, 90 %
-    # branches, 100 % of can/ and ecu/ lines, are the gate's own defaults, not reached yet.
-    if ZT_COVERAGE_MIN_LINE=${ZT_COVERAGE_MIN_LINE:-90} ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-70} \
-       ZT_COVERAGE_MIN_CAN_ECU=${ZT_COVERAGE_MIN_CAN_ECU:-95} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
+    # Floors: the measured figures rounded down (README "Figures": 97.8 % lines, 79.9 % branches,
+    # can/ 99.5 %, ecu/ 99.4 %); the targets, 98 % lines, 90 % branches, 100 % of can/
+    # and ecu/ lines, are the gate's own defaults, not reached yet.
+    if ZT_COVERAGE_MIN_LINE=${ZT_COVERAGE_MIN_LINE:-97} ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-79} \
+       ZT_COVERAGE_MIN_CAN_ECU=${ZT_COVERAGE_MIN_CAN_ECU:-99} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
       ZT_PASSED=$((ZT_PASSED + 1)); ZT_SUITES+=("coverage gate: 1/1")
     else
       zt_log "coverage: below the gate (scripts/coverage-gate)"

@@ -40,8 +40,10 @@ TEST(IsoTp, ErrorNamesAreStable) {
     STRCMP_EQUAL(names[i], zi::to_string(static_cast<zi::Error>(i)));
   }
   STRCMP_EQUAL("busy", zi::to_string(zi::Error::Busy));
-  STRCMP_EQUAL("unknown", zi::to_string(static_cast<zi::Error>(10)));
-  STRCMP_EQUAL("unknown", zi::to_string(static_cast<zi::Error>(0xFF)));
+  volatile std::uint8_t raw = 10;  // read at run time, not folded
+  STRCMP_EQUAL("unknown", zi::to_string(static_cast<zi::Error>(raw)));
+  raw = 0xFF;
+  STRCMP_EQUAL("unknown", zi::to_string(static_cast<zi::Error>(raw)));
 }
 
 TEST(IsoTp, ConfigureRejectsBadValues) {

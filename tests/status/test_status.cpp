@@ -1,5 +1,6 @@
 // Pins ztrack::to_string(Status): the short names the CLIs, logs and JSON summaries print are
 // stable, distinct, and a value outside the enum (a corrupted byte) reads "unknown", not garbage.
+#include <cstdint>
 #include <cstring>
 
 #include "ztrack/status.hpp"
@@ -39,8 +40,11 @@ TEST(Status, EveryStatusHasItsStableName) {
 }
 
 TEST(Status, AValueOutsideTheEnumIsUnknown) {
-  STRCMP_EQUAL("unknown", ztrack::to_string(static_cast<Status>(12)));
-  STRCMP_EQUAL("unknown", ztrack::to_string(static_cast<Status>(255)));
+  // Through volatile: a value read at run time (a constant argument would be folded at compile time).
+  volatile std::uint8_t raw = 12;
+  STRCMP_EQUAL("unknown", ztrack::to_string(static_cast<Status>(raw)));
+  raw = 255;
+  STRCMP_EQUAL("unknown", ztrack::to_string(static_cast<Status>(raw)));
 }
 
 TEST(Status, ResultIsOkOnlyWithStatusOk) {
