@@ -45,3 +45,10 @@ add_executable(ztrack-replay replay_main.cpp)
 target_link_libraries(ztrack-replay PRIVATE ztrack_ecu_program ztrack_cli)
 ztrack_warnings(ztrack-replay)
 
+# ztrack-route: the planner's route upload over ISO-TP (route_tool/, docs/routes-tool.md).
+if(TARGET ztrack_platform_linux_secoc)
+  add_subdirectory(route_tool)
+  add_executable(ztrack-route route_main.cpp)
+  target_link_libraries(ztrack-route PRIVATE ztrack_route_tool ztrack_cli)
+  ztrack_warnings(ztrack-route)
+endif()
