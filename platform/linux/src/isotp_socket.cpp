@@ -38,8 +38,9 @@ Status IsoTpSocket::open(const char* iface, std::uint32_t rx_id, std::uint32_t t
   can_isotp_fc_options fc{};
   fc.bs = block_size;
   // STmin coding of ISO 15765-2: 0..127 ms as 0x00..0x7F, 100..900 us as 0xF1..0xF9.
-  fc.stmin = stmin_us == 0 ? 0 : (stmin_us <= 900 ? static_cast<__u8>(0xF0 + (stmin_us + 99) / 100)
-                                                  : static_cast<__u8>((stmin_us + 999) / 1000));
+  const std::int64_t stmin_code =
+      stmin_us == 0 ? 0 : (stmin_us <= 900 ? 0xF0 + (stmin_us + 99) / 100 : (stmin_us + 999) / 1000);
+  fc.stmin = static_cast<__u8>(stmin_code);
   fc.wftmax = 0;
   if (setsockopt(fd, SOL_CAN_ISOTP, CAN_ISOTP_OPTS, &opts, sizeof opts) != 0 ||
       setsockopt(fd, SOL_CAN_ISOTP, CAN_ISOTP_RECV_FC, &fc, sizeof fc) != 0) {

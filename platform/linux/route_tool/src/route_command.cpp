@@ -96,7 +96,7 @@ int run_route_command(const RouteArgs& a, std::FILE* out, std::FILE* err) {
         return kExitUsage;
       }
       // the route id of the bytes (offset 2, LE) unless --route-id names it
-      if (!a.route_id_given) id = msg.size() >= 4 ? static_cast<std::uint16_t>(msg[2] | (msg[3] << 8)) : 0;
+      if (!a.route_id_given) id = static_cast<std::uint16_t>(msg.size() >= 4 ? (msg[2] | (msg[3] << 8)) : 0);
     } else if (!a.route_id_given) {
       std::fprintf(err, "%s: --listen needs --route-id N\n", kProgram);
       return kExitUsage;
