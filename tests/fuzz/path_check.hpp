@@ -20,13 +20,25 @@ struct PathPose {
   double x, y, psi;
 };
 
+/// The most RK4 steps spent on one segment: 400 rad of turning at 0.002 rad per step.
+constexpr double kMaxSteps = 200000.0;
+
+/// Whether integrate_segment can integrate s within its step budget (turning <= 400 rad). A
+/// segment that turns more (a clothoid of a huge kappa_max / sigma_max winding millions of
+/// times) is beyond this oracle: its end heading is still checked (closed form), its end
+/// position is not (open finding 5, docs/fuzzing.md).
+inline bool integrable(const ztrack::planner::Segment<double>& s) {
+  const double k0 = s.kappa_start_per_m, sg = s.sigma_per_m2, L = s.length_m;
+  return std::max(std::fabs(k0), std::fabs(k0 + sg * L)) * L / 0.002 <= kMaxSteps;
+}
+
 /// End of one segment by RK4, steps of at most 0.002 rad of turning (and at least 4).
 inline PathPose integrate_segment(const ztrack::planner::Segment<double>& s) {
   const double d = s.direction < 0 ? -1.0 : 1.0;
   const double L = s.length_m;
   const double k0 = s.kappa_start_per_m, sg = s.sigma_per_m2;
   const double turn = std::max(std::fabs(k0), std::fabs(k0 + sg * L)) * L;
-  const int n = static_cast<int>(std::min(200000.0, std::max(4.0, std::ceil(turn / 0.002))));
+  const int n = static_cast<int>(std::min(kMaxSteps, std::max(4.0, std::ceil(turn / 0.002))));
   const double h = L / n;
   double x = s.start.x_m, y = s.start.y_m;
   const double psi0 = s.start.psi_rad;
@@ -64,12 +76,13 @@ void check_path(const Path& path, const PathPose& start, const PathPose& goal, d
   const double tol_pos = 1e-7 * scale + 1e-12 * psi_scale * scale;
   const double tol_psi = 1e-7 * psi_scale + 1e-9 * kappa_max * path.length_m();
   PathPose at = start;
+  bool at_known = true;  // false after a segment beyond integrate_segment's budget
   double total = 0.0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const auto& s = path[i];
     ZT_FUZZ_CHECK(std::isfinite(s.length_m) && s.length_m >= 0.0, "segment %zu length %g", i, s.length_m);
     ZT_FUZZ_CHECK(s.direction == 1 || (!forward_only && s.direction == -1), "segment %zu direction %d", i, s.direction);
-    ZT_FUZZ_CHECK(std::fabs(s.start.x_m - at.x) <= tol_pos && std::fabs(s.start.y_m - at.y) <= tol_pos &&
+    ZT_FUZZ_CHECK((!at_known || (std::fabs(s.start.x_m - at.x) <= tol_pos && std::fabs(s.start.y_m - at.y) <= tol_pos)) &&
                       std::fabs(angle_diff(s.start.psi_rad, at.psi)) <= tol_psi,
                   "segment %zu starts at (%.9g, %.9g, %.9g), previous ends at (%.9g, %.9g, %.9g)", i, s.start.x_m,
                   s.start.y_m, s.start.psi_rad, at.x, at.y, at.psi);
@@ -83,13 +96,14 @@ void check_path(const Path& path, const PathPose& start, const PathPose& goal, d
     ZT_FUZZ_CHECK(s.type != T::Line || (s.kappa_start_per_m == 0.0 && s.sigma_per_m2 == 0.0), "segment %zu: a curved line",
                   i);
     ZT_FUZZ_CHECK(s.type != T::Arc || s.sigma_per_m2 == 0.0, "segment %zu: an arc with sharpness", i);
+    at_known = integrable(s);
     at = integrate_segment(s);
     // The start pose of the next segment is the planner's; continue from it (no drift build-up).
     total += s.length_m;
   }
   ZT_FUZZ_CHECK(std::fabs(total - path.length_m()) <= 1e-12 * (1.0 + total), "length %g, segments sum %g",
                 path.length_m(), total);
-  ZT_FUZZ_CHECK(std::fabs(at.x - goal.x) <= tol_pos && std::fabs(at.y - goal.y) <= tol_pos,
+  ZT_FUZZ_CHECK(!at_known || (std::fabs(at.x - goal.x) <= tol_pos && std::fabs(at.y - goal.y) <= tol_pos),
                 "path ends at (%.12g, %.12g), goal (%.12g, %.12g), tolerance %g", at.x, at.y, goal.x, goal.y, tol_pos);
   ZT_FUZZ_CHECK(std::fabs(angle_diff(at.psi, goal.psi)) <= tol_psi, "path ends at heading %.12g, goal %.12g", at.psi,
                 goal.psi);
