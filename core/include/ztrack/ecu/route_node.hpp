@@ -11,9 +11,10 @@
 //      begin_step(ecu, now)  the swap of a finished planning (load_trajectory in INIT/READY/FAULT,
 //                            join_trajectory while TRACKING), and its answer queued;
 //      on_frame / poll       the ISO-TP receiver (or submit(msg, len) with a whole message);
-//      end_step(ecu, now)    the snapshot a submission uses (state, pose, reference time), the
-//                            progress, and the engage-from-anywhere re-plan trigger;
-//      transmit(now, tx, n)  flow control, answers, the periodic ROUTE_STATUS.
+//      end_step(ecu, now)    the snapshot a submission uses (state, pose, reference time) and
+//                            the engage-from-anywhere re-plan trigger;
+//      transmit(now, tx, n)  flow control, answers, the periodic ROUTE_STATUS (the progress:
+//                            one trajectory sample, only in a step that sends a status frame).
 //    None of these verifies, plans or stores: their cost is O(message length) at most (a copy).
 //  * planning context, lower priority: plan_pending() does the CMAC check, the planning
 //    (RoutePlanner) into the spare buffer and the freshness store, then hands the result to
@@ -183,9 +184,8 @@ class RouteNode {
   }
 
   /// After EcuApp::step: the snapshot for the next submission (state, pose, reference time),
-  /// the progress along the active route, and engage from anywhere (INIT/READY, a route from
-  /// the bus, the pose fresh and off the route's start and off the last attempt: a re-plan
-  /// from the pose is submitted). Cost: one trajectory sample while TRACKING.
+  /// and engage from anywhere (INIT/READY, a route from the bus, the pose fresh and off the
+  /// route's start and off the last attempt: a re-plan from the pose is submitted). O(1).
   template <class App>
   void end_step(const App& ecu, std::int64_t now_us) {
     if (!configured_) return;
@@ -193,14 +193,6 @@ class RouteNode {
     obs_.pose_fresh = ecu.diagnostics().pose_fresh;
     obs_.pose = Pose2<S>{ecu.measurement().x_m, ecu.measurement().y_m, ecu.measurement().psi_rad};
     obs_.t0_us = ecu.trajectory_t0_us();
-    if (obs_.state == SupervisorState::Tracking && active_ != nullptr && active_len_m_ > route_start_s_m_) {
-      trajectory::TrajectorySample<S> smp;
-      if (active_->sample(m::seconds_from_us<S>(now_us - obs_.t0_us), smp) == Status::Ok) {
-        const S f = m::clamp((smp.s_m - route_start_s_m_) / (active_len_m_ - route_start_s_m_), S(0), S(1));
-        // f * 200 rounded to an integer through the seam (us_from_seconds truncates x * 10^6).
-        progress_raw_ = static_cast<std::uint8_t>(m::us_from_seconds<S>((f * S(200) + c<S>(0.5)) * c<S>(1e-6)));
-      }
-    }
     const bool idle_state = obs_.state == SupervisorState::Init || obs_.state == SupervisorState::Ready;
     const bool pose_finite = m::isfinite(obs_.pose.x_m) && m::isfinite(obs_.pose.y_m) && m::isfinite(obs_.pose.psi_rad);
     if (cfg_.plan.engage_from_anywhere && idle_state && obs_.pose_fresh && pose_finite && active_id_ != 0 &&
@@ -217,6 +209,8 @@ class RouteNode {
   /// periodic ROUTE_STATUS into tx[0..cap); returns how many. O(frames).
   std::size_t transmit(std::int64_t now_us, can::Frame* tx, std::size_t cap) {
     if (!configured_ || tx == nullptr) return 0;
+    const bool status_due = n_answers_ > 0 || !have_periodic_ || now_us >= periodic_due_us_;
+    if (status_due) update_progress(now_us);  // sampled only when a ROUTE_STATUS goes out
     std::size_t n = 0;
     can::Frame fc;
     if (n < cap && rx_.take_flow_control(fc)) tx[n++] = fc;
@@ -290,7 +284,7 @@ class RouteNode {
   const route::RouteRaw& active_route() const { return active_raw_; }
   /// The planning facts of the active route (approach, join point, where the route begins).
   const PlannedRoute<S>& active_plan() const { return active_plan_; }
-  /// Last progress along the active route, 0.5 % per count (0 .. 200).
+  /// Progress along the active route last reported on ROUTE_STATUS, 0.5 % per count (0 .. 200).
   std::uint8_t progress_raw() const { return progress_raw_; }
   /// Result and route id of the last answer sent.
   route::RouteResult last_result() const { return last_result_; }
@@ -319,6 +313,17 @@ class RouteNode {
     Pose2<S> pose{};
     std::int64_t t0_us{0};
   };
+
+  /// The progress along the active route at now_us (0.5 % per count) from the snapshot of the
+  /// last end_step(); one trajectory sample, taken only when a status frame is sent.
+  void update_progress(std::int64_t now_us) {
+    if (obs_.state != SupervisorState::Tracking || active_ == nullptr || !(active_len_m_ > route_start_s_m_)) return;
+    trajectory::TrajectorySample<S> smp;
+    if (active_->sample(m::seconds_from_us<S>(now_us - obs_.t0_us), smp) != Status::Ok) return;
+    const S f = m::clamp((smp.s_m - route_start_s_m_) / (active_len_m_ - route_start_s_m_), S(0), S(1));
+    // f * 200 rounded to an integer through the seam (us_from_seconds truncates x * 10^6).
+    progress_raw_ = static_cast<std::uint8_t>(m::us_from_seconds<S>((f * S(200) + c<S>(0.5)) * c<S>(1e-6)));
+  }
 
   /// Hands the job (message or approach) with the current snapshot to the planning context.
   void post(JobKind kind, std::int64_t now_us) {
