@@ -86,7 +86,8 @@ zr::RouteRaw route_from(Reader& in) {
 }
 
 /// Cuts msg into the SF or FF + CFs of ISO 15765-2 (12-bit length; the 32-bit escape for
-/// longer); returns the number of frames (at most kMaxFrames).
+/// longer); returns the number of frames (at most kMaxFrames). Written here rather than taken
+/// from isotp::Sender on purpose: the oracle's framing is independent of the code under test.
 std::size_t segment(const std::uint8_t* msg, std::size_t len, Frame (&out)[kMaxFrames]) {
   std::size_t n = 0;
   auto frame = [&]() -> Frame& {
