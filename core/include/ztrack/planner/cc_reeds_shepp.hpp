@@ -144,6 +144,18 @@ class CcRsPlanner {
     min_turn_ = m::min(m::min(turn0_.length_m, elem_lb_), c<S>(2) * cc_.clothoid_length_m);
     min_turn_lb2_ = c<S>(2) * min_turn_;
     make_chains();
+    for (int d1 = -1; d1 <= 1; d1 += 2) {
+      for (int s1 = -1; s1 <= 1; s1 += 2) {
+        for (int d2 = -1; d2 <= 1; d2 += 2) {
+          for (int s2 = -1; s2 <= 1; s2 += 2) {
+            JointW& w = jw_[idx(d1, s1)][idx(d2, s2)];
+            joint(d1, s1, d2, s2, w.x, w.y);
+            const S w2 = w.x * w.x + w.y * w.y;
+            w.inv2 = w2 > S(0) ? S(1) / w2 : S(0);
+          }
+        }
+      }
+    }
     // Local displacements of the two clothoids of a full left forward turn.
     clothoid_integral(S(0), cc_.sigma_max_per_m2, cc_.clothoid_length_m, j_up_re_, j_up_im_);
     clothoid_integral(cc_.kappa_max_per_m, -cc_.sigma_max_per_m2, cc_.clothoid_length_m, j_dn_re_, j_dn_im_);
@@ -195,6 +207,12 @@ class CcRsPlanner {
   struct Circ {
     S x, y;
     int d, s;  // direction and steering side of the turn on it
+  };
+
+  // Joint offset w of turns (d1, s1) -> (d2, s2) (joint()) and 1 / |w|^2 (0 where w = 0: same
+  // side, opposite directions, never joined), indexed [idx(d1, s1)][idx(d2, s2)].
+  struct JointW {
+    S x, y, inv2;
   };
 
   // Start-to-goal centre vector of one (start circle, goal circle) pair.
@@ -260,6 +278,12 @@ class CcRsPlanner {
 
   static S sgn(int v) { return v > 0 ? S(1) : S(-1); }
 
+  // a - delta_min wrapped to [-pi, pi) for a deflection a in [0, 2 pi) (no fmod; exact, Sterbenz).
+  S back_of(S a) const {
+    const S b = a - cc_.delta_min_rad;
+    return b >= m::pi<S>() ? b - m::two_pi<S>() : b;
+  }
+
   // Angle wrapped to [0, 2 pi), snapped to 0 within tol of 0 or 2 pi (roundoff of a zero turn).
   static S defl(S a, S tol) {
     S d = detail::wrap_2pi_small(a);
@@ -291,7 +315,7 @@ class CcRsPlanner {
     (void)cc_turn(cc_, delta, t);
     rev = false;
     if (delta == S(0)) return t;  // the straight chord is always shorter
-    const S back = m::wrap_pi(delta - cc_.delta_min_rad);
+    const S back = back_of(delta);
     if (!(back < S(0))) return t;
     const S arc = -back / cc_.kappa_max_per_m;
     const S len = c<S>(2) * cc_.clothoid_length_m + arc;
@@ -309,8 +333,7 @@ class CcRsPlanner {
   S turn_lb(S delta) const {
     if (delta == S(0)) return turn0_.length_m;
     if (delta >= cc_.delta_min_rad) {
-      return c<S>(2) * cc_.clothoid_length_m +
-             m::abs(m::wrap_pi(delta - cc_.delta_min_rad)) / cc_.kappa_max_per_m;
+      return c<S>(2) * cc_.clothoid_length_m + m::abs(back_of(delta)) / cc_.kappa_max_per_m;
     }
     return elem_lb_;
   }
@@ -399,39 +422,40 @@ class CcRsPlanner {
     k.have = true;
   }
 
-  // Candidate whose pieces are turns on the circles ci[0..n-1] joined without lines; the joint
+  // Candidate whose pieces are turns on the circles ci[0..N-1] joined without lines; the joint
   // headings follow from the centres (theta = angle(Omega_2 - Omega_1) - angle(w)).
-  void centres_chain(const Frame& f, Sink& k, CcRsFamily fam, const Circ* ci, int n) const {
+  template <int N>
+  void centres_chain(const Frame& f, Sink& k, CcRsFamily fam, const Circ* ci) const {
     // Joint headings as unit vectors, h_j = R(-angle(w)) (Omega_{j+1} - Omega_j) / |.|; h before
-    // the first joint is the start heading (1, 0), after the last the goal heading.
-    S hx[5], hy[5];
+    // the first joint is the start heading (1, 0), after the last the goal heading. The
+    // constructions place the centres at |Omega_{j+1} - Omega_j| = |w| (up to rounding), so the
+    // norm is |w|^2, from the joint table (no sqrt; the atan2 below does not depend on the scale,
+    // the bounds see ~1e-16).
+    S hx[N + 1], hy[N + 1];
     hx[0] = S(1);
     hy[0] = S(0);
-    for (int j = 0; j + 1 < n; ++j) {
-      S wx, wy;
-      joint(ci[j].d, ci[j].s, ci[j + 1].d, ci[j + 1].s, wx, wy);
+    for (int j = 0; j + 1 < N; ++j) {
+      const JointW& w = jw_[idx(ci[j].d, ci[j].s)][idx(ci[j + 1].d, ci[j + 1].s)];
       const S vx = ci[j + 1].x - ci[j].x;
       const S vy = ci[j + 1].y - ci[j].y;
-      const S nn = m::sqrt((vx * vx + vy * vy) * (wx * wx + wy * wy));
-      if (!(nn > S(0))) return;
-      hx[j + 1] = (vx * wx + vy * wy) / nn;
-      hy[j + 1] = (vy * wx - vx * wy) / nn;
+      hx[j + 1] = (vx * w.x + vy * w.y) * w.inv2;
+      hy[j + 1] = (vy * w.x - vx * w.y) * w.inv2;
     }
-    hx[n] = f.cg;
-    hy[n] = f.sg;
+    hx[N] = f.cg;
+    hy[N] = f.sg;
     // Rotation of each turn (cosine, sine in its own sense) and a lower bound before any atan2.
-    S cs[4], sn[4];
+    S cs[N], sn[N];
     S lb = S(0);
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < N; ++i) {
       cs[i] = hx[i] * hx[i + 1] + hy[i] * hy[i + 1];
-      sn[i] = sgn(ci[i].d * ci[i].s) * (hx[i] * hy[i + 1] - hy[i] * hx[i + 1]);
+      sn[i] = (ci[i].d * ci[i].s > 0 ? S(1) : S(-1)) * (hx[i] * hy[i + 1] - hy[i] * hx[i + 1]);
       lb += turn_lb_mono(defl_lb(cs[i], sn[i], f.tol_a));
     }
     if (k.have && lb >= k.best.length_m) return;
     CcRsSolution<S> s;
     s.family = fam;
-    s.pieces = static_cast<std::uint8_t>(n);
-    for (int j = 0; j < n; ++j) s.piece[j] = turn_piece(ci[j].d, ci[j].s, defl_of(cs[j], sn[j], f.tol_a));
+    s.pieces = static_cast<std::uint8_t>(N);
+    for (int j = 0; j < N; ++j) s.piece[j] = turn_piece(ci[j].d, ci[j].s, defl_of(cs[j], sn[j], f.tol_a));
     offer(f, k, s);
   }
 
@@ -443,6 +467,9 @@ class CcRsPlanner {
     int n, la;
     int d[4], s[4];
     S cx, cy;                 // sum of the joint offsets in the line frame
+    S cn;                     // |(cx, cy)|: |lambda| >= |Omega_goal - Omega_start| - cn
+    int i_start, i_goal;      // indices of the end circles in Frame::pair
+    S sd_first, sd_last;      // sgn(d s) of the first and last turn
     int q_first, q_last;      // headings of the first and last joint relative to the line (pi/2)
     S mid_lb;                 // length of the pi/2 middle turns
   };
@@ -475,6 +502,11 @@ class CcRsPlanner {
       lc.cy += wy;
     }
     lc.mid_lb = static_cast<S>(n - 2) * turn_half_pi_.length_m;
+    lc.cn = m::sqrt(lc.cx * lc.cx + lc.cy * lc.cy);
+    lc.i_start = idx(d[0], s[0]);
+    lc.i_goal = idx(d[n - 1], s[n - 1]);
+    lc.sd_first = sgn(d[0] * s[0]);
+    lc.sd_last = sgn(d[n - 1] * s[n - 1]);
     return lc;
   }
 
@@ -519,12 +551,14 @@ class CcRsPlanner {
     const int n = lc.n;
     const int la = lc.la;
     const S cx = lc.cx, cy = lc.cy;
-    const Pair& pr = f.pair[idx(d[0], s[0])][idx(d[n - 1], s[n - 1])];
+    const Pair& pr = f.pair[lc.i_start][lc.i_goal];
     const S dist = pr.dist;
     if (!(dist > f.tol_p) || m::abs(cy) > dist + f.tol_p) return;
+    const S mid_lb = lc.mid_lb;
+    // Triangle inequality on Omega_goal - Omega_start = R(theta_line) (cx + lambda, cy): no sqrt.
+    if (k.have && m::max(dist - lc.cn, S(0)) + mid_lb + min_turn_lb2_ >= k.best.length_m) return;
     const S cb = m::sqrt(m::max(dist * dist - cy * cy, S(0)));  // dist * cos(beta)
     const bool free_dir = n == 2;
-    const S mid_lb = lc.mid_lb;
     const S hp = m::pi<S>() * c<S>(0.5);
     // Line lengths of both branches first: most chains are pruned before any trigonometry.
     S lams[2] = {cb - cx, -cb - cx};
@@ -559,9 +593,9 @@ class CcRsPlanner {
       S ax = lx, ay = ly, bx = lx, by = ly;
       quarter(lc.q_first, ax, ay);
       quarter(lc.q_last, bx, by);
-      const S c_first = ax, s_first = sgn(d[0] * s[0]) * ay;
+      const S c_first = ax, s_first = lc.sd_first * ay;
       const S c_last = bx * f.cg + by * f.sg;
-      const S s_last = sgn(d[n - 1] * s[n - 1]) * (bx * f.sg - by * f.cg);
+      const S s_last = lc.sd_last * (bx * f.sg - by * f.cg);
       if (k.have && lam_abs + mid_lb + turn_lb_mono(defl_lb(c_first, s_first, f.tol_a)) +
                             turn_lb_mono(defl_lb(c_last, s_last, f.tol_a)) >= k.best.length_m) {
         continue;
@@ -622,7 +656,7 @@ class CcRsPlanner {
     for (int side = -1; side <= 1; side += 2) {
       const S hs = static_cast<S>(side) * h;
       ci[1] = Circ{ci[0].x + a * ux - hs * uy, ci[0].y + a * uy + hs * ux, dm, sm};
-      centres_chain(f, k, fam, ci, 3);
+      centres_chain<3>(f, k, fam, ci);
       if (h == S(0)) break;
     }
   }
@@ -647,7 +681,7 @@ class CcRsPlanner {
         const S ey = static_cast<S>(side) * ey0;
         ci[1] = Circ{ci[0].x + ex * ux - ey * uy, ci[0].y + ex * uy + ey * ux, d, -s};
         ci[2] = Circ{ci[3].x - ex * ux - ey * uy, ci[3].y - ex * uy + ey * ux, -d, s};
-        centres_chain(f, k, CcRsFamily::TTcTT, ci, 4);
+        centres_chain<4>(f, k, CcRsFamily::TTcTT, ci);
       }
     }
   }
@@ -671,7 +705,7 @@ class CcRsPlanner {
       const S ey = static_cast<S>(side) * ey0;
       ci[1] = Circ{ci[0].x + ex * ux - ey * uy, ci[0].y + ex * uy + ey * ux, -d, -s};
       ci[2] = Circ{ci[3].x - ex * ux + ey * uy, ci[3].y - ex * uy - ey * ux, -d, s};
-      centres_chain(f, k, CcRsFamily::TcTTcT, ci, 4);
+      centres_chain<4>(f, k, CcRsFamily::TcTTcT, ci);
     }
   }
 
@@ -703,6 +737,9 @@ class CcRsPlanner {
       }
     }
     for (int i = 0; i < kLineChains; ++i) line_chain(f, k, chains_[i]);
+    // Three and four turns are at least 3 and 4 shortest turns long.
+    if (k.have && c<S>(3) * min_turn_ >= k.best.length_m) return;
+    const bool four = !(k.have && c<S>(4) * min_turn_ >= k.best.length_m);
     for (int d1 = -1; d1 <= 1; d1 += 2) {
       for (int s1 = -1; s1 <= 1; s1 += 2) {
         middle_circle(f, k, CcRsFamily::TTT, d1, s1, d1, d1, -s1);
@@ -710,8 +747,10 @@ class CcRsPlanner {
         middle_circle(f, k, CcRsFamily::TcTcT, d1, s1, -d1, d1, -s1);
         middle_circle(f, k, CcRsFamily::TcTT, d1, s1, -d1, -d1, -s1);
         middle_circle(f, k, CcRsFamily::TTcT, d1, s1, d1, -d1, -s1);
-        ttctt(f, k, d1, s1);
-        tcttct(f, k, d1, s1);
+        if (four) {
+          ttctt(f, k, d1, s1);
+          tcttct(f, k, d1, s1);
+        }
       }
     }
   }
@@ -859,6 +898,7 @@ class CcRsPlanner {
   CcTurn<S> turn_half_pi_{};
   bool turn0_rev_{false}, turn_half_pi_rev_{false};
   LineChain chains_[kLineChains]{};
+  JointW jw_[4][4]{};
   S min_turn_{}, min_turn_lb2_{};
   S j_up_re_{}, j_up_im_{}, j_dn_re_{}, j_dn_im_{};
   S elem_lb_{};
