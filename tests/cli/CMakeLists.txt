@@ -17,9 +17,9 @@ function(zt_cli_case name exe rc expect)
 endfunction()
 
 # ztrack-ecu: the numbers process_cli.cpp's parse_number refused, and the removed modes
-zt_cli_case(ecu_rate_nan ${zt_ecu_exe} 2 "--rate must be in [1, 10000] Hz" --config ${zt_paper_cfg} --can vcan0 --rate nan)
-zt_cli_case(ecu_rate_inf ${zt_ecu_exe} 2 "--rate must be in [1, 10000] Hz" --config ${zt_paper_cfg} --can vcan0 --rate inf)
-zt_cli_case(ecu_rate_1e300 ${zt_ecu_exe} 2 "--rate must be in [1, 10000] Hz" --config ${zt_paper_cfg} --can vcan0 --rate 1e300)
+zt_cli_case(ecu_rate_nan ${zt_ecu_exe} 2 "--rate must be in [10, 10000] Hz" --config ${zt_paper_cfg} --can vcan0 --rate nan)
+zt_cli_case(ecu_rate_inf ${zt_ecu_exe} 2 "--rate must be in [10, 10000] Hz" --config ${zt_paper_cfg} --can vcan0 --rate inf)
+zt_cli_case(ecu_rate_1e300 ${zt_ecu_exe} 2 "--rate must be in [10, 10000] Hz" --config ${zt_paper_cfg} --can vcan0 --rate 1e300)
 zt_cli_case(ecu_duration_1e300 ${zt_ecu_exe} 2 "--duration must be in (0, 1e9]" --config ${zt_paper_cfg} --duration 1e300)
 zt_cli_case(ecu_duration_trailing ${zt_ecu_exe} 2 "--duration must be" --config ${zt_paper_cfg} --duration 10s)
 zt_cli_case(ecu_error_limit_zero ${zt_ecu_exe} 2 "--error-limit must be > 0" --config ${zt_paper_cfg} --error-limit 0)

@@ -100,8 +100,11 @@ TEST(EcuConfigFile, MessagesNameTheField) {
                error_for("\"route\": {", "\"route\": {\"source\": \"can\", ").c_str());
   STRCMP_EQUAL("ecu-config: route.kappa_max_per_m must be <= tan(vehicle.max_steer_rad) / vehicle.wheelbase_m",
                error_for("\"kappa_max_per_m\": 0.2", "\"kappa_max_per_m\": 0.5").c_str());
-  STRCMP_EQUAL("ecu-config: rates.control_hz must be in [1, 10000]",
+  STRCMP_EQUAL("ecu-config: rates.control_hz must be in [10, 10000]",
                error_for("\"control_hz\": 50", "\"control_hz\": 0").c_str());
+  // Below 10 Hz the ECU step refuses the period (found by fuzz_ecu_config: 2 Hz was accepted here).
+  STRCMP_EQUAL("ecu-config: rates.control_hz must be in [10, 10000]",
+               error_for("\"control_hz\": 50", "\"control_hz\": 9.99").c_str());
   STRCMP_EQUAL("ecu-config: rates is missing", error_for("\"rates\": {\"control_hz\": 50},", "").c_str());
   STRCMP_EQUAL("ecu-config: vehicle.max_steer_rad must be in (0, 1.2]",
                error_for("\"max_steer_rad\": 0.6", "\"max_steer_rad\": 2").c_str());

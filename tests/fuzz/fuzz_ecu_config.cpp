@@ -37,7 +37,7 @@ const char* const kFields[] = {"name", "can", "can.interface", "rates", "rates.c
 
 void check_accepted(const ztrack::config::EcuProgramConfig& c) {
   ZT_FUZZ_CHECK(c.can_interface.size() < 16, "can.interface of %zu characters", c.can_interface.size());
-  ZT_FUZZ_CHECK(in_range(c.rate_hz, 1, 10000), "rates.control_hz %g", c.rate_hz);
+  ZT_FUZZ_CHECK(in_range(c.rate_hz, 10, 10000), "rates.control_hz %g", c.rate_hz);
   ZT_FUZZ_CHECK(c.app.period_us == std::llround(1e6 / c.rate_hz), "period %lld us at %g Hz",
                 static_cast<long long>(c.app.period_us), c.rate_hz);
   ZT_FUZZ_CHECK(c.status_every_n_steps >= 1 && c.status_every_n_steps <= 1000, "status_every_n_steps %u",

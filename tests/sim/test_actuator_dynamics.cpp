@@ -79,6 +79,16 @@ TEST(ActuatorDynamics, ScenarioAndModelFieldsParse) {
     "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
   CHECK_FALSE(parse_scenario(bad_model, p, err));
   STRCMP_CONTAINS("controller.actuator_model.tau_steer_s must be in [0, 1]", err.c_str());
+  // A dead time longer than the command history (125 periods: 0.208 s at 600 Hz) names the
+  // longer of the two dead times as the field (found by fuzz_scenario: the message had a colon
+  // after the section name, not the "<field> must ..." form).
+  const std::string long_delay = R"({"name": "m", "duration_s": 5,
+    "vehicle": {"wheelbase_m": 2.5, "max_steer_rad": 0.6, "max_steer_rate_rad_s": 2, "max_accel_m_s2": 4},
+    "trajectory": {"waypoints": [[0,0,0],[10,0,0]], "speed_m_s": 2, "kappa_max_per_m": 0.2, "sigma_max_per_m2": 0.05},
+    "controller": {"type": "zero_error_eps", "rate_hz": 600, "actuator_model": {"delay_steer_s": 0.1, "delay_accel_s": 0.9}},
+    "initial_state": {"x_m": 0, "y_m": 0, "psi_rad": 0, "v_m_s": 0}})";
+  CHECK_FALSE(parse_scenario(long_delay, p, err));
+  STRCMP_CONTAINS("scenario: controller.actuator_model.delay_accel_s must be at most 125 control periods", err.c_str());
 }
 
 // Steering 0.24 s + 0.3 s, acceleration 0.17 s + 0.2 s, model exact: measured 3.2e-4 m

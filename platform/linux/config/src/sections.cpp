@@ -68,8 +68,11 @@ void check_actuator_model_fits(JsonFields& f, const app::ControllerParams<double
   const double T = static_cast<double>(app.period_us) * 1e-6;
   const double periods = static_cast<double>(app::kActuatorHistoryCapacity) - 3.0;
   if (d / T + 3.0 > static_cast<double>(app::kActuatorHistoryCapacity)) {
-    f.fail(f.name("actuator_model") + ": the longest dead time must be at most " + std::to_string(periods) +
-           " control periods (" + std::to_string(periods * T) + " s at this rate)");
+    // Named by the longer of the two dead times (the form "<field> must ..." of every rejection).
+    const char* field = app.actuator.delay_steer_s >= app.actuator.delay_accel_s ? "actuator_model.delay_steer_s"
+                                                                                 : "actuator_model.delay_accel_s";
+    f.fail(f.name(field) + " must be at most " + std::to_string(static_cast<int>(periods)) +
+           " control periods (" + std::to_string(periods * T) + " s at this rate): the command history's capacity");
   }
 }
 
