@@ -48,8 +48,9 @@
 // with the same headings, so every construction above holds unchanged; it is used where it is
 // shorter (length 2 kappa/sigma + |wrap_pi(delta - delta_min)| / kappa) and adds two cusps.
 // Cost: 40 line chains (two branches each), 40 middle-circle and 24 two-middle candidates per
-// query, most pruned before any trigonometry; about 8 us CPU
-// (double, x86-64 -O2); no heap, fixed capacity (kMaxSegmentsPerLeg segments per leg).
+// query, most pruned before any trigonometry (the two-turn chain of the smallest bound first);
+// about 6 us CPU, 6x a CC-Dubins query (double, x86-64 -O3, docs/planner.md); no heap, fixed
+// capacity (kMaxSegmentsPerLeg segments per leg).
 #pragma once
 
 #include <cstddef>
@@ -218,6 +219,7 @@ class CcRsPlanner {
   // Start-to-goal centre vector of one (start circle, goal circle) pair.
   struct Pair {
     S vx, vy, dist;
+    S ux, uy, inv;  // unit vector and 1 / dist (0 when dist = 0)
   };
 
   struct Frame {
@@ -254,6 +256,9 @@ class CcRsPlanner {
         p.vx = f.gc[j].x - f.sc[i].x;
         p.vy = f.gc[j].y - f.sc[i].y;
         p.dist = m::sqrt(p.vx * p.vx + p.vy * p.vy);
+        p.inv = p.dist > S(0) ? S(1) / p.dist : S(0);
+        p.ux = p.vx * p.inv;
+        p.uy = p.vy * p.inv;
       }
     }
   }
@@ -434,24 +439,26 @@ class CcRsPlanner {
     S hx[N + 1], hy[N + 1];
     hx[0] = S(1);
     hy[0] = S(0);
-    for (int j = 0; j + 1 < N; ++j) {
-      const JointW& w = jw_[idx(ci[j].d, ci[j].s)][idx(ci[j + 1].d, ci[j + 1].s)];
-      const S vx = ci[j + 1].x - ci[j].x;
-      const S vy = ci[j + 1].y - ci[j].y;
-      hx[j + 1] = (vx * w.x + vy * w.y) * w.inv2;
-      hy[j + 1] = (vy * w.x - vx * w.y) * w.inv2;
-    }
     hx[N] = f.cg;
     hy[N] = f.sg;
-    // Rotation of each turn (cosine, sine in its own sense) and a lower bound before any atan2.
+    // Rotation of each turn (cosine, sine in its own sense) and a lower bound before any atan2,
+    // turn by turn: the candidate is dropped as soon as the partial bound reaches the best.
     S cs[N], sn[N];
     S lb = S(0);
     for (int i = 0; i < N; ++i) {
+      if (i + 1 < N) {
+        const JointW& w = jw_[idx(ci[i].d, ci[i].s)][idx(ci[i + 1].d, ci[i + 1].s)];
+        const S vx = ci[i + 1].x - ci[i].x;
+        const S vy = ci[i + 1].y - ci[i].y;
+        hx[i + 1] = (vx * w.x + vy * w.y) * w.inv2;
+        hy[i + 1] = (vy * w.x - vx * w.y) * w.inv2;
+      }
       cs[i] = hx[i] * hx[i + 1] + hy[i] * hy[i + 1];
       sn[i] = (ci[i].d * ci[i].s > 0 ? S(1) : S(-1)) * (hx[i] * hy[i + 1] - hy[i] * hx[i + 1]);
       lb += turn_lb_mono(defl_lb(cs[i], sn[i], f.tol_a));
+      // The turns after i are at least min_turn_ each.
+      if (k.have && lb + static_cast<S>(N - 1 - i) * min_turn_ >= k.best.length_m) return;
     }
-    if (k.have && lb >= k.best.length_m) return;
     CcRsSolution<S> s;
     s.family = fam;
     s.pieces = static_cast<std::uint8_t>(N);
@@ -474,6 +481,7 @@ class CcRsPlanner {
     S mid_lb;                 // length of the pi/2 middle turns
   };
   static constexpr int kLineChains = 40;
+  static constexpr int kTwoTurnChains = 16;  // the first 16 of chains_ (make_chains)
 
   // The constants of one line chain (directions d, sides s, n turns, line after turn la).
   LineChain make_chain(CcRsFamily fam, const int* d, const int* s, int n, int la) const {
@@ -572,8 +580,8 @@ class CcRsPlanner {
     if (!live[0] && !live[1]) return;
     // Unit vectors: centre line v / |v|, then the line heading e^{i theta_line} = v e^{-i beta}
     // (branch 0) or -v e^{i beta} (branch 1), sin(beta) = cy / dist.
-    const S ux = pr.vx / dist, uy = pr.vy / dist;
-    const S sbn = m::clamp(cy / dist, S(-1), S(1)), cbn = cb / dist;
+    const S ux = pr.ux, uy = pr.uy;
+    const S sbn = m::clamp(cy * pr.inv, S(-1), S(1)), cbn = cb * pr.inv;
     for (int br = 0; br < 2; ++br) {
       if (!live[br]) continue;
       S lx, ly;
@@ -648,11 +656,11 @@ class CcRsPlanner {
       rb = dm == d3 ? c<S>(2) * r : c<S>(2) * r * cc_.cos_mu;
     }
     const Pair& pr = f.pair[idx(d1, s1)][idx(d3, s1)];
-    const S vx = pr.vx, vy = pr.vy, dist = pr.dist;
+    const S dist = pr.dist;
     if (!(dist > f.tol_p) || dist > ra + rb + f.tol_p || dist < m::abs(ra - rb) - f.tol_p) return;
-    const S a = (ra * ra - rb * rb + dist * dist) / (c<S>(2) * dist);
+    const S a = (ra * ra - rb * rb + dist * dist) * c<S>(0.5) * pr.inv;
     const S h = m::sqrt(m::max(ra * ra - a * a, S(0)));
-    const S ux = vx / dist, uy = vy / dist;
+    const S ux = pr.ux, uy = pr.uy;
     for (int side = -1; side <= 1; side += 2) {
       const S hs = static_cast<S>(side) * h;
       ci[1] = Circ{ci[0].x + a * ux - hs * uy, ci[0].y + a * uy + hs * ux, dm, sm};
@@ -669,9 +677,9 @@ class CcRsPlanner {
     ci[3] = f.gc[idx(-d, -s)];
     const S r = cc_.r_m;
     const Pair& pr = f.pair[idx(d, s)][idx(-d, -s)];
-    const S vx = pr.vx, vy = pr.vy, dist = pr.dist;
+    const S dist = pr.dist;
     if (!(dist > f.tol_p)) return;
-    const S ux = vx / dist, uy = vy / dist;
+    const S ux = pr.ux, uy = pr.uy;
     const S two_r = c<S>(2) * r;
     for (int pm = -1; pm <= 1; pm += 2) {
       const S ex = (dist + static_cast<S>(pm) * two_r * cc_.cos_mu) * c<S>(0.5);
@@ -694,11 +702,11 @@ class CcRsPlanner {
     ci[3] = f.gc[idx(d, -s)];
     const S r = cc_.r_m;
     const Pair& pr = f.pair[idx(d, s)][idx(d, -s)];
-    const S vx = pr.vx, vy = pr.vy, dist = pr.dist;
+    const S dist = pr.dist;
     if (!(dist > f.tol_p)) return;
-    const S ux = vx / dist, uy = vy / dist;
+    const S ux = pr.ux, uy = pr.uy;
     const S rc = c<S>(2) * r * cc_.cos_mu;
-    const S ex = (dist * dist + c<S>(4) * rc * rc - c<S>(4) * r * r) / (c<S>(4) * dist);
+    const S ex = (dist * dist + c<S>(4) * rc * rc - c<S>(4) * r * r) * c<S>(0.25) * pr.inv;
     if (m::abs(ex) > rc) return;
     const S ey0 = m::sqrt(m::max(rc * rc - ex * ex, S(0)));
     for (int side = -1; side <= 1; side += 2) {
@@ -736,7 +744,22 @@ class CcRsPlanner {
         }
       }
     }
-    for (int i = 0; i < kLineChains; ++i) line_chain(f, k, chains_[i]);
+    // The two-turn chain of the smallest sqrt-free bound first: its length usually prunes most
+    // of the rest before their trigonometry.
+    int first = -1;
+    S first_lb = S(0);
+    for (int i = 0; i < kTwoTurnChains; ++i) {
+      const LineChain& lc = chains_[i];
+      const S lb = m::max(f.pair[lc.i_start][lc.i_goal].dist - lc.cn, S(0));
+      if (first < 0 || lb < first_lb) {
+        first = i;
+        first_lb = lb;
+      }
+    }
+    line_chain(f, k, chains_[first]);
+    for (int i = 0; i < kLineChains; ++i) {
+      if (i != first) line_chain(f, k, chains_[i]);
+    }
     // Three and four turns are at least 3 and 4 shortest turns long.
     if (k.have && c<S>(3) * min_turn_ >= k.best.length_m) return;
     const bool four = !(k.have && c<S>(4) * min_turn_ >= k.best.length_m);
