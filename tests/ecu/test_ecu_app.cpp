@@ -854,6 +854,35 @@ TEST(EcuApp, SafeStopWhileReversingBrakesInReverse) {
   CHECK_EQUAL(1, r.veh.gear_cmd);
 }
 
+// The route channel's join hook (ecu/route_node.hpp): only while TRACKING, the controller
+// restarted on the new reference at t0_us, nothing changed on a refusal.
+TEST(EcuApp, JoinTrajectoryReplacesTheReferenceOnlyWhileTracking) {
+  Rig<double> r;
+  Ref other;
+  r.run(10);
+  CHECK(r.app.state() == SupervisorState::Ready);
+  CHECK(r.app.join_trajectory(other, r.t, 1000000) == Status::NotReady);
+  CHECK(r.app.trajectory() == &r.ref);
+  r.veh.engage = g::EngageReqValue::kEngage;
+  r.run(3);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  const int starts = r.ctl.starts;
+  const std::int64_t t0 = r.app.trajectory_t0_us();
+  CHECK(r.app.join_trajectory(other, r.t, -1) == Status::InvalidArgument);
+  r.ctl.start_status = Status::InvalidArgument;
+  CHECK(r.app.join_trajectory(other, r.t, 1000000) == Status::InvalidArgument);  // the controller's refusal
+  CHECK(r.app.trajectory() == &r.ref);
+  CHECK_EQUAL(t0, r.app.trajectory_t0_us());
+  r.ctl.start_status = Status::Ok;
+  CHECK(r.app.join_trajectory(other, r.t, 1000000) == Status::Ok);
+  CHECK(r.app.trajectory() == &other);
+  CHECK_EQUAL(r.t, r.app.trajectory_t0_us());
+  CHECK_EQUAL(starts + 2, r.ctl.starts);
+  CHECK_EQUAL(r.t, r.ctl.t0);
+  r.run(5);
+  CHECK(r.app.state() == SupervisorState::Tracking);  // tracking goes on, on the new reference
+}
+
 TEST(EcuApp, NegativeTrajectoryDurationIsRefusedAndKeepsNoReference) {
   Rig<double> r(false);
   CHECK(r.app.configure(EcuConfig<double>{}) == Status::Ok);

@@ -38,6 +38,9 @@ TEST(RouteNode, RouteAcceptedInInitIsDrivenToItsGoal) {
   CHECK_EQUAL(42, a.route_id);
   CHECK_EQUAL(42, a.active_id);
   CHECK_EQUAL(42, l.node->active_route_id());
+  CHECK_EQUAL(42, l.node->active_route().route_id);  // the route as received
+  CHECK_EQUAL(static_cast<int>(kPaper.size()), static_cast<int>(l.node->active_route().n_waypoints));
+  CHECK_EQUAL(2000, static_cast<int>(l.node->active_route().speed_mm_s));
   CHECK_EQUAL(1U, l.store.value);  // freshness persisted when applied
   CHECK_EQUAL(1U, l.node->last_freshness());
   CHECK(!l.node->active_plan().approach);  // the vehicle stands on the route's start
