@@ -121,7 +121,8 @@ TEST(ActuatorDynamics, TwentyTimesBetterThanUncompensatedOnTheGrid) {
 
 // The model off by +30 % in dead time and -30 % in lag, and the reverse: stable (the error
 // at the end of the path back to the lag-free level) and bounded. Measured 0.154 m and
-// 0.147 m: the 5 cm is not met (docs/actuator-dynamics.md, "Model error").
+// 0.147 m: the 5 cm is not met, and no feed-forward from the model alone can meet it
+// for both signs of the error (docs/actuator-dynamics.md, "Model error", the moment argument).
 TEST(ActuatorDynamics, MismatchedModelStaysStable) {
   const double f[][2] = {{1.3, 0.7}, {0.7, 1.3}};
   for (const auto& k : f) {
@@ -147,6 +148,46 @@ TEST(ActuatorDynamics, MismatchErrorIsTheSteeringChannels) {
     const double steer_only = run_summary(s).max_error_on_path_m;
     CHECK_TEXT(steer_only >= 0.1 && steer_only <= 0.17, std::to_string(steer_only).c_str());
   }
+}
+
+// The mismatch error is linear in the model error (docs/actuator-dynamics.md, "Model error"):
+// the same pattern at 5 % (+5 % dead times, -5 % lags, and the reverse) leaves about a sixth
+// of the 30 % figures (measured 0.0249 m and 0.0249 m; 10 %: 0.050 m and 0.049 m). So 5 cm
+// needs the model within about 10 %, the accuracy an identification has to deliver.
+TEST(ActuatorDynamics, MismatchErrorLinearInTheModelError) {
+  const double f[][2] = {{1.05, 0.95}, {0.95, 1.05}};
+  for (const auto& k : f) {
+    Scenario s = paper_actuators();
+    set_model(s, 0.24 * k[0], 0.3 * k[1], 0.17 * k[0], 0.2 * k[1]);
+    const double e = run_summary(s).max_error_on_path_m;
+    CHECK_TEXT(e >= 0.015 && e <= 0.035, std::to_string(e).c_str());
+  }
+}
+
+// No reshaping of the feed-forward from the model helps both mismatches (docs: the moment
+// argument): the lag-inversion step shrunk or enlarged by alpha, the rest of the lag moved into
+// the prediction horizon (model dead time d + (1 - alpha) tau, lag alpha tau: the same d + tau)
+// moves the error area of both cases the same way, so one improves and the other worsens
+// (measured alpha 0.9: 0.185 m and 0.087 m; 1.1: 0.122 m and 0.229 m; today 0.154 m and
+// 0.147 m), and costs the exact model 0.049 m at alpha 0.9 (its area tau^2 (1 - alpha^2) / 2).
+TEST(ActuatorDynamics, ReshapedFeedForwardHelpsOneMismatchOnly) {
+  const double f[][2] = {{1.3, 0.7}, {0.7, 1.3}};
+  for (double alpha : {0.9, 1.1}) {
+    double worst = 0.0, best = 1e9;
+    for (const auto& k : f) {
+      Scenario s = paper_actuators();
+      const double d = 0.24 * k[0], tau = 0.3 * k[1];
+      set_model(s, d + (1.0 - alpha) * tau, alpha * tau, 0.17 * k[0], 0.2 * k[1]);
+      const double e = run_summary(s).max_error_on_path_m;
+      worst = e > worst ? e : worst;
+      best = e < best ? e : best;
+    }
+    CHECK_TEXT(worst >= 0.17 && best <= 0.13, (std::to_string(worst) + " " + std::to_string(best)).c_str());
+  }
+  Scenario s = paper_actuators();
+  set_model(s, 0.24 + 0.1 * 0.3, 0.9 * 0.3, 0.17, 0.2);
+  const double exact_reshaped = run_summary(s).max_error_on_path_m;
+  CHECK_TEXT(exact_reshaped >= 0.03 && exact_reshaped <= 0.07, std::to_string(exact_reshaped).c_str());
 }
 
 // With a speed profile (scenarios/paper_profile.json: from rest to rest on the paper's
