@@ -90,6 +90,11 @@ TEST(Crc8, SealWritesCounterAndCrcThatVerify) {
   CHECK_FALSE(zc::crc_ok(f));
   CHECK_EQUAL(0, zc::next_counter(15));
   CHECK_EQUAL(8, zc::next_counter(7));
+  // Resealing replaces every bit of the old counter (a stale low bit must not survive).
+  f.data[1] = 0xF1;
+  zc::seal(f, 0x0A);
+  CHECK_EQUAL(0x0A, zc::alive_counter(f));
+  CHECK_EQUAL(0xFA, f.data[1]);
 }
 
 // Any length (0..64 bytes, run-time data and length): table == bitwise, the empty message's CRC is

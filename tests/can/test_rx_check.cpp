@@ -29,6 +29,14 @@ TEST(RxCheck, ConfigFromDbc) {
   CHECK_TRUE(chk.config_valid());
   LONGS_EQUAL(50000, chk.config().timeout_us);
   CHECK_EQUAL(0x120U, chk.config().id);
+  // The counter rule's defaults (docs/protocol.md): 3 wrong counters tolerated, 2 good ones resync;
+  // classic CAN frames of 8 bytes.
+  CHECK_EQUAL(3, zc::rx_config_for(VS::kMsg).max_consecutive_counter_errors);
+  CHECK_EQUAL(2, zc::rx_config_for(VS::kMsg).resync_frames);
+  const zc::RxCheckConfig d;
+  CHECK_EQUAL(8, d.len);
+  CHECK_EQUAL(3, d.max_consecutive_counter_errors);
+  CHECK_EQUAL(2, d.resync_frames);
   zc::RxChecker none;
   CHECK_FALSE(none.config_valid());
   CHECK(none.check(vs_frame(0, 1.0), 0) == zc::RxVerdict::Unconfigured);

@@ -250,3 +250,24 @@ TEST(Signal, WideSignedSignalBeyondA32BitWindow) {
     DOUBLES_EQUAL(static_cast<double>(v), r.value, 0.0);
   }
 }
+
+// Mutation survivors (docs/mutation-testing.md): a 32-bit signal on a byte boundary takes the
+// 32-bit path with the full mask (length >= 32), signed and unsigned, both ways.
+TEST(Signal, ThirtyTwoBitSignalRoundTripsThroughTheFullMask) {
+  const zc::SignalSpec<double> u{"U32", 8, 32, false, 1.0, 0.0, 0.0, 4294967295.0, 0, 4294967295LL, 0};
+  const zc::SignalSpec<double> s{"S32", 16, 32, true, 1.0, 0.0, -2147483648.0, 2147483647.0, -2147483648LL,
+                                 2147483647LL, 0};
+  std::array<std::uint8_t, 8> d{};
+  d.fill(0xA5);
+  zc::put_raw(u, 0xDEADBEEFLL, d);
+  CHECK_EQUAL(0xA5, d[0]);  // neighbours untouched
+  CHECK_EQUAL(0xEF, d[1]);
+  CHECK_EQUAL(0xDE, d[4]);
+  CHECK_EQUAL(0xA5, d[5]);
+  CHECK(zc::get_raw(u, d) == 0xDEADBEEFLL);
+  d.fill(0x00);
+  zc::put_raw(s, -123456789LL, d);
+  CHECK(zc::get_raw(s, d) == -123456789LL);
+  CHECK_EQUAL(0x00, d[1]);
+  CHECK_EQUAL(0x00, d[6]);
+}

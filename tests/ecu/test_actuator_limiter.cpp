@@ -64,3 +64,25 @@ TEST(ActuatorLimiter, LimitsOutsideTheDbcRangeAreInvalid) {
   l.max_jerk_m_s3 = std::nan("");
   CHECK_FALSE(validate(l));
 }
+
+// Mutation survivors (docs/mutation-testing.md): the open bound of max_accel_m_s2 and the
+// unlimited command's flags.
+TEST(ActuatorLimiter, ZeroMaxAccelIsInvalidAndAnUnlimitedCommandIsNotFlagged) {
+  ActuatorLimits<double> l;
+  l.max_accel_m_s2 = 0.0;  // (0, 5]
+  CHECK_FALSE(validate(l));
+  l.max_accel_m_s2 = 5.0;
+  CHECK_TRUE(validate(l));
+  const LimitedCommand<double> none;
+  CHECK_FALSE(none.limited);
+  CHECK_FALSE(none.not_finite);
+  CHECK_EQUAL(1, none.gear);
+  ActuatorLimiter<double> lim;
+  lim.configure(ActuatorLimits<double>{});
+  lim.reset(0.0, 0.0);
+  const LimitedCommand<double> c = lim.apply(0.001, 0.1, 0.05, 0.01);  // inside every limit
+  CHECK_FALSE(c.limited);
+  CHECK_FALSE(c.not_finite);
+  DOUBLES_EQUAL(0.001, c.steer_rad, 1e-15);
+  DOUBLES_EQUAL(0.05, c.accel_m_s2, 1e-15);
+}

@@ -1110,3 +1110,57 @@ static void normal_driving_never_trips_the_pose_check(bool tight = false) {
 TEST(EcuApp, NormalDrivingWithNoiseNeverTripsThePoseCheckDouble) { normal_driving_never_trips_the_pose_check<double>(); }
 TEST(EcuApp, NormalDrivingWithNoiseNeverTripsThePoseCheckFloat) { normal_driving_never_trips_the_pose_check<float>(); }
 TEST(EcuApp, PosePredictionIsAccurateToAFewMillimetres) { normal_driving_never_trips_the_pose_check<double>(true); }
+
+// Mutation survivors of scripts/mutate (docs/mutation-testing.md): the documented defaults of the
+// configuration, the inclusive and exclusive bounds of configure(), and a fresh app's diagnostics.
+TEST(EcuApp, ConfigurationDefaultsAreTheDocumentedOnes) {
+  const EcuConfig<double> d;
+  CHECK_EQUAL(10000, d.period_us);  // 100 Hz
+  CHECK_EQUAL(2, d.resync_frames);
+  CHECK_EQUAL(3, d.max_consecutive_counter_errors);
+  CHECK_EQUAL(100, d.max_outside_region_steps);
+  CHECK_EQUAL(1U, d.status_every_n_steps);
+  CHECK_EQUAL(50000, d.max_step_gap_us);
+  DOUBLES_EQUAL(2.0, d.tracking_error_limit_m, 0.0);
+  CHECK_EQUAL(100000, d.pose_check.max_interval_us);
+  CHECK_EQUAL(2000000, d.supervisor.safe_stop_margin_us);
+  CHECK_EQUAL(3U, (EcuApp<double, FakeController<double>, Ref, Meas<double>>::kMaxTxPerStep));
+}
+
+TEST(EcuApp, ConfigureBoundsAreInclusiveWhereDocumented) {
+  FakeController<double> ctl;
+  EcuApp<double, FakeController<double>, Ref, Meas<double>> app{ctl};
+  EcuConfig<double> c;
+  c.period_us = 100000;  // 100 ms: the longest period accepted
+  c.max_step_gap_us = 200000;
+  CHECK(app.configure(c) == Status::Ok);
+  c.period_us = 100001;
+  CHECK(app.configure(c) == Status::InvalidArgument);
+  c = EcuConfig<double>{};
+  c.tracking_error_limit_m = 0.0;  // > 0
+  CHECK(app.configure(c) == Status::InvalidArgument);
+  c = EcuConfig<double>{};
+  c.supervisor.safe_stop_decel_m_s2 = -c.limits.min_accel_m_s2;  // the largest braking the limiter allows
+  CHECK(app.configure(c) == Status::Ok);
+  c = EcuConfig<double>{};
+  c.pose_check.max_interval_us = 0;  // > 0
+  CHECK(app.configure(c) == Status::InvalidArgument);
+  c.pose_check.max_interval_us = 1;
+  CHECK(app.configure(c) == Status::Ok);
+}
+
+TEST(EcuApp, FreshAppDiagnosticsAreZeroAndCountEveryStep) {
+  Rig<double> r;
+  CHECK_EQUAL(0U, r.app.diagnostics().steps);
+  CHECK_EQUAL(0U, r.app.diagnostics().gear_interlocks);
+  CHECK_FALSE(r.app.diagnostics().standstill_req);
+  r.run(7);
+  CHECK_EQUAL(7U, r.app.diagnostics().steps);
+  CHECK_FALSE(r.app.diagnostics().standstill_req);  // INIT/READY: no standstill request
+  r.veh.engage = g::EngageReqValue::kEngage;
+  r.run(5);
+  CHECK(r.app.state() == SupervisorState::Tracking);
+  CHECK_FALSE(r.app.diagnostics().standstill_req);
+  CHECK_FALSE(r.veh.standstill_req);
+  CHECK_EQUAL(0U, r.app.diagnostics().gear_interlocks);
+}

@@ -272,3 +272,19 @@ TEST(CommandEncoder, StatusFrameReportsAndClampsTheTrackingError) {
   LONGS_EQUAL(1, zc::decode_raw(CS::kVehicleStateOk, f.data).value);
   LONGS_EQUAL(0, e.saturations());
 }
+
+// Mutation survivor (docs/mutation-testing.md): a default report is INIT, NONE, no error, no
+// overruns, no input flags.
+TEST(CommandEncoder, DefaultStatusReportEncodesAllZero) {
+  using CS = g::ControllerStatus<double>;
+  CommandEncoder<double> e;
+  const zc::Frame f = e.status(StatusReport<double>{});
+  CHECK_TRUE(zc::crc_ok(f));
+  LONGS_EQUAL(0, zc::decode_raw(CS::kSupervisorState, f.data).value);
+  LONGS_EQUAL(0, zc::decode_raw(CS::kFaultCode, f.data).value);
+  LONGS_EQUAL(0, zc::decode_raw(CS::kOverrunCount, f.data).value);
+  LONGS_EQUAL(0, zc::decode_raw(CS::kPoseOk, f.data).value);
+  LONGS_EQUAL(0, zc::decode_raw(CS::kVehicleStateOk, f.data).value);
+  LONGS_EQUAL(0, zc::decode_raw(CS::kEngageRequestOk, f.data).value);
+  DOUBLES_EQUAL(0.0, zc::decode(CS::kTrackingError, f.data).value, 0.0);
+}

@@ -71,6 +71,7 @@ TEST(Supervisor, InitAndReadyGoToFaultOnInvalidConfig) {
   in = good();
   in.config_valid = false;
   CHECK(s2.step(kT, in) == SupervisorState::Fault);
+  CHECK_FALSE(s2.in_control());  // READY never had the vehicle either
   // A bad SupervisorConfig is an invalid configuration too.
   Supervisor<double> s3;
   SupervisorConfig<double> bad;
@@ -440,4 +441,18 @@ TEST(Supervisor, GoalReachedHoldsStandstillUntilTheEngageIsReleased) {
   in.pose_fresh = false;
   CHECK(step(in) == SupervisorState::Fault);
   CHECK(sup.reason() == Reason::PoseTimeout);
+}
+
+// Mutation survivors (docs/mutation-testing.md): the inputs' and the configuration's defaults.
+TEST(Supervisor, DefaultInputsAreNotFreshAndTheDefaultMarginIsTwoSeconds) {
+  SupervisorInputs<double> in;  // every freshness flag at its default
+  in.trajectory_loaded = true;
+  in.vehicle_state_fresh = true;
+  in.engage_fresh = true;
+  in.localisation_valid = true;
+  CHECK(step(in) == SupervisorState::Init);  // pose_fresh defaults to false
+  CHECK_TRUE(in.config_valid);
+  CHECK_FALSE(in.bus_off);
+  const SupervisorConfig<double> c;
+  CHECK_EQUAL(2000000, c.safe_stop_margin_us);
 }
