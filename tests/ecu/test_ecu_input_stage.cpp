@@ -50,6 +50,9 @@ constexpr std::array<zc::ValueName, 2> kWrongName{{{0, "INIT"}, {1, "READY_"}}};
 constexpr std::array<zc::ValueName, 6> kExtraEntry{
     {{0, "INIT"}, {1, "READY"}, {2, "TRACKING"}, {3, "SAFE_STOP"}, {4, "FAULT"}, {5, "LIMP"}}};
 constexpr std::array<zc::ValueName, 4> kMissingEntry{{{0, "INIT"}, {1, "READY"}, {2, "TRACKING"}, {3, "SAFE_STOP"}}};
+// Every value present, one name differing only after its first letter.
+constexpr std::array<zc::ValueName, 5> kLateDifference{
+    {{0, "INIT"}, {1, "READY"}, {2, "TRACKING"}, {3, "SAFE_STOP"}, {4, "FAULX"}}};
 }  // namespace
 
 TEST_GROUP(Freshness){};
@@ -202,6 +205,10 @@ TEST(DbcEnums, FullTablesAreCompared) {
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kWrongName));
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kExtraEntry));    // DBC has a value the enum lacks
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kMissingEntry));  // enum has a value the DBC lacks
+  CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(kLateDifference));  // names compared to the end
+  CHECK_FALSE(detail::same_name("FAULT", "FAULTY"));
+  CHECK_FALSE(detail::same_name("FAULTY", "FAULT"));
+  CHECK_TRUE(detail::same_name("", ""));
   CHECK_FALSE(detail::enum_matches_value_table<EngageRequest>(g::kSupervisorStateValueTable));
 }
 

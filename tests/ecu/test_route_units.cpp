@@ -140,10 +140,22 @@ TEST(RouteUnits, ConfigureRefusesBadParametersAndFailsClosedOnTheStore) {
   store.value = 0x100000000ULL;
   CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
   CHECK(!node->security_available());
+  store.value = 0xFFFFFFFFULL;  // the largest 32-bit counter is still a counter
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK(node->security_available());
+  CHECK_EQUAL(0xFFFFFFFFU, node->last_freshness());
   CHECK_EQUAL(0U, node->transmit(0, nullptr, 4));
+  // documented defaults (docs/routes.md): ROUTE_STATUS every 100 ms; per step at most the
+  // flow control, the answers queued and one periodic status
+  CHECK_EQUAL(100000, ecu::RouteNodeConfig<double>{}.status_period_us);
+  CHECK_EQUAL(4U, Node::kAnswerQueue);
+  CHECK_EQUAL(6U, Node::kMaxTxPerStep);
   // planner thresholds
   ecu::RoutePlanConfig<double> p;
   CHECK(ecu::valid(p));
+  p.join_lead_s = 0;  // >= 0: a join at the distance floor alone
+  CHECK(ecu::valid(p));
+  p = {};
   p.on_start_max_rad = -1;
   CHECK(!ecu::valid(p));
   p = {};
@@ -307,6 +319,9 @@ TEST(RouteUnits, EngageFromAnywhereReplansWhileTheVehicleWaits) {
   CHECK_EQUAL(1U, r.node->statistics().approaches);
   CHECK(r.node->active_plan().approach);
   DOUBLES_EQUAL(-10.0, r.node->active()->path()[0].start.x_m, 1e-12);
+  // the route proper begins after the approach, at least the straight distance to its start
+  CHECK(r.node->active_plan().route_start_s_m >= std::hypot(10.0, 5.0));
+  DOUBLES_EQUAL(0.0, r.node->active_plan().join_s_m, 0.0);
   r.period();
   CHECK_EQUAL(1U, r.node->statistics().approaches);  // on the approach's start: nothing more
   // a pose that is not finite: no approach
@@ -321,6 +336,21 @@ TEST(RouteUnits, EngageFromAnywhereReplansWhileTheVehicleWaits) {
   r.period();
   r.period();
   CHECK_EQUAL(1U, r.node->statistics().approaches);
+}
+
+// The first approach attempt is planned from any pose, the origin included (no attempt is
+// remembered before the first one).
+TEST(RouteUnits, FirstApproachIsPlannedFromTheOrigin) {
+  Rig r;
+  r.app.meas = FakeApp::Meas{0, 0, 0};
+  r.send(encode(make_route(4, {{10, 0, 0}, {60, 0, 0}}), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(static_cast<int>(route::RouteResult::Accepted), static_cast<int>(r.last_answer()));
+  r.period();
+  r.period();
+  CHECK_EQUAL(1U, r.node->statistics().approaches);
+  CHECK(r.node->active_plan().approach);
 }
 
 TEST(RouteUnits, IsoTpErrorsAreTransportErrors) {
