@@ -1147,6 +1147,16 @@ TEST(EcuApp, ConfigureBoundsAreInclusiveWhereDocumented) {
   CHECK(app.configure(c) == Status::InvalidArgument);
   c.pose_check.max_interval_us = 1;
   CHECK(app.configure(c) == Status::Ok);
+  double PoseCheckConfig<double>::*open_bounds[] = {&PoseCheckConfig<double>::max_position_dev_m,
+                                                    &PoseCheckConfig<double>::max_heading_dev_rad,
+                                                    &PoseCheckConfig<double>::wheelbase_m};
+  for (auto f : open_bounds) {  // each > 0
+    c = EcuConfig<double>{};
+    c.pose_check.*f = 0.0;
+    CHECK(app.configure(c) == Status::InvalidArgument);
+    c.pose_check.*f = 1e-6;
+    CHECK(app.configure(c) == Status::Ok);
+  }
 }
 
 TEST(EcuApp, FreshAppDiagnosticsAreZeroAndCountEveryStep) {
