@@ -158,6 +158,8 @@ TEST(RouteUnits, ConfigureRefusesBadParametersAndFailsClosedOnTheStore) {
   p = {};
   p.on_start_max_rad = -1;
   CHECK(!ecu::valid(p));
+  p.on_start_max_rad = 0;  // > 0
+  CHECK(!ecu::valid(p));
   p = {};
   p.join_lead_s = -1;
   CHECK(!ecu::valid(p));
