@@ -252,8 +252,11 @@ TEST(RouteUnits, SubmissionRefusals) {
 TEST(RouteUnits, TheSwapChecksTheStateAtTheStepBoundary) {
   Rig r;
   // planned in READY, but the ECU is TRACKING at the boundary: BUSY, nothing loaded
+  CHECK(!r.node->work_pending());
   r.send(encode(make_route(3, kLine), 1));
+  CHECK(r.node->work_pending());  // the platform's wake-up test for its planning thread
   (void)r.node->plan_pending();
+  CHECK(!r.node->work_pending());
   r.app.st = ecu::SupervisorState::Tracking;
   r.period(false);
   CHECK_EQUAL(static_cast<int>(route::RouteResult::Busy), static_cast<int>(r.last_answer()));

@@ -26,8 +26,7 @@ class OutputJudge {
   void reset() { outside_steps_ = 0; }
   /// Reason to stop tracking because of this output (None: usable).
   Reason judge(Status st, S steer_rad, S rate_rad_s, S accel_m_s2, S error_m) {
-    const bool finite = m::isfinite(steer_rad) && m::isfinite(rate_rad_s) && m::isfinite(accel_m_s2);
-    if (!finite) return Reason::CommandNotFinite;
+    if (!(m::isfinite(steer_rad) && m::isfinite(rate_rad_s) && m::isfinite(accel_m_s2))) return Reason::CommandNotFinite;
     if (st == Status::OutsideProvenRegion) {
       if (++outside_steps_ > max_outside_) return Reason::TrackerError;
     } else {
