@@ -45,7 +45,7 @@ int parse_args(int argc, char** argv, Args& a) {
   CLI::App app{"The ztrack vehicle-controller ECU on SocketCAN (docs/linux-platform.md).", kProgram};
   app.add_option("--config", a.config, "ECU configuration file (JSON, docs/ecu-config.md)");
   app.add_option("--can", a.iface, "SocketCAN interface (e.g. vcan0, can0); default: the config's can.interface");
-  ztrack::cli::add_number(app, "--rate", a.rate_hz, {10.0, 10000.0, false, "in [10, 10000] Hz"},
+  ztrack::cli::add_number(app, "--rate", a.rate_hz, {ztrack::config::kMinControlHz, ztrack::config::kMaxControlHz, false, "in [10, 10000] Hz"},
                           "control rate in Hz (default: the config's rates.control_hz)");
   app.add_option("--log", a.log, "CSV, one row per control step: state, commands, sent frames");
   app.add_option("--candump", a.candump,

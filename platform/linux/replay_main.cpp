@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                kProgram};
   app.add_option("--config", config_path, "the ECU configuration the log was recorded with (JSON)");
   app.add_option("--candump", log_path, "the log (ztrack-ecu --candump FILE)");
-  cli::add_number(app, "--rate", rate_hz, {10.0, 10000.0, false, "in [10, 10000] Hz"},
+  cli::add_number(app, "--rate", rate_hz, {config::kMinControlHz, config::kMaxControlHz, false, "in [10, 10000] Hz"},
                   "the --rate the ECU ran with (default: the config's rates.control_hz)");
   cli::add_number(app, "--error-limit", error_limit_m, {0.0, 1e300, true, "> 0"},
                   "the --error-limit the ECU ran with (default: supervisor.tracking_error_limit_m)");

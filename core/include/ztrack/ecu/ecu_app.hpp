@@ -77,10 +77,14 @@ struct PoseCheckConfig {
   std::int64_t max_interval_us{100000};///< pairs further apart than this are not compared (re-seed, > 0)
 };
 
+/// Longest control period EcuApp accepts (100 ms): beyond it the 50 ms input timeouts would
+/// expire between two steps.
+constexpr std::int64_t kMaxPeriodUs = 100000;
+
 /// ECU application parameters.
 template <class S>
 struct EcuConfig {
-  std::int64_t period_us{10000};                 ///< control period T (> 0, <= 100 ms)
+  std::int64_t period_us{10000};                 ///< control period T (> 0, <= kMaxPeriodUs)
   ActuatorLimits<S> limits{};
   SupervisorConfig<S> supervisor{};
   S tracking_error_limit_m{c<S>(2.0)};           ///< diag.error_m above this is a tracker error
@@ -136,7 +140,7 @@ class EcuApp {
       return Status::NotReady;
     }
     configured_ = false;
-    const bool ok = cfg.period_us > 0 && cfg.period_us <= 100000 && validate(cfg.limits) &&
+    const bool ok = cfg.period_us > 0 && cfg.period_us <= kMaxPeriodUs && validate(cfg.limits) &&
                     validate(cfg.supervisor) && m::isfinite(cfg.tracking_error_limit_m) &&
                     cfg.tracking_error_limit_m > S(0) && cfg.status_every_n_steps >= 1 && cfg.resync_frames >= 1 &&
                     cfg.supervisor.safe_stop_decel_m_s2 <= -cfg.limits.min_accel_m_s2 &&

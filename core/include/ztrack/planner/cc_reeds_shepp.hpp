@@ -218,8 +218,8 @@ class CcRsPlanner {
 
   // Start-to-goal centre vector of one (start circle, goal circle) pair.
   struct Pair {
-    S vx, vy, dist;
-    S ux, uy, inv;  // unit vector and 1 / dist (0 when dist = 0)
+    S dist;         // |Omega_goal - Omega_start|
+    S ux, uy, inv;  // its unit vector and 1 / dist (0 when dist = 0)
   };
 
   struct Frame {
@@ -253,12 +253,12 @@ class CcRsPlanner {
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) {
         Pair& p = f.pair[i][j];
-        p.vx = f.gc[j].x - f.sc[i].x;
-        p.vy = f.gc[j].y - f.sc[i].y;
-        p.dist = m::sqrt(p.vx * p.vx + p.vy * p.vy);
+        const S vx = f.gc[j].x - f.sc[i].x;
+        const S vy = f.gc[j].y - f.sc[i].y;
+        p.dist = m::sqrt(vx * vx + vy * vy);
         p.inv = p.dist > S(0) ? S(1) / p.dist : S(0);
-        p.ux = p.vx * p.inv;
-        p.uy = p.vy * p.inv;
+        p.ux = vx * p.inv;
+        p.uy = vy * p.inv;
       }
     }
   }
@@ -454,7 +454,7 @@ class CcRsPlanner {
         hy[i + 1] = (vy * w.x - vx * w.y) * w.inv2;
       }
       cs[i] = hx[i] * hx[i + 1] + hy[i] * hy[i + 1];
-      sn[i] = (ci[i].d * ci[i].s > 0 ? S(1) : S(-1)) * (hx[i] * hy[i + 1] - hy[i] * hx[i + 1]);
+      sn[i] = sgn(ci[i].d * ci[i].s) * (hx[i] * hy[i + 1] - hy[i] * hx[i + 1]);
       lb += turn_lb_mono(defl_lb(cs[i], sn[i], f.tol_a));
       // The turns after i are at least min_turn_ each.
       if (k.have && lb + static_cast<S>(N - 1 - i) * min_turn_ >= k.best.length_m) return;

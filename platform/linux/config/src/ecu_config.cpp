@@ -19,7 +19,7 @@ std::int64_t seconds_to_us(double s) { return static_cast<std::int64_t>(std::llr
 }  // namespace
 
 bool set_ecu_rate(EcuProgramConfig& c, double rate_hz, std::string& error) {
-  if (!std::isfinite(rate_hz) || rate_hz < 10.0 || rate_hz > 10000.0) {
+  if (!std::isfinite(rate_hz) || rate_hz < kMinControlHz || rate_hz > kMaxControlHz) {
     error = std::string(kKind) + ": rates.control_hz must be in [10, 10000]";
     return false;
   }
@@ -48,7 +48,7 @@ bool parse_ecu_config(const std::string& text, EcuProgramConfig& out, std::strin
   if (const nlohmann::json* r = top.object("rates", true)) {
     JsonFields f = top.child(*r, "rates");
     double hz = 100.0;
-    if (f.number("control_hz", hz, true, 10.0, 10000.0, false, "in [10, 10000]")) set_ecu_rate(c, hz, err);
+    if (f.number("control_hz", hz, true, kMinControlHz, kMaxControlHz, false, "in [10, 10000]")) set_ecu_rate(c, hz, err);
     double every = 1.0;
     f.integer("status_every_n_steps", every, false, 1.0, 1000.0, "an integer in [1, 1000]");
     c.status_every_n_steps = static_cast<std::uint32_t>(every);

@@ -68,6 +68,13 @@ bool load_ecu_config(const std::string& path, EcuProgramConfig& out, std::string
 /// outside [1, 10000] Hz.
 bool set_ecu_rate(EcuProgramConfig& c, double rate_hz, std::string& error);
 
+/// Lowest control rate of the ECU (Hz): the one whose period is EcuApp's longest.
+constexpr double kMinControlHz = 1e6 / static_cast<double>(ecu::kMaxPeriodUs);
+/// Highest control rate of the ECU (Hz).
+constexpr double kMaxControlHz = 10000.0;
+static_assert(kMinControlHz == 10.0 && kMaxControlHz == 10000.0,
+              "the messages say [10, 10000] (ecu_config.cpp, ztrack-ecu and ztrack-replay --rate)");
+
 /// The configuration as JSON text in the file format (parse_ecu_config reads it back equal).
 std::string to_json_text(const EcuProgramConfig& c);
 

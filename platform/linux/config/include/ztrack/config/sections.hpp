@@ -23,8 +23,8 @@ void read_vehicle_limits(JsonFields& f, app::VehicleLimits<double>& out);
 void read_controller_law(JsonFields& f, app::ControllerParams<double>& app, bool allow_baselines);
 
 /// Fails with a message naming the longer of controller.actuator_model.delay_steer_s and
-/// delay_accel_s if that dead time needs more
-/// commands than the controller keeps (app::kActuatorHistoryCapacity - 3 periods of app.period_us).
+/// delay_accel_s if that dead time needs more commands than the controller keeps
+/// (app::kActuatorHistoryCapacity - 3 periods of app.period_us).
 void check_actuator_model_fits(JsonFields& f, const app::ControllerParams<double>& app);
 
 /// controller.{pure_pursuit.*, stanley.*, speed_loop.*} (all optional): the evaluation
