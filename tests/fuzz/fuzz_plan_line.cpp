@@ -5,7 +5,7 @@
 //    "expected 8 fields (...), got N" with this N; a field strtod does not read completely as a
 //    finite number -> the error names the first such field ("field i (name): ..."); kappa_max or
 //    sigma_max <= 0 -> the error names it; a plan only when all 8 are good;
-//  * a plan: its segments, rebuilt from the JSON, pass path_check.hpp (independent RK4 from the
+//  * a plan: its segments, rebuilt from the JSON, pass path_check.hpp (independent quadrature from the
 //    start pose reaches the goal, limits respected); an error for 8 good fields is a planner
 //    Status ("planner rejected the limits: ", "planning failed: ").
 #include <cerrno>

@@ -3,7 +3,7 @@
 // (bit 0: Reeds-Shepp, bit 1: raw doubles instead of scaled integers), then x0 y0 th0 x1 y1 th1
 // kappa_max sigma_max. Properties on every input:
 //  * configure: Ok exactly for finite positive limits whose CC circle exists, else InvalidArgument;
-//  * plan: Ok with a path that passes path_check.hpp (independent RK4 of the segments reaches the
+//  * plan: Ok with a path that passes path_check.hpp (independent quadrature of the segments reaches the
 //    goal within tolerance, limits respected, continuous, forward only for Dubins), or a Status
 //    that says why not: InvalidArgument only for a non-finite pose or coordinates beyond the
 //    planner's documented scale, never for a moderate query (a CC-Dubins / CC-RS path always

@@ -1,5 +1,5 @@
 // Shared by fuzz_planner and fuzz_plan_line: a planned path checked by integrating its segments
-// independently (own RK4 of the extended Dubins model with direction, docs of planner/segment.hpp:
+// independently (own Simpson quadrature of the extended Dubins model with direction, docs of planner/segment.hpp:
 // dx/du = d cos psi, dy/du = d sin psi, dpsi/du = d (kappa_start + sigma u)), not with the
 // planner's Fresnel closed forms: the path starts at the start pose, every segment ends where the
 // next one starts, the last one ends at the goal (position and heading mod 2 pi) within the
@@ -20,8 +20,9 @@ struct PathPose {
   double x, y, psi;
 };
 
-/// The most RK4 steps spent on one segment: 400 rad of turning at 0.002 rad per step.
-constexpr double kMaxSteps = 200000.0;
+/// The most integration steps spent on one segment: 400 rad of turning at 0.01 rad per step.
+constexpr double kRadPerStep = 0.01;
+constexpr double kMaxSteps = 40000.0;
 
 /// Whether integrate_segment can integrate s within its step budget (turning <= 400 rad). A
 /// segment that turns more (a clothoid of a huge kappa_max / sigma_max winding millions of
@@ -29,28 +30,34 @@ constexpr double kMaxSteps = 200000.0;
 /// position is not (open finding 5, docs/fuzzing.md).
 inline bool integrable(const ztrack::planner::Segment<double>& s) {
   const double k0 = s.kappa_start_per_m, sg = s.sigma_per_m2, L = s.length_m;
-  return std::max(std::fabs(k0), std::fabs(k0 + sg * L)) * L / 0.002 <= kMaxSteps;
+  return std::max(std::fabs(k0), std::fabs(k0 + sg * L)) * L / kRadPerStep <= kMaxSteps;
 }
 
-/// End of one segment by RK4, steps of at most 0.002 rad of turning (and at least 4).
+/// End of one segment by Simpson's rule on the heading's closed form, steps of at most 0.01 rad
+/// of turning (and at least 4): the error per metre is about (0.01)^4 / 2880 = 3.5e-12, far
+/// inside check_path's 1e-7 tolerance. The turning delta(u) = psi(u) - psi0 is integrated in the
+/// segment's own frame and rotated by psi0 once, so a huge start heading costs one slow argument
+/// reduction (glibc's __branred), not one per step, and loses no digits of delta.
 inline PathPose integrate_segment(const ztrack::planner::Segment<double>& s) {
   const double d = s.direction < 0 ? -1.0 : 1.0;
   const double L = s.length_m;
   const double k0 = s.kappa_start_per_m, sg = s.sigma_per_m2;
   const double turn = std::max(std::fabs(k0), std::fabs(k0 + sg * L)) * L;
-  const int n = static_cast<int>(std::min(kMaxSteps, std::max(4.0, std::ceil(turn / 0.002))));
+  const int n = static_cast<int>(std::min(kMaxSteps, std::max(4.0, std::ceil(turn / kRadPerStep))));
   const double h = L / n;
-  double x = s.start.x_m, y = s.start.y_m;
   const double psi0 = s.start.psi_rad;
-  // psi(u) is known in closed form (a polynomial); the position is what is integrated.
-  auto psi = [&](double u) { return psi0 + d * (k0 * u + 0.5 * sg * u * u); };
+  // delta(u) is known in closed form (a polynomial); the position is what is integrated.
+  auto delta = [&](double u) { return d * (k0 * u + 0.5 * sg * u * u); };
+  double cx = 0.0, cy = 0.0;  // sum of the Simpson weights times cos / sin of delta
   for (int i = 0; i < n; ++i) {
     const double u = i * h;
-    const double a = psi(u), b = psi(u + 0.5 * h), c = psi(u + h);
-    x += d * h / 6.0 * (std::cos(a) + 4.0 * std::cos(b) + std::cos(c));
-    y += d * h / 6.0 * (std::sin(a) + 4.0 * std::sin(b) + std::sin(c));
+    const double a = delta(u), b = delta(u + 0.5 * h), c = delta(u + h);
+    cx += std::cos(a) + 4.0 * std::cos(b) + std::cos(c);
+    cy += std::sin(a) + 4.0 * std::sin(b) + std::sin(c);
   }
-  return {x, y, psi(L)};
+  const double lx = d * h / 6.0 * cx, ly = d * h / 6.0 * cy;
+  const double c0 = std::cos(psi0), s0 = std::sin(psi0);
+  return {s.start.x_m + c0 * lx - s0 * ly, s.start.y_m + s0 * lx + c0 * ly, psi0 + delta(L)};
 }
 
 /// Angle difference a - b wrapped to [-pi, pi].
@@ -64,7 +71,7 @@ inline double angle_diff(double a, double b) {
 
 /// Checks a returned path from start to goal under (kappa_max, sigma_max), whose CC circle has
 /// radius r_m; forward_only for CC-Dubins. Tolerances: 1e-7 of the problem's scale (coordinates,
-/// r, path length) in position (RK4 and the planner's roundoff are ~1e-11 of it), plus the
+/// r, path length) in position (the quadrature and the planner's roundoff are ~1e-11 of it), plus the
 /// rounding large headings carry.
 template <class Path>
 void check_path(const Path& path, const PathPose& start, const PathPose& goal, double kappa_max, double sigma_max,
