@@ -10,7 +10,8 @@ add_library(ztrack_platform_linux STATIC
   src/fixed_rate_loop.cpp
   src/process_cli.cpp
   src/candump_log.cpp
-  src/isotp_socket.cpp)
+  src/isotp_socket.cpp
+  src/isotp_open.cpp)
 add_library(ztrack::platform_linux ALIAS ztrack_platform_linux)
 target_include_directories(ztrack_platform_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ztrack_platform_linux PUBLIC ztrack_hal)

@@ -9,10 +9,13 @@
 
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 #include "CppUTest/TestHarness.h"
 #include "ztrack/platform/linux/error_frame.hpp"
 #include "ztrack/platform/linux/fixed_rate_loop.hpp"
+#include "ztrack/platform/linux/isotp_open.hpp"
+#include "ztrack/platform/linux/isotp_socket.hpp"
 #include "ztrack/platform/linux/latency_histogram.hpp"
 #include "ztrack/platform/linux/linux_clock.hpp"
 #include "ztrack/platform/linux/process_cli.hpp"
@@ -322,4 +325,43 @@ TEST(ProcessCli, SigtermAndSigintSetTheStopFlag) {
   // give the default dispositions back to the rest of the test process
   signal(SIGTERM, SIG_DFL);
   signal(SIGINT, SIG_DFL);
+}
+
+TEST_GROUP(IsoTpOpenHost){};
+
+// ISO 15765-2 STmin bytes: 0..127 ms as 0x00..0x7F, 100..900 us as 0xF1..0xF9, rounded up.
+TEST(IsoTpOpenHost, StminCodes) {
+  using ztrack::platform::isotp_stmin_code;
+  CHECK_EQUAL(0x00, isotp_stmin_code(0));
+  CHECK_EQUAL(0xF1, isotp_stmin_code(1));
+  CHECK_EQUAL(0xF1, isotp_stmin_code(100));
+  CHECK_EQUAL(0xF2, isotp_stmin_code(101));
+  CHECK_EQUAL(0xF9, isotp_stmin_code(900));
+  CHECK_EQUAL(0x01, isotp_stmin_code(901));
+  CHECK_EQUAL(0x01, isotp_stmin_code(1000));
+  CHECK_EQUAL(0x02, isotp_stmin_code(1001));
+  CHECK_EQUAL(0x7F, isotp_stmin_code(127000));
+}
+
+// Without the interface nothing is opened and the error names it; the receive channel and
+// ztrack-route's sender then refuse to work (the sender used to keep an unbound socket).
+TEST(IsoTpOpenHost, UnknownInterfaceLeavesNothingOpen) {
+  int fd = 7;
+  std::string err;
+  ztrack::platform::IsoTpOpenOptions o;
+  o.rx_id = 0x6A0;
+  o.tx_id = 0x6A8;
+  CHECK(Status::NotReady == ztrack::platform::open_isotp_socket("nosuchcan9", o, fd, err));
+  CHECK_EQUAL(-1, fd);
+  STRCMP_CONTAINS("no interface nosuchcan9", err.c_str());
+  CHECK(Status::NotReady == ztrack::platform::open_isotp_socket(nullptr, o, fd, err));
+  ztrack::platform::IsoTpSocket rx;
+  CHECK(Status::NotReady == rx.open("nosuchcan9", 0x6A0, 0x6A8, 8, 0));
+  CHECK_FALSE(rx.is_open());
+  STRCMP_CONTAINS("nosuchcan9", rx.last_error());
+  CHECK(Status::InvalidArgument == rx.open("nosuchcan9", 0x6A0, 0x6A0, 8, 0));
+  std::uint8_t buf[8];
+  std::size_t n = 1;
+  CHECK(Status::NotReady == rx.receive(buf, sizeof buf, n));
+  CHECK_EQUAL(0U, n);
 }

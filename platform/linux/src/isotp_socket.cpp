@@ -1,10 +1,9 @@
 // The kernel's CAN_ISOTP socket for one receive channel (see isotp_socket.hpp).
 #include "ztrack/platform/linux/isotp_socket.hpp"
 
-#include <fcntl.h>
+#include "ztrack/platform/linux/isotp_open.hpp"
+
 #include <linux/can.h>
-#include <linux/can/isotp.h>
-#include <net/if.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -22,42 +21,17 @@ Status IsoTpSocket::open(const char* iface, std::uint32_t rx_id, std::uint32_t t
     error_ = "bad ISO-TP ids or STmin";
     return Status::InvalidArgument;
   }
-  const unsigned idx = iface != nullptr ? if_nametoindex(iface) : 0U;
-  if (idx == 0) {
-    error_ = std::string("no interface ") + (iface != nullptr ? iface : "(null)");
-    return Status::NotReady;
-  }
-  const int fd = ::socket(PF_CAN, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_ISOTP);
-  if (fd < 0) {
-    error_ = std::string("CAN_ISOTP socket: ") + std::strerror(errno) + " (is the can-isotp module loaded?)";
-    return Status::NotReady;
-  }
-  can_isotp_options opts{};
-  opts.flags = CAN_ISOTP_TX_PADDING;
-  opts.txpad_content = 0xCC;
-  can_isotp_fc_options fc{};
-  fc.bs = block_size;
-  // STmin coding of ISO 15765-2: 0..127 ms as 0x00..0x7F, 100..900 us as 0xF1..0xF9.
-  const std::int64_t stmin_code =
-      stmin_us == 0 ? 0 : (stmin_us <= 900 ? 0xF0 + (stmin_us + 99) / 100 : (stmin_us + 999) / 1000);
-  fc.stmin = static_cast<__u8>(stmin_code);
-  fc.wftmax = 0;
-  if (setsockopt(fd, SOL_CAN_ISOTP, CAN_ISOTP_OPTS, &opts, sizeof opts) != 0 ||
-      setsockopt(fd, SOL_CAN_ISOTP, CAN_ISOTP_RECV_FC, &fc, sizeof fc) != 0) {
-    error_ = std::string("CAN_ISOTP options: ") + std::strerror(errno);
-    ::close(fd);
-    return Status::NotReady;
-  }
-  sockaddr_can addr{};
-  addr.can_family = AF_CAN;
-  addr.can_ifindex = static_cast<int>(idx);
-  addr.can_addr.tp.rx_id = rx_id;  // what this node receives (the planner's SF/FF/CF)
-  addr.can_addr.tp.tx_id = tx_id;  // what it sends (its flow control)
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-    error_ = std::string("CAN_ISOTP bind: ") + std::strerror(errno);
-    ::close(fd);
-    return Status::NotReady;
-  }
+  IsoTpOpenOptions o;
+  o.rx_id = rx_id;  // what this node receives (the planner's SF/FF/CF)
+  o.tx_id = tx_id;  // what it sends (its flow control)
+  o.pad_byte = 0xCC;
+  o.nonblocking = true;
+  o.set_flow_control = true;
+  o.fc_block_size = block_size;
+  o.fc_stmin_code = isotp_stmin_code(stmin_us);
+  int fd = -1;
+  const Status st = open_isotp_socket(iface, o, fd, error_);
+  if (st != Status::Ok) return st;
   fd_ = fd;
   return Status::Ok;
 }

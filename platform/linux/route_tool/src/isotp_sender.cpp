@@ -1,10 +1,8 @@
 // The kernel CAN_ISOTP sender (see isotp_sender.hpp).
 #include "ztrack/route_tool/isotp_sender.hpp"
 
-#include <linux/can.h>
-#include <linux/can/isotp.h>
-#include <net/if.h>
-#include <sys/socket.h>
+#include "ztrack/platform/linux/isotp_open.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,36 +17,15 @@ KernelIsoTpSender::~KernelIsoTpSender() {
 
 Status KernelIsoTpSender::open(const char* ifname, const Options& o) {
   if (fd_ >= 0) ::close(fd_);
-  fd_ = ::socket(PF_CAN, SOCK_DGRAM, CAN_ISOTP);
-  if (fd_ < 0) {
-    error_ = std::string("socket(CAN_ISOTP): ") + std::strerror(errno) + " (is the can-isotp module loaded?)";
-    return Status::NotReady;
-  }
-  can_isotp_options opts{};
-  opts.flags = CAN_ISOTP_WAIT_TX_DONE;
-  if (o.pad_byte >= 0) {
-    opts.flags |= CAN_ISOTP_TX_PADDING;
-    opts.txpad_content = static_cast<__u8>(o.pad_byte);
-  }
-  if (::setsockopt(fd_, SOL_CAN_ISOTP, CAN_ISOTP_OPTS, &opts, sizeof opts) < 0) {
-    error_ = std::string("setsockopt(CAN_ISOTP_OPTS): ") + std::strerror(errno);
-    return Status::NotReady;
-  }
-  sockaddr_can addr{};
-  addr.can_family = AF_CAN;
-  addr.can_ifindex = static_cast<int>(if_nametoindex(ifname));
-  addr.can_addr.tp.tx_id = o.tx_id;
-  addr.can_addr.tp.rx_id = o.rx_id;
-  if (addr.can_ifindex == 0) {
-    error_ = std::string("unknown interface ") + ifname;
-    return Status::NotReady;
-  }
-  if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
-    error_ = std::string("bind(CAN_ISOTP ") + ifname + "): " + std::strerror(errno);
-    return Status::NotReady;
-  }
-  error_.clear();
-  return Status::Ok;
+  fd_ = -1;
+  platform::IsoTpOpenOptions oo;
+  oo.rx_id = o.rx_id;  // the receiver's flow control
+  oo.tx_id = o.tx_id;  // the message's SF/FF/CF
+  oo.pad_byte = o.pad_byte;
+  oo.wait_tx_done = true;
+  const Status st = platform::open_isotp_socket(ifname, oo, fd_, error_);
+  if (st == Status::Ok) error_.clear();
+  return st;
 }
 
 Status KernelIsoTpSender::send(const std::uint8_t* msg, std::size_t len) {

@@ -25,8 +25,10 @@ class KernelIsoTpSender {
   KernelIsoTpSender(const KernelIsoTpSender&) = delete;
   KernelIsoTpSender& operator=(const KernelIsoTpSender&) = delete;
 
-  /// Opens and binds the socket on ifname. Ok; NotReady if the kernel has no CAN_ISOTP
-  /// (modprobe can-isotp) or the interface is unknown/down; last_error() says which.
+  /// Opens and binds the socket on ifname (platform::open_isotp_socket). Ok; NotReady if the
+  /// kernel has no CAN_ISOTP (modprobe can-isotp), the interface is unknown or an option or
+  /// the bind is refused: then nothing is left open (send() answers NotReady) and last_error()
+  /// says which.
   Status open(const char* ifname, const Options& options);
   /// Sends msg (1..4095 bytes) and waits for the end of the transfer: Ok; CorruptInput if
   /// the kernel reports a failed transfer (no FC within N_Bs, FC.OVFLW, ...); InvalidArgument for a bad size.
