@@ -58,6 +58,7 @@ Status open_isotp_socket(const char* iface, const IsoTpOpenOptions& o, int& fd, 
     return Status::NotReady;
   }
   fd = s;
+  error.clear();
   return Status::Ok;
 }
 

@@ -23,9 +23,7 @@ Status KernelIsoTpSender::open(const char* ifname, const Options& o) {
   oo.tx_id = o.tx_id;  // the message's SF/FF/CF
   oo.pad_byte = o.pad_byte;
   oo.wait_tx_done = true;
-  const Status st = platform::open_isotp_socket(ifname, oo, fd_, error_);
-  if (st == Status::Ok) error_.clear();
-  return st;
+  return platform::open_isotp_socket(ifname, oo, fd_, error_);
 }
 
 Status KernelIsoTpSender::send(const std::uint8_t* msg, std::size_t len) {

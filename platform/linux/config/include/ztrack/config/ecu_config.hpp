@@ -65,7 +65,7 @@ bool parse_ecu_config(const std::string& json_text, EcuProgramConfig& out, std::
 bool load_ecu_config(const std::string& path, EcuProgramConfig& out, std::string& error);
 
 /// Sets the control rate and period_us = round(1e6 / rate_hz); false with a message if
-/// outside [1, 10000] Hz.
+/// outside [kMinControlHz, kMaxControlHz] = [10, 10000] Hz.
 bool set_ecu_rate(EcuProgramConfig& c, double rate_hz, std::string& error);
 
 /// Lowest control rate of the ECU (Hz): the one whose period is EcuApp's longest.

@@ -27,7 +27,8 @@ struct IsoTpOpenOptions {
 /// 0xF1..0xF9 (rounded up to what the receiver asks for at least).
 std::uint8_t isotp_stmin_code(std::int64_t stmin_us);
 
-/// Opens, configures and binds a CAN_ISOTP socket on iface: Ok with fd the socket; NotReady
+/// Opens, configures and binds a CAN_ISOTP socket on iface: Ok with fd the socket and error
+/// cleared; NotReady
 /// (fd -1, nothing left open, error says which step) if the interface does not exist, the
 /// kernel has no CAN_ISOTP or an option or the bind is refused. Cost: if_nametoindex and at
 /// most four system calls.
