@@ -7,11 +7,11 @@
 #pragma once
 
 #include <cstdint>
-
-/// Forces inlining of the small helpers: with the shift counts constant after inlining, a Q62
-/// product is ~25 Cortex-M3 instructions instead of a call with a 128-bit value on the stack.
+/// Forces inlining of the small helpers (a Q62 product: ~25 Cortex-M3 instructions, not a call
+/// with a 128-bit value on the stack); the gated coverage build defines it `inline` (coverage.md).
+#ifndef ZTRACK_FX_INLINE
 #define ZTRACK_FX_INLINE [[gnu::always_inline]] inline
-
+#endif
 namespace ztrack {
 namespace fixed {
 namespace wide {
