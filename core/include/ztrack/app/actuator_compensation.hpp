@@ -177,10 +177,13 @@ class CommandHistory {
 template <class S, std::size_t N = kActuatorHistoryCapacity>
 class ActuatorCompensator {
  public:
-  /// Stores the model, limits and period; InvalidArgument for a bad model or period,
-  /// CapacityExceeded if the longest dead time spans more than N - 3 periods.
+  /// Stores the model, limits and period; InvalidArgument for a bad model or a period that is
+  /// not finite and > 0 (+inf made the queue loop endless), CapacityExceeded if the longest dead
+  /// time spans more than N - 3 periods.
   Status configure(const ActuatorModel<S>& a, const VehicleLimits<S>& v, S period_s) {
-    if (validate_actuator_model<S>(a) != Status::Ok || !(period_s > S(0))) return Status::InvalidArgument;
+    if (validate_actuator_model<S>(a) != Status::Ok || !m::isfinite(period_s) || !(period_s > S(0))) {
+      return Status::InvalidArgument;
+    }
     const S d = m::max(a.delay_steer_s, a.delay_accel_s);
     S cap = S(0);  // N in S, counted (no floating point on the fixed-point path)
     for (std::size_t i = 0; i < N; ++i) cap = cap + S(1);
