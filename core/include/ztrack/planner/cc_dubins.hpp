@@ -597,8 +597,9 @@ class CcPlanner {
     const S residual_rad = c<S>(kResidualRoundings) * eps * angle_scale_rad;
 
     // First pass prunes candidates that cannot be shortest and keeps only the best; if that one
-    // does not verify, every candidate is ranked and tried in order of length, then once more
-    // without snapping deflections.
+    // does not verify, every candidate is ranked and tried in order of length, with snapped
+    // deflections and once more without snapping; the shorter of the two passes' first verifying
+    // candidates is the answer (a snapped pass alone can verify a longer family).
     {
       CcDubinsSolution<S> best[1];
       CandidateList list{best, 0, true};
@@ -608,6 +609,8 @@ class CcPlanner {
         return Status::Ok;
       }
     }
+    bool have = false;
+    CcDubinsSolution<S> found{};
     for (int pass = 0; pass < 2; ++pass) {
       if (pass == 1) tol.snap_rad = S(0);
       CcDubinsSolution<S> all[kMaxCandidates];
@@ -615,10 +618,18 @@ class CcPlanner {
       candidates(g, tol, list);
       for (std::size_t i = 0; i < list.n; ++i) {
         if (verify(all[i], start, goal, tmp, residual_m, residual_rad)) {
-          if (sol != nullptr) *sol = all[i];
-          return Status::Ok;
+          if (!have || all[i].length_m < found.length_m) {
+            found = all[i];
+            have = true;
+          }
+          break;
         }
       }
+    }
+    if (have) {
+      (void)emit(found, start, tmp);  // tmp holds the last verified candidate's path
+      if (sol != nullptr) *sol = found;
+      return Status::Ok;
     }
     tmp.clear();
     return Status::Infeasible;

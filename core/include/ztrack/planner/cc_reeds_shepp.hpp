@@ -900,17 +900,27 @@ class CcRsPlanner {
         return Status::Ok;
       }
     }
+    // Fallback: the shortest verifying candidate with snapped deflections, and the one without
+    // snapping (tol_a = 0); the shorter of the two. Snapping a tiny turn to 0 can make the
+    // shortest family miss the goal while a longer one verifies (an LSR 1000 r long with turns
+    // of 8e-13 rad: TcTSTcT, 4.1 m longer, was returned from the snapped pass alone).
+    bool have = false;
+    CcRsSolution<S> best{};
     for (int pass = 0; pass < 2; ++pass) {
       if (pass == 1) f.tol_a = S(0);
       Sink k;
       k.tmp = &tmp;
       k.verify = true;
       candidates(f, k);
-      if (k.have) {
-        (void)emit(k.best, start, tmp);
-        if (sol != nullptr) *sol = k.best;
-        return Status::Ok;
+      if (k.have && (!have || k.best.length_m < best.length_m)) {
+        best = k.best;
+        have = true;
       }
+    }
+    if (have) {
+      (void)emit(best, start, tmp);
+      if (sol != nullptr) *sol = best;
+      return Status::Ok;
     }
     tmp.clear();
     return Status::Infeasible;
