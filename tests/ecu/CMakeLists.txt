@@ -4,6 +4,9 @@ ztrack_add_cpputest(test_ecu
   LIBS ztrack_hal ztrack_core
   LABELS ecu)
 
+# Refusals and rare branches of the ECU step, the supervisor and the actuator limiter.
+ztrack_add_cpputest(test_ecu_edges SOURCES test_ecu_edges.cpp LIBS ztrack_hal ztrack_core LABELS ecu)
+
 # The protocol/ECU headers compile without exceptions and RTTI.
 ztrack_add_freestanding_check(ztrack_ecu_freestanding_check SOURCE freestanding_check.cpp
   LIBS ztrack_hal ztrack_core)
@@ -36,6 +39,14 @@ ztrack_add_no_alloc_test(test_ecu_no_alloc TARGET test_ecu_no_alloc SOURCE test_
 if(TARGET ztrack_platform_linux_secoc)
   ztrack_add_cpputest(test_route_ecu
     SOURCES test_route_node.cpp test_route_units.cpp
+    LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
+    LABELS ecu route)
+endif()
+
+# Refusals and rare branches of the route channel (ecu/route_node.hpp, ecu/route_plan.hpp).
+if(TARGET ztrack_platform_linux_secoc)
+  ztrack_add_cpputest(test_route_node_edges
+    SOURCES test_route_node_edges.cpp
     LIBS ztrack_platform_linux_secoc ztrack_app_instances ztrack_hal ztrack_core
     LABELS ecu route)
 endif()

@@ -334,3 +334,33 @@ TEST(FixedPrimitives, ClothoidWorstErrorOverDomain) {
   CHECK(Status::Ok == fx::clothoid_integral(Fixed(0.1), Fixed{}, Fixed(-1), jr, ji));
   LONGS_EQUAL(0, jr.raw());
 }
+
+// reciprocal_count: the DBC factors 1/n of the codec, exact n below 2^16 and the decimal one of
+// the n that share a Q31.32 rounding above it (1e-5 is also round(2^32/99999): 100000 wins;
+// 1e-6 shares its rounding with 233 integers: 10^6 wins); non-reciprocals give 0. Found by an
+// ECU decode test: STEER_ANGLE (factor 1e-5) read -1.0000100001 rad at raw -100000 in Fixed.
+TEST(FixedPrimitives, ReciprocalCountOfDbcFactors) {
+  const std::int64_t decimals[] = {2, 4, 8, 10, 16, 20, 50, 100, 250, 1000, 4000, 10000, 100000, 1000000, 10000000};
+  for (std::int64_t n : decimals) {
+    const ztrack::fixed::Q32 f = ztrack::fixed::Q32(1.0 / static_cast<double>(n));
+    CHECK_EQUAL(n, ztrack::fixed::reciprocal_count(f));
+  }
+  // Below 2^16 every n is its own: 3, 7, 999, 65535.
+  for (std::int64_t n : {std::int64_t{3}, std::int64_t{7}, std::int64_t{999}, std::int64_t{65535}}) {
+    CHECK_EQUAL(n, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32(1.0 / static_cast<double>(n))));
+  }
+  CHECK_EQUAL(ztrack::fixed::Q32(1.0 / 99999.0).raw(), ztrack::fixed::Q32(1e-5).raw());
+  CHECK_EQUAL(std::int64_t{100000}, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32(1.0 / 99999.0)));
+  CHECK_EQUAL(std::int64_t{0}, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32(1.0)));
+  CHECK_EQUAL(std::int64_t{0}, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32(0.3)));
+  CHECK_EQUAL(std::int64_t{0}, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32(-0.001)));
+  CHECK_EQUAL(std::int64_t{0}, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32(0.0)));
+  // The smallest positive factor, raw 1 (2^-32), is also the rounding of 2.5e-10 = 1/(4 10^9):
+  // the decimal one is taken.
+  CHECK_EQUAL(std::int64_t{4000000000}, ztrack::fixed::reciprocal_count(ztrack::fixed::Q32::from_raw(1)));
+  // The codec's round trip of the steering signals at full scale, exact.
+  const ztrack::fixed::Q32 f = ztrack::fixed::Q32(1e-5);
+  CHECK_EQUAL(ztrack::fixed::Q32(-1.0).raw(), ztrack::ScalarTraits<ztrack::fixed::Q32>::from_counts(-100000, true, f).raw());
+  CHECK_EQUAL(ztrack::fixed::Q32(0.5).raw(), ztrack::ScalarTraits<ztrack::fixed::Q32>::from_counts(50000, true, f).raw());
+  CHECK_EQUAL(ztrack::fixed::Q32(100000.0).raw(), ztrack::ScalarTraits<ztrack::fixed::Q32>::counts_of(ztrack::fixed::Q32(1.0), f).raw());
+}

@@ -23,15 +23,42 @@ namespace ztrack {
 
 namespace fixed {
 /// n if f is the Q31.32 rounding of 1/n for an integer n in [2, 2^32] (a DBC factor such as
-/// 0.001), else 0. Cost: two 64/64 integer divisions.
+/// 0.001), else 0. Above 2^16 several n round to the same f (1e-5: 99,999 and 100,000); DBC
+/// factors are written in decimal, so of those the one whose 1/n is a finite decimal
+/// (n = 2^a 5^b) with the most factors of ten is taken (else round(1/f)). Cost: two 64/64
+/// integer divisions; above 2^16 about 14 x 33 shifts and one division per candidate in range.
 inline std::int64_t reciprocal_count(Q32 f) {
   if (f.raw() <= 0 || f.raw() >= Q32::kOneRaw) return 0;
   const std::uint64_t one = static_cast<std::uint64_t>(Q32::kOneRaw);
   const std::uint64_t fr = static_cast<std::uint64_t>(f.raw());
-  const std::uint64_t n = (one + fr / 2u) / fr;   // round(2^32 / f)
+  const std::uint64_t n = (one + fr / 2u) / fr;  // round(2^32 / f)
   if (n < 2u) return 0;
-  const std::uint64_t back = (one + n / 2u) / n;  // round(2^32 / n), ties away from zero like Fixed(1.0 / n)
-  return back == fr ? static_cast<std::int64_t>(n) : 0;
+  // round(2^32 / k), ties away from zero like Fixed(1.0 / k)
+  const auto rounds_to_f = [one, fr](std::uint64_t k) { return (one + k / 2u) / k == fr; };
+  if (!rounds_to_f(n)) return 0;
+  if (n <= 65536u) return static_cast<std::int64_t>(n);  // below 2^16 1/n and 1/(n+1) differ by > 2^-32
+  const std::uint64_t w = (n / 65536u) * (n / 65536u) + 2u;  // >= n^2 / 2^32: the spread of the k with f
+  const std::uint64_t lo = n > w ? n - w : 2u;
+  const std::uint64_t hi = n + w;
+  std::uint64_t best = n;
+  int best_tens = -1;
+  int fives = 0;
+  for (std::uint64_t p5 = 1u; p5 <= hi; p5 *= 5u, ++fives) {
+    std::uint64_t k = p5;
+    int twos = 0;
+    while (k < lo) {
+      k <<= 1u;
+      ++twos;
+    }
+    for (; k <= hi; k <<= 1u, ++twos) {
+      const int tens = twos < fives ? twos : fives;
+      if (tens > best_tens && rounds_to_f(k)) {
+        best = k;
+        best_tens = tens;
+      }
+    }
+  }
+  return static_cast<std::int64_t>(best);
 }
 }  // namespace fixed
 

@@ -1,0 +1,744 @@
+// Edge cases of ecu/ecu_app.hpp, supervisor.hpp, actuator_limiter.hpp, ecu_inputs.hpp and
+// output_judge.hpp: every refusal of a bad configuration field, the rare state edges of the
+// supervisor, the non-finite inputs of the limiter and the judge, a counter-invalidated pose
+// stream, out-of-range decodes, a Fixed arithmetic error in the controller step and the status
+// frame of an app whose reconfiguration failed. Time is explicit integer microseconds.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "scalar_testing.hpp"
+#include "ztrack/can/messages.hpp"
+#include "ztrack/ecu/actuator_limiter.hpp"
+#include "ztrack/ecu/ecu_app.hpp"
+#include "ztrack/ecu/ecu_inputs.hpp"
+#include "ztrack/ecu/output_judge.hpp"
+#include "ztrack/ecu/supervisor.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+namespace zc = ztrack::can;
+namespace g = ztrack::can::gen;
+using ztrack::Status;
+using namespace ztrack::ecu;
+
+namespace {
+
+constexpr std::int64_t kT = 10000;  // control period, 10 ms
+constexpr std::int64_t kNoRaw = std::numeric_limits<std::int64_t>::min();
+
+using VS = g::VehicleState<double>;
+using PX = g::PoseXy<double>;
+using PH = g::PoseHeading<double>;
+using EN = g::EngageRequest<double>;
+using ST = g::SteeringCmd<double>;
+using AC = g::AccelCmd<double>;
+using CS = g::ControllerStatus<double>;
+
+struct Ref {};  // the fake controller ignores the reference
+
+template <class S>
+struct Meas {
+  S x_m{}, y_m{}, psi_rad{}, v_m_s{}, steer_rad{};
+};
+
+template <class S>
+struct FakeOut {
+  struct {
+    S steer_rad{}, steer_rate_rad_s{}, accel_m_s2{};
+    std::int8_t gear{1};
+  } cmd;
+  Status status{Status::Ok};
+  struct {
+    S error_m{};
+    bool goal_reached{false};
+  } diag;
+};
+
+/// Commands a fixed steering angle/rate and acceleration (test_ecu_app.cpp's fake), plus an
+/// injectable fixed-point overflow inside its step (a finite command with the sticky flag raised).
+template <class S>
+struct FakeController {
+  S steer{S(0.1)}, rate{S(0.2)}, accel{S(1.0)}, error{S(0.05)};
+  Status status{Status::Ok};
+  bool overflow{false};
+  int starts{0};
+  int steps{0};
+  Status start(const Ref&, std::int64_t) {
+    ++starts;
+    return Status::Ok;
+  }
+  FakeOut<S> step(std::int64_t, const Meas<S>&) {
+    ++steps;
+    if (overflow) {
+      const S big = S(3000000.0);  // above sqrt(2^31): the product saturates and raises kOverflow
+      const S sq = big * big;
+      CHECK_FALSE(ztrack::m::isfinite(sq));
+    }
+    FakeOut<S> o;
+    o.cmd.steer_rad = steer;
+    o.cmd.steer_rate_rad_s = rate;
+    o.cmd.accel_m_s2 = accel;
+    o.status = status;
+    o.diag.error_m = error;
+    return o;
+  }
+};
+
+/// The vehicle/localisation side without a bus: builds the input frames of each period (vehicle
+/// moving on a straight line at v along psi = 0, so the pose check's prediction is exact), steps
+/// the app and decodes what it sent.
+template <class S>
+struct Bench {
+  FakeController<S> ctl;
+  EcuApp<S, FakeController<S>, Ref, Meas<S>> app{ctl};
+  Ref ref;
+  std::int64_t t{0};
+  double v{0}, steer{0}, x{0}, y{0};
+  g::EngageReqValue engage{g::EngageReqValue::kNone};
+  bool send_vs{true};
+  bool repeat_xy_counter{false}, repeat_hd_counter{false};  // resend the previous alive counter
+  std::int64_t speed_raw{kNoRaw}, heading_raw{kNoRaw};        // raw override of the next frame
+  std::uint8_t c_vs{0}, c_en{0}, epoch{0};
+  std::uint8_t sent_xy{15}, sent_hd{15};  // counter last sent (15: the first frame carries 0)
+  bool null_tx{false};
+  std::size_t n_tx{0};
+  int n_status{0}, state{-1}, reason{-1};
+  bool pose_ok{false}, steer_active{false}, accel_active{false}, standstill_req{false};
+  double steer_cmd{0}, accel_cmd{0}, tracking_error_m{-1};
+
+  explicit Bench(bool configure = true) {
+    if (configure) {
+      CHECK(app.configure(EcuConfig<S>{}) == Status::Ok);
+      CHECK(app.load_trajectory(ref, 0) == Status::Ok);
+    }
+  }
+
+  std::size_t inputs(zc::Frame* rx) {
+    std::size_t n = 0;
+    if (send_vs) {
+      zc::Frame f = zc::blank_frame(VS::kMsg);
+      zc::encode(VS::kVehicleSpeed, v, f.data);
+      zc::encode(VS::kSteerAngle, steer, f.data);
+      if (speed_raw != kNoRaw) zc::put_raw(VS::kVehicleSpeed, speed_raw, f.data);
+      speed_raw = kNoRaw;
+      zc::seal(f, c_vs);
+      c_vs = zc::next_counter(c_vs);
+      rx[n++] = f;
+    }
+    zc::Frame p = zc::blank_frame(PX::kMsg);
+    zc::encode_raw(PX::kPoseEpoch, epoch, p.data);
+    zc::encode(PX::kPoseX, x, p.data);
+    zc::encode(PX::kPoseY, y, p.data);
+    if (!repeat_xy_counter) sent_xy = zc::next_counter(sent_xy);
+    zc::seal(p, sent_xy);
+    rx[n++] = p;
+    zc::Frame h = zc::blank_frame(PH::kMsg);
+    zc::encode_raw(PH::kPoseEpoch, epoch, h.data);
+    zc::encode(PH::kPoseHeading, 0.0, h.data);
+    if (heading_raw != kNoRaw) zc::put_raw(PH::kPoseHeading, heading_raw, h.data);
+    heading_raw = kNoRaw;
+    zc::encode_raw(PH::kPoseValid, 1, h.data);
+    if (!repeat_hd_counter) sent_hd = zc::next_counter(sent_hd);
+    zc::seal(h, sent_hd);
+    rx[n++] = h;
+    epoch = static_cast<std::uint8_t>((epoch + 1) % 16);
+    zc::Frame e = zc::blank_frame(EN::kMsg);
+    zc::encode_raw(EN::kEngageReq, static_cast<std::int64_t>(engage), e.data);
+    zc::seal(e, c_en);
+    c_en = zc::next_counter(c_en);
+    rx[n++] = e;
+    return n;
+  }
+
+  void decode(const zc::Frame* tx, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const zc::Frame& f = tx[k];
+      CHECK_TRUE(zc::crc_ok(f));
+      if (f.id == ST::kMsg.id) {
+        steer_active = zc::decode_raw(ST::kSteerReqActive, f.data).value == 1;
+        steer_cmd = zc::decode(ST::kSteerAngleCmd, f.data).value;
+      } else if (f.id == AC::kMsg.id) {
+        accel_active = zc::decode_raw(AC::kAccelReqActive, f.data).value == 1;
+        standstill_req = zc::decode_raw(AC::kStandstillReq, f.data).value == 1;
+        accel_cmd = zc::decode(AC::kAccelReq, f.data).value;
+      } else if (f.id == CS::kMsg.id) {
+        ++n_status;
+        state = static_cast<int>(zc::decode_raw(CS::kSupervisorState, f.data).value);
+        reason = static_cast<int>(zc::decode_raw(CS::kFaultCode, f.data).value);
+        pose_ok = zc::decode_raw(CS::kPoseOk, f.data).value == 1;
+        tracking_error_m = zc::decode(CS::kTrackingError, f.data).value;
+      } else {
+        FAIL("unexpected frame id");
+      }
+    }
+  }
+
+  void period() {
+    t += kT;
+    x += v * 1e-6 * static_cast<double>(kT);
+    zc::Frame rx[8];
+    const std::size_t n = inputs(rx);
+    zc::Frame tx[8];
+    n_tx = app.step(t, rx, n, null_tx ? nullptr : tx, 8);
+    if (!null_tx) decode(tx, n_tx);
+  }
+  void run(int n) {
+    for (int i = 0; i < n; ++i) period();
+  }
+  /// INIT -> READY (armed by NONE) -> TRACKING on the ENGAGE edge, at v_m_s.
+  void engage_at(double v_m_s) {
+    v = v_m_s;
+    run(3);
+    CHECK(app.state() == SupervisorState::Ready);
+    engage = g::EngageReqValue::kEngage;
+    period();
+    CHECK(app.state() == SupervisorState::Tracking);
+  }
+};
+
+SupervisorInputs<double> good() {
+  SupervisorInputs<double> in;
+  in.trajectory_loaded = true;
+  in.pose_fresh = true;
+  in.vehicle_state_fresh = true;
+  in.engage_fresh = true;
+  in.localisation_valid = true;
+  in.engage_req = EngageRequest::None;
+  in.v_m_s = 0.0;
+  return in;
+}
+
+/// A supervisor driven to TRACKING at v (READY at 10 ms, TRACKING at 20 ms).
+void to_tracking(Supervisor<double>& s, double v) {
+  SupervisorInputs<double> in = good();
+  CHECK(s.step(kT, in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::Engage;
+  in.v_m_s = v;
+  CHECK(s.step(2 * kT, in) == SupervisorState::Tracking);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- ActuatorLimiter
+
+TEST_GROUP(EdgeLimiter){};
+
+// validate(ActuatorLimits) refuses each field non-finite and each bound crossed by one step,
+// and accepts each closed bound (1 rad, 2 rad/s, 5 m/s^2, -10 m/s^2) exactly.
+template <class S>
+static void limiter_validate_each_field() {
+  using L = ActuatorLimits<S>;
+  const S nf = ztrack_test::not_finite<S>();
+  const std::vector<std::function<void(L&)>> bad = {
+      [&](L& l) { l.max_steer_rad = nf; },        [&](L& l) { l.max_steer_rate_rad_s = nf; },
+      [&](L& l) { l.max_accel_m_s2 = nf; },       [&](L& l) { l.min_accel_m_s2 = nf; },
+      [&](L& l) { l.max_jerk_m_s3 = nf; },        [](L& l) { l.max_steer_rad = S(0); },
+      [](L& l) { l.max_steer_rad = S(1.01); },    [](L& l) { l.max_steer_rate_rad_s = S(0); },
+      [](L& l) { l.max_steer_rate_rad_s = S(2.01); }, [](L& l) { l.max_accel_m_s2 = S(-1); },
+      [](L& l) { l.max_accel_m_s2 = S(5.01); },   [](L& l) { l.min_accel_m_s2 = S(0); },
+      [](L& l) { l.min_accel_m_s2 = S(-10.01); }, [](L& l) { l.max_jerk_m_s3 = S(0); },
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    L l;
+    bad[i](l);
+    CHECK_FALSE_TEXT(validate(l), StringFromFormat("case %u", static_cast<unsigned>(i)).asCharString());
+  }
+  L edge;
+  edge.max_steer_rad = S(1);
+  edge.max_steer_rate_rad_s = S(2);
+  edge.max_accel_m_s2 = S(5);
+  edge.min_accel_m_s2 = S(-10);
+  CHECK_TRUE(validate(edge));
+  CHECK_TRUE(validate(L{}));
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeLimiter, ValidateEachFieldDouble) { limiter_validate_each_field<double>(); }
+TEST(EdgeLimiter, ValidateEachFieldFloat) { limiter_validate_each_field<float>(); }
+TEST(EdgeLimiter, ValidateEachFieldFixed) { limiter_validate_each_field<ztrack::Fixed>(); }
+
+// reset() clamps the held output into the limits and replaces a non-finite one by 0; apply()
+// replaces each non-finite input alone (held angle, zero rate, held accel) and freezes the
+// output for a non-finite, zero or negative period.
+template <class S>
+static void limiter_non_finite_inputs(double tol) {
+  ActuatorLimiter<S> lim;
+  lim.configure(ActuatorLimits<S>{});  // 0.6 rad, 1 rad/s, [-6, 2] m/s^2, 10 m/s^3
+  const S nf = ztrack_test::not_finite<S>();
+  lim.reset(S(0.9), S(-8));  // beyond both limits: clamped
+  DOUBLES_EQUAL(0.6, ztrack_test::to_double(lim.last_steer_rad()), tol);
+  DOUBLES_EQUAL(-6.0, ztrack_test::to_double(lim.last_accel_m_s2()), tol);
+  lim.reset(S(-0.9), S(3));
+  DOUBLES_EQUAL(-0.6, ztrack_test::to_double(lim.last_steer_rad()), tol);
+  DOUBLES_EQUAL(2.0, ztrack_test::to_double(lim.last_accel_m_s2()), tol);
+  lim.reset(nf, nf);
+  DOUBLES_EQUAL(0.0, ztrack_test::to_double(lim.last_steer_rad()), 0.0);
+  DOUBLES_EQUAL(0.0, ztrack_test::to_double(lim.last_accel_m_s2()), 0.0);
+
+  const S dt = S(0.01);
+  lim.reset(S(0.2), S(1));
+  // Non-finite steering alone: the held 0.2 rad; the rate and accel pass (inside every limit).
+  LimitedCommand<S> o = lim.apply(nf, S(0.3), S(1), dt);
+  CHECK_TRUE(o.not_finite);
+  DOUBLES_EQUAL(0.2, ztrack_test::to_double(o.steer_rad), tol);
+  DOUBLES_EQUAL(0.3, ztrack_test::to_double(o.steer_rate_rad_s), tol);
+  DOUBLES_EQUAL(1.0, ztrack_test::to_double(o.accel_m_s2), tol);
+  CHECK_FALSE(o.limited);
+  // Non-finite rate alone: 0 rad/s.
+  o = lim.apply(S(0.2), nf, S(1), dt);
+  CHECK_TRUE(o.not_finite);
+  DOUBLES_EQUAL(0.0, ztrack_test::to_double(o.steer_rate_rad_s), 0.0);
+  DOUBLES_EQUAL(0.2, ztrack_test::to_double(o.steer_rad), tol);
+  // Non-finite accel alone: the held 1 m/s^2.
+  o = lim.apply(S(0.2), S(0), nf, dt);
+  CHECK_TRUE(o.not_finite);
+  DOUBLES_EQUAL(1.0, ztrack_test::to_double(o.accel_m_s2), tol);
+  // All finite: not flagged.
+  o = lim.apply(S(0.2), S(0), S(1), dt);
+  CHECK_FALSE(o.not_finite);
+  // A zero, negative or non-finite period allows no change at all: output frozen at (0.2, 1).
+  const S periods[] = {S(0), S(-0.01), nf};
+  for (const S p : periods) {
+    o = lim.apply(S(-0.5), S(0), S(-5), p);
+    DOUBLES_EQUAL(0.2, ztrack_test::to_double(o.steer_rad), tol);
+    DOUBLES_EQUAL(1.0, ztrack_test::to_double(o.accel_m_s2), tol);
+    CHECK_TRUE(o.limited);
+    CHECK_FALSE(o.not_finite);
+  }
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeLimiter, NonFiniteInputsAndPeriodsDouble) { limiter_non_finite_inputs<double>(1e-12); }
+TEST(EdgeLimiter, NonFiniteInputsAndPeriodsFloat) { limiter_non_finite_inputs<float>(1e-6); }
+// Fixed: the decimal constants are 0.5 ulp off, a few sums: 4 ulp.
+TEST(EdgeLimiter, NonFiniteInputsAndPeriodsFixed) {
+  limiter_non_finite_inputs<ztrack::Fixed>(4 * ztrack_test::resolution<ztrack::Fixed>());
+}
+
+// ---------------------------------------------------------------- OutputJudge
+
+TEST_GROUP(EdgeJudge){};
+
+// Each command component non-finite alone is COMMAND_NOT_FINITE; OUTSIDE_PROVEN_REGION is
+// tolerated for exactly max steps in a row and any other status resets the run; a non-finite
+// error or one above the limit is TRACKER_ERROR, one equal to the limit is not.
+template <class S>
+static void judge_edges() {
+  OutputJudge<S> j;
+  j.configure(S(1.5), 2);
+  const S nf = ztrack_test::not_finite<S>();
+  const S e = S(0.1);
+  CHECK(j.judge(Status::Ok, nf, S(0), S(0), e) == Reason::CommandNotFinite);
+  CHECK(j.judge(Status::Ok, S(0), nf, S(0), e) == Reason::CommandNotFinite);
+  CHECK(j.judge(Status::Ok, S(0), S(0), nf, e) == Reason::CommandNotFinite);
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), e) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), e) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), e) == Reason::TrackerError);  // 3rd in a row
+  CHECK(j.judge(Status::SpeedTooLowForSteering, S(0), S(0), S(0), e) == Reason::None);  // resets the run
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), e) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), e) == Reason::None);
+  j.reset();
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), e) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, S(0), S(0), S(0), nf) == Reason::TrackerError);  // within the run, bad error
+  CHECK(j.judge(Status::NotReady, S(0), S(0), S(0), e) == Reason::TrackerError);
+  CHECK(j.judge(Status::Ok, S(0), S(0), S(0), nf) == Reason::TrackerError);
+  CHECK(j.judge(Status::Ok, S(0), S(0), S(0), S(1.5)) == Reason::None);
+  CHECK(j.judge(Status::Ok, S(0), S(0), S(0), S(1.5) + ztrack_test::spacing_above(S(1.5))) == Reason::TrackerError);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeJudge, EveryRefusalDouble) { judge_edges<double>(); }
+TEST(EdgeJudge, EveryRefusalFloat) { judge_edges<float>(); }
+TEST(EdgeJudge, EveryRefusalFixed) { judge_edges<ztrack::Fixed>(); }
+
+// ---------------------------------------------------------------- EcuRxSpec decoders
+
+TEST_GROUP(EdgeInputs){};
+
+// A VEHICLE_SPEED or STEER_ANGLE raw beyond its DBC range (+-100000) and a POSE_HEADING raw
+// beyond +-31416 fail their decoder and leave the stored values untouched; the range ends decode.
+// steer_raw: the good frame's STEER_ANGLE raw, -100000 (-1 rad) in every Scalar. Found by this
+// test: Fixed decoded the 1e-5 factor as raw / 99999 (fixed::reciprocal_count took n = 99999,
+// whose 1/n rounds to the same Q32 as 1e-5), so -100000 read -1.0000100001.
+template <class S>
+static void decoders_refuse_out_of_range(double tol, std::int64_t steer_raw) {
+  using Spec = EcuRxSpec<S>;
+  const double steer = static_cast<double>(steer_raw) * 1e-5;
+  EcuRxValues<S> v;
+  std::array<std::uint8_t, 8> d{};
+  zc::put_raw(VS::kVehicleSpeed, 100000, d);
+  zc::put_raw(VS::kSteerAngle, steer_raw, d);
+  CHECK_TRUE(Spec::decode_vehicle_state(d, v));
+  DOUBLES_EQUAL(100.0, ztrack_test::to_double(v.vehicle.v_m_s), tol * 100);
+  DOUBLES_EQUAL(steer, ztrack_test::to_double(v.vehicle.steer_rad), tol);
+  const std::int64_t bad_speed[] = {100001, -100001};
+  for (const std::int64_t raw : bad_speed) {
+    zc::put_raw(VS::kVehicleSpeed, raw, d);
+    zc::put_raw(VS::kSteerAngle, 0, d);
+    CHECK_FALSE(Spec::decode_vehicle_state(d, v));
+    DOUBLES_EQUAL(100.0, ztrack_test::to_double(v.vehicle.v_m_s), tol * 100);
+    DOUBLES_EQUAL(steer, ztrack_test::to_double(v.vehicle.steer_rad), tol);
+  }
+  zc::put_raw(VS::kVehicleSpeed, 0, d);
+  zc::put_raw(VS::kSteerAngle, 100001, d);
+  CHECK_FALSE(Spec::decode_vehicle_state(d, v));
+  DOUBLES_EQUAL(100.0, ztrack_test::to_double(v.vehicle.v_m_s), tol * 100);
+
+  std::array<std::uint8_t, 8> h{};
+  zc::put_raw(PH::kPoseHeading, -31416, h);
+  zc::put_raw(PH::kPoseEpoch, 7, h);
+  zc::put_raw(PH::kPoseValid, 1, h);
+  CHECK_TRUE(Spec::decode_pose_heading(h, v));
+  DOUBLES_EQUAL(-3.1416, ztrack_test::to_double(v.pose_heading.psi_rad), tol * 4);
+  CHECK_EQUAL(7, v.pose_heading.epoch);
+  CHECK_TRUE(v.pose_heading.valid);
+  zc::put_raw(PH::kPoseHeading, 31417, h);
+  zc::put_raw(PH::kPoseEpoch, 8, h);
+  zc::put_raw(PH::kPoseValid, 0, h);
+  CHECK_FALSE(Spec::decode_pose_heading(h, v));
+  CHECK_EQUAL(7, v.pose_heading.epoch);
+  CHECK_TRUE(v.pose_heading.valid);
+  DOUBLES_EQUAL(-3.1416, ztrack_test::to_double(v.pose_heading.psi_rad), tol * 4);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeInputs, DecodersRefuseOutOfRangeDouble) { decoders_refuse_out_of_range<double>(1e-12, -100000); }
+TEST(EdgeInputs, DecodersRefuseOutOfRangeFloat) { decoders_refuse_out_of_range<float>(1e-6, -100000); }
+TEST(EdgeInputs, DecodersRefuseOutOfRangeFixed) { decoders_refuse_out_of_range<ztrack::Fixed>(1e-9, -100000); }
+
+// ---------------------------------------------------------------- Supervisor
+
+TEST_GROUP(EdgeSupervisor){};
+
+// validate(SupervisorConfig) refuses each field non-finite or not positive; configure() with
+// any of them reports InvalidArgument and the next step goes to FAULT(INVALID_CONFIG).
+template <class S>
+static void supervisor_validate_each_field() {
+  using C = SupervisorConfig<S>;
+  const S nf = ztrack_test::not_finite<S>();
+  const std::vector<std::function<void(C&)>> bad = {
+      [&](C& c) { c.safe_stop_decel_m_s2 = nf; }, [&](C& c) { c.standstill_speed_m_s = nf; },
+      [](C& c) { c.safe_stop_decel_m_s2 = S(0); }, [](C& c) { c.standstill_speed_m_s = S(0); },
+      [](C& c) { c.standstill_speed_m_s = S(-0.1); }, [](C& c) { c.safe_stop_margin_us = 0; },
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    C c;
+    bad[i](c);
+    CHECK_FALSE_TEXT(validate(c), StringFromFormat("case %u", static_cast<unsigned>(i)).asCharString());
+    Supervisor<S> s;
+    CHECK(s.configure(c) == Status::InvalidArgument);
+    SupervisorInputs<S> in;
+    in.trajectory_loaded = in.pose_fresh = in.vehicle_state_fresh = in.engage_fresh = in.localisation_valid = true;
+    CHECK(s.step(kT, in) == SupervisorState::Fault);
+    CHECK(s.reason() == Reason::InvalidConfig);
+  }
+  C ok;
+  ok.safe_stop_margin_us = 1;
+  CHECK_TRUE(validate(ok));
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeSupervisor, ValidateEachFieldDouble) { supervisor_validate_each_field<double>(); }
+TEST(EdgeSupervisor, ValidateEachFieldFloat) { supervisor_validate_each_field<float>(); }
+TEST(EdgeSupervisor, ValidateEachFieldFixed) { supervisor_validate_each_field<ztrack::Fixed>(); }
+
+// READY without a loaded trajectory (every input fresh) falls back to INIT with no reason.
+TEST(EdgeSupervisor, ReadyWithoutTrajectoryFallsBackToInit) {
+  Supervisor<double> s;
+  CHECK(s.step(kT, good()) == SupervisorState::Ready);
+  SupervisorInputs<double> in = good();
+  in.trajectory_loaded = false;
+  CHECK(s.step(2 * kT, in) == SupervisorState::Init);
+  CHECK(s.reason() == Reason::None);
+  CHECK(s.step(3 * kT, in) == SupervisorState::Init);  // and stays there without one
+}
+
+// trip() in SAFE_STOP only replaces a non-fault reason by a fault one: a non-fault trip
+// (GOAL_REACHED) keeps DISENGAGE_REQUEST, a second fault keeps the first; outside
+// TRACKING/SAFE_STOP trip() changes nothing.
+TEST(EdgeSupervisor, TripInSafeStopOnlyUpgradesANonFaultReason) {
+  Supervisor<double> s;
+  s.trip(0, Reason::TrackerError);  // INIT: nothing
+  CHECK(s.state() == SupervisorState::Init);
+  CHECK(s.reason() == Reason::None);
+  to_tracking(s, 5.0);
+  SupervisorInputs<double> in = good();
+  in.v_m_s = 5.0;
+  in.engage_req = EngageRequest::Disengage;
+  CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+  CHECK(s.reason() == Reason::DisengageRequest);
+  s.trip(3 * kT, Reason::GoalReached);  // not a fault
+  CHECK(s.reason() == Reason::DisengageRequest);
+  s.trip(3 * kT, Reason::LocalStopRequest);  // not a fault either
+  CHECK(s.reason() == Reason::DisengageRequest);
+  s.trip(3 * kT, Reason::TrackerError);
+  CHECK(s.reason() == Reason::TrackerError);
+  s.trip(3 * kT, Reason::PoseJump);  // a second fault: the first is kept
+  CHECK(s.reason() == Reason::TrackerError);
+  CHECK(s.state() == SupervisorState::SafeStop);
+}
+
+// A fresh VEHICLE_STATE with a NaN speed is an unknown speed: it neither replaces the last
+// finite speed (the stop time is computed from 5 m/s: 5 / 2 s + 2 s margin = 4.5 s) nor counts
+// as standstill; so SAFE_STOP lasts exactly 4.5 s and then faults with SAFE_STOP_TIMEOUT.
+TEST(EdgeSupervisor, NanSpeedIsUnknownNotStandstillAndKeepsTheLastFiniteSpeed) {
+  Supervisor<double> s;
+  CHECK(s.configure(SupervisorConfig<double>{}) == Status::Ok);
+  to_tracking(s, 5.0);
+  SupervisorInputs<double> in = good();
+  in.v_m_s = std::nan("");
+  CHECK(s.step(3 * kT, in) == SupervisorState::Tracking);  // the speed alone is no reason to stop
+  in.engage_req = EngageRequest::Disengage;
+  const std::int64_t t_entry = 4 * kT;
+  CHECK(s.step(t_entry, in) == SupervisorState::SafeStop);
+  CHECK(s.step(t_entry + kT, in) == SupervisorState::SafeStop);  // |NaN| <= 0.05 is false: no standstill
+  CHECK_FALSE(s.standstill_reached());
+  CHECK(s.step(t_entry + 4500000, in) == SupervisorState::SafeStop);  // exactly the limit
+  CHECK(s.step(t_entry + 4500001, in) == SupervisorState::Fault);
+  CHECK(s.reason() == Reason::SafeStopTimeout);
+  CHECK_TRUE(s.standstill_reached());  // assumed: keep holding the brake
+  CHECK_TRUE(s.in_control());
+}
+
+// SAFE_STOP(GOAL_REACHED) at standstill holds while ENGAGE is held; losing the engage channel
+// there is a fault (ENGAGE_REQUEST_TIMEOUT overrides the non-fault reason) and latches FAULT,
+// releasing the request (NONE) goes to INIT with GOAL_REACHED still reported.
+TEST(EdgeSupervisor, GoalReachedHoldEndsInFaultOnEngageLossAndInInitOnRelease) {
+  for (int release = 0; release < 2; ++release) {
+    Supervisor<double> s;
+    to_tracking(s, 0.0);
+    s.trip(2 * kT, Reason::GoalReached);
+    SupervisorInputs<double> in = good();
+    in.engage_req = EngageRequest::Engage;
+    CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);  // standstill, ENGAGE held: hold
+    CHECK_TRUE(s.standstill_reached());
+    if (release == 1) {
+      in.engage_req = EngageRequest::None;
+      CHECK(s.step(4 * kT, in) == SupervisorState::Init);
+      CHECK(s.reason() == Reason::GoalReached);
+    } else {
+      in.engage_fresh = false;
+      CHECK(s.step(4 * kT, in) == SupervisorState::Fault);
+      CHECK(s.reason() == Reason::EngageRequestTimeout);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- EcuApp
+
+TEST_GROUP(EdgeEcuApp){};
+
+// configure() refuses every field of EcuConfig out of range (period, limits, supervisor, error
+// limit, status period, resync, braking beyond the limiter, step gap, each pose-check field),
+// and an app left unconfigured by it reports FAULT(INVALID_CONFIG) in every status frame.
+template <class S>
+static void configure_refuses_each_field() {
+  using C = EcuConfig<S>;
+  const S nf = ztrack_test::not_finite<S>();
+  const std::vector<std::function<void(C&)>> bad = {
+      [](C& c) { c.period_us = 0; },
+      [](C& c) { c.period_us = kMaxPeriodUs + 1; },
+      [](C& c) { c.limits.max_steer_rad = S(0); },
+      [&](C& c) { c.supervisor.safe_stop_decel_m_s2 = nf; },
+      [&](C& c) { c.supervisor.standstill_speed_m_s = nf; },
+      [](C& c) { c.supervisor.standstill_speed_m_s = S(0); },
+      [](C& c) { c.supervisor.safe_stop_margin_us = 0; },
+      [&](C& c) { c.tracking_error_limit_m = nf; },
+      [](C& c) { c.tracking_error_limit_m = S(0); },
+      [](C& c) { c.tracking_error_limit_m = S(-1); },
+      [](C& c) { c.status_every_n_steps = 0; },
+      [](C& c) { c.resync_frames = 0; },
+      [](C& c) { c.supervisor.safe_stop_decel_m_s2 = S(6.5); },  // beyond min_accel -6
+      [](C& c) { c.max_step_gap_us = c.period_us; },
+      [](C& c) { c.max_step_gap_us = 0; },
+      [&](C& c) { c.pose_check.max_position_dev_m = nf; },
+      [](C& c) { c.pose_check.max_position_dev_m = S(0); },
+      [](C& c) { c.pose_check.max_position_dev_m = S(-0.5); },
+      [&](C& c) { c.pose_check.max_heading_dev_rad = nf; },
+      [](C& c) { c.pose_check.max_heading_dev_rad = S(0); },
+      [&](C& c) { c.pose_check.wheelbase_m = nf; },
+      [](C& c) { c.pose_check.wheelbase_m = S(0); },
+      [](C& c) { c.pose_check.max_interval_us = 0; },
+      [](C& c) { c.pose_check.max_interval_us = -1; },
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    Bench<S> b(false);
+    C c;
+    bad[i](c);
+    CHECK_TRUE_TEXT(b.app.configure(c) == Status::InvalidArgument,
+                    StringFromFormat("case %u", static_cast<unsigned>(i)).asCharString());
+    b.period();
+    CHECK_EQUAL(3U, b.n_tx);
+    CHECK_EQUAL(4, b.state);    // FAULT
+    CHECK_EQUAL(10, b.reason);  // INVALID_CONFIG
+    CHECK_FALSE(b.steer_active);
+    CHECK_FALSE(b.accel_active);
+  }
+  Bench<S> ok(false);
+  CHECK(ok.app.configure(C{}) == Status::Ok);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeEcuApp, ConfigureRefusesEachFieldDouble) { configure_refuses_each_field<double>(); }
+TEST(EdgeEcuApp, ConfigureRefusesEachFieldFloat) { configure_refuses_each_field<float>(); }
+TEST(EdgeEcuApp, ConfigureRefusesEachFieldFixed) { configure_refuses_each_field<ztrack::Fixed>(); }
+
+// With a status period of 5 steps the status frame comes every 5th step; after a refused
+// reconfiguration (the stored period is still 5) it comes in every step, reporting
+// FAULT(INVALID_CONFIG), and the actuator requests stay inactive.
+TEST(EdgeEcuApp, RefusedReconfigurationReportsTheFaultInEveryStep) {
+  Bench<double> b(false);
+  EcuConfig<double> cfg;
+  cfg.status_every_n_steps = 5;
+  CHECK(b.app.configure(cfg) == Status::Ok);
+  CHECK(b.app.load_trajectory(b.ref, 0) == Status::Ok);
+  for (int i = 1; i <= 10; ++i) {
+    b.period();
+    CHECK_EQUAL(i % 5 == 0 ? 3U : 2U, b.n_tx);
+  }
+  CHECK_EQUAL(2, b.n_status);
+  CHECK_EQUAL(1, b.state);  // READY
+  cfg.tracking_error_limit_m = -1.0;
+  CHECK(b.app.configure(cfg) == Status::InvalidArgument);
+  for (int i = 0; i < 4; ++i) {
+    b.period();
+    CHECK_EQUAL(3U, b.n_tx);
+    CHECK_EQUAL(4, b.state);
+    CHECK_EQUAL(10, b.reason);
+    CHECK_FALSE(b.steer_active);
+    CHECK_FALSE(b.accel_active);
+  }
+  CHECK_EQUAL(6, b.n_status);
+  CHECK(b.app.state() == SupervisorState::Fault);
+  CHECK(b.app.reason() == Reason::InvalidConfig);
+}
+
+// A null tx buffer with capacity writes nothing and counts all three frames as dropped.
+TEST(EdgeEcuApp, NullTxBufferDropsEveryFrame) {
+  Bench<double> b;
+  b.null_tx = true;
+  b.period();
+  CHECK_EQUAL(0U, b.n_tx);
+  CHECK_EQUAL(3U, b.app.diagnostics().tx_dropped);
+  b.period();
+  CHECK_EQUAL(6U, b.app.diagnostics().tx_dropped);
+  CHECK(b.app.state() == SupervisorState::Ready);  // the step itself ran
+}
+
+// load_trajectory() and join_trajectory() are refused in SAFE_STOP (vehicle still moving): the
+// reference is kept; after the stop completes (INIT) a new one loads.
+TEST(EdgeEcuApp, TrajectoryIsNotReplacedInSafeStop) {
+  Bench<double> b;
+  b.engage_at(2.0);
+  b.run(5);
+  b.engage = g::EngageReqValue::kDisengage;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK(b.app.reason() == Reason::DisengageRequest);
+  Ref other;
+  CHECK(b.app.load_trajectory(other, 0) == Status::NotReady);
+  CHECK(b.app.join_trajectory(other, b.t, 0) == Status::NotReady);
+  CHECK(b.app.trajectory() == &b.ref);
+  b.v = 0.0;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Init);
+  CHECK(b.app.load_trajectory(other, 0) == Status::Ok);
+  CHECK(b.app.trajectory() == &other);
+}
+
+// A non-finite tracking error from the controller is TRACKER_ERROR in that step, and the
+// reported tracking error is 0 (never a NaN/inf), in the diagnostics and the status frame.
+template <class S>
+static void non_finite_tracking_error_is_a_tracker_error() {
+  Bench<S> b;
+  b.engage_at(1.0);
+  b.run(3);
+  DOUBLES_EQUAL(0.05, ztrack_test::to_double(b.app.diagnostics().tracking_error_m), 1e-6);
+  b.ctl.error = ztrack_test::not_finite<S>();
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK(b.app.reason() == Reason::TrackerError);
+  CHECK_EQUAL(6, b.reason);
+  DOUBLES_EQUAL(0.0, ztrack_test::to_double(b.app.diagnostics().tracking_error_m), 0.0);
+  DOUBLES_EQUAL(0.0, b.tracking_error_m, 0.0);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeEcuApp, NonFiniteTrackingErrorDouble) { non_finite_tracking_error_is_a_tracker_error<double>(); }
+TEST(EdgeEcuApp, NonFiniteTrackingErrorFloat) { non_finite_tracking_error_is_a_tracker_error<float>(); }
+TEST(EdgeEcuApp, NonFiniteTrackingErrorFixed) { non_finite_tracking_error_is_a_tracker_error<ztrack::Fixed>(); }
+
+// Fixed: an overflow inside the controller's step (finite command, sticky flag raised) makes the
+// command unusable: TRACKING -> SAFE_STOP(COMMAND_NOT_FINITE) in that step.
+TEST(EdgeEcuApp, FixedOverflowInTheControllerStepIsCommandNotFinite) {
+  Bench<ztrack::Fixed> b;
+  b.engage_at(1.0);
+  b.run(3);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  b.ctl.overflow = true;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK(b.app.reason() == Reason::CommandNotFinite);
+  CHECK_EQUAL(3, b.state);
+  CHECK_EQUAL(7, b.reason);
+  ztrack::m::clear_arith_status<ztrack::Fixed>();
+}
+
+// A POSE_XY (or POSE_HEADING) stream whose alive counter repeats: 3 wrong counters in a row are
+// tolerated, the 4th invalidates the stream and the pose is stale in that very step (the last
+// pair is only 10 ms old): TRACKING -> SAFE_STOP(POSE_TIMEOUT), POSE_OK = 0.
+static void repeated_pose_counter_is_a_pose_timeout(bool heading) {
+  Bench<double> b;
+  b.engage_at(1.0);
+  b.run(5);
+  (heading ? b.repeat_hd_counter : b.repeat_xy_counter) = true;
+  for (int i = 0; i < 3; ++i) {
+    b.period();
+    CHECK(b.app.state() == SupervisorState::Tracking);
+    CHECK_TRUE(b.pose_ok);
+  }
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK(b.app.reason() == Reason::PoseTimeout);
+  CHECK_FALSE(b.pose_ok);
+  CHECK_EQUAL(2, b.reason);
+  CHECK_FALSE((heading ? b.app.rx_pose_heading() : b.app.rx_pose_xy()).stream_valid());
+  CHECK_TRUE((heading ? b.app.rx_pose_xy() : b.app.rx_pose_heading()).stream_valid());
+}
+TEST(EdgeEcuApp, RepeatedPoseXyCounterIsAPoseTimeout) { repeated_pose_counter_is_a_pose_timeout(false); }
+TEST(EdgeEcuApp, RepeatedPoseHeadingCounterIsAPoseTimeout) { repeated_pose_counter_is_a_pose_timeout(true); }
+
+// An out-of-range VEHICLE_SPEED or POSE_HEADING passes the checks but fails the decoder: one
+// decode error each, and the measurement keeps the last good value.
+TEST(EdgeEcuApp, OutOfRangeSpeedAndHeadingAreDecodeErrors) {
+  Bench<double> b;
+  b.v = 1.5;
+  b.run(2);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_decode_errors);
+  DOUBLES_EQUAL(1.5, b.app.measurement().v_m_s, 1e-9);
+  b.speed_raw = 100001;  // 100.001 m/s > 100
+  b.period();
+  CHECK_EQUAL(1U, b.app.diagnostics().rx_decode_errors);
+  DOUBLES_EQUAL(1.5, b.app.measurement().v_m_s, 1e-9);
+  b.heading_raw = -31417;  // below -3.1416 rad
+  b.period();
+  CHECK_EQUAL(2U, b.app.diagnostics().rx_decode_errors);
+  DOUBLES_EQUAL(0.0, b.app.measurement().psi_rad, 0.0);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_rejected);
+}
+
+// Outside control the steering request follows the measured steering angle while VEHICLE_STATE is
+// fresh and falls back to 0 once it is stale (50 ms).
+TEST(EdgeEcuApp, IdleSteeringFollowsTheMeasurementAndZeroWhenStale) {
+  Bench<double> b;
+  b.steer = 0.3;
+  b.run(3);
+  CHECK(b.app.state() == SupervisorState::Ready);
+  DOUBLES_EQUAL(0.3, b.steer_cmd, 1e-4);
+  CHECK_FALSE(b.steer_active);
+  b.send_vs = false;
+  b.run(5);  // 50 ms after the last frame: still fresh
+  DOUBLES_EQUAL(0.3, b.steer_cmd, 1e-4);
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Init);
+  DOUBLES_EQUAL(0.0, b.steer_cmd, 0.0);
+  CHECK_FALSE(b.steer_active);
+}

@@ -1,0 +1,707 @@
+// Refusals and rare branches of the ECU's route channel (ecu/route_node.hpp) and of the route
+// planner (ecu/route_plan.hpp), against a scripted ECU and authenticator (as test_route_units):
+// each term of the planner thresholds' validity, routes the planners or the trajectory build
+// refuse, the join's kept part over capacity or ending where the old path ends, the security
+// fail-closed paths that must not hide a malformed message, swaps refused at the step boundary,
+// every condition of the engage-from-anywhere trigger, a transmit without room, and the
+// progress report when the active reference has no route part or cannot be sampled.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "route_loop.hpp"
+#include "ztrack/ecu/route_node.hpp"
+#include "ztrack/ecu/route_plan.hpp"
+
+#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+
+using namespace ztrack;
+using route_loop::make_route;
+using route_loop::MemStore;
+
+namespace {
+
+using Traj = trajectory::CcTrajectory<double, 64, trajectory::profile_capacity(64)>;
+using Small = trajectory::CcTrajectory<double, 3>;
+
+/// The authenticator's verdict, scripted.
+struct FakeAuth {
+  Status verdict{Status::Ok};
+  Status verify(std::uint8_t, const route::ConstBytes*, std::size_t, const std::uint8_t*, std::size_t) const {
+    return verdict;
+  }
+};
+
+/// What RouteNode needs of the ECU, scripted (copied from test_route_units.cpp).
+struct FakeApp {
+  struct Meas {
+    double x_m{0}, y_m{0}, psi_rad{0};
+  };
+  struct Diag {
+    bool pose_fresh{true};
+  };
+  ecu::SupervisorState st{ecu::SupervisorState::Ready};
+  Meas meas{};
+  Diag diag{};
+  std::int64_t t0{0};
+  Status load_result{Status::Ok}, join_result{Status::Ok};
+  const Traj* loaded{nullptr};
+  int loads{0}, joins{0};
+  ecu::SupervisorState state() const { return st; }
+  const Meas& measurement() const { return meas; }
+  const Diag& diagnostics() const { return diag; }
+  std::int64_t trajectory_t0_us() const { return t0; }
+  Status load_trajectory(const Traj& r, std::int64_t) {
+    ++loads;
+    if (load_result == Status::Ok) loaded = &r;
+    return load_result;
+  }
+  Status join_trajectory(const Traj& r, std::int64_t t0_us, std::int64_t) {
+    ++joins;
+    if (join_result == Status::Ok) {
+      loaded = &r;
+      t0 = t0_us;
+    }
+    return join_result;
+  }
+};
+
+using Node = ecu::RouteNode<double, Traj, FakeAuth, MemStore, 300>;
+
+std::vector<std::uint8_t> encode(const route::RouteRaw& r, std::uint32_t fv) {
+  std::vector<std::uint8_t> m(route::message_size(r.n_waypoints));
+  (void)route::detail::write_message(r, r.waypoints.data(), r.n_waypoints, fv, m.data(), m.size());
+  return m;
+}
+
+/// The node, its fakes, one step boundary + transmit per call.
+struct Rig {
+  FakeAuth auth;
+  MemStore store;
+  FakeApp app;
+  std::unique_ptr<Node> node = std::make_unique<Node>();
+  std::int64_t t{0};
+  std::vector<can::Frame> out;
+  explicit Rig(const ecu::RouteNodeConfig<double>& c = ecu::RouteNodeConfig<double>{}) {
+    CHECK(node->configure(c, auth, store) == Status::Ok);
+    node->adopt(nullptr);
+  }
+  void period(bool plan = true) {
+    t += 10000;
+    node->begin_step(app, t);
+    node->end_step(app, t);
+    can::Frame tx[Node::kMaxTxPerStep];
+    const std::size_t n = node->transmit(t, tx, Node::kMaxTxPerStep);
+    for (std::size_t i = 0; i < n; ++i) out.push_back(tx[i]);
+    if (plan) (void)node->plan_pending();
+  }
+  void send(const std::vector<std::uint8_t>& m) { node->submit(m.data(), m.size(), t); }
+  int last_answer() const { return static_cast<int>(node->last_result()); }
+};
+
+int rr(route::RouteResult r) { return static_cast<int>(r); }
+
+const std::vector<Pose2<double>> kLine = {{0, 0, 0}, {50, 0, 0}};
+
+/// A path of left arcs of curvature kappa (lengths given, 0 allowed) from the origin heading +x:
+/// every joint and the end have non-zero curvature, so no zero-curvature join point lies on it.
+template <std::size_t N>
+planner::CcPath<double, N> arcs(double kappa, const std::vector<double>& lengths) {
+  planner::CcPath<double, N> p;
+  Pose2<double> at{0, 0, 0};
+  for (const double len : lengths) {
+    planner::Segment<double> s;
+    s.type = planner::SegmentType::Arc;
+    s.start = at;
+    s.length_m = len;
+    s.kappa_start_per_m = kappa;
+    CHECK(p.push(s) == Status::Ok);
+    at = planner::end_pose(s);
+  }
+  return p;
+}
+
+/// Pose on the circle of radius 1/kappa (left, from the origin heading +x) after arc length s.
+Pose2<double> on_circle(double kappa, double s) {
+  const double r = 1.0 / kappa;
+  return Pose2<double>{r * std::sin(kappa * s), r * (1.0 - std::cos(kappa * s)), kappa * s};
+}
+
+}  // namespace
+
+TEST_GROUP(RouteNodeEdges){};
+
+// valid(RoutePlanConfig): each of the eight terms refuses on its own (NaN, inf, out of range), the
+// bounds themselves as documented (> 0, join_lead_s >= 0), and a refused configure keeps the old one.
+TEST(RouteNodeEdges, EveryTermOfThePlanConfigValidity) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  using C = ecu::RoutePlanConfig<double>;
+  CHECK(ecu::valid(C{}));
+  for (const double bad : {nan, inf, -inf, 0.0, -1.0}) {
+    C c;
+    c.on_start_max_m = bad;
+    CHECK(!ecu::valid(c));
+    c = C{};
+    c.on_start_max_rad = bad;
+    CHECK(!ecu::valid(c));
+    c = C{};
+    c.join_lead_min_m = bad;
+    CHECK(!ecu::valid(c));
+  }
+  for (const double bad : {nan, inf, -inf, -1e-12}) {
+    C c;
+    c.join_lead_s = bad;
+    CHECK(!ecu::valid(c));
+  }
+  C tiny;
+  tiny.on_start_max_m = 1e-12;
+  tiny.on_start_max_rad = 1e-12;
+  tiny.join_lead_min_m = 1e-12;
+  tiny.join_lead_s = 0.0;
+  CHECK(ecu::valid(tiny));
+  ecu::RoutePlanner<double, Traj> pl;
+  C mine;
+  mine.on_start_max_m = 0.25;
+  CHECK(pl.configure(mine) == Status::Ok);
+  C bad;
+  bad.join_lead_min_m = nan;
+  bad.on_start_max_m = 3.0;
+  CHECK(pl.configure(bad) == Status::InvalidArgument);
+  DOUBLES_EQUAL(0.25, pl.config().on_start_max_m, 0.0);  // unchanged
+  // the node refuses the same parameters and stays unconfigured (inert)
+  FakeAuth auth;
+  MemStore store;
+  auto node = std::make_unique<Node>();
+  ecu::RouteNodeConfig<double> nc;
+  nc.plan.join_lead_s = nan;
+  CHECK(node->configure(nc, auth, store) == Status::InvalidArgument);
+  const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
+  node->submit(m.data(), m.size(), 0);
+  CHECK_EQUAL(0U, node->statistics().messages);
+  CHECK(!node->work_pending());
+}
+
+// route_speed_m_s / has_reverse read at most the 16 waypoints of the array even when
+// n_waypoints says more (an unverified RouteRaw): the cap and the flag of waypoint 15 count.
+TEST(RouteNodeEdges, SpeedCapAndReverseScanStopAtTheWaypointArray) {
+  route::RouteRaw r{};
+  r.speed_mm_s = 5000;
+  r.n_waypoints = 255;
+  CHECK(!ecu::has_reverse(r));
+  DOUBLES_EQUAL(5.0, ecu::route_speed_m_s<double>(r), 1e-15);
+  r.waypoints[15].speed_cap_mm_s = 1250;  // the last one in the array
+  r.waypoints[14].speed_cap_mm_s = 6000;  // above the cruise speed: no effect
+  DOUBLES_EQUAL(1.25, ecu::route_speed_m_s<double>(r), 1e-15);
+  r.waypoints[15].flags = route::kWaypointReverse;
+  CHECK(ecu::has_reverse(r));
+  r.n_waypoints = 15;  // waypoint 15 no longer belongs to the route
+  CHECK(!ecu::has_reverse(r));
+  DOUBLES_EQUAL(5.0, ecu::route_speed_m_s<double>(r), 1e-15);
+}
+
+// Limits the CC planners refuse (kappa_max 0), a zero cruise speed and a profile with a zero
+// acceleration (the trajectory build refuses) are INFEASIBLE, plan() and plan_join() alike,
+// and leave the output unbuilt.
+TEST(RouteNodeEdges, PlannerAndBuildRefusalsAreInfeasible) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *cur, info) == route::RouteResult::Accepted);
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *out, info) == route::RouteResult::Accepted);
+  route::RouteRaw k0 = make_route(2, {{10, 0, 0}, {80, 0, 0}});
+  k0.kappa_max_1e6_per_m = 0;
+  CHECK(pl->plan(k0, nullptr, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+  CHECK(!info.approach);
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *out, info) == route::RouteResult::Accepted);
+  CHECK(pl->plan_join(*cur, 1.0, k0, *out, info) == route::RouteResult::Infeasible);  // same speed, bad limits
+  CHECK(!out->ready());
+  CHECK(!info.joined);
+  // the same route with valid limits joins (the refusal above is the limits')
+  CHECK(pl->plan_join(*cur, 1.0, make_route(2, {{10, 0, 0}, {80, 0, 0}}), *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  route::RouteRaw v0 = make_route(3, kLine);
+  v0.speed_mm_s = 0;
+  CHECK(pl->plan(v0, nullptr, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+  route::RouteRaw prof = make_route(4, kLine, 3.0);
+  prof.flags = route::kFlagProfile;
+  prof.accel_max_mm_s2 = 0;  // no acceleration: the profile cannot be built
+  prof.decel_max_mm_s2 = prof.jerk_max_mm_s3 = prof.lat_accel_max_mm_s2 = 1000;
+  prof.v_start_mm_s = 0;
+  CHECK(pl->plan(prof, nullptr, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+  prof.accel_max_mm_s2 = 1000;
+  CHECK(pl->plan(prof, nullptr, *out, info) == route::RouteResult::Accepted);
+  CHECK(out->profiled());
+}
+
+// engage_from_anywhere off: plan() ignores a pose off the route's start (no approach, the path
+// starts on waypoint 0 and is the 50 m line).
+TEST(RouteNodeEdges, PlanWithoutEngageFromAnywhereIgnoresThePose) {
+  ecu::RoutePlanConfig<double> c;
+  c.engage_from_anywhere = false;
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(c) == Status::Ok);
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const Pose2<double> pose{-10, 5, 1.0};
+  CHECK(!pl->on_pose(pose, Pose2<double>{0, 0, 0}));
+  CHECK(pl->plan(make_route(1, kLine), &pose, *out, info) == route::RouteResult::Accepted);
+  CHECK(!info.approach);
+  DOUBLES_EQUAL(0.0, info.route_start_s_m, 0.0);
+  DOUBLES_EQUAL(0.0, out->path()[0].start.x_m, 1e-12);
+  DOUBLES_EQUAL(0.0, out->path()[0].start.y_m, 1e-12);
+  DOUBLES_EQUAL(50.0, out->length_m(), 1e-9);
+}
+
+// A reversing (profiled) route planned from a pose off its start: the approach leg is forward
+// CC-Dubins from the pose, the route's own legs CC-Reeds-Shepp (a reverse segment follows), and
+// the route proper begins exactly where the forward approach segments end.
+TEST(RouteNodeEdges, ReverseRouteGetsAForwardApproach) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  route::RouteRaw rv = make_route(2, {{0, 0, 0}, {-20, 0, 0}});
+  rv.waypoints[1].flags = route::kWaypointReverse;
+  rv.flags = route::kFlagProfile | route::kFlagStopAtEnd;
+  rv.accel_max_mm_s2 = rv.decel_max_mm_s2 = rv.jerk_max_mm_s3 = rv.lat_accel_max_mm_s2 = 1000;
+  const Pose2<double> pose{-10, 5, 1.0};
+  CHECK(pl->plan(rv, &pose, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.approach);
+  CHECK(out->profiled());
+  DOUBLES_EQUAL(-10.0, out->path()[0].start.x_m, 1e-12);
+  DOUBLES_EQUAL(5.0, out->path()[0].start.y_m, 1e-12);
+  double s = 0.0;
+  std::size_t k = 0;
+  for (; k < out->size() && out->path()[k].direction == 1 && s < info.route_start_s_m - 1e-9; ++k) {
+    s += out->path()[k].length_m;
+  }
+  DOUBLES_EQUAL(info.route_start_s_m, s, 1e-9);  // the approach is forward segments only
+  CHECK(info.route_start_s_m >= std::hypot(10.0, 5.0));
+  bool reverse_after = false;
+  for (; k < out->size(); ++k) reverse_after = reverse_after || out->path()[k].direction == -1;
+  CHECK(reverse_after);
+}
+
+// An approach leg longer than a 3-segment trajectory holds is INFEASIBLE (the route alone fits).
+TEST(RouteNodeEdges, ApproachOverCapacityIsInfeasible) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Small>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto out = std::make_unique<Small>();
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(1, {{0, 0, 0}, {30, 0, 0}});
+  CHECK(pl->plan(r, nullptr, *out, info) == route::RouteResult::Accepted);
+  const Pose2<double> pose{-10, 5, 1.0};
+  CHECK(pl->plan(r, &pose, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+}
+
+// The join's kept part when no point of zero curvature lies on the current path (three arcs,
+// one of zero length between them): cut at s = 1 m, the join is at the path's end (s = 15 m,
+// 14 m after the cut, the run-out starts there with kappa 0), the kept pieces are 4, 5 and 5 m
+// (the empty arc dropped) and the join leg starts at the circle's pose there.
+TEST(RouteNodeEdges, JoinWithoutZeroCurvatureOnThePathIsAtItsEnd) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  const planner::CcPath<double, 64> p = arcs<64>(0.1, {5.0, 0.0, 5.0, 5.0});
+  CHECK(cur->build(p, 5.0) == Status::Ok);
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(2, {{11, 40, 1.5708}, {11, 80, 1.5708}});
+  CHECK(pl->plan_join(*cur, 0.2, r, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  DOUBLES_EQUAL(14.0, info.join_s_m, 1e-9);
+  const Pose2<double> e = on_circle(0.1, 15.0);
+  DOUBLES_EQUAL(e.x_m, info.join_pose.x_m, 1e-9);
+  DOUBLES_EQUAL(e.y_m, info.join_pose.y_m, 1e-9);
+  DOUBLES_EQUAL(e.psi_rad, info.join_pose.psi_rad, 1e-9);
+  DOUBLES_EQUAL(4.0, out->path()[0].length_m, 1e-9);
+  DOUBLES_EQUAL(5.0, out->path()[1].length_m, 1e-9);
+  DOUBLES_EQUAL(5.0, out->path()[2].length_m, 1e-9);
+  const Pose2<double> c1 = on_circle(0.1, 1.0);
+  DOUBLES_EQUAL(c1.x_m, out->path()[0].start.x_m, 1e-12);
+  DOUBLES_EQUAL(c1.y_m, out->path()[0].start.y_m, 1e-12);
+  DOUBLES_EQUAL(e.x_m, out->path()[3].start.x_m, 1e-9);
+  DOUBLES_EQUAL(e.y_m, out->path()[3].start.y_m, 1e-9);
+  CHECK(info.route_start_s_m > info.join_s_m);
+  // cut before the path's start (t = -0.2 s, s = -1 m): the lead-in line, then the three arcs
+  CHECK(pl->plan_join(*cur, -0.2, r, *out, info) == route::RouteResult::Accepted);
+  DOUBLES_EQUAL(16.0, info.join_s_m, 1e-9);
+  CHECK(out->path()[0].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(1.0, out->path()[0].length_m, 1e-12);
+}
+
+// The same kept parts in a 3-segment trajectory do not fit: the lead-in line + three arcs
+// (cut before the start), or three arcs + the run-out line (a lead of 20 m past the path's
+// 15 m): INFEASIBLE, the output unbuilt.
+TEST(RouteNodeEdges, JoinKeptPartOverCapacityIsInfeasible) {
+  auto cur = std::make_unique<Small>();
+  auto out = std::make_unique<Small>();
+  CHECK(cur->build(arcs<3>(0.1, {5.0, 5.0, 5.0}), 5.0) == Status::Ok);
+  const route::RouteRaw r = make_route(2, {{11, 40, 1.5708}, {11, 80, 1.5708}});
+  ecu::PlannedRoute<double> info;
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Small>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  CHECK(pl->plan_join(*cur, -0.2, r, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+  CHECK(!info.joined);
+  ecu::RoutePlanConfig<double> far;
+  far.join_lead_s = 4.0;  // 20 m at 5 m/s
+  CHECK(pl->configure(far) == Status::Ok);
+  CHECK(pl->plan_join(*cur, 0.2, r, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+  // in a 64-segment trajectory the far join fits: on the run-out, 20 m after the cut
+  auto cur64 = std::make_unique<Traj>();
+  auto out64 = std::make_unique<Traj>();
+  CHECK(cur64->build(arcs<64>(0.1, {5.0, 5.0, 5.0}), 5.0) == Status::Ok);
+  auto pl64 = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl64->configure(far) == Status::Ok);
+  const route::RouteRaw r64 = make_route(2, {{9, 40, 1.5708}, {9, 80, 1.5708}});
+  CHECK(pl64->plan_join(*cur64, 0.2, r64, *out64, info) == route::RouteResult::Accepted);
+  DOUBLES_EQUAL(20.0, info.join_s_m, 1e-9);
+  CHECK(out64->path()[3].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(6.0, out64->path()[3].length_m, 1e-9);
+}
+
+// Without a readable freshness store, authentic routes are SECURITY_UNAVAILABLE, replayed ones
+// included (counter 0 <= 0); a message that fails its CRC keeps its own code (BAD_CRC); nothing
+// is loaded or stored.
+TEST(RouteNodeEdges, SecurityUnavailableDoesNotHideMalformedMessages) {
+  Rig r;
+  r.store.provisioned = false;
+  CHECK(r.node->configure(ecu::RouteNodeConfig<double>{}, r.auth, r.store) == Status::Ok);
+  CHECK(!r.node->security_available());
+  r.send(encode(make_route(3, kLine), 0));  // counter 0: a replay of the (unreadable) last one
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::SecurityUnavailable), r.last_answer());
+  std::vector<std::uint8_t> m = encode(make_route(4, kLine), 5);
+  m[30] ^= 0x01;
+  r.send(m);
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::BadCrc), r.last_answer());
+  CHECK_EQUAL(4, r.node->last_route_id());
+  r.auth.verdict = Status::CorruptInput;
+  r.send(encode(make_route(5, kLine), 6));
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::AuthFailed), r.last_answer());
+  CHECK_EQUAL(0, r.app.loads);
+  CHECK_EQUAL(0U, r.store.stores);
+  CHECK_EQUAL(3U, r.node->statistics().rejected);
+}
+
+// A route that arrives while TRACKING with no reference at all (adopt(nullptr)): planned as from
+// rest, but its swap needs a join on the same engagement before the join point (s = 0, already
+// passed): BUSY, nothing loaded or joined, its counter used up.
+TEST(RouteNodeEdges, TrackingWithoutAReferenceCannotJoin) {
+  Rig r;
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.period();
+  r.send(encode(make_route(3, kLine), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::Busy), r.last_answer());
+  CHECK_EQUAL(3, r.node->last_route_id());
+  CHECK_EQUAL(0, r.app.loads);
+  CHECK_EQUAL(0, r.app.joins);
+  CHECK_EQUAL(0, r.node->active_route_id());
+  CHECK(r.node->active() == nullptr);
+  CHECK_EQUAL(1U, r.store.value);
+  CHECK_EQUAL(1U, r.node->last_freshness());
+}
+
+// The swap re-checks the state: a join planned while TRACKING finds the ECU READY at the boundary
+// (neither joined nor loaded: BUSY); a route planned in READY finds it in SAFE_STOP (not loaded: BUSY).
+TEST(RouteNodeEdges, SwapRefusedWhenTheStateChangedBeforeTheBoundary) {
+  Rig r;
+  r.send(encode(make_route(3, kLine), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), r.last_answer());
+  CHECK_EQUAL(1, r.app.loads);
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.app.t0 = r.t;
+  r.period();
+  r.send(encode(make_route(5, {{20, 0, 0}, {80, 0, 0}}), 2));
+  (void)r.node->plan_pending();
+  r.app.st = ecu::SupervisorState::Ready;  // disengaged meanwhile
+  r.period(false);
+  CHECK_EQUAL(rr(route::RouteResult::Busy), r.last_answer());
+  CHECK_EQUAL(5, r.node->last_route_id());
+  CHECK_EQUAL(0, r.app.joins);
+  CHECK_EQUAL(1, r.app.loads);
+  CHECK_EQUAL(3, r.node->active_route_id());
+  r.send(encode(make_route(6, kLine), 3));
+  (void)r.node->plan_pending();
+  r.app.st = ecu::SupervisorState::SafeStop;
+  r.period(false);
+  CHECK_EQUAL(rr(route::RouteResult::Busy), r.last_answer());
+  CHECK_EQUAL(6, r.node->last_route_id());
+  CHECK_EQUAL(1, r.app.loads);
+  CHECK_EQUAL(3, r.node->active_route_id());
+  CHECK_EQUAL(3U, r.node->last_freshness());  // both counters used up
+}
+
+// Each condition of the engage-from-anywhere trigger (end_step) on its own: option off, TRACKING,
+// pose stale, x / y / psi not finite, no route from the bus, a job pending, on the route's start;
+// INIT and READY both trigger.
+TEST(RouteNodeEdges, EveryConditionOfTheApproachTrigger) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  {  // no route from the bus (the adopted one is id 0): no approach
+    Rig r;
+    r.app.meas = FakeApp::Meas{-10, 5, 1.0};
+    r.node->end_step(r.app, r.t);
+    CHECK(!r.node->work_pending());
+  }
+  {  // the option off
+    ecu::RouteNodeConfig<double> c;
+    c.plan.engage_from_anywhere = false;
+    Rig r(c);
+    r.send(encode(make_route(3, kLine), 1));
+    r.period();
+    r.period();
+    CHECK_EQUAL(3, r.node->active_route_id());
+    r.app.meas = FakeApp::Meas{-10, 5, 1.0};
+    r.node->end_step(r.app, r.t);
+    CHECK(!r.node->work_pending());
+  }
+  Rig r;
+  r.send(encode(make_route(3, kLine), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(3, r.node->active_route_id());
+  r.node->end_step(r.app, r.t);  // on the route's start
+  CHECK(!r.node->work_pending());
+  const FakeApp::Meas off{-10, 5, 1.0};
+  const FakeApp::Meas bad[3] = {{-10, nan, 1.0}, {-10, 5, inf}, {inf, 5, 1.0}};
+  for (const FakeApp::Meas& b : bad) {
+    r.app.meas = b;
+    r.node->end_step(r.app, r.t);
+    CHECK(!r.node->work_pending());
+  }
+  r.app.meas = off;
+  r.app.diag.pose_fresh = false;
+  r.node->end_step(r.app, r.t);
+  CHECK(!r.node->work_pending());
+  r.app.diag.pose_fresh = true;
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.node->end_step(r.app, r.t);
+  CHECK(!r.node->work_pending());
+  r.app.st = ecu::SupervisorState::Fault;
+  r.node->end_step(r.app, r.t);
+  CHECK(!r.node->work_pending());
+  // a message pending (submitted from the start pose): the trigger waits, the message is not lost
+  r.app.st = ecu::SupervisorState::Ready;
+  r.app.meas = FakeApp::Meas{0, 0, 0};
+  r.node->end_step(r.app, r.t);
+  r.send(encode(make_route(4, kLine), 2));
+  r.app.meas = off;
+  r.node->end_step(r.app, r.t);  // Submitted
+  (void)r.node->plan_pending();
+  r.node->end_step(r.app, r.t);  // Done
+  CHECK(!r.node->work_pending());
+  r.t += 10000;
+  r.node->begin_step(r.app, r.t);
+  can::Frame tx[Node::kMaxTxPerStep];
+  (void)r.node->transmit(r.t, tx, Node::kMaxTxPerStep);
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), r.last_answer());
+  CHECK_EQUAL(4, r.node->active_route_id());
+  CHECK(!r.node->active_plan().approach);
+  CHECK_EQUAL(0U, r.node->statistics().approaches);
+  // now idle, READY and off the start: the approach is posted
+  r.node->end_step(r.app, r.t);
+  CHECK(r.node->work_pending());
+  // INIT triggers too (a fresh rig)
+  Rig i;
+  i.send(encode(make_route(3, kLine), 1));
+  i.period();
+  i.period();
+  i.app.st = ecu::SupervisorState::Init;
+  i.app.meas = off;
+  i.node->end_step(i.app, i.t);
+  CHECK(i.node->work_pending());
+}
+
+// An approach whose swap the ECU refuses is remembered: no new attempt from the same pose (within
+// the on-start tolerance of it), a new attempt from a pose off it, and once the ECU loads again
+// the approach from a new pose is applied.
+TEST(RouteNodeEdges, RefusedApproachIsNotRetriedFromTheSamePose) {
+  Rig r;
+  r.send(encode(make_route(3, kLine), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(1, r.app.loads);
+  r.app.load_result = Status::NotReady;
+  r.app.meas = FakeApp::Meas{-10, 5, 1.0};
+  r.period();  // posted and planned
+  r.period();  // swap refused
+  CHECK_EQUAL(2, r.app.loads);
+  CHECK_EQUAL(0U, r.node->statistics().approaches);
+  CHECK_EQUAL(3, r.node->active_route_id());
+  r.app.meas = FakeApp::Meas{-10.2, 5.1, 1.05};  // within 0.5 m / 0.1 rad of the attempt
+  for (int k = 0; k < 5; ++k) r.period();
+  CHECK_EQUAL(2, r.app.loads);
+  CHECK(!r.node->work_pending());
+  r.app.meas = FakeApp::Meas{-20, 5, 1.0};  // off the attempt: a new one
+  r.period();
+  r.period();
+  CHECK_EQUAL(3, r.app.loads);
+  r.app.load_result = Status::Ok;
+  for (int k = 0; k < 3; ++k) r.period();  // still on that (refused) attempt: nothing
+  CHECK_EQUAL(3, r.app.loads);
+  r.app.meas = FakeApp::Meas{-20, 15, 0.0};
+  r.period();
+  r.period();
+  CHECK_EQUAL(4, r.app.loads);
+  CHECK_EQUAL(1U, r.node->statistics().approaches);
+  CHECK(r.node->active_plan().approach);
+  DOUBLES_EQUAL(-20.0, r.node->active()->path()[0].start.x_m, 1e-12);
+  DOUBLES_EQUAL(15.0, r.node->active()->path()[0].start.y_m, 1e-12);
+  CHECK_EQUAL(3, r.node->active_route_id());  // an approach keeps the route id
+  CHECK_EQUAL(0U, r.node->statistics().rejected);  // approaches are never answered
+}
+
+// transmit() without room writes nothing and consumes nothing: the queued answer and the first
+// periodic status go out at the next call with room (answer first, then the periodic one).
+TEST(RouteNodeEdges, TransmitWithoutRoomKeepsEverything) {
+  Rig r;
+  r.node->report_transport_error();
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK_EQUAL(0U, r.node->transmit(0, tx, 0));
+  CHECK_EQUAL(0U, r.node->statistics().status_frames);
+  CHECK_EQUAL(0U, r.node->statistics().answers);
+  CHECK_EQUAL(2U, r.node->transmit(0, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(1U, r.node->statistics().answers);
+  CHECK_EQUAL(2U, r.node->statistics().status_frames);
+  using Rs = can::gen::RouteStatus<double>;
+  CHECK_EQUAL(rr(route::RouteResult::TransportError),
+              static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[0].data).value));
+  CHECK_EQUAL(0U, static_cast<unsigned>(can::alive_counter(tx[0])));
+  CHECK_EQUAL(1U, static_cast<unsigned>(can::alive_counter(tx[1])));
+  CHECK_EQUAL(0U, r.node->transmit(50000, tx, Node::kMaxTxPerStep));   // next periodic at 100 ms
+  CHECK_EQUAL(1U, r.node->transmit(100000, tx, Node::kMaxTxPerStep));
+}
+
+// Progress while TRACKING, sampled when a ROUTE_STATUS goes out (an answer forces one): 20 of 200
+// after 1 s of the 50 m line at 5 m/s; a reference that can no longer be sampled, or an adopted
+// one without a route part (unbuilt, length 0), keeps the last value instead of 40 or a 0/0.
+TEST(RouteNodeEdges, ProgressKeptWithoutASampleOrARoutePart) {
+  Rig r;
+  auto line = std::make_unique<Traj>();
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *line, info) == route::RouteResult::Accepted);
+  r.node->adopt(line.get());
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.app.t0 = 1000000;
+  r.node->end_step(r.app, 1000000);
+  can::Frame tx[Node::kMaxTxPerStep];
+  r.node->report_transport_error();
+  CHECK_EQUAL(2U, r.node->transmit(2000000, tx, Node::kMaxTxPerStep));  // the answer + the first periodic
+  CHECK_EQUAL(20, r.node->progress_raw());
+  using Rs = can::gen::RouteStatus<double>;
+  CHECK_EQUAL(20, static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
+  planner::CcPath<double, 64> empty;
+  CHECK(line->build(empty, 5.0) == Status::InvalidArgument);  // no longer sampleable
+  r.node->report_transport_error();
+  CHECK_EQUAL(1U, r.node->transmit(3000000, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(20, r.node->progress_raw());
+  auto unbuilt = std::make_unique<Traj>();
+  r.node->adopt(unbuilt.get());
+  r.node->report_transport_error();
+  CHECK_EQUAL(1U, r.node->transmit(3500000, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(20, r.node->progress_raw());
+  // the control: a fresh line adopted at the same times reports 40 at 2 s
+  auto line2 = std::make_unique<Traj>();
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *line2, info) == route::RouteResult::Accepted);
+  r.node->adopt(line2.get());
+  r.node->report_transport_error();
+  CHECK_EQUAL(1U, r.node->transmit(3000000, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(40, r.node->progress_raw());
+}
+
+// plan() given a pose that is not finite (the node never passes one; the planner must refuse it
+// itself): the approach leg from it fails, INFEASIBLE, the output unbuilt.
+TEST(RouteNodeEdges, ApproachFromANonFinitePoseIsInfeasible) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const Pose2<double>& p : {Pose2<double>{nan, 0, 0}, Pose2<double>{0, inf, 0}, Pose2<double>{0, 0, nan}}) {
+    CHECK(pl->plan(make_route(1, kLine), nullptr, *out, info) == route::RouteResult::Accepted);
+    CHECK(pl->plan(make_route(1, kLine), &p, *out, info) == route::RouteResult::Infeasible);
+    CHECK(!out->ready());
+  }
+}
+
+// Cuts far outside the current path (50 m line at 5 m/s): 1000 s before its start or after its
+// end the kept part is the 5 m lead (a line on the lead-in / run-out, join_s_m = 5); at 1e17 s the
+// 5 m lead vanishes in the rounding of s (ulp 64 m): no kept part, INFEASIBLE, the output unbuilt.
+TEST(RouteNodeEdges, JoinWithACutFarBeforeOrAfterThePath) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *cur, info) == route::RouteResult::Accepted);
+  CHECK(pl->plan_join(*cur, -1000.0, make_route(2, {{-4990, 0, 0}, {-4900, 0, 0}}), *out, info) ==
+        route::RouteResult::Accepted);
+  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-9);
+  DOUBLES_EQUAL(-4995.0, info.join_pose.x_m, 1e-9);
+  CHECK(pl->plan_join(*cur, 1000.0, make_route(2, {{5010, 0, 0}, {5100, 0, 0}}), *out, info) ==
+        route::RouteResult::Accepted);
+  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-9);
+  DOUBLES_EQUAL(5005.0, info.join_pose.x_m, 1e-9);
+  CHECK(pl->plan_join(*cur, -1e17, make_route(2, {{-4990, 0, 0}, {-4900, 0, 0}}), *out, info) ==
+        route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+  CHECK(!info.joined);
+  CHECK(pl->plan_join(*cur, 1e17, make_route(2, {{5010, 0, 0}, {5100, 0, 0}}), *out, info) ==
+        route::RouteResult::Infeasible);
+  CHECK(!out->ready());
+}
+
+// A route whose two waypoints coincide, received off its start: the trajectory is the approach
+// alone (the route part has length 0, route_start_s_m == length). Its progress is not computed
+// (0 / 0): it stays 0 on the approach and after its end, where a division would report 200.
+TEST(RouteNodeEdges, ApproachOnlyRouteHasNoProgress) {
+  Rig r;
+  r.app.meas = FakeApp::Meas{-10, 5, 1.0};
+  r.period();
+  r.send(encode(make_route(3, {{0, 0, 0}, {0, 0, 0}}), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), r.last_answer());
+  CHECK(r.node->active_plan().approach);
+  DOUBLES_EQUAL(r.node->active()->length_m(), r.node->active_plan().route_start_s_m, 0.0);
+  CHECK(r.node->active()->length_m() > std::hypot(10.0, 5.0));
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.app.t0 = r.t;
+  r.node->end_step(r.app, r.t);
+  can::Frame tx[Node::kMaxTxPerStep];
+  for (const std::int64_t dt : {1000000, 100000000}) {  // on the approach, long after its end
+    r.node->report_transport_error();
+    CHECK(r.node->transmit(r.t + dt, tx, Node::kMaxTxPerStep) >= 1U);
+    CHECK_EQUAL(0, r.node->progress_raw());
+  }
+}
+
+// Not tested (reported): plan_join at a cut of -denorm_min s on a reference slower than 0.5 m/s
+// gives s_cut = -0.0, the lead-in push of route_plan.hpp line 225 gets length 0 and the join is
+// INFEASIBLE, where a cut at 0 s or -1e-300 s is ACCEPTED (join_s_m 2). Expected ACCEPTED with
+// join_s_m == 2 for make_route(2, {{10,0,0},{80,0,0}}, 0.4) on the 50 m line at 0.4 m/s. Not
+// reachable from RouteNode (its cut is a whole number of microseconds).
