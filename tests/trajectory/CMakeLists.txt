@@ -27,3 +27,6 @@ ztrack_add_cpputest(test_trajectory_random_paths SOURCES test_random_paths.cpp L
 ztrack_add_cpputest(test_trajectory_cusps SOURCES test_cusps.cpp LIBS ztrack_core LABELS trajectory TIMEOUT 120)
 ztrack_add_cpputest(test_trajectory_cusps_closed_loop SOURCES test_cusps_closed_loop.cpp LIBS ztrack_core
                     LABELS trajectory closed_loop TIMEOUT 120)
+
+# Refusals and rare branches of the speed profile and the CC trajectory.
+ztrack_add_cpputest(test_trajectory_edges SOURCES test_trajectory_edges.cpp LIBS ztrack_core LABELS trajectory)

@@ -493,9 +493,12 @@ class SpeedProfile {
     return true;
   }
 
-  /// True when speed v is under the exact cap on [p0, p1]: |kappa| is linear on each
+  /// True when speed v is under the exact cap on [p0, p1): |kappa| is linear on each
   /// segment, so its largest values are at p0, p1 and the segment joints between (exact, up
-  /// to a relative 1e-9 for rounding). Cost O(log n + joints in the range).
+  /// to a relative 1e-9 + 64 eps for rounding). A segment starting at p1 is left to the next
+  /// piece, which starts there with its own speed (a curve ending on the joint of a line and an
+  /// arc was refused: its larger end speed was checked against the arc). Cost O(log n + joints
+  /// in the range).
   template <std::size_t N>
   bool region_ok(const planner::CcPath<S, N>& path, const std::array<S, N>& seg_s, S p0, S p1, S v) const {
     const S lat = lim_.lat_accel_max_m_s2 * (S(1) + c<S>(1e-9)) + c<S>(64) * m::epsilon<S>();
@@ -509,14 +512,16 @@ class SpeedProfile {
         hi = mid;
       }
     }
-    for (std::size_t i = lo; i < path.size() && !(seg_s[i] > p1); ++i) {
+    for (std::size_t i = lo; i < path.size() && (i == lo || seg_s[i] < p1); ++i) {
       const planner::Segment<S>& seg = path[i];
       const S a = m::clamp(p0 - seg_s[i], S(0), seg.length_m);
       const S e = m::clamp(p1 - seg_s[i], S(0), seg.length_m);
       if (v2 * m::abs(planner::kappa_at(seg, a)) > lat) return false;
       if (v2 * m::abs(planner::kappa_at(seg, e)) > lat) return false;
     }
-    return !(v > lim_.speed_m_s * (S(1) + c<S>(1e-9)));
+    // 1e-9 alone rounds away in float (a 30 m line at 3.3 m/s was refused: the up curve's last
+    // sample lands 2 ulp above the cruise speed).
+    return !(v > lim_.speed_m_s * (S(1) + c<S>(1e-9) + c<S>(64) * m::epsilon<S>()));
   }
 
   /// Distance x and speed v at time tau into the S-curve sc from v0 with jerk J (signed).
