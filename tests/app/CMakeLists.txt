@@ -1,6 +1,6 @@
 # The controllers: the product (app::TrackingController), the evaluation baselines (eval::),
 # and the geometric steering laws the baselines use.
-ztrack_add_cpputest(test_app SOURCES test_controllers.cpp test_geometric.cpp LIBS ztrack_core LABELS app)
+ztrack_add_cpputest(test_app SOURCES test_controllers.cpp test_geometric.cpp test_actuator_compensation.cpp LIBS ztrack_core LABELS app)
 
 # Core source rules on the headers owned here.
 set(_zt_inc ${PROJECT_SOURCE_DIR}/core/include/ztrack)
@@ -24,3 +24,6 @@ ztrack_add_cortex_m_compile_check(app.cortex_m4f_build SOURCE ${CMAKE_CURRENT_SO
   OUT ${CMAKE_CURRENT_BINARY_DIR}/app_cortex_m4f.o
   INC ${PROJECT_SOURCE_DIR}/core/include SYS_INC ${_zt_app_eigen_inc}
   FORBID_DOUBLE LABELS unit app firmware)
+
+# The product controller's refusals and degraded paths (app/tracking_controller.hpp).
+ztrack_add_cpputest(test_app_tracking_edges SOURCES test_tracking_controller_edges.cpp LIBS ztrack_core LABELS app)

@@ -6,3 +6,6 @@ ztrack_add_cpputest(test_loop SOURCES test_closed_loop.cpp test_bicycle_plant.cp
 # No heap in the loop, the product controller and the plant (plain program with the shared allocation counter).
 ztrack_add_no_alloc_test(loop.no_alloc TARGET test_loop_no_alloc SOURCE test_loop_no_alloc.cpp
   LIBS ztrack_core LABELS unit loop)
+
+# The bicycle plant's parameter checks, end stops and gear conditions (loop/bicycle_plant.hpp).
+ztrack_add_cpputest(test_loop_plant_edges SOURCES test_bicycle_plant_edges.cpp LIBS ztrack_core LABELS loop)

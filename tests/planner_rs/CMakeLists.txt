@@ -19,3 +19,7 @@ ztrack_add_cortex_m_compile_check(test_planner_rs_cortex_m4f_build SOURCE ${CMAK
   OUT ${CMAKE_CURRENT_BINARY_DIR}/planner_rs_cortex_m4f.o
   INC ${PROJECT_SOURCE_DIR}/core/include SYS_INC ${_zt_rs_eigen_inc}
   FORBID_DOUBLE LABELS unit planner_rs firmware)
+
+# Refusals and rare branches of the CC-Dubins and CC-Reeds-Shepp planners.
+ztrack_add_cpputest(test_planner_cc_edges SOURCES test_cc_planner_edges.cpp LIBS ztrack_core LABELS planner_rs)
+target_include_directories(test_planner_cc_edges PRIVATE ${PROJECT_SOURCE_DIR}/tests/planner)
