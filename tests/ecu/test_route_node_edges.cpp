@@ -648,6 +648,27 @@ TEST(RouteNodeEdges, ApproachFromANonFinitePoseIsInfeasible) {
   }
 }
 
+// A RouteRaw handed to the planner directly with a waypoint count outside [2, 16] (the node's
+// verify_route refuses it first) is Infeasible in plan and plan_join, the output unbuilt; the
+// loops would otherwise index past the 16 waypoints. Found by reading the gaps of this file.
+TEST(RouteNodeEdges, WaypointCountOutsideTheArrayIsInfeasible) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *cur, info) == route::RouteResult::Accepted);
+  for (std::uint8_t n : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{17}, std::uint8_t{255}}) {
+    route::RouteRaw r = make_route(2, kLine);
+    r.n_waypoints = n;
+    CHECK(pl->plan(make_route(1, kLine), nullptr, *out, info) == route::RouteResult::Accepted);
+    CHECK(pl->plan(r, nullptr, *out, info) == route::RouteResult::Infeasible);
+    CHECK(!out->ready());
+    CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Infeasible);
+    CHECK(!out->ready());
+  }
+}
+
 // Cuts far outside the current path (50 m line at 5 m/s): 1000 s before its start or after its
 // end the kept part is the 5 m lead (a line on the lead-in / run-out, join_s_m = 5); at 1e17 s the
 // 5 m lead vanishes in the rounding of s (ulp 64 m): no kept part, INFEASIBLE, the output unbuilt.

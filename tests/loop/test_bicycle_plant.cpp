@@ -138,7 +138,7 @@ TEST(BicyclePlant, ReverseGearEngagedAtStandstillOnly) {
 TEST(BicyclePlant, AccelerationDeadTimeShiftsTheCommandExactly) {
   loop::BicyclePlant<double, 64> pl;
   loop::BicyclePlantParams<double> p;
-  p.delay_accel_s = 0.045;  // not a multiple of the 1 ms sub-step: the split is exercised
+  p.delay_accel_s = 0.045;  // a multiple of the 1 ms sub-step (split inside a sub-step: test_bicycle_plant_edges.cpp)
   CHECK_EQUAL(int(Status::Ok), int(pl.configure(p)));
   loop::BicyclePlantState<double> x0{};
   x0.v_m_s = 2.0;

@@ -112,12 +112,12 @@ class RoutePlanner {
   const RoutePlanConfig<S>& config() const { return cfg_; }
 
   /// Plans route r into out as received, or (engage from anywhere, pose given and off the first
-  /// waypoint) with a CC-Dubins approach from *pose. Accepted, or Infeasible (limits refused,
-  /// waypoints not connectable, over capacity, trajectory not buildable); out is then unbuilt.
-  /// Cost: one planner query per leg plus the build.
+  /// waypoint) with a CC-Dubins approach from *pose. Accepted, or Infeasible (a waypoint count
+  /// outside [2, 16], limits refused, waypoints not connectable, over capacity, trajectory not
+  /// buildable); out is then unbuilt. Cost: one planner query per leg plus the build.
   route::RouteResult plan(const route::RouteRaw& r, const Pose2<S>* pose, Traj& out, PlannedRoute<S>& info) {
     info = PlannedRoute<S>{};
-    if (!configure_planners(r)) return fail(out);
+    if (!waypoint_count_ok(r) || !configure_planners(r)) return fail(out);
     Pose2<S> wps[route::kMaxWaypoints + 1];
     std::size_t n = 0;
     const Pose2<S> first = waypoint_pose<S>(r.waypoints[0]);
@@ -135,10 +135,12 @@ class RoutePlanner {
 
   /// Plans route r as a join onto cur while TRACKING, cut at cur's time t_cut_s (the new
   /// trajectory's t = 0 is t_cut_s of cur): see the file comment. Accepted, or Infeasible
-  /// (cur not built or profiled, r profiled or of another speed, no waypoint ahead, planning
-  /// failed); out is then unbuilt. Cost: O(segments of cur) plus plan().
+  /// (a waypoint count outside [2, 16], cur not built or profiled, r profiled or of another
+  /// speed, no waypoint ahead, planning failed); out is then unbuilt. Cost: O(segments of cur)
+  /// plus plan().
   route::RouteResult plan_join(const Traj& cur, S t_cut_s, const route::RouteRaw& r, Traj& out, PlannedRoute<S>& info) {
     info = PlannedRoute<S>{};
+    if (!waypoint_count_ok(r)) return fail(out);
     if (!cur.ready() || cur.profiled() || (r.flags & route::kFlagProfile) != 0U || has_reverse(r)) return fail(out);
     const S v = cur.speed_m_s();
     if (!(m::abs(route_speed_m_s<S>(r) - v) <= c<S>(0.0015))) return fail(out);
@@ -179,6 +181,11 @@ class RoutePlanner {
 
  private:
   /// Leaves out unbuilt (an empty path is refused by build) and reports INFEASIBLE.
+  // The waypoint loops index r.waypoints by r.n_waypoints: a RouteRaw that did not pass
+  // route::check_ranges (more than 16) would read and write past the arrays.
+  static bool waypoint_count_ok(const route::RouteRaw& r) {
+    return r.n_waypoints >= route::kMinWaypoints && r.n_waypoints <= route::kMaxWaypoints;
+  }
   route::RouteResult fail(Traj& out) {
     path_.clear();
     (void)out.build(path_, S(1));
