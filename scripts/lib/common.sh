@@ -153,9 +153,9 @@ zt_run_host_asan() {
     find "$out" -name '*.gcda' -delete
     zt_ctest "host (ASan+UBSan)" --preset host-asan -LE vcan || rc=1
     # The gate's own floors are the targets: 98 % lines, 90 % branches, 100 % of can/ and
-    # ecu/ lines. This run meets all but the branches (README "Figures": 98.2 % lines, 77.5 %
-    # branches, can/ and ecu/ 100 % at -O2), so only the branch floor is lowered, to just below.
-    if ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-77} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
+    # ecu/ lines. This run meets all but the branches (README "Figures": 99.3 % lines, 83.4 %
+    # branches, can/ and ecu/ 100 %), so only the branch floor is lowered, to just below.
+    if ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-83} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
       ZT_PASSED=$((ZT_PASSED + 1)); ZT_SUITES+=("coverage gate: 1/1")
     else
       zt_log "coverage: below the gate (scripts/coverage-gate)"
