@@ -32,3 +32,6 @@ if(NOT CMAKE_CROSSCOMPILING)
       FAIL_REGULAR_EXPRESSION "FAIL:" PASS_REGULAR_EXPRESSION "isotp vm: [0-9]+ passed, 0 failed")
   endif()
 endif()
+
+# Refusals and rare branches of the ISO-TP sender and receiver.
+ztrack_add_cpputest(test_isotp_edges SOURCES test_isotp_edges.cpp LIBS ztrack_core LABELS isotp can)

@@ -2,7 +2,8 @@
 // (docs/protocol.md "ISO-TP"): single frame, first frame + consecutive frames with
 // sequence numbers, the flow-control frames it emits (block size and STmin configurable),
 // N_Cr supervision on integer-microsecond time passed in, and every failure reported as an
-// isotp::Error with the reception abandoned (a message is delivered whole or not at all).
+// isotp::Error with the reception abandoned (a message is delivered whole or not at all), except
+// a frame of unknown type or without data (BadFrame), which ISO 15765-2 ignores.
 // Capacity is the longest message it accepts; a longer first frame is answered FC.OVFLW.
 #pragma once
 

@@ -135,9 +135,12 @@ class Sender {
         break;
       }
       case FlowStatus::Wait:
-        if (++waits_ > cfg_.max_wait_frames) {
+        // Compared before counting: the uint8_t count wrapped at 255, and max_wait_frames = 255
+        // accepted WAITs without limit.
+        if (waits_ >= cfg_.max_wait_frames) {
           fail(Error::WaitLimit);
         } else {
+          ++waits_;
           fc_deadline_us_ = now_us + cfg_.n_bs_us;
         }
         break;
