@@ -31,3 +31,6 @@ if(NOT CMAKE_CROSSCOMPILING)
             ${PROJECT_SOURCE_DIR}/core/include/ztrack/can/messages_generated.hpp)
   set_tests_properties(dbc.generated_tables_in_sync PROPERTIES LABELS "dbc;can" TIMEOUT 120)
 endif()
+
+# Range ends of the signal codec, every rx check outcome, and the vehicle node's refusals.
+ztrack_add_cpputest(test_can_edges SOURCES test_can_edges.cpp LIBS ztrack_hal ztrack_core LABELS can)

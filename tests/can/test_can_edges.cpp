@@ -1,0 +1,620 @@
+// Edge cases of the CAN codec (can/signal.hpp), the receive checks (can/rx_check.hpp) and the
+// vehicle node's refusals (vehicle/vehicle_node.hpp): every field that makes a spec invalid,
+// saturation of encode_raw/encode on both sides, the floor(x + 1/2) rounding at a tie on the
+// range ends, non-finite counts of a finite input, the 64-bit paths (63-bit signals, ranges
+// beyond int32), the length bounds and extended ids of the checker, the saturated counter of
+// wrong counters, the counter-continuity window at exactly the timeout, and the vehicle node's
+// configuration and decode refusals. Expected values are derived by hand in the comments.
+#include "scalar_testing.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "ztrack/can/messages.hpp"
+#include "ztrack/can/rx_check.hpp"
+#include "ztrack/can/signal.hpp"
+#include "ztrack/vehicle/vehicle_node.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+namespace zc = ztrack::can;
+namespace g = ztrack::can::gen;
+namespace zv = ztrack::vehicle;
+using ztrack::Fixed;
+using ztrack::Status;
+using Bytes = std::array<std::uint8_t, 8>;
+
+namespace {
+
+/// Encodes phys with spec s into a payload pre-filled with 0xA5 and checks the status and raw.
+template <class S>
+void expect_encode(const zc::SignalSpec<S>& s, S phys, std::int64_t raw, Status st) {
+  Bytes d{};
+  d.fill(0xA5);
+  CHECK(zc::encode(s, phys, d) == st);
+  CHECK(zc::get_raw(s, d) == raw);
+}
+
+/// Payload-preserving check: d unchanged from the 0x5A fill.
+void check_untouched(const Bytes& d) {
+  for (std::uint8_t b : d) CHECK_EQUAL(0x5A, b);
+}
+
+constexpr std::int64_t kP2_62 = std::int64_t{1} << 62;
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------
+// Signal codec
+// ------------------------------------------------------------------------------------------
+
+TEST_GROUP(SignalEdges){};
+
+// Each condition of spec_valid alone makes the spec invalid, and every codec entry point then
+// refuses it (InvalidArgument, value 0, payload untouched); the boundary cases stay valid.
+TEST(SignalEdges, EachInvalidSpecFieldIsRefusedByEveryEntryPoint) {
+  using Sp = zc::SignalSpec<double>;
+  const Sp base{"B", 8, 8, false, 1.0, 0.0, 0.0, 255.0, 0, 255, 0};
+  CHECK_TRUE(zc::spec_valid(base));
+  Sp bad[9] = {base, base, base, base, base, base, base, base, base};
+  bad[0].length = 0;                       // no bits
+  bad[1].start_bit = 0;
+  bad[1].length = 64;                      // fits the word but beyond the 63-bit limit
+  bad[2].start_bit = 57;                   // bits 57..64: one past the word
+  bad[3].raw_min = 10;
+  bad[3].raw_max = 9;                      // empty range
+  bad[4].raw_min = 1;                      // safe_raw 0 below raw_min
+  bad[5].safe_raw = 256;                   // safe_raw above raw_max
+  bad[6].factor = 0.0;
+  bad[7].factor = -1.0;
+  bad[8].factor = std::nan("");            // NaN factor: not > 0
+  for (const Sp& s : bad) {
+    CHECK_FALSE(zc::spec_valid(s));
+    Bytes d{};
+    d.fill(0x5A);
+    CHECK(zc::encode(s, 3.0, d) == Status::InvalidArgument);
+    CHECK(zc::encode(s, std::nan(""), d) == Status::InvalidArgument);
+    CHECK(zc::encode_raw(s, 3, d) == Status::InvalidArgument);
+    check_untouched(d);
+    const auto r = zc::decode_raw(s, d);
+    CHECK(r.status == Status::InvalidArgument);
+    CHECK(r.value == 0);
+    const auto p = zc::decode(s, d);
+    CHECK(p.status == Status::InvalidArgument);
+    DOUBLES_EQUAL(0.0, p.value, 0.0);
+  }
+  // Boundaries that stay valid: 1 bit, 63 bits, a signal ending exactly at bit 63, a one-value
+  // range with safe_raw on it.
+  Sp ok = base;
+  ok.length = 1;
+  ok.raw_max = 1;
+  CHECK_TRUE(zc::spec_valid(ok));
+  ok = base;
+  ok.start_bit = 56;  // bits 56..63
+  CHECK_TRUE(zc::spec_valid(ok));
+  ok = base;
+  ok.start_bit = 1;
+  ok.length = 63;  // bits 1..63
+  CHECK_TRUE(zc::spec_valid(ok));
+  ok = base;
+  ok.raw_min = 7;
+  ok.raw_max = 7;
+  ok.safe_raw = 7;
+  CHECK_TRUE(zc::spec_valid(ok));
+}
+
+// bit_mask: 0 -> no bits, 1 -> 1, 63 -> 2^63 - 1, 64 (and beyond) -> all 64 bits.
+TEST(SignalEdges, BitMaskAtTheWordEnds) {
+  volatile std::uint8_t n0 = 0, n1 = 1, n63 = 63, n64 = 64, n70 = 70;  // not folded
+  CHECK(zc::bit_mask(n0) == 0U);
+  CHECK(zc::bit_mask(n1) == 1U);
+  CHECK(zc::bit_mask(n63) == 0x7FFFFFFFFFFFFFFFULL);
+  CHECK(zc::bit_mask(n64) == 0xFFFFFFFFFFFFFFFFULL);
+  CHECK(zc::bit_mask(n70) == 0xFFFFFFFFFFFFFFFFULL);
+}
+
+// encode_raw saturates below raw_min and above raw_max (OutOfRange), writes in-range ends as they
+// are (Ok), and touches only the signal's 4 bits (bits 4..7 of byte 2).
+TEST(SignalEdges, EncodeRawSaturatesOnBothSides) {
+  const zc::SignalSpec<double> s{"S4", 20, 4, true, 1.0, 0.0, -5.0, 5.0, -5, 5, 0};
+  const struct {
+    std::int64_t in, raw;
+    Status st;
+  } cases[] = {{-6, -5, Status::OutOfRange}, {std::numeric_limits<std::int64_t>::min(), -5, Status::OutOfRange},
+               {-5, -5, Status::Ok},         {0, 0, Status::Ok},
+               {5, 5, Status::Ok},           {6, 5, Status::OutOfRange},
+               {std::numeric_limits<std::int64_t>::max(), 5, Status::OutOfRange}};
+  for (const auto& c : cases) {
+    Bytes d{};
+    d.fill(0x5A);
+    CHECK(zc::encode_raw(s, c.in, d) == c.st);
+    CHECK(zc::get_raw(s, d) == c.raw);
+    CHECK_EQUAL(0x0A, d[2] & 0x0F);  // low nibble of byte 2 kept
+    CHECK_EQUAL(0x5A, d[1]);
+    CHECK_EQUAL(0x5A, d[3]);
+  }
+}
+
+// decode_raw/decode flag raw values below raw_min and above raw_max of a 4-bit signed signal
+// whose bit patterns reach -8..7, and still return the unclamped raw / physical value.
+TEST(SignalEdges, DecodeFlagsRawBelowAndAboveRange) {
+  const zc::SignalSpec<double> s{"S4", 20, 4, true, 0.5, 1.0, -1.5, 3.5, -5, 5, 0};
+  const struct {
+    std::int64_t raw;
+    Status st;
+  } cases[] = {{-8, Status::OutOfRange}, {-6, Status::OutOfRange}, {-5, Status::Ok},
+               {5, Status::Ok},          {6, Status::OutOfRange},  {7, Status::OutOfRange}};
+  for (const auto& c : cases) {
+    Bytes d{};
+    zc::put_raw(s, c.raw, d);
+    const auto r = zc::decode_raw(s, d);
+    CHECK(r.value == c.raw);
+    CHECK(r.status == c.st);
+    const auto p = zc::decode(s, d);
+    CHECK(p.status == c.st);
+    DOUBLES_EQUAL(static_cast<double>(c.raw) * 0.5 + 1.0, p.value, 0.0);
+  }
+}
+
+// Rounding is floor(x + 1/2): ties go up (2.5 -> 3, -2.5 -> -2), a negative non-integer rounds
+// to nearest (-2.7 -> -3, -2.2 -> -2); a tie exactly half a count beyond max/min is still Ok
+// (saturated to the end), anything beyond it is OutOfRange.
+template <class S>
+static void rounding_ties_at_the_ends() {
+  const zc::SignalSpec<S> s{"R", 8, 8, true, S(1), S(0), S(-100), S(100), -100, 100, 0};
+  expect_encode(s, S(2.5), 3, Status::Ok);
+  expect_encode(s, S(-2.5), -2, Status::Ok);
+  expect_encode(s, S(-2.7), -3, Status::Ok);
+  expect_encode(s, S(-2.2), -2, Status::Ok);
+  expect_encode(s, S(100.5), 100, Status::Ok);     // floor(101) = 101 > raw_max: clamped
+  expect_encode(s, S(100.75), 100, Status::OutOfRange);
+  expect_encode(s, S(-100.5), -100, Status::Ok);   // floor(-100) = raw_min
+  expect_encode(s, S(-100.75), -100, Status::OutOfRange);
+  // Unsigned 8 bits [0, 255]: the same at 255.5 (floor 256 > 255) and -0.5 (floor 0).
+  const zc::SignalSpec<S> u{"U", 0, 8, false, S(1), S(0), S(0), S(255), 0, 255, 0};
+  expect_encode(u, S(255.5), 255, Status::Ok);
+  expect_encode(u, S(255.625), 255, Status::OutOfRange);
+  expect_encode(u, S(-0.5), 0, Status::Ok);
+  expect_encode(u, S(-0.625), 0, Status::OutOfRange);
+  expect_encode(u, S(254.5), 255, Status::Ok);
+  expect_encode(u, S(0.4375), 0, Status::Ok);
+}
+TEST(SignalEdges, RoundingTiesAtTheEndsDouble) { rounding_ties_at_the_ends<double>(); }
+TEST(SignalEdges, RoundingTiesAtTheEndsFloat) { rounding_ties_at_the_ends<float>(); }
+TEST(SignalEdges, RoundingTiesAtTheEndsFixed) {
+  rounding_ties_at_the_ends<Fixed>();
+  CHECK(ztrack::m::arith_status<Fixed>() == Status::Ok);  // every value representable
+}
+
+// A finite input whose count (phys - offset) / factor is not finite (overflow) saturates by
+// its sign: +inf -> raw_max, -inf -> raw_min, both OutOfRange (not the safe raw value).
+TEST(SignalEdges, OverflowingCountSaturatesBySignDouble) {
+  // factor 1e-10: 1e300 / 1e-10 = 1e310 > DBL_MAX.
+  const zc::SignalSpec<double> s{"O", 0, 16, true, 1e-10, 0.0, -3.2768e-6, 3.2767e-6, -32768, 32767, 7};
+  expect_encode(s, 1e300, 32767, Status::OutOfRange);
+  expect_encode(s, -1e300, -32768, Status::OutOfRange);
+  // The offset subtraction overflows: 1.5e308 - (-1.5e308) = +inf.
+  const zc::SignalSpec<double> o{"O2", 0, 16, true, 1.0, -1.5e308, -1.5e308, -1.5e308 + 1.0, 0, 100, 7};
+  expect_encode(o, 1.5e308, 100, Status::OutOfRange);
+  // A genuinely non-finite input is the safe raw value instead.
+  expect_encode(s, std::numeric_limits<double>::infinity(), 7, Status::NotFinite);
+  expect_encode(s, -std::numeric_limits<double>::infinity(), 7, Status::NotFinite);
+  expect_encode(s, std::nan(""), 7, Status::NotFinite);
+}
+// Float: 1e30 / 1e-10 = 1e40 > FLT_MAX.
+TEST(SignalEdges, OverflowingCountSaturatesBySignFloat) {
+  const zc::SignalSpec<float> s{"O", 4, 16, true, 1e-10f, 0.0f, -3.2768e-6f, 3.2767e-6f, -32768, 32767, -3};
+  expect_encode(s, 1e30f, 32767, Status::OutOfRange);
+  expect_encode(s, -1e30f, -32768, Status::OutOfRange);
+  expect_encode(s, std::numeric_limits<float>::infinity(), -3, Status::NotFinite);
+  expect_encode(s, -std::numeric_limits<float>::infinity(), -3, Status::NotFinite);
+  expect_encode(s, std::numeric_limits<float>::quiet_NaN(), -3, Status::NotFinite);
+}
+// Fixed (factor 0.001 = 1/1000: counts = v * 1000): 3e6 * 1000 saturates to +inf (kOverflow),
+// -3e6 to -inf; +-inf inputs are NotFinite and write the safe raw value.
+TEST(SignalEdges, OverflowingCountSaturatesBySignFixed) {
+  const zc::SignalSpec<Fixed> s{"O", 8, 16, true, Fixed(0.001), Fixed(0), Fixed(-32.768), Fixed(32.767),
+                                -32768, 32767, 5};
+  ztrack::m::clear_arith_status<Fixed>();
+  expect_encode(s, Fixed(3000000), 32767, Status::OutOfRange);
+  CHECK(ztrack::m::arith_status<Fixed>() != Status::Ok);  // the saturation was reported
+  ztrack::m::clear_arith_status<Fixed>();
+  expect_encode(s, Fixed(-3000000), -32768, Status::OutOfRange);
+  expect_encode(s, Fixed::inf(), 5, Status::NotFinite);
+  expect_encode(s, -Fixed::inf(), 5, Status::NotFinite);
+  ztrack::m::clear_arith_status<Fixed>();
+}
+
+// Ranges beyond int32 take the 64-bit rounding path: r >= S(raw_max) -> raw_max, r <= S(raw_min)
+// -> raw_min, otherwise trunc(r); a 32-bit unsigned signal [0, 2^32 - 1] (double).
+TEST(SignalEdges, WideRangeEncodeClampsInScalarDouble) {
+  const zc::SignalSpec<double> u{"U32", 16, 32, false, 1.0, 0.0, 0.0, 4294967295.0, 0, 4294967295LL, 9};
+  CHECK_FALSE(zc::raw_fits_int32(u));
+  expect_encode(u, 4294967295.0, 4294967295LL, Status::Ok);
+  expect_encode(u, 4294967295.5, 4294967295LL, Status::Ok);       // tie beyond max: clamped
+  expect_encode(u, 4294967296.0, 4294967295LL, Status::OutOfRange);
+  expect_encode(u, 4294967294.4, 4294967294LL, Status::Ok);
+  expect_encode(u, 3000000000.5, 3000000001LL, Status::Ok);       // tie up, beyond int32
+  expect_encode(u, 0.0, 0, Status::Ok);
+  expect_encode(u, -0.5, 0, Status::Ok);
+  expect_encode(u, 1.0, 1, Status::Ok);
+  expect_encode(u, -0.75, 0, Status::OutOfRange);
+  expect_encode(u, std::nan(""), 9, Status::NotFinite);
+}
+// Float on a 40-bit signed signal: S(raw_max) = 2^39 (rounded up from 2^39 - 1), and 2^39 is
+// within half a count of it in float, so it clamps to raw_max; -2^39 is raw_min; 3 * 2^30 exact.
+TEST(SignalEdges, WideRangeEncodeClampsInScalarFloat) {
+  constexpr std::int64_t kMax = (std::int64_t{1} << 39) - 1;
+  const zc::SignalSpec<float> w{"W40", 4, 40, true, 1.0f, 0.0f, -549755813888.0f, 549755813888.0f,
+                                -kMax - 1, kMax, 0};
+  expect_encode(w, 549755813888.0f, kMax, Status::Ok);
+  expect_encode(w, 1.1e12f, kMax, Status::OutOfRange);
+  expect_encode(w, -549755813888.0f, -kMax - 1, Status::Ok);
+  expect_encode(w, -1.1e12f, -kMax - 1, Status::OutOfRange);
+  expect_encode(w, 3221225472.0f, 3221225472LL, Status::Ok);
+  expect_encode(w, -3221225472.0f, -3221225472LL, Status::Ok);
+}
+// Fixed (range about +-2^31): raw_min = -2147483647 leaves the int32 path; -2147483647 and
+// -2147483647.4 clamp to raw_min, 1000.4 to raw_max 1000, -5.4 truncates to -5.
+TEST(SignalEdges, WideRangeEncodeClampsInScalarFixed) {
+  const zc::SignalSpec<Fixed> w{"WF", 0, 32, true, Fixed(1), Fixed(0), Fixed(-2147483647), Fixed(1000),
+                                -2147483647LL, 1000, 0};
+  CHECK_FALSE(zc::raw_fits_int32(w));
+  ztrack::m::clear_arith_status<Fixed>();
+  expect_encode(w, Fixed(-2147483647), -2147483647LL, Status::Ok);
+  expect_encode(w, Fixed(-2147483647.4), -2147483647LL, Status::Ok);
+  expect_encode(w, Fixed(-2147483646.6), -2147483647LL, Status::Ok);
+  expect_encode(w, Fixed(-5.4), -5, Status::Ok);
+  expect_encode(w, Fixed(999.6), 1000, Status::Ok);
+  expect_encode(w, Fixed(1000.4), 1000, Status::Ok);
+  expect_encode(w, Fixed(1000.75), 1000, Status::OutOfRange);
+  CHECK(ztrack::m::arith_status<Fixed>() == Status::Ok);
+}
+
+// decode of a signal whose range fits int32 but whose bits hold a raw value beyond +-2147483647
+// converts through int64 (same value): -2^31 and 2^32 - 1, OutOfRange, raw * 0.5 + 1 exact.
+TEST(SignalEdges, DecodeRawBeyondInt32OfAnInt32Range) {
+  const zc::SignalSpec<double> s{"S32", 8, 32, true, 0.5, 1.0, -1073741822.0, 1073741823.5,
+                                 -2147483646LL, 2147483645LL, 0};
+  CHECK_TRUE(zc::raw_fits_int32(s));
+  const std::int64_t raws[] = {-2147483648LL, -2147483647LL, 2147483647LL};
+  for (std::int64_t r : raws) {
+    Bytes d{};
+    zc::put_raw(s, r, d);
+    const auto p = zc::decode(s, d);
+    CHECK(p.status == Status::OutOfRange);
+    DOUBLES_EQUAL(static_cast<double>(r) * 0.5 + 1.0, p.value, 0.0);
+  }
+  const zc::SignalSpec<double> u{"U32", 0, 32, false, 0.5, 1.0, 1.0, 1073741823.5, 0, 2147483645LL, 0};
+  Bytes d{};
+  d.fill(0xFF);
+  const auto p = zc::decode(u, d);
+  CHECK(p.status == Status::OutOfRange);
+  DOUBLES_EQUAL(4294967295.0 * 0.5 + 1.0, p.value, 0.0);
+  CHECK(zc::decode_raw(u, d).value == 4294967295LL);
+}
+
+// 63-bit signals: signed at bit 0 (raw -2^62 .. 2^62 - 1) and unsigned at bit 1 (0 .. 2^63 - 1,
+// bit 0 belongs to another signal): placement, sign extension, the ends, NaN -> safe raw.
+TEST(SignalEdges, SixtyThreeBitSignalsAtTheirExtremes) {
+  const zc::SignalSpec<double> s{"S63", 0, 63, true, 1.0, 0.0, -4.611686018427387904e18, 4.611686018427387904e18,
+                                 -kP2_62, kP2_62 - 1, -7};
+  CHECK_TRUE(zc::spec_valid(s));
+  Bytes d{};
+  d[7] = 0x80;  // bit 63: outside the signal
+  zc::put_raw(s, -kP2_62, d);
+  // -2^62 in 63 bits: bit 62 set, bits 0..61 clear.
+  for (int i = 0; i < 7; ++i) CHECK_EQUAL(0x00, d[static_cast<std::size_t>(i)]);
+  CHECK_EQUAL(0xC0, d[7]);
+  CHECK(zc::get_raw(s, d) == -kP2_62);
+  CHECK(zc::decode_raw(s, d).ok());
+  const auto p = zc::decode(s, d);  // through int64: -2^62 exactly as double
+  CHECK(p.ok());
+  DOUBLES_EQUAL(-4.611686018427387904e18, p.value, 0.0);
+  zc::put_raw(s, -1, d);
+  CHECK(zc::get_raw(s, d) == -1);
+  CHECK_EQUAL(0xFF, d[7]);
+  zc::put_raw(s, kP2_62 - 1, d);
+  CHECK(zc::get_raw(s, d) == kP2_62 - 1);
+  CHECK_EQUAL(0xBF, d[7]);
+  // encode at the ends (double: S(raw_max) = 2^62, r = 2^62 >= it -> raw_max).
+  expect_encode(s, 4.611686018427387904e18, kP2_62 - 1, Status::Ok);
+  expect_encode(s, 9.3e18, kP2_62 - 1, Status::OutOfRange);
+  expect_encode(s, -4.611686018427387904e18, -kP2_62, Status::Ok);
+  expect_encode(s, -9.3e18, -kP2_62, Status::OutOfRange);
+  expect_encode(s, -1.0e18, -1000000000000000000LL, Status::Ok);
+  expect_encode(s, std::nan(""), -7, Status::NotFinite);
+
+  const zc::SignalSpec<double> u{"U63", 1, 63, false, 1.0, 0.0, 0.0, 9.223372036854775807e18, 0,
+                                 std::numeric_limits<std::int64_t>::max(), 0};
+  CHECK_TRUE(zc::spec_valid(u));
+  Bytes e{};
+  e[0] = 0x01;  // bit 0 kept
+  zc::put_raw(u, std::numeric_limits<std::int64_t>::max(), e);
+  CHECK_EQUAL(0xFF, e[0]);
+  for (int i = 1; i < 8; ++i) CHECK_EQUAL(0xFF, e[static_cast<std::size_t>(i)]);
+  CHECK(zc::get_raw(u, e) == std::numeric_limits<std::int64_t>::max());
+  const auto r = zc::decode_raw(u, e);
+  CHECK(r.ok());
+  e.fill(0x00);
+  e[0] = 0x01;
+  CHECK(zc::get_raw(u, e) == 0);
+  zc::put_raw(u, 1, e);
+  CHECK_EQUAL(0x03, e[0]);
+}
+
+// ------------------------------------------------------------------------------------------
+// Receive checks
+// ------------------------------------------------------------------------------------------
+
+namespace {
+using VS = g::VehicleState<double>;
+zc::Frame vs_frame(std::uint8_t counter) {
+  zc::Frame f = zc::blank_frame(VS::kMsg);
+  zc::encode(VS::kVehicleSpeed, 1.0, f.data);
+  zc::seal(f, counter);
+  return f;
+}
+constexpr std::int64_t kT = 10000;
+constexpr std::int64_t kTimeout = 50000;
+}  // namespace
+
+TEST_GROUP(RxCheckEdges) {
+  zc::RxChecker chk{zc::rx_config_for(VS::kMsg, 3, 2)};
+};
+
+// config_valid: len in [2, 8] and timeout > 0; anything else is Unconfigured and counts nothing.
+TEST(RxCheckEdges, ConfigLengthAndTimeoutBounds) {
+  const struct {
+    std::uint8_t len;
+    std::int64_t timeout;
+    bool valid;
+  } cases[] = {{1, 1000, false}, {2, 1000, true},  {8, 1000, true},  {9, 1000, false},
+               {0, 1000, false}, {8, 1, true},     {8, 0, false},    {8, -5, false}};
+  for (const auto& c : cases) {
+    zc::RxCheckConfig cfg;
+    cfg.id = VS::kMsg.id;
+    cfg.len = c.len;
+    cfg.timeout_us = c.timeout;
+    zc::RxChecker k(cfg);
+    CHECK_EQUAL(c.valid, k.config_valid());
+    if (!c.valid) {
+      zc::Frame f = vs_frame(0);
+      f.len = c.len;
+      CHECK(k.check(f, 0) == zc::RxVerdict::Unconfigured);
+      LONGS_EQUAL(0, k.length_errors());
+      CHECK_FALSE(k.fresh(0));
+    }
+  }
+}
+
+// An extended frame with the checker's id is another message: WrongId, nothing counted or refreshed.
+TEST(RxCheckEdges, ExtendedFrameWithTheSameIdIsWrongId) {
+  zc::Frame f = vs_frame(0);
+  f.extended = true;
+  CHECK(chk.check(f, 0) == zc::RxVerdict::WrongId);
+  CHECK_FALSE(chk.fresh(0));
+  LONGS_EQUAL(0, chk.length_errors());
+  LONGS_EQUAL(0, chk.crc_errors());
+  // The standard frame right after is the first of its stream (any counter accepted).
+  CHECK(chk.check(vs_frame(9), 0) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(0, chk.counter_errors());
+}
+
+// The counter wraps 15 -> 0 without an error; a skip across the wrap (14 -> 0) is one error.
+TEST(RxCheckEdges, CounterWrapAndSkipAcrossTheWrap) {
+  std::int64_t t = 0;
+  for (int c = 12; c <= 15; ++c, t += kT) CHECK(chk.check(vs_frame(static_cast<std::uint8_t>(c)), t) == zc::RxVerdict::Accepted);
+  CHECK(chk.check(vs_frame(0), t) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(0, chk.counter_errors());
+  t += kT;
+  CHECK(chk.check(vs_frame(1), t) == zc::RxVerdict::Accepted);
+  t += kT;
+  CHECK(chk.check(vs_frame(14), t) == zc::RxVerdict::Accepted);  // 1 -> 14: wrong
+  t += kT;
+  CHECK(chk.check(vs_frame(0), t) == zc::RxVerdict::Accepted);   // 14 -> 0 skips 15: wrong
+  LONGS_EQUAL(2, chk.counter_errors());
+  LONGS_EQUAL(2, chk.consecutive_counter_errors());
+  t += kT;
+  CHECK(chk.check(vs_frame(1), t) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(0, chk.consecutive_counter_errors());
+}
+
+// The wrong-counter run saturates at 255 (no uint8 wrap): with N = 255 the stream is never
+// invalidated, 300 frozen counters count 300 in total and 255 in a row.
+TEST(RxCheckEdges, ConsecutiveCounterErrorsSaturateAt255) {
+  zc::RxChecker k{zc::rx_config_for(VS::kMsg, 255, 2)};
+  CHECK(k.check(vs_frame(4), 0) == zc::RxVerdict::Accepted);
+  for (int i = 1; i <= 300; ++i) {
+    CHECK(k.check(vs_frame(4), i * 100) == zc::RxVerdict::Accepted);  // repeated counter: wrong
+  }
+  LONGS_EQUAL(300, k.counter_errors());
+  LONGS_EQUAL(255, k.consecutive_counter_errors());
+  CHECK_TRUE(k.stream_valid());
+  CHECK(k.check(vs_frame(5), 30100) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(0, k.consecutive_counter_errors());
+  // With N = 3 the same run invalidates the stream (4th wrong) and stays saturated, not wrapped.
+  for (int i = 1; i <= 260; ++i) chk.check(vs_frame(2), i * 100);
+  CHECK_FALSE(chk.stream_valid());
+  LONGS_EQUAL(255, chk.consecutive_counter_errors());
+  CHECK(chk.status(26000) == Status::CorruptInput);
+}
+
+// Counter continuity holds up to exactly the timeout after the last frame: a wrong counter at
+// +timeout is counted, at +timeout + 1 us (or a frame stamped before the last) it restarts the reference.
+TEST(RxCheckEdges, CounterReferenceExpiresOneMicrosecondAfterTheTimeout) {
+  CHECK(chk.check(vs_frame(0), 1000) == zc::RxVerdict::Accepted);
+  CHECK(chk.check(vs_frame(7), 1000 + kTimeout) == zc::RxVerdict::Accepted);  // within: wrong counter
+  LONGS_EQUAL(1, chk.counter_errors());
+  CHECK(chk.check(vs_frame(3), 1000 + 2 * kTimeout + 1) == zc::RxVerdict::Accepted);  // beyond: restart
+  LONGS_EQUAL(1, chk.counter_errors());
+  LONGS_EQUAL(0, chk.consecutive_counter_errors());
+  CHECK(chk.last_accept_us() == 1000 + 2 * kTimeout + 1);
+  // Time going backwards is not within the timeout either: a new reference, no error.
+  CHECK(chk.check(vs_frame(11), 500) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(1, chk.counter_errors());
+  CHECK(chk.check(vs_frame(12), 500 + kT) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(1, chk.counter_errors());
+}
+
+// A CRC mismatch (the CRC byte itself, or a payload bit) is rejected without touching the
+// counter reference: good 0, bad 1, good 1 is error-free; the stale status is judged from the
+// last accepted frame (exactly at the timeout Ok, 1 us later StaleInput).
+TEST(RxCheckEdges, CrcMismatchLeavesCounterAndAgeUntouched) {
+  CHECK(chk.check(vs_frame(0), 0) == zc::RxVerdict::Accepted);
+  zc::Frame bad = vs_frame(1);
+  bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0x80);
+  CHECK(chk.check(bad, kT) == zc::RxVerdict::BadCrc);
+  zc::Frame bad2 = vs_frame(1);
+  bad2.data[7] = static_cast<std::uint8_t>(bad2.data[7] ^ 0x01);
+  CHECK(chk.check(bad2, kT) == zc::RxVerdict::BadCrc);
+  LONGS_EQUAL(2, chk.crc_errors());
+  CHECK(chk.status(kTimeout) == Status::Ok);
+  CHECK(chk.status(kTimeout + 1) == Status::StaleInput);
+  CHECK(chk.check(vs_frame(1), 2 * kT) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(0, chk.counter_errors());
+  CHECK(chk.status(2 * kT + kTimeout) == Status::Ok);
+  CHECK_TRUE(chk.fresh(2 * kT + kTimeout));
+  CHECK_FALSE(chk.fresh(2 * kT + kTimeout + 1));
+}
+
+// ------------------------------------------------------------------------------------------
+// Vehicle node
+// ------------------------------------------------------------------------------------------
+
+namespace {
+using VNode = zv::VehicleNode<double>;
+using VCfg = zv::VehicleNodeConfig<double>;
+using St = g::SteeringCmd<double>;
+using Ac = g::AccelCmd<double>;
+using Cs = g::ControllerStatus<double>;
+constexpr std::size_t kNone = zc::RxTable<zv::VehicleRxSpec<double>>::kNone;
+
+zc::Frame steering_frame(std::uint8_t ctr, std::int64_t active, std::int64_t angle_raw, std::int64_t rate_raw) {
+  zc::Frame f = zc::blank_frame(St::kMsg);
+  zc::put_raw(St::kSteerReqActive, active, f.data);
+  zc::put_raw(St::kSteerAngleCmd, angle_raw, f.data);
+  zc::put_raw(St::kSteerRateCmd, rate_raw, f.data);
+  zc::seal(f, ctr);
+  return f;
+}
+zc::Frame accel_frame(std::uint8_t ctr, std::int64_t accel_raw) {
+  zc::Frame f = zc::blank_frame(Ac::kMsg);
+  zc::put_raw(Ac::kAccelReqActive, 1, f.data);
+  zc::put_raw(Ac::kStandstillReq, 0, f.data);
+  zc::put_raw(Ac::kGearReq, 0, f.data);
+  zc::put_raw(Ac::kAccelReq, accel_raw, f.data);
+  zc::seal(f, ctr);
+  return f;
+}
+zc::Frame status_frame(std::uint8_t ctr, std::int64_t state, std::int64_t fault) {
+  zc::Frame f = zc::blank_frame(Cs::kMsg);
+  zc::put_raw(Cs::kSupervisorState, state, f.data);
+  zc::put_raw(Cs::kFaultCode, fault, f.data);
+  zc::seal(f, ctr);
+  return f;
+}
+}  // namespace
+
+TEST_GROUP(VehicleNodeEdges){};
+
+// configure refuses each bad field alone (non-positive timeout, fallback or standstill speed
+// <= 0, NaN or inf, engage_every_n 0, resync_frames 0) and keeps the previous configuration:
+// its fallback braking (3.0) still applies afterwards.
+TEST(VehicleNodeEdges, ConfigureRefusesEachBadFieldAndKeepsThePrevious) {
+  VNode v;
+  VCfg good;
+  good.fallback_brake_m_s2 = 3.0;
+  CHECK(v.configure(good) == Status::Ok);
+  const double inf = std::numeric_limits<double>::infinity();
+  VCfg bad[12] = {good, good, good, good, good, good, good, good, good, good, good, good};
+  bad[0].cmd_timeout_us = -1;
+  bad[1].fallback_brake_m_s2 = 0.0;
+  bad[2].fallback_brake_m_s2 = std::nan("");
+  bad[3].fallback_brake_m_s2 = inf;
+  bad[4].standstill_speed_m_s = 0.0;
+  bad[5].standstill_speed_m_s = -0.1;
+  bad[6].standstill_speed_m_s = std::nan("");
+  bad[7].standstill_speed_m_s = inf;
+  bad[8].engage_every_n = 0;
+  bad[9].resync_frames = 0;
+  bad[10].cmd_timeout_us = 0;
+  bad[11].fallback_brake_m_s2 = -inf;
+  for (VCfg& b : bad) {
+    if (b.fallback_brake_m_s2 == 3.0) b.fallback_brake_m_s2 = 5.0;  // would change the braking
+    CHECK(v.configure(b) == Status::InvalidArgument);
+  }
+  const auto c = v.command(0, 1.0);
+  CHECK_TRUE(c.fallback_braking);
+  DOUBLES_EQUAL(-3.0, c.accel_m_s2, 0.0);
+  // The smallest accepted values.
+  VCfg edge = good;
+  edge.cmd_timeout_us = 1;
+  edge.standstill_speed_m_s = 1e-9;
+  edge.engage_every_n = 1;
+  edge.resync_frames = 1;
+  CHECK(v.configure(edge) == Status::Ok);
+}
+
+// STEERING_CMD with its angle or its rate one count outside the DBC range passes the checks but
+// is refused by the decoder: counted as a decode error, the previous values kept, and it does
+// not refresh the row (the command goes stale 50 ms after the last good frame).
+TEST(VehicleNodeEdges, SteeringOutsideItsRangeIsRefused) {
+  VNode v;
+  CHECK(v.configure(VCfg{}) == Status::Ok);
+  CHECK(v.receive(steering_frame(0, 1, 50000, 1000), 0) == zv::kRxSteeringCmd);  // 0.5 rad, 0.1 rad/s
+  CHECK(v.receive(steering_frame(1, 1, 100001, 1000), kT) == kNone);             // angle beyond 1 rad
+  CHECK(v.receive(steering_frame(2, 1, -100001, 1000), 2 * kT) == kNone);
+  CHECK(v.receive(steering_frame(3, 1, 50000, 20001), 3 * kT) == kNone);          // rate beyond 2 rad/s
+  CHECK(v.receive(steering_frame(4, 1, 50000, -20001), 4 * kT) == kNone);
+  LONGS_EQUAL(4, v.rx_counters().decode_errors);
+  LONGS_EQUAL(0, v.rx_counters().rejected);
+  DOUBLES_EQUAL(0.5, v.received().steering.angle_rad, 1e-12);
+  DOUBLES_EQUAL(0.1, v.received().steering.rate_rad_s, 1e-12);
+  auto c = v.command(50000, 1.0);  // exactly the timeout after the good frame: still applied
+  CHECK_TRUE(c.steer_active);
+  DOUBLES_EQUAL(0.5, c.steer_rad, 1e-12);
+  c = v.command(50001, 1.0);
+  CHECK_FALSE(c.steer_active);
+  DOUBLES_EQUAL(0.0, c.steer_rad, 0.0);
+  DOUBLES_EQUAL(0.0, c.steer_rate_rad_s, 0.0);
+  // The range ends themselves decode.
+  CHECK(v.receive(steering_frame(5, 1, -100000, 20000), 5 * kT) == zv::kRxSteeringCmd);
+  DOUBLES_EQUAL(-1.0, v.received().steering.angle_rad, 1e-12);
+  DOUBLES_EQUAL(2.0, v.received().steering.rate_rad_s, 1e-12);
+}
+
+// ACCEL_CMD with ACCEL_REQ one count outside [-10, 5] m/s^2 is refused (values kept, not
+// refreshed: fallback braking once the good frame is older than 50 ms); the ends decode.
+TEST(VehicleNodeEdges, AccelOutsideItsRangeIsRefused) {
+  VNode v;
+  CHECK(v.configure(VCfg{}) == Status::Ok);
+  CHECK(v.receive(accel_frame(0, -1500), 0) == zv::kRxAccelCmd);
+  CHECK(v.receive(accel_frame(1, -10001), kT) == kNone);
+  CHECK(v.receive(accel_frame(2, 5001), 2 * kT) == kNone);
+  LONGS_EQUAL(2, v.rx_counters().decode_errors);
+  DOUBLES_EQUAL(-1.5, v.received().accel.accel_m_s2, 1e-12);
+  DOUBLES_EQUAL(-1.5, v.command(50000, 2.0).accel_m_s2, 1e-12);
+  CHECK_TRUE(v.command(50001, 2.0).fallback_braking);
+  CHECK(v.receive(accel_frame(3, -10000), 3 * kT) == zv::kRxAccelCmd);
+  DOUBLES_EQUAL(-10.0, v.command(3 * kT, 2.0).accel_m_s2, 1e-12);
+  CHECK(v.receive(accel_frame(4, 5000), 4 * kT) == zv::kRxAccelCmd);
+  DOUBLES_EQUAL(5.0, v.command(4 * kT, 2.0).accel_m_s2, 1e-12);
+}
+
+// CONTROLLER_STATUS with SUPERVISOR_STATE beyond FAULT (raw 5..7 of its 3 bits) is refused and
+// the last decoded status kept; FAULT (4) and fault code 255 decode.
+TEST(VehicleNodeEdges, ControllerStatusOutsideItsRangeIsRefused) {
+  VNode v;
+  CHECK(v.configure(VCfg{}) == Status::Ok);
+  CHECK(v.receive(status_frame(0, 2, 7), 0) == zv::kRxControllerStatus);
+  CHECK(v.receive(status_frame(1, 5, 1), kT) == kNone);
+  CHECK(v.receive(status_frame(2, 7, 1), 2 * kT) == kNone);
+  LONGS_EQUAL(2, v.rx_counters().decode_errors);
+  LONGS_EQUAL(2, v.received().status.state);
+  LONGS_EQUAL(7, v.received().status.fault);
+  CHECK(v.receive(status_frame(3, 4, 255), 3 * kT) == zv::kRxControllerStatus);
+  LONGS_EQUAL(4, v.received().status.state);
+  LONGS_EQUAL(255, v.received().status.fault);
+}
