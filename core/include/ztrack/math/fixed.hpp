@@ -22,6 +22,14 @@
 namespace ztrack {
 
 namespace fixed {
+namespace detail {
+/// True if round(2^32 / k), ties away from zero like Fixed(1.0 / k), is the raw value fr.
+inline bool reciprocal_rounds_to(std::uint64_t k, std::uint64_t fr) {
+  constexpr std::uint64_t kOne = static_cast<std::uint64_t>(Q32::kOneRaw);
+  return (kOne + k / 2u) / k == fr;
+}
+}  // namespace detail
+
 /// n if f is the Q31.32 rounding of 1/n for an integer n in [2, 2^32] (a DBC factor such as
 /// 0.001), else 0. Above 2^16 several n round to the same f (1e-5: 99,999 and 100,000); DBC
 /// factors are written in decimal, so of those the one whose 1/n is a finite decimal
@@ -33,9 +41,7 @@ inline std::int64_t reciprocal_count(Q32 f) {
   const std::uint64_t fr = static_cast<std::uint64_t>(f.raw());
   const std::uint64_t n = (one + fr / 2u) / fr;  // round(2^32 / f)
   if (n < 2u) return 0;
-  // round(2^32 / k), ties away from zero like Fixed(1.0 / k)
-  const auto rounds_to_f = [one, fr](std::uint64_t k) { return (one + k / 2u) / k == fr; };
-  if (!rounds_to_f(n)) return 0;
+  if (!detail::reciprocal_rounds_to(n, fr)) return 0;
   if (n <= 65536u) return static_cast<std::int64_t>(n);  // below 2^16 1/n and 1/(n+1) differ by > 2^-32
   const std::uint64_t w = (n / 65536u) * (n / 65536u) + 2u;  // >= n^2 / 2^32: the spread of the k with f
   const std::uint64_t lo = n > w ? n - w : 2u;
@@ -52,7 +58,7 @@ inline std::int64_t reciprocal_count(Q32 f) {
     }
     for (; k <= hi; k <<= 1u, ++twos) {
       const int tens = twos < fives ? twos : fives;
-      if (tens > best_tens && rounds_to_f(k)) {
+      if (tens > best_tens && detail::reciprocal_rounds_to(k, fr)) {
         best = k;
         best_tens = tens;
       }
