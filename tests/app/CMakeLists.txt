@@ -27,3 +27,6 @@ ztrack_add_cortex_m_compile_check(app.cortex_m4f_build SOURCE ${CMAKE_CURRENT_SO
 
 # The product controller's refusals and degraded paths (app/tracking_controller.hpp).
 ztrack_add_cpputest(test_app_tracking_edges SOURCES test_tracking_controller_edges.cpp LIBS ztrack_core LABELS app)
+
+# Refusals and rare branches of the evaluation baselines, geometric laws and command saturation.
+ztrack_add_cpputest(test_app_eval_edges SOURCES test_eval_edges.cpp LIBS ztrack_core LABELS app)

@@ -80,3 +80,6 @@ if(NOT CMAKE_CROSSCOMPILING)
       -DREF=${_m3_loop}/include/ztrack_fw_m3/paper_path_table.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/path_table_drift.cmake)
   set_tests_properties(fw.m3.path_table_drift PROPERTIES LABELS "unit;fixed" TIMEOUT 60)
 endif()
+
+# Carry, shift and saturation paths of the Q31.32 helpers and the fixed-point clothoid.
+ztrack_add_cpputest(test_math_fixed_edges SOURCES test_fixed_edges.cpp LIBS ztrack_core)
