@@ -36,3 +36,6 @@ set(_zt_owned_headers
 list(TRANSFORM _zt_owned_headers PREPEND ${_zt_core}/)
 ztrack_add_header_rules_test(test_control_core_header_rules HEADERS ${_zt_owned_headers}
   LABELS unit control)
+
+# Refusals and rare branches of the eps tracker, point control, flat states and reference projection.
+ztrack_add_cpputest(test_control_edges SOURCES test_control_edges.cpp LIBS ztrack_core LABELS control)
