@@ -60,23 +60,18 @@ using M = app::Measurement<double>;
 using Out = app::ControllerOutput<double>;
 using app::ActuatorChannel;
 
-// The controller is called through volatile member pointers: the coverage build (-O2) may
-// inline a member called from one site into the test, and the inlined copy's branch records
-// are then not reported for the header; an indirect call keeps configure/start/step out of line.
+// Thin wrappers of the controller's calls (one place to read what a test does to it).
 template <class C, class S>
 Status configure(C& c, const app::ControllerParams<S>& p) {
-  Status (C::*volatile f)(const app::ControllerParams<S>&) = &C::configure;
-  return (c.*f)(p);
+  return c.configure(p);
 }
 template <class C, class R>
 Status start(C& c, const R& r, std::int64_t t0_us, std::int64_t lead_in_us = 0) {
-  Status (C::*volatile f)(const R&, std::int64_t, std::int64_t) = &C::start;
-  return (c.*f)(r, t0_us, lead_in_us);
+  return c.start(r, t0_us, lead_in_us);
 }
 template <class C, class S>
 app::ControllerOutput<S> step(C& c, std::int64_t t_us, const app::Measurement<S>& m) {
-  app::ControllerOutput<S> (C::*volatile f)(std::int64_t, const app::Measurement<S>&) = &C::step;
-  return (c.*f)(t_us, m);
+  return c.step(t_us, m);
 }
 
 /// The parameters of tests/app/test_controllers.cpp (T = 10 ms, L = 2.5 m, brake 2 m/s^2).
