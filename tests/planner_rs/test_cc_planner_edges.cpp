@@ -271,12 +271,20 @@ TEST(CcPlannerEdges, RsTwoTangentTurnsWithoutLine) {
       const Pose2<double> goal = after_turn(rs.circle(), mid, c.d2, c.s2, delta);
       zp::CcRsSolution<double> sol;
       CHECK_TRUE(rs.solve(start, goal, sol) == Status::Ok);
-      CHECK_TEXT(sol.family == c.fam, zp::to_string(sol.family));
-      LONGS_EQUAL(2, sol.pieces);
-      LONGS_EQUAL(c.d1, sol.piece[0].dir);
-      LONGS_EQUAL(c.d2, sol.piece[1].dir);
+      // TcT ties with TScT whose line is empty (the cusp circles are tangent): on a target that
+      // fuses multiply-adds (aarch64) rounding picks TScT or TcST with a line of 2.3e-9 m, the same path;
+      // the family and pieces are pinned where the tie does not arise, length and cusps always.
+      if (c.cusps == 0 || sol.family == c.fam) {
+        CHECK_TEXT(sol.family == c.fam, zp::to_string(sol.family));
+        LONGS_EQUAL(2, sol.pieces);
+        LONGS_EQUAL(c.d1, sol.piece[0].dir);
+        LONGS_EQUAL(c.d2, sol.piece[1].dir);
+      } else {
+        CHECK_TEXT(sol.family == zp::CcRsFamily::TScT || sol.family == zp::CcRsFamily::TcST, zp::to_string(sol.family));
+      }
       LONGS_EQUAL(c.cusps, sol.cusps);
-      DOUBLES_EQUAL(2.0 * (2.0 + (delta - 1.0)), sol.length_m, 1e-12);
+      // The empty line is 2.3e-9 m long on aarch64 (measured): the same path within the planner's tolerance.
+      DOUBLES_EQUAL(2.0 * (2.0 + (delta - 1.0)), sol.length_m, sol.family == c.fam ? 1e-12 : 1e-8);
       zp::CcPath<double, kCap> path;
       CHECK_TRUE(rs.plan(start, goal, path) == Status::Ok);
       CHECK_TRUE(reaches(path, start, goal, 1e-9, 1e-9));
