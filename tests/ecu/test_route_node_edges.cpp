@@ -11,95 +11,13 @@
 #include <memory>
 #include <vector>
 
-#include "route_loop.hpp"
-#include "ztrack/ecu/route_node.hpp"
-#include "ztrack/ecu/route_plan.hpp"
-
-#include "CppUTest/TestHarness.h"  // last: its leak detector redefines new
+#include "route_node_rig.hpp"  // last: includes CppUTest/TestHarness.h
 
 using namespace ztrack;
-using route_loop::make_route;
-using route_loop::MemStore;
+using namespace route_rig;
 
 namespace {
 
-using Traj = trajectory::CcTrajectory<double, 64, trajectory::profile_capacity(64)>;
-using Small = trajectory::CcTrajectory<double, 3>;
-
-/// The authenticator's verdict, scripted.
-struct FakeAuth {
-  Status verdict{Status::Ok};
-  Status verify(std::uint8_t, const route::ConstBytes*, std::size_t, const std::uint8_t*, std::size_t) const {
-    return verdict;
-  }
-};
-
-/// What RouteNode needs of the ECU, scripted (copied from test_route_units.cpp).
-struct FakeApp {
-  struct Meas {
-    double x_m{0}, y_m{0}, psi_rad{0};
-  };
-  struct Diag {
-    bool pose_fresh{true};
-  };
-  ecu::SupervisorState st{ecu::SupervisorState::Ready};
-  Meas meas{};
-  Diag diag{};
-  std::int64_t t0{0};
-  Status load_result{Status::Ok}, join_result{Status::Ok};
-  const Traj* loaded{nullptr};
-  int loads{0}, joins{0};
-  ecu::SupervisorState state() const { return st; }
-  const Meas& measurement() const { return meas; }
-  const Diag& diagnostics() const { return diag; }
-  std::int64_t trajectory_t0_us() const { return t0; }
-  Status load_trajectory(const Traj& r, std::int64_t) {
-    ++loads;
-    if (load_result == Status::Ok) loaded = &r;
-    return load_result;
-  }
-  Status join_trajectory(const Traj& r, std::int64_t t0_us, std::int64_t) {
-    ++joins;
-    if (join_result == Status::Ok) {
-      loaded = &r;
-      t0 = t0_us;
-    }
-    return join_result;
-  }
-};
-
-using Node = ecu::RouteNode<double, Traj, FakeAuth, MemStore, 300>;
-
-std::vector<std::uint8_t> encode(const route::RouteRaw& r, std::uint32_t fv) {
-  std::vector<std::uint8_t> m(route::message_size(r.n_waypoints));
-  (void)route::detail::write_message(r, r.waypoints.data(), r.n_waypoints, fv, m.data(), m.size());
-  return m;
-}
-
-/// The node, its fakes, one step boundary + transmit per call.
-struct Rig {
-  FakeAuth auth;
-  MemStore store;
-  FakeApp app;
-  std::unique_ptr<Node> node = std::make_unique<Node>();
-  std::int64_t t{0};
-  std::vector<can::Frame> out;
-  explicit Rig(const ecu::RouteNodeConfig<double>& c = ecu::RouteNodeConfig<double>{}) {
-    CHECK(node->configure(c, auth, store) == Status::Ok);
-    node->adopt(nullptr);
-  }
-  void period(bool plan = true) {
-    t += 10000;
-    node->begin_step(app, t);
-    node->end_step(app, t);
-    can::Frame tx[Node::kMaxTxPerStep];
-    const std::size_t n = node->transmit(t, tx, Node::kMaxTxPerStep);
-    for (std::size_t i = 0; i < n; ++i) out.push_back(tx[i]);
-    if (plan) (void)node->plan_pending();
-  }
-  void send(const std::vector<std::uint8_t>& m) { node->submit(m.data(), m.size(), t); }
-  int last_answer() const { return static_cast<int>(node->last_result()); }
-};
 
 int rr(route::RouteResult r) { return static_cast<int>(r); }
 
@@ -382,19 +300,19 @@ TEST(RouteNodeEdges, SecurityUnavailableDoesNotHideMalformedMessages) {
   r.send(encode(make_route(3, kLine), 0));  // counter 0: a replay of the (unreadable) last one
   r.period();
   r.period();
-  CHECK_EQUAL(rr(route::RouteResult::SecurityUnavailable), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::SecurityUnavailable), rr(r.last_answer()));
   std::vector<std::uint8_t> m = encode(make_route(4, kLine), 5);
   m[30] ^= 0x01;
   r.send(m);
   r.period();
   r.period();
-  CHECK_EQUAL(rr(route::RouteResult::BadCrc), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::BadCrc), rr(r.last_answer()));
   CHECK_EQUAL(4, r.node->last_route_id());
   r.auth.verdict = Status::CorruptInput;
   r.send(encode(make_route(5, kLine), 6));
   r.period();
   r.period();
-  CHECK_EQUAL(rr(route::RouteResult::AuthFailed), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::AuthFailed), rr(r.last_answer()));
   CHECK_EQUAL(0, r.app.loads);
   CHECK_EQUAL(0U, r.store.stores);
   CHECK_EQUAL(3U, r.node->statistics().rejected);
@@ -410,7 +328,7 @@ TEST(RouteNodeEdges, TrackingWithoutAReferenceCannotJoin) {
   r.send(encode(make_route(3, kLine), 1));
   r.period();
   r.period();
-  CHECK_EQUAL(rr(route::RouteResult::Busy), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::Busy), rr(r.last_answer()));
   CHECK_EQUAL(3, r.node->last_route_id());
   CHECK_EQUAL(0, r.app.loads);
   CHECK_EQUAL(0, r.app.joins);
@@ -427,7 +345,7 @@ TEST(RouteNodeEdges, SwapRefusedWhenTheStateChangedBeforeTheBoundary) {
   r.send(encode(make_route(3, kLine), 1));
   r.period();
   r.period();
-  CHECK_EQUAL(rr(route::RouteResult::Accepted), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
   CHECK_EQUAL(1, r.app.loads);
   r.app.st = ecu::SupervisorState::Tracking;
   r.app.t0 = r.t;
@@ -436,7 +354,7 @@ TEST(RouteNodeEdges, SwapRefusedWhenTheStateChangedBeforeTheBoundary) {
   (void)r.node->plan_pending();
   r.app.st = ecu::SupervisorState::Ready;  // disengaged meanwhile
   r.period(false);
-  CHECK_EQUAL(rr(route::RouteResult::Busy), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::Busy), rr(r.last_answer()));
   CHECK_EQUAL(5, r.node->last_route_id());
   CHECK_EQUAL(0, r.app.joins);
   CHECK_EQUAL(1, r.app.loads);
@@ -445,7 +363,7 @@ TEST(RouteNodeEdges, SwapRefusedWhenTheStateChangedBeforeTheBoundary) {
   (void)r.node->plan_pending();
   r.app.st = ecu::SupervisorState::SafeStop;
   r.period(false);
-  CHECK_EQUAL(rr(route::RouteResult::Busy), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::Busy), rr(r.last_answer()));
   CHECK_EQUAL(6, r.node->last_route_id());
   CHECK_EQUAL(1, r.app.loads);
   CHECK_EQUAL(3, r.node->active_route_id());
@@ -515,7 +433,7 @@ TEST(RouteNodeEdges, EveryConditionOfTheApproachTrigger) {
   r.node->begin_step(r.app, r.t);
   can::Frame tx[Node::kMaxTxPerStep];
   (void)r.node->transmit(r.t, tx, Node::kMaxTxPerStep);
-  CHECK_EQUAL(rr(route::RouteResult::Accepted), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
   CHECK_EQUAL(4, r.node->active_route_id());
   CHECK(!r.node->active_plan().approach);
   CHECK_EQUAL(0U, r.node->statistics().approaches);
@@ -706,7 +624,7 @@ TEST(RouteNodeEdges, ApproachOnlyRouteHasNoProgress) {
   r.send(encode(make_route(3, {{0, 0, 0}, {0, 0, 0}}), 1));
   r.period();
   r.period();
-  CHECK_EQUAL(rr(route::RouteResult::Accepted), r.last_answer());
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
   CHECK(r.node->active_plan().approach);
   DOUBLES_EQUAL(r.node->active()->length_m(), r.node->active_plan().route_start_s_m, 0.0);
   CHECK(r.node->active()->length_m() > std::hypot(10.0, 5.0));
