@@ -152,18 +152,14 @@ zt_run_host_asan() {
     zt_log "host: built in $(( $(date +%s) - t0 )) s"
     find "$out" -name '*.gcda' -delete
     zt_ctest "host (ASan+UBSan)" --preset host-asan -LE vcan || rc=1
-    # The gate's own floors are the targets: 98 % lines, 90 % branches, 100 % of can/ and
-    # ecu/ lines. This run meets all but the branches (README "Figures": 99.6 % lines, 88.4 %
-    # branches, can/ and ecu/ 100 %), so only the branch floor is lowered, to just below.
-    if ZT_COVERAGE_MIN_BRANCH=${ZT_COVERAGE_MIN_BRANCH:-88} "$ZT_ROOT/scripts/coverage-gate" "$out"; then
+    # The gate's floors are the targets: 98 % lines, 90 % branches (read from gcov's
+    # JSON; gcovr's text reading is printed beside it), 100 % of can/ and ecu/ lines.
+    if "$ZT_ROOT/scripts/coverage-gate" "$out"; then
       ZT_PASSED=$((ZT_PASSED + 1)); ZT_SUITES+=("coverage gate: 1/1")
     else
       zt_log "coverage: below the gate (scripts/coverage-gate)"
       ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("coverage gate: 0/1"); rc=1
     fi
-    # The same run read from gcov's JSON (a report, not a gate): gcovr 5.2 reads gcov's text,
-    # which loses branch records of multi-instantiated templates (docs/coverage.md).
-    "$ZT_ROOT/scripts/lib/gcov_json_count.py" "$out" || zt_log "coverage: the gcov JSON reading failed"
   else
     zt_log "host: host-asan configure or build FAILED"
     ZT_FAILED=$((ZT_FAILED + 1)); ZT_SUITES+=("host (ASan+UBSan): no result"); rc=1

@@ -11,8 +11,13 @@ script reads the JSON of every .gcda instead and applies the gate's rules:
   - exception edges are left out (--exclude-throw-branches), and so are branches on lines that
     hold only braces or comments (--exclude-unreachable-branches, gcovr's own test);
   - a line counts as covered if any instantiation executed it.
-Not a gate (scripts/coverage-gate is): a second reading of the same run, docs/coverage.md.
-Usage: scripts/lib/gcov_json_count.py BUILD_DIR [--per-file N]   (GCOV: the gcov program)
+scripts/coverage-gate gates its branch figure on this reading (docs/coverage.md has why: gcovr's
+text reading drops the branch records of whole test units and counts one outcome of several
+instantiations under several indices); gcovr still writes the HTML/text reports and the line figures.
+--summary-json PATH writes {line_covered, line_total, branch_covered, branch_total, gcda, failed};
+--gaps DIR writes one file per header with its untaken outcomes (line, merged counts, source).
+Usage: scripts/lib/gcov_json_count.py BUILD_DIR [--per-file N] [--summary-json PATH] [--gaps DIR]
+(GCOV: the gcov program); exit 2 if no .gcda could be read.
 """
 import concurrent.futures
 import json
@@ -42,9 +47,29 @@ def gcov_json(gcda):
     return json.loads(r.stdout)
 
 
+def option(name):
+    """The value after `name` on the command line, or None."""
+    return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else None
+
+
+def write_gaps(directory, branches, sources):
+    """One listing per file: every line with an outcome never taken, its merged counts and code."""
+    os.makedirs(directory, exist_ok=True)
+    per = {}
+    for (path, line), m in branches.items():
+        if any(c == 0 for c in m.values()):
+            per.setdefault(path, []).append((line, [m[i] for i in sorted(m)]))
+    for path, rows in per.items():
+        missed = sum(1 for _, c in rows for v in c if v == 0)
+        with open(os.path.join(directory, path.replace("/", "_") + ".txt"), "w", encoding="utf-8") as out:
+            out.write(f"# {path}: {missed} branch outcomes never taken (gcov JSON, merged by branch index)\n")
+            for line, counts in sorted(rows):
+                out.write(f"{line:5d} counts={counts}\n      | {sources[path][line - 1].strip()}\n")
+
+
 def main():
     build = os.path.abspath(sys.argv[1])
-    per_file = int(sys.argv[sys.argv.index("--per-file") + 1]) if "--per-file" in sys.argv else 0
+    per_file = int(option("--per-file") or 0)
     gcdas = [os.path.join(d, f) for d, _, fs in os.walk(build) for f in fs if f.endswith(".gcda")]
     lines = {}     # (file, line) -> executed count
     branches = {}  # (file, line) -> {index: count}
@@ -73,6 +98,9 @@ def main():
                         if b.get("throw"):
                             continue
                         merged[i] = merged.get(i, 0) + b["count"]
+    if not lines:
+        print(f"gcov-json: no coverage of core/ + hal/ read from {len(gcdas)} .gcda ({failed} failed)", file=sys.stderr)
+        return 2
     l_tot = len(lines)
     l_cov = sum(1 for c in lines.values() if c > 0)
     b_tot = sum(len(m) for m in branches.values())
@@ -86,6 +114,12 @@ def main():
             miss[path] = (t + len(m), c + sum(1 for v in m.values() if v > 0))
         for path, (t, c) in sorted(miss.items(), key=lambda kv: kv[1][1] - kv[1][0])[:per_file]:
             print(f"  {t - c:5d} missed of {t:5d}  {path}")
+    if option("--summary-json"):
+        with open(option("--summary-json"), "w", encoding="utf-8") as out:
+            json.dump({"line_covered": l_cov, "line_total": l_tot, "branch_covered": b_cov, "branch_total": b_tot,
+                       "gcda": len(gcdas), "failed": failed}, out, indent=1)
+    if option("--gaps"):
+        write_gaps(option("--gaps"), branches, sources)
     return 0
 
 
