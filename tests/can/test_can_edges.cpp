@@ -14,6 +14,7 @@
 #include "ztrack/can/messages.hpp"
 #include "ztrack/can/rx_check.hpp"
 #include "ztrack/can/signal.hpp"
+#include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/vehicle/vehicle_node.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -617,4 +618,48 @@ TEST(VehicleNodeEdges, ControllerStatusOutsideItsRangeIsRefused) {
   CHECK(v.receive(status_frame(3, 4, 255), 3 * kT) == zv::kRxControllerStatus);
   LONGS_EQUAL(4, v.received().status.state);
   LONGS_EQUAL(255, v.received().status.fault);
+}
+
+// ------------------------------------------------------------------------------------------
+// Loopback bus state transitions (hal/loopback_bus.hpp)
+// ------------------------------------------------------------------------------------------
+
+TEST_GROUP(LoopbackStateEdges){};
+
+// set_state() counts only transitions: re-entering BusOff or Down (or staying Ok/ErrorPassive)
+// adds no event, a later Ok -> BusOff counts again, and the peer's counters never move.
+TEST(LoopbackStateEdges, RepeatedSetStateIsNotATransition) {
+  using ztrack::hal::BusState;
+  ztrack::hal::LoopbackLink<4> link;
+  auto& a = link.a();
+  a.set_state(BusState::Ok);  // Ok -> Ok: nothing
+  a.set_state(BusState::ErrorPassive);
+  a.set_state(BusState::ErrorPassive);
+  LONGS_EQUAL(0, a.statistics().bus_off_events);
+  LONGS_EQUAL(0, a.statistics().down_events);
+  a.set_state(BusState::BusOff);
+  a.set_state(BusState::BusOff);  // already bus-off: not a new event
+  CHECK(a.state() == BusState::BusOff);
+  LONGS_EQUAL(1, a.statistics().bus_off_events);
+  LONGS_EQUAL(0, a.statistics().down_events);
+  zc::Frame f{};
+  f.id = 0x123;
+  f.len = 1;
+  CHECK(a.send(f) == Status::NotReady);
+  LONGS_EQUAL(1, a.statistics().tx_failed);
+  a.set_state(BusState::Down);
+  a.set_state(BusState::Down);  // already down: not a new event
+  CHECK(a.state() == BusState::Down);
+  LONGS_EQUAL(1, a.statistics().bus_off_events);
+  LONGS_EQUAL(1, a.statistics().down_events);
+  a.set_state(BusState::Ok);
+  a.set_state(BusState::Ok);
+  CHECK(a.send(f) == Status::Ok);
+  LONGS_EQUAL(1, a.statistics().tx_frames);
+  a.set_state(BusState::BusOff);  // a fresh Ok -> BusOff transition counts
+  LONGS_EQUAL(2, a.statistics().bus_off_events);
+  LONGS_EQUAL(1, a.statistics().down_events);
+  LONGS_EQUAL(0, link.b().statistics().bus_off_events);
+  LONGS_EQUAL(0, link.b().statistics().down_events);
+  LONGS_EQUAL(1, link.b().pending());
 }

@@ -525,3 +525,122 @@ TEST(CcPlannerEdges, RsSnapFallbackStillReachesTheGoal) {
   CHECK_TRUE(rf.plan(Pose2<float>{}, gf, pathf) == Status::Ok);
   CHECK_TRUE(reaches(pathf, Pose2<float>{}, gf, 1e-3, 1e-5));
 }
+
+// Every CC-Dubins and CC-RS word by a value only known at run time (a volatile byte, so the
+// constexpr switches run instead of folding): each name, "?" past the last word, the mirror of
+// each Dubins word (L <-> R swapped letter by letter, S itself) and an out-of-range word's mirror.
+TEST(CcPlannerEdges, FamilyNamesAtRunTime) {
+  const char* dubins[] = {"S", "L", "R", "LSL", "RSR", "LSR", "RSL", "LRL", "RLR", "LLL", "RRR"};
+  volatile std::uint8_t v = 0;
+  for (int i = 0; i < 11; ++i) {
+    v = static_cast<std::uint8_t>(i);
+    const zp::CcDubinsFamily f = static_cast<zp::CcDubinsFamily>(v);
+    STRCMP_EQUAL(dubins[i], zp::to_string(f));
+    char swapped[4] = {0, 0, 0, 0};
+    for (int j = 0; j < 3 && dubins[i][j] != 0; ++j) {
+      const char ch = dubins[i][j];
+      swapped[j] = ch == 'L' ? 'R' : (ch == 'R' ? 'L' : ch);
+    }
+    STRCMP_EQUAL(swapped, zp::to_string(zp::mirror(f)));
+  }
+  v = 11;
+  STRCMP_EQUAL("?", zp::to_string(static_cast<zp::CcDubinsFamily>(v)));
+  CHECK_TRUE(zp::mirror(static_cast<zp::CcDubinsFamily>(v)) == static_cast<zp::CcDubinsFamily>(11));
+  const char* rs_names[] = {"E",   "S",     "T",     "TT",      "TcT",   "TcTcT",  "TcTT", "TTcT", "TST",
+                            "TSTcT", "TcTST", "TcTSTcT", "TTcTT", "TcTTcT", "TTT",  "TcST", "TScT", "TcScT"};
+  for (int i = 0; i < 18; ++i) {
+    v = static_cast<std::uint8_t>(i);
+    STRCMP_EQUAL(rs_names[i], zp::to_string(static_cast<zp::CcRsFamily>(v)));
+  }
+  v = 18;
+  STRCMP_EQUAL("?", zp::to_string(static_cast<zp::CcRsFamily>(v)));
+}
+
+// CC-RS goal = a 5 m line then a full left turn of 2 rad (kappa = sigma = 1): the shortest path is
+// that line and that turn, 5 + 2 + (2 - 1) = 8 m, no cusp; the path integrates to the goal.
+TEST(CcPlannerEdges, RsLineThenTurn) {
+  zp::CcRsPlanner<double> rs;
+  CHECK_TRUE(rs.configure(zp::CcLimits<double>{1.0, 1.0}) == Status::Ok);
+  const Pose2<double> start{0.0, 0.0, 0.0};
+  const Pose2<double> goal = after_turn(rs.circle(), Pose2<double>{5.0, 0.0, 0.0}, 1, 1, 2.0);
+  zp::CcRsSolution<double> sol;
+  CHECK_TRUE(rs.solve(start, goal, sol) == Status::Ok);
+  DOUBLES_EQUAL(8.0, sol.length_m, 1e-9);
+  LONGS_EQUAL(0, sol.cusps);
+  zp::CcPath<double, kCap> path;
+  CHECK_TRUE(rs.plan(start, goal, path) == Status::Ok);
+  CHECK_TRUE(reaches(path, start, goal, 1e-9, 1e-9));
+  DOUBLES_EQUAL(8.0, path.length_m(), 1e-9);
+}
+
+// Snap fallback where both passes verify: a far LSL (a tiny first left turn of 0.9 x 4 eps x 1500
+// rad, a line of 1000 r, a full left turn of pi/2; kappa = sigma = 1). The pruned pass snaps the
+// tiny turn to a chord and misses the goal; the snapped ranking then verifies a longer word (its
+// tiny turn snapped too, LSL fails but LSR verifies), the unsnapped pass the genuine LSL, and the
+// shorter one wins: LSL of length 1000 r + 2 r sin mu + 2 + (pi/2 - 1); the path reaches the goal.
+TEST(CcPlannerEdges, DubinsFallbackKeepsTheShorterOfBothPasses) {
+  zp::CcPlanner<double> pl;
+  CHECK_TRUE(pl.configure(zp::CcLimits<double>{1.0, 1.0}) == Status::Ok);
+  const zp::CcCircle<double>& c = pl.circle();
+  const double line = 1000.0 * c.r_m;
+  const double tiny = 0.9 * 4.0 * std::numeric_limits<double>::epsilon() * 1500.0;
+  const double half_pi = 1.5707963267948966;
+  Pose2<double> p = after_turn(c, Pose2<double>{0.0, 0.0, 0.0}, 1, 1, tiny);
+  p.x_m += line * std::cos(p.psi_rad);
+  p.y_m += line * std::sin(p.psi_rad);
+  const Pose2<double> goal = after_turn(c, p, 1, 1, half_pi);
+  const Pose2<double> start{0.0, 0.0, 0.0};
+  zp::CcDubinsSolution<double> sol;
+  CHECK_TRUE(pl.solve(start, goal, sol) == Status::Ok);
+  CHECK_TRUE(sol.family == zp::CcDubinsFamily::LSL);
+  CHECK_TRUE(sol.delta_rad[0] > 0.5 * tiny && sol.delta_rad[0] < 2.0 * tiny);
+  DOUBLES_EQUAL(line + 2.0 * c.r_m * c.sin_mu + 2.0 + (half_pi - 1.0), sol.length_m, 1e-9);
+  zp::CcPath<double, kCap> path;
+  CHECK_TRUE(pl.plan(start, goal, path) == Status::Ok);
+  CHECK_TRUE(reaches(path, start, goal, 1e-9, 1e-9));
+  DOUBLES_EQUAL(sol.length_m, path.length_m(), 1e-9);
+}
+
+// CC-RS goal whose forward-left start and goal circles are exactly 4 r apart (+2e-14 m): the
+// L-R-L middle circle touches both (h = 0, one centre only). Built as left 1.5 rad, right
+// turn to the heading that puts the three centres on one line, left 1.5 rad. The planner still
+// answers with a path that reaches the goal, no cusp, between the straight distance and the
+// length of that L-R-L (full turns 2 + (delta - 1) each, kappa = sigma = 1).
+TEST(CcPlannerEdges, RsTangentMiddleCircle) {
+  zp::CcRsPlanner<double> rs;
+  CHECK_TRUE(rs.configure(zp::CcLimits<double>{1.0, 1.0}) == Status::Ok);
+  const zp::CcCircle<double>& c = rs.circle();
+  const double r = c.r_m, sm = c.sin_mu, cm = c.cos_mu;
+  const double mu = std::atan2(sm, cm);
+  const double d1 = 1.5, d3 = 1.5;
+  const Pose2<double> e1 = after_turn(c, Pose2<double>{0.0, 0.0, 0.0}, 1, 1, d1);
+  // Start left circle C0 = r (sin mu, cos mu); the right circle started at e1: C1 = e1 + R(psi1) r (sin mu, -cos mu).
+  const double c0x = r * sm, c0y = r * cm;
+  const double c1x = e1.x_m + std::cos(e1.psi_rad) * r * sm + std::sin(e1.psi_rad) * r * cm;
+  const double c1y = e1.y_m + std::sin(e1.psi_rad) * r * sm - std::cos(e1.psi_rad) * r * cm;
+  DOUBLES_EQUAL(2.0 * r, std::hypot(c1x - c0x, c1y - c0y), 1e-12);
+  // The next left circle is C1 + 2 r R(psi2) (sin mu, cos mu): on the line C0 C1 for this psi2.
+  const double psi2 = std::atan2(c1y - c0y, c1x - c0x) - (0.5 * 3.14159265358979323846 - mu);
+  const double d2 = e1.psi_rad - psi2;
+  CHECK_TRUE(d2 > 1.0 && d2 < 3.0);
+  const Pose2<double> e2 = after_turn(c, e1, 1, -1, d2);
+  Pose2<double> goal = after_turn(c, e2, 1, 1, d3);
+  // Goal left circle C2 = goal + R(psi_g) r (-sin mu, cos mu), 4 r from C0; push it 2e-14 m further.
+  const double c2x = goal.x_m - std::cos(goal.psi_rad) * r * sm - std::sin(goal.psi_rad) * r * cm;
+  const double c2y = goal.y_m - std::sin(goal.psi_rad) * r * sm + std::cos(goal.psi_rad) * r * cm;
+  const double dist = std::hypot(c2x - c0x, c2y - c0y);
+  DOUBLES_EQUAL(4.0 * r, dist, 1e-12);
+  goal.x_m += 2e-14 * (c2x - c0x) / dist;
+  goal.y_m += 2e-14 * (c2y - c0y) / dist;
+  const Pose2<double> start{0.0, 0.0, 0.0};
+  zp::CcRsSolution<double> sol;
+  CHECK_TRUE(rs.solve(start, goal, sol) == Status::Ok);
+  LONGS_EQUAL(0, sol.cusps);
+  const double lrl = (2.0 + (d1 - 1.0)) + (2.0 + (d2 - 1.0)) + (2.0 + (d3 - 1.0));
+  CHECK_TRUE(sol.length_m <= lrl);
+  CHECK_TRUE(sol.length_m >= std::hypot(goal.x_m, goal.y_m));
+  zp::CcPath<double, kCap> path;
+  CHECK_TRUE(rs.plan(start, goal, path) == Status::Ok);
+  CHECK_TRUE(reaches(path, start, goal, 1e-9, 1e-9));
+  DOUBLES_EQUAL(sol.length_m, path.length_m(), 1e-9);
+}

@@ -716,3 +716,119 @@ TEST(CcTrajectoryEdges, FloatCuspClosedForm) {
   DOUBLES_EQUAL(0.0, double(s.d.p_m.x()), 1e-4);
   DOUBLES_EQUAL(0.0, double(s.d.speed_m_s), 0.0);
 }
+
+// Double constant-speed build refuses every speed that is not finite and > 0 (NaN, +-inf, 0,
+// -0, negative) and leaves the trajectory unbuilt; the smallest positive speed is accepted.
+TEST(CcTrajectoryEdges, ConstantSpeedRefusesBadSpeedsDouble) {
+  CcTrajectory<double, kN> trj;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double v : {std::numeric_limits<double>::quiet_NaN(), inf, -inf, 0.0, -0.0, -2.0}) {
+    CHECK_EQUAL(int(Status::Ok), int(trj.build(line_path<double>(10.0), 2.0)));
+    CHECK_EQUAL(int(Status::InvalidArgument), int(trj.build(line_path<double>(10.0), v)));
+    CHECK(!trj.ready());
+    DOUBLES_EQUAL(0.0, trj.duration_s(), 0.0);
+  }
+  CHECK_EQUAL(int(Status::Ok), int(trj.build(line_path<double>(10.0), 0.5)));
+  DOUBLES_EQUAL(20.0, trj.duration_s(), 0.0);  // 10 m / 0.5 m/s, exact in binary
+}
+
+namespace {
+
+/// A 10 m line from the origin followed by `last` (an arc or a clothoid) starting at (10, 0, 0).
+CcPath<double, kN> line_then(const Segment<double>& last) {
+  CcPath<double, kN> p = line_path<double>(10.0);
+  CHECK_EQUAL(int(Status::Ok), int(p.push(last)));
+  return p;
+}
+
+/// After the stop at the end of p (stop_at_end): at rest on the end pose e, at_goal, curvature
+/// of the last segment's end k_end (the steering held), segment index = size, s = L.
+void check_rest_at_end(const CcPath<double, kN>& p, const Pose2<double>& e, double k_end, double L) {
+  Trj<double> trj;
+  CHECK_EQUAL(int(Status::Ok), int(trj.build(p, limits<double>(3.0))));
+  TrajectorySample<double> s;
+  CHECK_EQUAL(int(Status::Ok), int(trj.sample(trj.duration_s() + 2.0, s)));
+  CHECK(s.phase == TrajectoryPhase::RunOut);
+  CHECK(s.d.at_goal);
+  CHECK_EQUAL(2u, s.segment_index);
+  DOUBLES_EQUAL(L, s.s_m, 1e-12);
+  DOUBLES_EQUAL(e.x_m, s.d.p_m.x(), 1e-9);
+  DOUBLES_EQUAL(e.y_m, s.d.p_m.y(), 1e-9);
+  DOUBLES_EQUAL(e.psi_rad, s.psi_rad, 1e-12);
+  DOUBLES_EQUAL(k_end, s.kappa_per_m, 1e-12);
+  DOUBLES_EQUAL(k_end, s.d.kappa_per_m, 1e-12);
+  DOUBLES_EQUAL(0.0, s.d.speed_m_s, 0.0);
+  DOUBLES_EQUAL(0.0, s.d.v_m_s.norm() + s.d.a_m_s2.norm() + s.d.j_m_s3.norm(), 0.0);
+}
+
+}  // namespace
+
+// Profiled path ending on an arc (kappa 0.1, 5 m, 0.5 rad): the rest after the stop sits on the
+// arc's end (10 + 10 sin 0.5, 10 - 10 cos 0.5, 0.5) holding kappa 0.1.
+TEST(CcTrajectoryEdges, RestAfterStopOnArcKeepsItsCurvature) {
+  const CcPath<double, kN> p = line_then(segment<double>(SegmentType::Arc, Pose2<double>{10, 0, 0}, 5.0, 0.1));
+  check_rest_at_end(p, Pose2<double>{10.0 + 10.0 * std::sin(0.5), 10.0 - 10.0 * std::cos(0.5), 0.5}, 0.1, 15.0);
+}
+
+// Profiled path ending on a clothoid (kappa 0 -> 0.1 over 5 m, sigma 0.02): the rest holds the
+// clothoid's end curvature 0.1 and heading 0.02 * 25 / 2 = 0.25 rad (end pose from segment_eval).
+TEST(CcTrajectoryEdges, RestAfterStopOnClothoidKeepsItsEndCurvature) {
+  const Segment<double> cl = segment<double>(SegmentType::Clothoid, Pose2<double>{10, 0, 0}, 5.0, 0.0, 0.02);
+  const Pose2<double> e = ztrack::planner::end_pose(cl);
+  DOUBLES_EQUAL(0.25, e.psi_rad, 1e-12);
+  check_rest_at_end(line_then(cl), e, 0.1, 15.0);
+}
+
+// Cusp queries of a profiled trajectory with one cusp: k = 0 (the start is no cusp) and k = 2
+// give zeros, k = 1 the cusp at x = 10 with its stop time > 0 (double).
+TEST(CcTrajectoryEdges, CuspZeroIsNoCuspDouble) {
+  Trj<double> trj;
+  CHECK_EQUAL(int(Status::Ok), int(trj.build(there_and_back<double>(), limits<double>(2.0))));
+  CHECK_EQUAL(1u, trj.cusps());
+  const Pose2<double> p0 = trj.cusp_pose(0);
+  DOUBLES_EQUAL(0.0, std::fabs(p0.x_m) + std::fabs(p0.y_m) + std::fabs(p0.psi_rad), 0.0);
+  DOUBLES_EQUAL(0.0, trj.cusp_time_s(0), 0.0);
+  DOUBLES_EQUAL(0.0, trj.cusp_pose(2).x_m, 0.0);
+  DOUBLES_EQUAL(10.0, trj.cusp_pose(1).x_m, 1e-12);
+  CHECK(trj.cusp_time_s(1) > 0.0);
+}
+
+namespace {
+
+/// segment_status: a valid clothoid is Ok; each of the six fields alone non-finite, a negative
+/// length, direction 0 or 2 is InvalidArgument (and a constant-speed build of it too); -1 is Ok.
+template <class S>
+void check_segment_status_fields() {
+  const Segment<S> good = segment<S>(SegmentType::Clothoid, Pose2<S>{S(1), S(2), S(0.5)}, S(3), S(0.1), S(0.02));
+  CHECK_EQUAL(int(Status::Ok), int(ztrack::planner::segment_status(good)));
+  const S bad = ztrack_test::not_finite<S>();
+  for (int field = 0; field < 6; ++field) {
+    Segment<S> g = good;
+    S* f[6] = {&g.start.x_m, &g.start.y_m, &g.start.psi_rad, &g.length_m, &g.kappa_start_per_m, &g.sigma_per_m2};
+    *f[field] = bad;
+    CHECK_EQUAL(int(Status::InvalidArgument), int(ztrack::planner::segment_status(g)));
+    CcPath<S, kN> p;
+    CHECK_EQUAL(int(Status::Ok), int(p.push(g)));
+    CcTrajectory<S, kN> trj;
+    CHECK_EQUAL(int(Status::InvalidArgument), int(trj.build(p, S(1))));
+  }
+  Segment<S> g = good;
+  g.length_m = S(-1);
+  CHECK_EQUAL(int(Status::InvalidArgument), int(ztrack::planner::segment_status(g)));
+  g = good;
+  for (std::int8_t d : {std::int8_t(0), std::int8_t(2)}) {
+    g.direction = d;
+    CHECK_EQUAL(int(Status::InvalidArgument), int(ztrack::planner::segment_status(g)));
+  }
+  g.direction = -1;
+  CHECK_EQUAL(int(Status::Ok), int(ztrack::planner::segment_status(g)));
+}
+
+}  // namespace
+
+// segment_status field by field, double.
+TEST(CcTrajectoryEdges, SegmentStatusEachFieldDouble) { check_segment_status_fields<double>(); }
+// Same, float.
+TEST(CcTrajectoryEdges, SegmentStatusEachFieldFloat) { check_segment_status_fields<float>(); }
+// Same, Q32 fixed point (+inf as the non-finite value).
+TEST(CcTrajectoryEdges, SegmentStatusEachFieldFixed) { check_segment_status_fields<Fixed>(); }
