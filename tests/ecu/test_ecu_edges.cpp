@@ -524,6 +524,25 @@ TEST(EdgeSupervisor, GoalReachedHoldEndsInFaultOnEngageLossAndInInitOnRelease) {
   }
 }
 
+// The standstill test is |v| <= standstill_speed_m_s, inclusive: a speed of exactly the
+// threshold (0.05 m/s, either sign) ends SAFE_STOP in INIT; the next double above it does not
+// (killed mutant supervisor.hpp:279 `<=` -> `<`).
+TEST(EdgeSupervisor, StandstillThresholdIsInclusive) {
+  const double v0 = SupervisorConfig<double>{}.standstill_speed_m_s;
+  for (const double v : {v0, -v0, std::nextafter(v0, 1.0)}) {
+    Supervisor<double> s;
+    CHECK(s.configure(SupervisorConfig<double>{}) == Status::Ok);
+    to_tracking(s, 5.0);
+    SupervisorInputs<double> in = good();
+    in.engage_req = EngageRequest::Disengage;
+    CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+    in.v_m_s = v;
+    const bool at_rest = std::fabs(v) <= v0;
+    CHECK(s.step(4 * kT, in) == (at_rest ? SupervisorState::Init : SupervisorState::SafeStop));
+    CHECK(s.standstill_reached() == at_rest);
+  }
+}
+
 // ---------------------------------------------------------------- EcuApp
 
 TEST_GROUP(EdgeEcuApp){};

@@ -587,6 +587,30 @@ TEST(RouteNodeEdges, WaypointCountOutsideTheArrayIsInfeasible) {
   }
 }
 
+// The waypoint count's bounds are inclusive: the largest route (16 waypoints, 15 legs of 10 m on
+// a line) and the smallest (2) are planned by plan and by plan_join, Accepted, the output built
+// with the route's length (killed mutant route_plan.hpp:187 `<=` -> `<`).
+TEST(RouteNodeEdges, WaypointCountBoundsAreInclusive) {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *cur, info) == route::RouteResult::Accepted);
+  for (const std::size_t n : {std::size_t{2}, std::size_t{16}}) {
+    std::vector<Pose2<double>> wps;
+    for (std::size_t i = 0; i < n; ++i) wps.push_back(Pose2<double>{10.0 * static_cast<double>(i), 0, 0});
+    const route::RouteRaw r = make_route(2, wps);
+    LONGS_EQUAL(n, r.n_waypoints);
+    CHECK(pl->plan(r, nullptr, *out, info) == route::RouteResult::Accepted);
+    CHECK(out->ready());
+    DOUBLES_EQUAL(10.0 * static_cast<double>(n - 1), out->length_m(), 1e-6);
+    out = std::make_unique<Traj>();
+    CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Accepted);
+    CHECK(out->ready());
+  }
+}
+
 // Cuts far outside the current path (50 m line at 5 m/s): 1000 s before its start or after its
 // end the kept part is the 5 m lead (a line on the lead-in / run-out, join_s_m = 5); at 1e17 s the
 // 5 m lead vanishes in the rounding of s (ulp 64 m): no kept part, INFEASIBLE, the output unbuilt.
