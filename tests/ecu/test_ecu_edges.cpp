@@ -631,6 +631,20 @@ TEST(EdgeEcuApp, RefusedReconfigurationReportsTheFaultInEveryStep) {
   CHECK(b.app.reason() == Reason::InvalidConfig);
 }
 
+// The diagnostics read before the first step (a start-up log) are all zero; encode_saturations
+// is then the encoder's own count after every step (killed mutant ecu_app.hpp:109 0 -> 1).
+TEST(EdgeEcuApp, DiagnosticsStartAtZero) {
+  Bench<double> b;
+  const auto& d = b.app.diagnostics();
+  CHECK_EQUAL(0U, d.steps + d.rx_frames + d.rx_rejected + d.rx_decode_errors + d.rx_unknown + d.tx_dropped +
+                      d.encode_saturations + d.controller_steps + d.gear_interlocks);
+  CHECK_FALSE(d.pose_fresh || d.vehicle_state_fresh || d.engage_fresh || d.steer_active || d.accel_active ||
+              d.standstill_req);
+  b.period();
+  CHECK_EQUAL(1U, b.app.diagnostics().steps);
+  CHECK_EQUAL(0U, b.app.diagnostics().encode_saturations);
+}
+
 // A null tx buffer with capacity writes nothing and counts all three frames as dropped.
 TEST(EdgeEcuApp, NullTxBufferDropsEveryFrame) {
   Bench<double> b;

@@ -257,6 +257,42 @@ TEST(RouteNodeEdges, JoinWithoutZeroCurvatureOnThePathIsAtItsEnd) {
   DOUBLES_EQUAL(1.0, out->path()[0].length_m, 1e-12);
 }
 
+// A join point exactly at the end of a line: a 10 m line then two left arcs (kappa 0.1, 5 m
+// each) at 5 m/s, cut at 1 s (s = 5 m) with a lead of 5 m: s_min = 10 m is the line's end, which
+// is a zero-curvature point at >= s_min, so the join is there, 5 m after the cut, at (10, 0, 0),
+// and the kept part is the 5 m rest of the line (killed mutant route_plan.hpp:245 `>=` -> `>`,
+// which would pass over the arcs and join on the run-out 15 m after the cut).
+TEST(RouteNodeEdges, JoinExactlyAtTheEndOfALine) {
+  planner::CcPath<double, 64> p;
+  planner::Segment<double> line;
+  line.type = planner::SegmentType::Line;
+  line.start = Pose2<double>{0, 0, 0};
+  line.length_m = 10.0;
+  CHECK(p.push(line) == Status::Ok);
+  const planner::CcPath<double, 64> bend = arcs<64>(0.1, {5.0, 5.0});
+  for (std::size_t i = 0; i < bend.size(); ++i) {
+    planner::Segment<double> a = bend[i];
+    a.start.x_m += 10.0;  // the arcs start at the line's end (10, 0, 0)
+    CHECK(p.push(a) == Status::Ok);
+  }
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(p, 5.0) == Status::Ok);
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);  // lead max(2 m, 5 m/s x 1 s)
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(2, {{30, 0, 0}, {60, 0, 0}});
+  CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-12);
+  DOUBLES_EQUAL(10.0, info.join_pose.x_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.y_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.psi_rad, 1e-12);
+  CHECK(out->path()[0].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(5.0, out->path()[0].length_m, 1e-12);
+  DOUBLES_EQUAL(5.0, out->path()[0].start.x_m, 1e-12);
+}
+
 // The same kept parts in a 3-segment trajectory do not fit: the lead-in line + three arcs
 // (cut before the start), or three arcs + the run-out line (a lead of 20 m past the path's
 // 15 m): INFEASIBLE, the output unbuilt.
