@@ -260,8 +260,8 @@ TEST(RouteNodeEdges, JoinWithoutZeroCurvatureOnThePathIsAtItsEnd) {
 // A join point exactly at the end of a line: a 10 m line then two left arcs (kappa 0.1, 5 m
 // each) at 5 m/s, cut at 1 s (s = 5 m) with a lead of 5 m: s_min = 10 m is the line's end, which
 // is a zero-curvature point at >= s_min, so the join is there, 5 m after the cut, at (10, 0, 0),
-// and the kept part is the 5 m rest of the line (killed mutant route_plan.hpp:245 `>=` -> `>`,
-// which would pass over the arcs and join on the run-out 15 m after the cut).
+// and the kept part is the 5 m rest of the line (the boundary of route_plan.hpp:245; its `>`
+// mutant is equivalent: the zero-curvature test of the next branch takes the same point).
 TEST(RouteNodeEdges, JoinExactlyAtTheEndOfALine) {
   planner::CcPath<double, 64> p;
   planner::Segment<double> line;
@@ -645,6 +645,15 @@ TEST(RouteNodeEdges, WaypointCountBoundsAreInclusive) {
     CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Accepted);
     CHECK(out->ready());
   }
+  // 16 waypoints all ahead of the join point (x = 100 .. 250 m; the join is at 10 m on the 50 m
+  // line): the join leg and all 16 fill the 17 poses plan_join holds (host-asan checks the bound).
+  std::vector<Pose2<double>> far;
+  for (int i = 0; i < 16; ++i) far.push_back(Pose2<double>{100.0 + 10.0 * i, 0, 0});
+  out = std::make_unique<Traj>();
+  CHECK(pl->plan_join(*cur, 1.0, make_route(3, far), *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  DOUBLES_EQUAL(10.0, info.join_pose.x_m, 1e-9);
+  DOUBLES_EQUAL(250.0, planner::end_pose(out->path()[out->size() - 1]).x_m, 1e-9);
 }
 
 // Cuts far outside the current path (50 m line at 5 m/s): 1000 s before its start or after its
