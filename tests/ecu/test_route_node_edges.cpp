@@ -547,6 +547,32 @@ TEST(RouteNodeEdges, TransmitWithoutRoomKeepsEverything) {
   CHECK_EQUAL(1U, r.node->transmit(100000, tx, Node::kMaxTxPerStep));
 }
 
+// A flow control due (a first frame received) and no room: transmit(cap = 0) writes nothing and
+// the flow control stays pending; with room it goes out first (killed mutant route_node.hpp:216
+// `n < cap` -> `n <= cap`, which wrote tx[0] past a capacity of 0).
+TEST(RouteNodeEdges, FlowControlWaitsForRoom) {
+  Rig r;
+  const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
+  isotp::Sender<512> sender;
+  isotp::TxConfig tc;
+  tc.tx_id = ecu::kRouteRequestId;
+  tc.fc_id = ecu::kRouteFlowControlId;
+  CHECK(sender.configure(tc) == Status::Ok);
+  CHECK(sender.start(m.data(), m.size(), r.t) == Status::Ok);
+  can::Frame ff;
+  CHECK(sender.next_frame(r.t, ff));
+  CHECK(r.node->on_frame(ff, r.t));  // FF: a flow control is due
+  can::Frame tx[Node::kMaxTxPerStep + 1];
+  tx[0].id = 0x7FF;  // a marker the node must not overwrite
+  CHECK_EQUAL(0U, r.node->transmit(r.t, tx, 0));
+  CHECK_EQUAL(0x7FFU, tx[0].id);
+  const std::size_t n = r.node->transmit(r.t, tx, Node::kMaxTxPerStep);
+  CHECK(n >= 1);
+  CHECK_EQUAL(ecu::kRouteFlowControlId, tx[0].id);
+  CHECK_EQUAL(0x30, tx[0].data[0]);  // FC.CTS
+  CHECK(sender.on_frame(tx[0], r.t));
+}
+
 // Progress while TRACKING, sampled when a ROUTE_STATUS goes out (an answer forces one): 20 of 200
 // after 1 s of the 50 m line at 5 m/s; a reference that can no longer be sampled, or an adopted
 // one without a route part (unbuilt, length 0), keeps the last value instead of 40 or a 0/0.
