@@ -293,6 +293,38 @@ TEST(RouteNodeEdges, JoinExactlyAtTheEndOfALine) {
   DOUBLES_EQUAL(5.0, out->path()[0].start.x_m, 1e-12);
 }
 
+// "Ahead of the join point" is the sign of the dot product with the join heading: on a 50 m line
+// at 60 deg (5 m/s, cut at 1 s, join 10 m along it at (5, 5 sqrt 3)), a first waypoint at the
+// join + (2, -1.5) m is behind it (2 cos 60 - 1.5 sin 60 = -0.30) and is skipped; the join leg
+// goes straight to the second waypoint 30 m ahead on the same line, so the new path is the 5 m
+// kept part and a 30 m leg (straight up to the wire's mm / 1e-4 rad grid) (killed mutant route_plan.hpp:163 `*` -> `/`, which finds the
+// first waypoint ahead, 2 / cos 60 - 1.3 = 2.7 > 0, and plans a detour to it).
+TEST(RouteNodeEdges, WaypointBehindTheJoinIsSkippedAtAnyHeading) {
+  const double psi = 1.0471975511965976;  // 60 deg
+  planner::CcPath<double, 64> p;
+  planner::Segment<double> line;
+  line.type = planner::SegmentType::Line;
+  line.start = Pose2<double>{0, 0, psi};
+  line.length_m = 50.0;
+  CHECK(p.push(line) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(p, 5.0) == Status::Ok);
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  const double jx = 10.0 * std::cos(psi), jy = 10.0 * std::sin(psi);
+  const route::RouteRaw r =
+      make_route(2, {{jx + 2.0, jy - 1.5, psi}, {jx + 30.0 * std::cos(psi), jy + 30.0 * std::sin(psi), psi}});
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Accepted);
+  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-9);
+  DOUBLES_EQUAL(jx, info.join_pose.x_m, 1e-9);
+  DOUBLES_EQUAL(jy, info.join_pose.y_m, 1e-9);
+  // the waypoints are encoded on the wire's grid: the leg is 30 m to within it (a detour to the
+  // first waypoint, 2.5 m to the side at the same heading, is metres longer at kappa_max 0.2)
+  DOUBLES_EQUAL(35.0, out->length_m(), 0.02);
+}
+
 // The same kept parts in a 3-segment trajectory do not fit: the lead-in line + three arcs
 // (cut before the start), or three arcs + the run-out line (a lead of 20 m past the path's
 // 15 m): INFEASIBLE, the output unbuilt.
