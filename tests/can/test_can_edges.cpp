@@ -663,3 +663,26 @@ TEST(LoopbackStateEdges, RepeatedSetStateIsNotATransition) {
   LONGS_EQUAL(0, link.b().statistics().down_events);
   LONGS_EQUAL(1, link.b().pending());
 }
+
+// ------------------------------------------------------------------------------------------
+// Receive time of a frame (can/rx_check.hpp)
+// ------------------------------------------------------------------------------------------
+
+TEST_GROUP(ReceiveTimeEdges){};
+
+// receive_time_us: a stamp in [0, now] is the receive time, its bounds included (a stamp of 0,
+// the clock's first microsecond, is a stamp); no stamp, a negative one or one after now give now
+// (killed mutant rx_check.hpp:28 `timestamp_us >= 0` -> `> 0`).
+TEST(ReceiveTimeEdges, StampBoundsAreInclusive) {
+  zc::Frame f{};
+  f.timestamp_us = 0;
+  LONGS_EQUAL(0, zc::receive_time_us(f, 5000));
+  f.timestamp_us = 5000;
+  LONGS_EQUAL(5000, zc::receive_time_us(f, 5000));
+  f.timestamp_us = 5001;
+  LONGS_EQUAL(5000, zc::receive_time_us(f, 5000));
+  f.timestamp_us = -1;
+  LONGS_EQUAL(5000, zc::receive_time_us(f, 5000));
+  f.timestamp_us = zc::kNoTimestamp;
+  LONGS_EQUAL(5000, zc::receive_time_us(f, 5000));
+}

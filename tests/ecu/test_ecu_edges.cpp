@@ -543,6 +543,25 @@ TEST(EdgeSupervisor, StandstillThresholdIsInclusive) {
   }
 }
 
+// A stale VEHICLE_STATE is an unknown speed in SAFE_STOP even when its last value was 0: no
+// standstill (the brake stays requested, no INIT) until a fresh speed says so (killed mutant
+// supervisor.hpp:278 `vehicle_state_fresh &&` -> `||`).
+TEST(EdgeSupervisor, StaleZeroSpeedIsNoStandstill) {
+  Supervisor<double> s;
+  CHECK(s.configure(SupervisorConfig<double>{}) == Status::Ok);
+  to_tracking(s, 5.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Disengage;
+  in.v_m_s = 5.0;
+  CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+  in.vehicle_state_fresh = false;
+  in.v_m_s = 0.0;
+  s.step(4 * kT, in);
+  CHECK_FALSE(s.standstill_reached());
+  CHECK(s.state() != SupervisorState::Init);
+  CHECK(s.in_control());
+}
+
 // ---------------------------------------------------------------- EcuApp
 
 TEST_GROUP(EdgeEcuApp){};
@@ -643,6 +662,46 @@ TEST(EdgeEcuApp, DiagnosticsStartAtZero) {
   b.period();
   CHECK_EQUAL(1U, b.app.diagnostics().steps);
   CHECK_EQUAL(0U, b.app.diagnostics().encode_saturations);
+}
+
+// diagnostics().controller_steps counts the controller's steps, one per TRACKING period (killed
+// mutant ecu_app.hpp:382 `++` -> `--`).
+TEST(EdgeEcuApp, ControllerStepsCountOnePerTrackingPeriod) {
+  Bench<double> b;
+  b.engage_at(2.0);
+  CHECK_EQUAL(static_cast<unsigned>(b.ctl.steps), b.app.diagnostics().controller_steps);
+  CHECK(b.ctl.steps >= 1);
+  const unsigned before = b.app.diagnostics().controller_steps;
+  b.run(5);
+  CHECK_EQUAL(before + 5U, b.app.diagnostics().controller_steps);
+  CHECK_EQUAL(static_cast<unsigned>(b.ctl.steps), b.app.diagnostics().controller_steps);
+}
+
+// In READY the held acceleration is reset to 0, so the first TRACKING command (the fake asks
+// 1 m/s^2) is slewed from 0 by max_jerk dt = 10 x 0.01 = 0.1 m/s^2 (killed mutant ecu_app.hpp:414
+// reset(..., 0) -> reset(..., 1)).
+TEST(EdgeEcuApp, FirstTrackingAccelIsSlewedFromZero) {
+  Bench<double> b;
+  b.engage_at(2.0);
+  CHECK_TRUE(b.accel_active);
+  DOUBLES_EQUAL(0.1, b.accel_cmd, 1e-3);  // ACCEL_REQ resolution 1e-3
+  b.period();
+  DOUBLES_EQUAL(0.2, b.accel_cmd, 1e-3);
+}
+
+// STANDSTILL_REQ in SAFE_STOP only once the vehicle stands: braking at 2 m/s it is 0 while the
+// brake request is active (killed mutant ecu_app.hpp:412 `state() == Fault` -> `!=`).
+TEST(EdgeEcuApp, StandstillRequestedOnlyAtStandstill) {
+  Bench<double> b;
+  b.engage_at(2.0);
+  b.engage = g::EngageReqValue::kDisengage;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK_TRUE(b.accel_active);
+  CHECK_FALSE(b.standstill_req);
+  b.period();
+  CHECK_FALSE(b.standstill_req);
+  DOUBLES_EQUAL(-0.1, b.accel_cmd, 1e-3);  // braking: 0.1 -> 0.0 -> -0.1 (slewed by 0.1 per period, jerk limit)
 }
 
 // A null tx buffer with capacity writes nothing and counts all three frames as dropped.

@@ -325,6 +325,36 @@ TEST(RouteNodeEdges, WaypointBehindTheJoinIsSkippedAtAnyHeading) {
   DOUBLES_EQUAL(35.0, out->length_m(), 0.02);
 }
 
+// A join during the lead-in whose lead ends exactly at the path's start: arcs only (no zero
+// curvature on the path), 5 m/s, cut at -1 s (s = -5 m on the lead-in line), lead 5 m: s_min = 0,
+// the lead-in's end is the join, 5 m after the cut at the path's start (0, 0, 0), the kept part the
+// 5 m lead-in line alone (killed mutant route_plan.hpp:231 `s_min <= 0` -> `< 0`, which would keep
+// the arcs and join at the path's end, 20 m after the cut).
+TEST(RouteNodeEdges, JoinAtTheEndOfTheLeadIn) {
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(arcs<64>(0.1, {5.0, 5.0, 5.0}), 5.0) == Status::Ok);
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(2, {{30, 0, 0}, {60, 0, 0}});
+  CHECK(pl->plan_join(*cur, -1.0, r, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.x_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.y_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.psi_rad, 1e-12);
+  CHECK(out->path()[0].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(5.0, out->path()[0].length_m, 1e-12);
+  DOUBLES_EQUAL(-5.0, out->path()[0].start.x_m, 1e-12);
+  // cut at -0.9 s (s = -4.5 m): s_min = 0.5 m is on the arcs, which have no zero-curvature point,
+  // so the join is at the path's end, 19.5 m after the cut (a lead-in-only join would be 5 m;
+  // mutant route_plan.hpp:231 `s_min <= 0` -> `s_min <= 1`)
+  CHECK(pl->plan_join(*cur, -0.9, r, *out, info) == route::RouteResult::Accepted);
+  DOUBLES_EQUAL(19.5, info.join_s_m, 1e-9);
+  DOUBLES_EQUAL(4.5, out->path()[0].length_m, 1e-9);
+}
+
 // The same kept parts in a 3-segment trajectory do not fit: the lead-in line + three arcs
 // (cut before the start), or three arcs + the run-out line (a lead of 20 m past the path's
 // 15 m): INFEASIBLE, the output unbuilt.
