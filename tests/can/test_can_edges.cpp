@@ -686,3 +686,16 @@ TEST(ReceiveTimeEdges, StampBoundsAreInclusive) {
   f.timestamp_us = zc::kNoTimestamp;
   LONGS_EQUAL(5000, zc::receive_time_us(f, 5000));
 }
+
+// A default Frame is the empty frame: id 0, length 0, standard id, zero payload, not received
+// (kNoTimestamp), so a frame a producer forgot to fill is never taken for a received one of a DBC
+// id (mutant frame.hpp:16 id{0} -> id{1}).
+TEST(ReceiveTimeEdges, DefaultFrameIsEmptyAndNotReceived) {
+  const zc::Frame f{};
+  LONGS_EQUAL(0, f.id);
+  LONGS_EQUAL(0, f.len);
+  CHECK_FALSE(f.extended);
+  for (const std::uint8_t b : f.data) LONGS_EQUAL(0, b);
+  LONGS_EQUAL(zc::kNoTimestamp, f.timestamp_us);
+  LONGS_EQUAL(7000, zc::receive_time_us(f, 7000));
+}
