@@ -699,3 +699,23 @@ TEST(ReceiveTimeEdges, DefaultFrameIsEmptyAndNotReceived) {
   LONGS_EQUAL(zc::kNoTimestamp, f.timestamp_us);
   LONGS_EQUAL(7000, zc::receive_time_us(f, 7000));
 }
+
+TEST_GROUP(PutRawMaskEdges){};
+
+// put_raw of a 31-bit unsigned signal at bit 0 writes bits 0..30 only: over a payload of ones, raw
+// 0 clears them and bit 31 (byte 3, bit 7) keeps its 1; raw 2^31 - 1 reads back (killed mutant
+// signal.hpp:80 `length >= 32U` -> `>= 31U`, whose all-ones mask cleared bit 31 too).
+TEST(PutRawMaskEdges, ThirtyOneBitSignalLeavesBit31) {
+  const zc::SignalSpec<double> s{"U31", 0, 31, false, 1.0, 0.0, 0.0, 2147483647.0, 0, 2147483647, 0};
+  Bytes d{};
+  d.fill(0xFF);
+  zc::put_raw(s, 0, d);
+  LONGS_EQUAL(0x00, d[0]);
+  LONGS_EQUAL(0x00, d[1]);
+  LONGS_EQUAL(0x00, d[2]);
+  LONGS_EQUAL(0x80, d[3]);
+  for (std::size_t i = 4; i < 8; ++i) LONGS_EQUAL(0xFF, d[i]);
+  zc::put_raw(s, 2147483647, d);
+  LONGS_EQUAL(0xFF, d[3]);
+  CHECK_EQUAL(2147483647LL, static_cast<long long>(zc::get_raw(s, d)));
+}

@@ -635,6 +635,19 @@ TEST(RouteNodeEdges, FlowControlWaitsForRoom) {
   CHECK(sender.on_frame(tx[0], r.t));
 }
 
+// A TRANSPORT_ERROR answer names no route: its ROUTE_STATUS carries ROUTE_ID 0 (the reception was
+// abandoned before a route id could be read; killed mutant route_node.hpp:183 id 0 -> 1).
+TEST(RouteNodeEdges, TransportErrorAnswerHasRouteIdZero) {
+  Rig r;
+  r.node->report_transport_error();
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK(r.node->transmit(0, tx, Node::kMaxTxPerStep) >= 1U);
+  using Rs = can::gen::RouteStatus<double>;
+  CHECK_EQUAL(rr(route::RouteResult::TransportError),
+              static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[0].data).value));
+  CHECK_EQUAL(0, static_cast<int>(can::decode_raw(Rs::kRouteId, tx[0].data).value));
+}
+
 // Progress while TRACKING, sampled when a ROUTE_STATUS goes out (an answer forces one): 20 of 200
 // after 1 s of the 50 m line at 5 m/s; a reference that can no longer be sampled, or an adopted
 // one without a route part (unbuilt, length 0), keeps the last value instead of 40 or a 0/0.
