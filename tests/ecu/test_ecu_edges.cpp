@@ -562,6 +562,22 @@ TEST(EdgeSupervisor, StaleZeroSpeedIsNoStandstill) {
   CHECK(s.in_control());
 }
 
+// The default SupervisorInputs are the safe ones: no input fresh, no trajectory, localisation
+// not valid, no bus-off, no engage request; a supervisor stepped with them stays in INIT
+// (mutants supervisor.hpp:133/134 vehicle_state_fresh / engage_fresh {false} -> {true}).
+TEST(EdgeSupervisor, DefaultInputsAreNothingFresh) {
+  const SupervisorInputs<double> in{};
+  CHECK_TRUE(in.config_valid);
+  CHECK_FALSE(in.trajectory_loaded || in.pose_fresh || in.vehicle_state_fresh || in.engage_fresh ||
+              in.localisation_valid || in.bus_off || in.trajectory_complete);
+  CHECK(in.engage_req == EngageRequest::None);
+  CHECK(in.local_stop == Reason::None);
+  Supervisor<double> s;
+  CHECK(s.configure(SupervisorConfig<double>{}) == Status::Ok);
+  CHECK(s.step(kT, in) == SupervisorState::Init);
+  CHECK(s.step(2 * kT, in) == SupervisorState::Init);
+}
+
 // ---------------------------------------------------------------- EcuApp
 
 TEST_GROUP(EdgeEcuApp){};

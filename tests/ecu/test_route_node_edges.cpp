@@ -648,6 +648,15 @@ TEST(RouteNodeEdges, TransportErrorAnswerHasRouteIdZero) {
   CHECK_EQUAL(0, static_cast<int>(can::decode_raw(Rs::kRouteId, tx[0].data).value));
 }
 
+// The route speed is the cruise speed capped by every waypoint's cap, the first one included:
+// a cap of 3 m/s on waypoint 0 alone gives 3 m/s (killed mutant route_plan.hpp:82 `i = 0` -> 1).
+TEST(RouteNodeEdges, FirstWaypointSpeedCapCounts) {
+  route::RouteRaw r = make_route(2, kLine);
+  DOUBLES_EQUAL(5.0, ecu::route_speed_m_s<double>(r), 1e-15);
+  r.waypoints[0].speed_cap_mm_s = 3000;
+  DOUBLES_EQUAL(3.0, ecu::route_speed_m_s<double>(r), 1e-15);
+}
+
 // Progress while TRACKING, sampled when a ROUTE_STATUS goes out (an answer forces one): 20 of 200
 // after 1 s of the 50 m line at 5 m/s; a reference that can no longer be sampled, or an adopted
 // one without a route part (unbuilt, length 0), keeps the last value instead of 40 or a 0/0.
