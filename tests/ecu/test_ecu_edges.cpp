@@ -693,9 +693,9 @@ TEST(EdgeEcuApp, ControllerStepsCountOnePerTrackingPeriod) {
   CHECK_EQUAL(static_cast<unsigned>(b.ctl.steps), b.app.diagnostics().controller_steps);
 }
 
-// In READY the held acceleration is reset to 0, so the first TRACKING command (the fake asks
-// 1 m/s^2) is slewed from 0 by max_jerk dt = 10 x 0.01 = 0.1 m/s^2 (killed mutant ecu_app.hpp:414
-// reset(..., 0) -> reset(..., 1)).
+// Entering TRACKING resets the held acceleration to 0 (ecu_app.hpp, the reset before
+// ctl_.start), so the first TRACKING command (the fake asks 1 m/s^2) is slewed from 0 by
+// max_jerk dt = 10 x 0.01 = 0.1 m/s^2, whatever READY held.
 TEST(EdgeEcuApp, FirstTrackingAccelIsSlewedFromZero) {
   Bench<double> b;
   b.engage_at(2.0);
