@@ -322,6 +322,19 @@ TEST(EdgeLimiter, NonFiniteInputsAndPeriodsFixed) {
 
 TEST_GROUP(EdgeJudge){};
 
+// reset() (at engagement) restarts the OUTSIDE_PROVEN_REGION run from 0: after two such steps and a
+// reset, three more are tolerated at max = 3 and the fourth is TRACKER_ERROR (killed mutant
+// output_judge.hpp:26 `outside_steps_ = 0` -> 1).
+TEST(EdgeJudge, ResetRestartsTheOutsideRun) {
+  OutputJudge<double> j;
+  j.configure(2.0, 3);
+  CHECK(j.judge(Status::OutsideProvenRegion, 0.0, 0.0, 0.0, 0.1) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, 0.0, 0.0, 0.0, 0.1) == Reason::None);
+  j.reset();
+  for (int k = 0; k < 3; ++k) CHECK(j.judge(Status::OutsideProvenRegion, 0.0, 0.0, 0.0, 0.1) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, 0.0, 0.0, 0.0, 0.1) == Reason::TrackerError);
+}
+
 // Each command component non-finite alone is COMMAND_NOT_FINITE; OUTSIDE_PROVEN_REGION is
 // tolerated for exactly max steps in a row and any other status resets the run; a non-finite
 // error or one above the limit is TRACKER_ERROR, one equal to the limit is not.
