@@ -1,7 +1,8 @@
 // The route channel's test rig shared by test_route_units.cpp and test_route_node_edges.cpp:
 // a scripted authenticator (FakeAuth) and ECU (FakeApp: state, pose, reference time, the outcome
-// of load/join), the node type, a message encoder, and Rig (one step boundary + transmit per
-// period). Include it last, in place of CppUTest/TestHarness.h (it includes that, for CHECK).
+// of load/join), the node type, a message encoder, an ISO-TP sender towards the node, and Rig
+// (one step boundary + transmit per period). Include it last, in place of CppUTest/TestHarness.h
+// (it includes that, for CHECK).
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "route_loop.hpp"
+#include "ztrack/isotp/isotp_tx.hpp"
 #include "ztrack/ecu/route_node.hpp"
 #include "ztrack/ecu/route_plan.hpp"
 
@@ -66,10 +68,19 @@ struct FakeApp {
 
 using Node = ecu::RouteNode<double, Traj, FakeAuth, MemStore, 300>;
 
-std::vector<std::uint8_t> encode(const route::RouteRaw& r, std::uint32_t fv) {
+inline std::vector<std::uint8_t> encode(const route::RouteRaw& r, std::uint32_t fv) {
   std::vector<std::uint8_t> m(route::message_size(r.n_waypoints));
   (void)route::detail::write_message(r, r.waypoints.data(), r.n_waypoints, fv, m.data(), m.size());
   return m;
+}
+
+/// Starts `sender` on ROUTE_REQUEST (flow control on its FC id) with message m at t_us.
+inline void start_route_sender(isotp::Sender<512>& sender, const std::vector<std::uint8_t>& m, std::int64_t t_us) {
+  isotp::TxConfig tc;
+  tc.tx_id = ecu::kRouteRequestId;
+  tc.fc_id = ecu::kRouteFlowControlId;
+  CHECK(sender.configure(tc) == Status::Ok);
+  CHECK(sender.start(m.data(), m.size(), t_us) == Status::Ok);
 }
 
 /// The node, its fakes, one step boundary + transmit per call.
@@ -95,7 +106,7 @@ struct Rig {
     if (plan) (void)node->plan_pending();
   }
   void send(const std::vector<std::uint8_t>& m) { node->submit(m.data(), m.size(), t); }
-  /// The answers so far (result codes), in order.
+  /// The result of the last answer.
   route::RouteResult last_answer() const { return node->last_result(); }
 };
 

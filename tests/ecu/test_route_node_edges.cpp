@@ -41,6 +41,36 @@ planner::CcPath<double, N> arcs(double kappa, const std::vector<double>& lengths
   return p;
 }
 
+/// A straight segment of length_m from start.
+planner::Segment<double> line_segment(const Pose2<double>& start, double length_m) {
+  planner::Segment<double> s;
+  s.type = planner::SegmentType::Line;
+  s.start = start;
+  s.length_m = length_m;
+  return s;
+}
+
+/// A route planner with the default thresholds (join lead max(2 m, v x 1 s)).
+std::unique_ptr<ecu::RoutePlanner<double, Traj>> default_planner() {
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  return pl;
+}
+
+/// A join that keeps one straight piece: joined join_s_m after the cut at the pose `at` (heading
+/// 0), the kept part a line of join_s_m starting at x = at.x_m - join_s_m.
+void check_straight_join(const ecu::PlannedRoute<double>& info, const Traj& out, double join_s_m,
+                         const Pose2<double>& at) {
+  CHECK(info.joined);
+  DOUBLES_EQUAL(join_s_m, info.join_s_m, 1e-12);
+  DOUBLES_EQUAL(at.x_m, info.join_pose.x_m, 1e-12);
+  DOUBLES_EQUAL(at.y_m, info.join_pose.y_m, 1e-12);
+  DOUBLES_EQUAL(at.psi_rad, info.join_pose.psi_rad, 1e-12);
+  CHECK(out.path()[0].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(join_s_m, out.path()[0].length_m, 1e-12);
+  DOUBLES_EQUAL(at.x_m - join_s_m, out.path()[0].start.x_m, 1e-12);
+}
+
 /// Pose on the circle of radius 1/kappa (left, from the origin heading +x) after arc length s.
 Pose2<double> on_circle(double kappa, double s) {
   const double r = 1.0 / kappa;
@@ -124,8 +154,7 @@ TEST(RouteNodeEdges, SpeedCapAndReverseScanStopAtTheWaypointArray) {
 // acceleration (the trajectory build refuses) are INFEASIBLE, plan() and plan_join() alike,
 // and leave the output unbuilt.
 TEST(RouteNodeEdges, PlannerAndBuildRefusalsAreInfeasible) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto cur = std::make_unique<Traj>();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
@@ -182,8 +211,7 @@ TEST(RouteNodeEdges, PlanWithoutEngageFromAnywhereIgnoresThePose) {
 // CC-Dubins from the pose, the route's own legs CC-Reeds-Shepp (a reverse segment follows), and
 // the route proper begins exactly where the forward approach segments end.
 TEST(RouteNodeEdges, ReverseRouteGetsAForwardApproach) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
   route::RouteRaw rv = make_route(2, {{0, 0, 0}, {-20, 0, 0}});
@@ -226,8 +254,7 @@ TEST(RouteNodeEdges, ApproachOverCapacityIsInfeasible) {
 // 14 m after the cut, the run-out starts there with kappa 0), the kept pieces are 4, 5 and 5 m
 // (the empty arc dropped) and the join leg starts at the circle's pose there.
 TEST(RouteNodeEdges, JoinWithoutZeroCurvatureOnThePathIsAtItsEnd) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto cur = std::make_unique<Traj>();
   auto out = std::make_unique<Traj>();
   const planner::CcPath<double, 64> p = arcs<64>(0.1, {5.0, 0.0, 5.0, 5.0});
@@ -264,11 +291,7 @@ TEST(RouteNodeEdges, JoinWithoutZeroCurvatureOnThePathIsAtItsEnd) {
 // mutant is equivalent: the zero-curvature test of the next branch takes the same point).
 TEST(RouteNodeEdges, JoinExactlyAtTheEndOfALine) {
   planner::CcPath<double, 64> p;
-  planner::Segment<double> line;
-  line.type = planner::SegmentType::Line;
-  line.start = Pose2<double>{0, 0, 0};
-  line.length_m = 10.0;
-  CHECK(p.push(line) == Status::Ok);
+  CHECK(p.push(line_segment(Pose2<double>{0, 0, 0}, 10.0)) == Status::Ok);
   const planner::CcPath<double, 64> bend = arcs<64>(0.1, {5.0, 5.0});
   for (std::size_t i = 0; i < bend.size(); ++i) {
     planner::Segment<double> a = bend[i];
@@ -277,40 +300,28 @@ TEST(RouteNodeEdges, JoinExactlyAtTheEndOfALine) {
   }
   auto cur = std::make_unique<Traj>();
   CHECK(cur->build(p, 5.0) == Status::Ok);
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);  // lead max(2 m, 5 m/s x 1 s)
+  auto pl = default_planner();  // lead max(2 m, 5 m/s x 1 s) = 5 m
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
-  const route::RouteRaw r = make_route(2, {{30, 0, 0}, {60, 0, 0}});
-  CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Accepted);
-  CHECK(info.joined);
-  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-12);
-  DOUBLES_EQUAL(10.0, info.join_pose.x_m, 1e-12);
-  DOUBLES_EQUAL(0.0, info.join_pose.y_m, 1e-12);
-  DOUBLES_EQUAL(0.0, info.join_pose.psi_rad, 1e-12);
-  CHECK(out->path()[0].type == planner::SegmentType::Line);
-  DOUBLES_EQUAL(5.0, out->path()[0].length_m, 1e-12);
-  DOUBLES_EQUAL(5.0, out->path()[0].start.x_m, 1e-12);
+  CHECK(pl->plan_join(*cur, 1.0, make_route(2, {{30, 0, 0}, {60, 0, 0}}), *out, info) ==
+        route::RouteResult::Accepted);
+  check_straight_join(info, *out, 5.0, Pose2<double>{10, 0, 0});
 }
 
 // "Ahead of the join point" is the sign of the dot product with the join heading: on a 50 m line
 // at 60 deg (5 m/s, cut at 1 s, join 10 m along it at (5, 5 sqrt 3)), a first waypoint at the
 // join + (2, -1.5) m is behind it (2 cos 60 - 1.5 sin 60 = -0.30) and is skipped; the join leg
 // goes straight to the second waypoint 30 m ahead on the same line, so the new path is the 5 m
-// kept part and a 30 m leg (straight up to the wire's mm / 1e-4 rad grid) (killed mutant route_plan.hpp:163 `*` -> `/`, which finds the
-// first waypoint ahead, 2 / cos 60 - 1.3 = 2.7 > 0, and plans a detour to it).
+// kept part and a 30 m leg, straight up to the wire's mm / 1e-4 rad grid (killed mutant
+// route_plan.hpp:163 `*` -> `/`, which finds the first waypoint ahead, 2 / cos 60 - 1.3 = 2.7 > 0,
+// and plans a detour to it).
 TEST(RouteNodeEdges, WaypointBehindTheJoinIsSkippedAtAnyHeading) {
   const double psi = 1.0471975511965976;  // 60 deg
   planner::CcPath<double, 64> p;
-  planner::Segment<double> line;
-  line.type = planner::SegmentType::Line;
-  line.start = Pose2<double>{0, 0, psi};
-  line.length_m = 50.0;
-  CHECK(p.push(line) == Status::Ok);
+  CHECK(p.push(line_segment(Pose2<double>{0, 0, psi}, 50.0)) == Status::Ok);
   auto cur = std::make_unique<Traj>();
   CHECK(cur->build(p, 5.0) == Status::Ok);
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   const double jx = 10.0 * std::cos(psi), jy = 10.0 * std::sin(psi);
   const route::RouteRaw r =
       make_route(2, {{jx + 2.0, jy - 1.5, psi}, {jx + 30.0 * std::cos(psi), jy + 30.0 * std::sin(psi), psi}});
@@ -333,20 +344,12 @@ TEST(RouteNodeEdges, WaypointBehindTheJoinIsSkippedAtAnyHeading) {
 TEST(RouteNodeEdges, JoinAtTheEndOfTheLeadIn) {
   auto cur = std::make_unique<Traj>();
   CHECK(cur->build(arcs<64>(0.1, {5.0, 5.0, 5.0}), 5.0) == Status::Ok);
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
   const route::RouteRaw r = make_route(2, {{30, 0, 0}, {60, 0, 0}});
   CHECK(pl->plan_join(*cur, -1.0, r, *out, info) == route::RouteResult::Accepted);
-  CHECK(info.joined);
-  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-12);
-  DOUBLES_EQUAL(0.0, info.join_pose.x_m, 1e-12);
-  DOUBLES_EQUAL(0.0, info.join_pose.y_m, 1e-12);
-  DOUBLES_EQUAL(0.0, info.join_pose.psi_rad, 1e-12);
-  CHECK(out->path()[0].type == planner::SegmentType::Line);
-  DOUBLES_EQUAL(5.0, out->path()[0].length_m, 1e-12);
-  DOUBLES_EQUAL(-5.0, out->path()[0].start.x_m, 1e-12);
+  check_straight_join(info, *out, 5.0, Pose2<double>{0, 0, 0});
   // cut at -0.9 s (s = -4.5 m): s_min = 0.5 m is on the arcs, which have no zero-curvature point,
   // so the join is at the path's end, 19.5 m after the cut (a lead-in-only join would be 5 m;
   // mutant route_plan.hpp:231 `s_min <= 0` -> `s_min <= 1`)
@@ -616,11 +619,7 @@ TEST(RouteNodeEdges, FlowControlWaitsForRoom) {
   Rig r;
   const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
   isotp::Sender<512> sender;
-  isotp::TxConfig tc;
-  tc.tx_id = ecu::kRouteRequestId;
-  tc.fc_id = ecu::kRouteFlowControlId;
-  CHECK(sender.configure(tc) == Status::Ok);
-  CHECK(sender.start(m.data(), m.size(), r.t) == Status::Ok);
+  start_route_sender(sender, m, r.t);
   can::Frame ff;
   CHECK(sender.next_frame(r.t, ff));
   CHECK(r.node->on_frame(ff, r.t));  // FF: a flow control is due
@@ -663,8 +662,7 @@ TEST(RouteNodeEdges, FirstWaypointSpeedCapCounts) {
 TEST(RouteNodeEdges, ProgressKeptWithoutASampleOrARoutePart) {
   Rig r;
   auto line = std::make_unique<Traj>();
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   ecu::PlannedRoute<double> info;
   CHECK(pl->plan(make_route(1, kLine), nullptr, *line, info) == route::RouteResult::Accepted);
   r.node->adopt(line.get());
@@ -699,8 +697,7 @@ TEST(RouteNodeEdges, ProgressKeptWithoutASampleOrARoutePart) {
 // plan() given a pose that is not finite (the node never passes one; the planner must refuse it
 // itself): the approach leg from it fails, INFEASIBLE, the output unbuilt.
 TEST(RouteNodeEdges, ApproachFromANonFinitePoseIsInfeasible) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -716,8 +713,7 @@ TEST(RouteNodeEdges, ApproachFromANonFinitePoseIsInfeasible) {
 // verify_route refuses it first) is Infeasible in plan and plan_join, the output unbuilt; the
 // loops would otherwise index past the 16 waypoints. Found by reading the gaps of this file.
 TEST(RouteNodeEdges, WaypointCountOutsideTheArrayIsInfeasible) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto cur = std::make_unique<Traj>();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
@@ -737,8 +733,7 @@ TEST(RouteNodeEdges, WaypointCountOutsideTheArrayIsInfeasible) {
 // a line) and the smallest (2) are planned by plan and by plan_join, Accepted, the output built
 // with the route's length (killed mutant route_plan.hpp:187 `<=` -> `<`).
 TEST(RouteNodeEdges, WaypointCountBoundsAreInclusive) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto cur = std::make_unique<Traj>();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;
@@ -770,8 +765,7 @@ TEST(RouteNodeEdges, WaypointCountBoundsAreInclusive) {
 // end the kept part is the 5 m lead (a line on the lead-in / run-out, join_s_m = 5); at 1e17 s the
 // 5 m lead vanishes in the rounding of s (ulp 64 m): no kept part, INFEASIBLE, the output unbuilt.
 TEST(RouteNodeEdges, JoinWithACutFarBeforeOrAfterThePath) {
-  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
-  CHECK(pl->configure(ecu::RoutePlanConfig<double>{}) == Status::Ok);
+  auto pl = default_planner();
   auto cur = std::make_unique<Traj>();
   auto out = std::make_unique<Traj>();
   ecu::PlannedRoute<double> info;

@@ -278,11 +278,7 @@ TEST(RouteUnits, IsoTpErrorsAreTransportErrors) {
   Rig r;
   const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
   isotp::Sender<512> tx;
-  isotp::TxConfig tc;
-  tc.tx_id = ecu::kRouteRequestId;
-  tc.fc_id = ecu::kRouteFlowControlId;
-  CHECK(tx.configure(tc) == Status::Ok);
-  CHECK(tx.start(m.data(), m.size(), r.t) == Status::Ok);
+  start_route_sender(tx, m, r.t);
   can::Frame f;
   CHECK(tx.next_frame(r.t, f));
   CHECK(r.node->on_frame(f, r.t));  // FF: a flow control is due
