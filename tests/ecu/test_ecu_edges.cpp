@@ -222,6 +222,16 @@ void to_tracking(Supervisor<double>& s, double v) {
   CHECK(s.step(2 * kT, in) == SupervisorState::Tracking);
 }
 
+/// TRACKING at 5 m/s, then DISENGAGE at 3 kT, still at 5 m/s: SAFE_STOP; the inputs of that step.
+SupervisorInputs<double> to_safe_stop(Supervisor<double>& s) {
+  to_tracking(s, 5.0);
+  SupervisorInputs<double> in = good();
+  in.v_m_s = 5.0;
+  in.engage_req = EngageRequest::Disengage;
+  CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+  return in;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- ActuatorLimiter
@@ -474,11 +484,7 @@ TEST(EdgeSupervisor, TripInSafeStopOnlyUpgradesANonFaultReason) {
   s.trip(0, Reason::TrackerError);  // INIT: nothing
   CHECK(s.state() == SupervisorState::Init);
   CHECK(s.reason() == Reason::None);
-  to_tracking(s, 5.0);
-  SupervisorInputs<double> in = good();
-  in.v_m_s = 5.0;
-  in.engage_req = EngageRequest::Disengage;
-  CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+  (void)to_safe_stop(s);
   CHECK(s.reason() == Reason::DisengageRequest);
   s.trip(3 * kT, Reason::GoalReached);  // not a fault
   CHECK(s.reason() == Reason::DisengageRequest);
@@ -545,10 +551,7 @@ TEST(EdgeSupervisor, StandstillThresholdIsInclusive) {
   for (const double v : {v0, -v0, std::nextafter(v0, 1.0)}) {
     Supervisor<double> s;
     CHECK(s.configure(SupervisorConfig<double>{}) == Status::Ok);
-    to_tracking(s, 5.0);
-    SupervisorInputs<double> in = good();
-    in.engage_req = EngageRequest::Disengage;
-    CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+    SupervisorInputs<double> in = to_safe_stop(s);
     in.v_m_s = v;
     const bool at_rest = std::fabs(v) <= v0;
     CHECK(s.step(4 * kT, in) == (at_rest ? SupervisorState::Init : SupervisorState::SafeStop));
@@ -562,11 +565,7 @@ TEST(EdgeSupervisor, StandstillThresholdIsInclusive) {
 TEST(EdgeSupervisor, StaleZeroSpeedIsNoStandstill) {
   Supervisor<double> s;
   CHECK(s.configure(SupervisorConfig<double>{}) == Status::Ok);
-  to_tracking(s, 5.0);
-  SupervisorInputs<double> in = good();
-  in.engage_req = EngageRequest::Disengage;
-  in.v_m_s = 5.0;
-  CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+  SupervisorInputs<double> in = to_safe_stop(s);
   in.vehicle_state_fresh = false;
   in.v_m_s = 0.0;
   s.step(4 * kT, in);
@@ -718,9 +717,9 @@ TEST(EdgeEcuApp, FirstTrackingAccelIsSlewedFromZero) {
   DOUBLES_EQUAL(0.2, b.accel_cmd, 1e-3);
 }
 
-// STANDSTILL_REQ in SAFE_STOP only once the vehicle stands: braking at 2 m/s it is 0 while the
-// brake request is active (killed mutant ecu_app.hpp:412 `state() == Fault` -> `!=`).
-TEST(EdgeEcuApp, StandstillRequestedOnlyAtStandstill) {
+// No STANDSTILL_REQ while SAFE_STOP still brakes a moving vehicle (2 m/s): the brake request is
+// active, the standstill request is 0 (killed mutant ecu_app.hpp:412 `state() == Fault` -> `!=`).
+TEST(EdgeEcuApp, NoStandstillRequestWhileBraking) {
   Bench<double> b;
   b.engage_at(2.0);
   b.engage = g::EngageReqValue::kDisengage;
