@@ -862,3 +862,123 @@ TEST(EdgeEcuApp, IdleSteeringFollowsTheMeasurementAndZeroWhenStale) {
   DOUBLES_EQUAL(0.0, b.steer_cmd, 0.0);
   CHECK_FALSE(b.steer_active);
 }
+
+// A supervisor that has not stepped yet reports no engagement: entered_tracking() is false before
+// the first step (EcuApp starts the controller only when it is true), and stays false in a step
+// that does not engage (INIT -> READY) (mutant supervisor.hpp:307 entered_tracking_ {false} -> {true}).
+TEST(EdgeSupervisor, NoEngagementBeforeTheFirstStep) {
+  Supervisor<double> s;
+  CHECK_FALSE(s.entered_tracking());
+  CHECK(s.state() == SupervisorState::Init);
+  CHECK_FALSE(s.in_control());
+  CHECK(s.step(kT, good()) == SupervisorState::Ready);
+  CHECK_FALSE(s.entered_tracking());
+}
+
+// The control period's lower bound is period_us > 0: 1 us is accepted (and the upper bound
+// kMaxPeriodUs too, with a step gap above it); the app then reaches READY, not
+// FAULT(INVALID_CONFIG) (mutant ecu_app.hpp:143 `period_us > 0` -> `> 1`).
+TEST(EdgeEcuApp, ConfigureAcceptsBothPeriodBounds) {
+  for (const std::int64_t p : {std::int64_t{1}, kMaxPeriodUs}) {
+    Bench<double> b(false);
+    EcuConfig<double> cfg;
+    cfg.period_us = p;
+    cfg.max_step_gap_us = kMaxPeriodUs + 1;  // > period_us for both
+    CHECK(b.app.configure(cfg) == Status::Ok);
+    CHECK(b.app.load_trajectory(b.ref, 0) == Status::Ok);
+    b.run(3);
+    CHECK_EQUAL(1, b.state);  // READY
+    CHECK_EQUAL(0, b.reason);
+  }
+}
+
+// configure() is refused while the app is in control, and that includes FAULT entered from
+// SAFE_STOP: the app still brakes there, holding the limiter's last steering angle, which a
+// reconfiguration would reset to 0 (and the braking request to 0, slewing back at the jerk limit).
+// TRACKING at 1 m/s (the fake's 0.1 rad slewed by 1 rad/s x 10 ms = 0.01 rad per step: 0.01 at
+// engagement, 0.06 five steps later), a tracking error of 3 m > 2 m is SAFE_STOP(TRACKER_ERROR)
+// holding 0.06 rad, standstill (v = 0) latches FAULT in control, still 0.06 rad; configure() is
+// NotReady there and the next frames still carry 0.06 rad and the brake request.
+TEST(EdgeEcuApp, ReconfigurationIsRefusedInAFaultThatStillBrakes) {
+  Bench<double> b;
+  b.engage_at(1.0);
+  b.run(5);
+  DOUBLES_EQUAL(0.06, b.steer_cmd, 1e-5);  // STEER_ANGLE_CMD resolution 1e-5 rad
+  b.ctl.error = 3.0;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK(b.app.reason() == Reason::TrackerError);
+  DOUBLES_EQUAL(0.06, b.steer_cmd, 1e-5);
+  b.v = 0.0;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Fault);
+  CHECK(b.app.reason() == Reason::TrackerError);
+  DOUBLES_EQUAL(0.06, b.steer_cmd, 1e-5);
+  CHECK(b.app.configure(EcuConfig<double>{}) == Status::NotReady);
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Fault);
+  CHECK(b.app.reason() == Reason::TrackerError);
+  CHECK_TRUE(b.accel_active);  // still braking: in control
+  DOUBLES_EQUAL(0.06, b.steer_cmd, 1e-5);
+  DOUBLES_EQUAL(0.06, ztrack_test::to_double(b.app.diagnostics().cmd.steer_rad), 1e-12);
+}
+
+// The position half of the pose check is inclusive: dev_m <= max_position_dev_m (0.5 m). At
+// v = 0 the prediction is the previous pose exactly (yaw rate v tan(delta) / L = 0, advance
+// v cos(psi) dt = 0), so a pose 0.5 m ahead (raw 500 x 0.001 rounds to 0.5 exactly in double
+// and float, and is exact in Q32) deviates by hypot(0.5, 0) = 0.5 m exactly, the limit itself:
+// TRACKING goes on. The next 1 mm step (1.001 - 0.5 = 0.501 m) is POSE_JUMP, a fault latched at
+// once in FAULT since the vehicle stands (mutant ecu_app.hpp:304 `dev_m <=` -> `<`).
+template <class S>
+static void pose_deviation_equal_to_the_limit_is_no_jump() {
+  Bench<S> b;
+  b.engage_at(0.0);
+  b.run(2);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  b.x = 0.5;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  DOUBLES_EQUAL(0.5, ztrack_test::to_double(b.app.measurement().x_m), 0.0);
+  b.x = 1.001;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Fault);  // SAFE_STOP at standstill: FAULT in the same step
+  CHECK(b.app.reason() == Reason::PoseJump);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeEcuApp, PoseDeviationEqualToTheLimitIsNoJumpDouble) { pose_deviation_equal_to_the_limit_is_no_jump<double>(); }
+TEST(EdgeEcuApp, PoseDeviationEqualToTheLimitIsNoJumpFloat) { pose_deviation_equal_to_the_limit_is_no_jump<float>(); }
+TEST(EdgeEcuApp, PoseDeviationEqualToTheLimitIsNoJumpFixed) {
+  pose_deviation_equal_to_the_limit_is_no_jump<ztrack::Fixed>();
+}
+
+// The heading half is inclusive too: |dpsi| <= max_heading_dev_rad. At v = 0 the predicted
+// heading is the previous one (yaw rate 0), so a heading of raw 5000 x 1e-4 = 0.5 rad (exact in
+// double, float and Q32 after the decode's rounding, checked below) against a configured limit of
+// 0.5 rad is a deviation equal to the limit: TRACKING goes on. A heading of raw -1 (-0.0001 rad)
+// next deviates by 0.5001 rad from that 0.5: POSE_JUMP, latched at once in FAULT at standstill
+// (mutant ecu_app.hpp:304:65 `<= max_heading_dev_rad` -> `<`).
+template <class S>
+static void heading_deviation_equal_to_the_limit_is_no_jump() {
+  Bench<S> b(false);
+  EcuConfig<S> cfg;
+  cfg.pose_check.max_heading_dev_rad = S(0.5);
+  CHECK(b.app.configure(cfg) == Status::Ok);
+  CHECK(b.app.load_trajectory(b.ref, 0) == Status::Ok);
+  b.engage_at(0.0);
+  b.run(2);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  b.heading_raw = 5000;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  CHECK(b.app.measurement().psi_rad == S(0.5));
+  b.heading_raw = -1;  // -0.0001 rad: 0.5001 rad from the previous 0.5
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Fault);
+  CHECK(b.app.reason() == Reason::PoseJump);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeEcuApp, HeadingDeviationEqualToTheLimitIsNoJumpDouble) { heading_deviation_equal_to_the_limit_is_no_jump<double>(); }
+TEST(EdgeEcuApp, HeadingDeviationEqualToTheLimitIsNoJumpFloat) { heading_deviation_equal_to_the_limit_is_no_jump<float>(); }
+TEST(EdgeEcuApp, HeadingDeviationEqualToTheLimitIsNoJumpFixed) {
+  heading_deviation_equal_to_the_limit_is_no_jump<ztrack::Fixed>();
+}

@@ -134,9 +134,9 @@ class EcuApp {
   explicit EcuApp(Controller& controller) : ctl_(controller) {}
 
   /// Validates and stores the parameters; InvalidArgument leaves the app unconfigured (it reports FAULT
-  /// INVALID_CONFIG); NotReady (nothing changed) in TRACKING or SAFE_STOP, whose held command it would reset.
+  /// INVALID_CONFIG); NotReady (nothing changed) while in control, whose held command it would reset.
   Status configure(const EcuConfig<S>& cfg) {
-    if (sup_.state() == SupervisorState::Tracking || sup_.state() == SupervisorState::SafeStop) {
+    if (sup_.in_control()) {  // TRACKING, SAFE_STOP, and FAULT entered from them (still braking)
       return Status::NotReady;
     }
     configured_ = false;
