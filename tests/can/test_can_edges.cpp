@@ -719,3 +719,96 @@ TEST(PutRawMaskEdges, ThirtyOneBitSignalLeavesBit31) {
   LONGS_EQUAL(0xFF, d[3]);
   CHECK_EQUAL(2147483647LL, static_cast<long long>(zc::get_raw(s, d)));
 }
+
+// ------------------------------------------------------------------------------------------
+// The 32-bit window of get_raw/put_raw
+// ------------------------------------------------------------------------------------------
+
+namespace {
+// start bit % 8 + length = 33: the bits span five bytes, one bit more than the 32-bit window of
+// get_raw/put_raw holds, so both must take their 64-bit paths. Unsigned 32 bits at bit 1 (bits
+// 1..32) and signed 26 bits at bit 7 (bits 7..32): the top bit of both is bit 0 of byte 4.
+constexpr zc::SignalSpec<double> kU32At1{"U32AT1", 1, 32, false, 1.0, 0.0, 0.0, 4294967295.0, 0, 4294967295LL, 0};
+constexpr zc::SignalSpec<double> kS26At7{"S26AT7", 7, 26, true, 1.0, 0.0, -33554432.0, 33554431.0, -33554432,
+                                         33554431, 0};
+// Unsigned 63 bits at bit 1 (bits 1..63): the 64-bit path, ending in the last payload byte.
+constexpr zc::SignalSpec<double> kU63At1{"U63AT1", 1, 63, false, 1.0, 0.0, 0.0, 9.223372036854775807e18, 0,
+                                         std::numeric_limits<std::int64_t>::max(), 0};
+
+/// put_raw of raw into an all-zero payload (usable in constant expressions).
+constexpr Bytes put_raw_into_zeros(const zc::SignalSpec<double>& s, std::int64_t raw) {
+  Bytes d{};
+  zc::put_raw(s, raw, d);
+  return d;
+}
+}  // namespace
+
+// Compile-time pins: in a constant expression the compiler rejects a read past the 8-byte payload
+// and a shift by the full width of a 32-bit word, so these fail to build if get_raw reads a byte
+// beyond the signal's last (here beyond byte 7) or put_raw handles a 33-bit window in 32 bits.
+// U63AT1 over ones: bits 1..63 all set -> 2^63 - 1.
+static_assert(zc::get_raw(kU63At1, Bytes{0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}) ==
+                  std::numeric_limits<std::int64_t>::max(),
+              "get_raw of a signal ending in byte 7 reads bytes 0..7 only");
+// U32AT1, raw 2^32 - 1: bits 1..32 set -> byte 0 = 0xFE, bytes 1..3 = 0xFF, byte 4 = 0x01.
+static_assert(put_raw_into_zeros(kU32At1, 4294967295LL)[0] == 0xFE &&
+                  put_raw_into_zeros(kU32At1, 4294967295LL)[3] == 0xFF &&
+                  put_raw_into_zeros(kU32At1, 4294967295LL)[4] == 0x01 &&
+                  put_raw_into_zeros(kU32At1, 4294967295LL)[5] == 0x00,
+              "put_raw of a 33-bit window writes bit 32");
+// U32AT1 reads bit 32 back: only bit 0 of byte 4 set -> raw 2^31.
+static_assert(zc::get_raw(kU32At1, Bytes{0, 0, 0, 0, 0x01, 0, 0, 0}) == 2147483648LL,
+              "get_raw of a 33-bit window reads bit 32");
+
+TEST_GROUP(SignalWindowEdges){};
+
+// get_raw of the two 33-bit-window signals (survivor signal.hpp:53 `<= 32U` -> `<= 33U`, which
+// read them in 32 bits and dropped byte 4, i.e. the signal's top bit):
+// U32AT1: bytes FF FF FF FF FF -> bits 1..32 all set = 2^32 - 1 (bit 0 and bits 33.. are not the
+// signal's); 00 00 00 00 01 -> only bit 32 = 2^31; 01 00 00 00 FE -> only foreign bits = 0.
+// S26AT7: 00 00 00 00 01 -> only bit 32, the sign bit = -2^25; 80 FF FF FF 00 -> bits 7..31 set,
+// the sign clear = 2^25 - 1; all ones -> -1.
+TEST(SignalWindowEdges, ThirtyThreeWindowBitsAreReadOnTheWidePath) {
+  Bytes d{};
+  d.fill(0xFF);
+  CHECK(zc::get_raw(kU32At1, d) == 4294967295LL);
+  CHECK(zc::decode_raw(kU32At1, d).ok());
+  CHECK(zc::get_raw(kS26At7, d) == -1);
+  d = Bytes{0, 0, 0, 0, 0x01, 0, 0, 0};
+  CHECK(zc::get_raw(kU32At1, d) == 2147483648LL);
+  CHECK(zc::get_raw(kS26At7, d) == -33554432LL);
+  CHECK(zc::decode_raw(kS26At7, d).ok());
+  d = Bytes{0x01, 0, 0, 0, 0xFE, 0xFF, 0xFF, 0xFF};
+  CHECK(zc::get_raw(kU32At1, d) == 0);
+  d = Bytes{0x80, 0xFF, 0xFF, 0xFF, 0x00, 0, 0, 0};
+  CHECK(zc::get_raw(kS26At7, d) == 33554431LL);
+}
+
+// put_raw of the two 33-bit-window signals (survivor signal.hpp:79 `<= 32U` -> `<= 33U`, which
+// built their masks in 32 bits, without bit 32, and shifted a 32-bit word by 32 for byte 4):
+// U32AT1 into zeros: 2^32 - 1 -> FE FF FF FF 01 00 00 00; 2^31 -> 00 00 00 00 01 00 00 00.
+// U32AT1 raw 0 into ones: bits 1..32 cleared -> 01 00 00 00 FE FF FF FF.
+// S26AT7 into zeros: -2^25 (only the sign bit, bit 32) -> 00 00 00 00 01 00 00 00;
+// -1 (bits 7..32) -> 80 FF FF FF 01 00 00 00. Each reads back.
+TEST(SignalWindowEdges, ThirtyThreeWindowBitsAreWrittenOnTheWidePath) {
+  Bytes d{};
+  CHECK(zc::encode_raw(kU32At1, 4294967295LL, d) == Status::Ok);
+  CHECK(d == (Bytes{0xFE, 0xFF, 0xFF, 0xFF, 0x01, 0, 0, 0}));
+  CHECK(zc::get_raw(kU32At1, d) == 4294967295LL);
+  d.fill(0x00);
+  zc::put_raw(kU32At1, 2147483648LL, d);
+  CHECK(d == (Bytes{0, 0, 0, 0, 0x01, 0, 0, 0}));
+  CHECK(zc::get_raw(kU32At1, d) == 2147483648LL);
+  d.fill(0xFF);
+  zc::put_raw(kU32At1, 0, d);
+  CHECK(d == (Bytes{0x01, 0, 0, 0, 0xFE, 0xFF, 0xFF, 0xFF}));
+  CHECK(zc::get_raw(kU32At1, d) == 0);
+  d.fill(0x00);
+  CHECK(zc::encode_raw(kS26At7, -33554432LL, d) == Status::Ok);
+  CHECK(d == (Bytes{0, 0, 0, 0, 0x01, 0, 0, 0}));
+  CHECK(zc::get_raw(kS26At7, d) == -33554432LL);
+  d.fill(0x00);
+  zc::put_raw(kS26At7, -1, d);
+  CHECK(d == (Bytes{0x80, 0xFF, 0xFF, 0xFF, 0x01, 0, 0, 0}));
+  CHECK(zc::get_raw(kS26At7, d) == -1);
+}
