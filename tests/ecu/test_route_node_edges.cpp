@@ -817,3 +817,128 @@ TEST(RouteNodeEdges, ApproachOnlyRouteHasNoProgress) {
 // INFEASIBLE, where a cut at 0 s or -1e-300 s is ACCEPTED (join_s_m 2). Expected ACCEPTED with
 // join_s_m == 2 for make_route(2, {{10,0,0},{80,0,0}}, 0.4) on the 50 m line at 0.4 m/s. Not
 // reachable from RouteNode (its cut is a whole number of microseconds).
+
+// A join point exactly at the end of a turn that is followed at once by another turn (the joint
+// of two CC turns at kappa = 0, as in a CC-Dubins LRL / RLR word): a 6 m line, a left S-bend of
+// two 2 m clothoids (kappa 0 -> 0.1 -> 0, sharpness +-0.05: 0.05 x 2 = 0.1 exactly), a right one
+// of the same shape and a 10 m line, at 5 m/s; cut at 1 s (s = 5 m), lead 5 m: s_min = 10 m is
+// the left bend's end (6 + 2 + 2, exact), a zero-curvature point at >= s_min, so the join is
+// there, 5 m after the cut, and the kept part is the last 1 m of the line and the two left
+// clothoids (killed mutant route_plan.hpp:247 `end_k >= s_min` -> `>`, which goes on through the
+// right bend, whose start has kappa 0 but which is no join point, and joins at its end, 9 m after
+// the cut). The join leg leads onto the route, so the plan is an approach (killed mutant
+// route_plan.hpp:170 `info.approach = true` -> false).
+TEST(RouteNodeEdges, JoinExactlyAtTheEndOfATurnBeforeAnotherTurn) {
+  planner::CcPath<double, 64> p;
+  CHECK(p.push(line_segment(Pose2<double>{0, 0, 0}, 6.0)) == Status::Ok);
+  const double kappa0[4] = {0.0, 0.1, 0.0, -0.1};
+  const double sigma[4] = {0.05, -0.05, -0.05, 0.05};
+  for (int i = 0; i < 4; ++i) {
+    planner::Segment<double> c;
+    c.type = planner::SegmentType::Clothoid;
+    c.start = planner::end_pose(p[p.size() - 1]);
+    c.length_m = 2.0;
+    c.kappa_start_per_m = kappa0[i];
+    c.sigma_per_m2 = sigma[i];
+    CHECK(p.push(c) == Status::Ok);
+  }
+  DOUBLES_EQUAL(0.0, planner::kappa_at(p[2], 2.0), 0.0);  // the left bend ends at kappa 0 exactly
+  CHECK(p.push(line_segment(planner::end_pose(p[p.size() - 1]), 10.0)) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(p, 5.0) == Status::Ok);
+  auto pl = default_planner();  // lead max(2 m, 5 m/s x 1 s) = 5 m
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan_join(*cur, 1.0, make_route(2, {{40, 0, 0}, {60, 0, 0}}), *out, info) ==
+        route::RouteResult::Accepted);
+  CHECK(info.joined);
+  CHECK(info.approach);
+  DOUBLES_EQUAL(5.0, info.join_s_m, 1e-12);
+  const Pose2<double> e = planner::end_pose(p[2]);
+  DOUBLES_EQUAL(e.x_m, info.join_pose.x_m, 1e-12);
+  DOUBLES_EQUAL(e.y_m, info.join_pose.y_m, 1e-12);
+  DOUBLES_EQUAL(e.psi_rad, info.join_pose.psi_rad, 1e-12);
+  CHECK(out->path()[0].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(1.0, out->path()[0].length_m, 1e-12);
+  DOUBLES_EQUAL(5.0, out->path()[0].start.x_m, 1e-12);
+  CHECK(out->path()[1].type == planner::SegmentType::Clothoid);
+  CHECK(out->path()[2].type == planner::SegmentType::Clothoid);
+  DOUBLES_EQUAL(0.1, out->path()[2].kappa_start_per_m, 1e-12);
+  CHECK(info.route_start_s_m > info.join_s_m);
+}
+
+// The route's curvature limit is kappa_max_1e6_per_m / 10^6: a U-turn route (0, 0, 0) ->
+// (0, 20, pi) with kappa_max 200000 (0.2 1/m) and sigma_max 50000 (0.05 1/m^2) turns left twice
+// by more than kappa^2 / sigma = 0.8 rad, so both turns are full CC turns: clothoids of length
+// kappa / sigma = 4 m around an arc at exactly 0.2 1/m, and no segment is sharper (killed mutant
+// route_plan.hpp:197 10^6 -> 999999: kappa_max 0.2000002, clothoids of 4.000004 m).
+TEST(RouteNodeEdges, PlannedTurnsReachExactlyTheRoutesKappaMax) {
+  auto pl = default_planner();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(2, {{0, 0, 0}, {0, 20, 3.1416}});
+  LONGS_EQUAL(200000, r.kappa_max_1e6_per_m);
+  LONGS_EQUAL(50000, r.sigma_max_1e6_per_m2);
+  CHECK(pl->plan(r, nullptr, *out, info) == route::RouteResult::Accepted);
+  int arcs_at_max = 0;
+  int clothoids = 0;
+  double sharpest = 0.0;
+  for (std::size_t i = 0; i < out->size(); ++i) {
+    const planner::Segment<double>& s = out->path()[i];
+    sharpest = std::fmax(sharpest, std::fmax(std::fabs(s.kappa_start_per_m), std::fabs(planner::kappa_at(s, s.length_m))));
+    if (s.type == planner::SegmentType::Arc && std::fabs(std::fabs(s.kappa_start_per_m) - 0.2) <= 1e-12) ++arcs_at_max;
+    if (s.type == planner::SegmentType::Clothoid) {
+      ++clothoids;
+      DOUBLES_EQUAL(4.0, s.length_m, 1e-12);
+    }
+  }
+  CHECK_EQUAL(2, arcs_at_max);
+  CHECK_EQUAL(4, clothoids);
+  DOUBLES_EQUAL(0.2, sharpest, 1e-12);
+}
+
+// Progress at the route's half and end (the 50 m line at 5 m/s adopted, TRACKING from 1 s):
+// f = 25 / 50 at 6 s gives 0.5 x 200 = 100, f = 1 at 11 s and (clamped) at 31 s gives 200, the
+// top of the 0.5 % scale, in ROUTE_PROGRESS as in progress_raw() (killed mutant
+// route_node.hpp:325 200 -> 201: 101 and 201).
+TEST(RouteNodeEdges, ProgressIsHalfTheScaleAtHalfAndTheTopAtTheEnd) {
+  Rig r;
+  auto line = std::make_unique<Traj>();
+  auto pl = default_planner();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *line, info) == route::RouteResult::Accepted);
+  r.node->adopt(line.get());
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.app.t0 = 1000000;
+  r.node->end_step(r.app, 1000000);
+  using Rs = can::gen::RouteStatus<double>;
+  can::Frame tx[Node::kMaxTxPerStep];
+  const std::int64_t at[3] = {6000000, 11000000, 31000000};
+  const int expected[3] = {100, 200, 200};
+  for (int i = 0; i < 3; ++i) {
+    r.node->report_transport_error();  // an answer: a ROUTE_STATUS goes out, the progress is sampled
+    CHECK(r.node->transmit(at[i], tx, Node::kMaxTxPerStep) >= 1U);
+    CHECK_EQUAL(expected[i], r.node->progress_raw());
+    CHECK_EQUAL(expected[i], static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
+  }
+}
+
+// A node that was never configured, or whose configure() was refused, has accepted no route
+// counter: last_freshness() is 0 (and security_available() false); a configure() that reads 7
+// from the store then reports 7 (killed mutant route_node.hpp:409 last_freshness_{0} -> {1}).
+TEST(RouteNodeEdges, UnconfiguredNodeHasAcceptedNoFreshness) {
+  FakeAuth auth;
+  MemStore store;
+  store.value = 7;
+  auto node = std::make_unique<Node>();
+  CHECK_EQUAL(0U, node->last_freshness());
+  CHECK(!node->security_available());
+  ecu::RouteNodeConfig<double> bad;
+  bad.status_period_us = 0;
+  CHECK(node->configure(bad, auth, store) == Status::InvalidArgument);
+  CHECK_EQUAL(0U, node->last_freshness());
+  CHECK(!node->security_available());
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK_EQUAL(7U, node->last_freshness());
+  CHECK(node->security_available());
+}
