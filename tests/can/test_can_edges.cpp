@@ -1,10 +1,12 @@
-// Edge cases of the CAN codec (can/signal.hpp), the receive checks (can/rx_check.hpp) and the
-// vehicle node's refusals (vehicle/vehicle_node.hpp): every field that makes a spec invalid,
+// Edge cases of the CAN codec (can/signal.hpp), the receive checks (can/rx_check.hpp), the receive
+// table's (re)configuration (can/rx_table.hpp) and the vehicle node's refusals
+// (vehicle/vehicle_node.hpp): every field that makes a spec invalid,
 // saturation of encode_raw/encode on both sides, the floor(x + 1/2) rounding at a tie on the
 // range ends, non-finite counts of a finite input, the 64-bit paths (63-bit signals, ranges
 // beyond int32), the length bounds and extended ids of the checker, the saturated counter of
 // wrong counters, the counter-continuity window at exactly the timeout, and the vehicle node's
-// configuration and decode refusals. Expected values are derived by hand in the comments.
+// configuration and decode refusals, the saturation at a raw_min that S rounds beyond. Expected
+// values are derived by hand in the comments.
 #include "scalar_testing.hpp"
 
 #include <cmath>
@@ -13,6 +15,7 @@
 
 #include "ztrack/can/messages.hpp"
 #include "ztrack/can/rx_check.hpp"
+#include "ztrack/can/rx_table.hpp"
 #include "ztrack/can/signal.hpp"
 #include "ztrack/hal/loopback_bus.hpp"
 #include "ztrack/vehicle/vehicle_node.hpp"
@@ -811,4 +814,118 @@ TEST(SignalWindowEdges, ThirtyThreeWindowBitsAreWrittenOnTheWidePath) {
   zc::put_raw(kS26At7, -1, d);
   CHECK(d == (Bytes{0x80, 0xFF, 0xFF, 0xFF, 0x01, 0, 0, 0}));
   CHECK(zc::get_raw(kS26At7, d) == -1);
+}
+
+// ------------------------------------------------------------------------------------------
+// Saturation at raw_min when S(raw_min) is not raw_min exactly
+// ------------------------------------------------------------------------------------------
+
+TEST_GROUP(RawMinRoundingEdges){};
+
+// The 64-bit rounding path clamps r = floor(x + 1/2) with r <= S(raw_min) -> raw_min (survivor
+// signal.hpp:152 `<=` -> `<`, which truncates r when r == S(raw_min)). A tie r == S(raw_min)
+// only differs from trunc(r) if S(raw_min) is not raw_min exactly. Double, 63-bit signed signal
+// at bit 0 with the symmetric range [-(2^62 - 1), 2^62 - 1]: doubles in [2^61, 2^62) are 512
+// apart, so S(raw_min) = -(2^62 - 1) rounds to -2^62 (1 away, the next double is 511 away).
+// x = -2^62 (the DBC min as double): x < S(raw_min) - 1/2 = -2^62 (0.5 is lost) is false,
+// r = floor(-2^62 + 0.5) = -2^62 = S(raw_min) -> raw_min = -2^62 + 1, in range (the mutant writes
+// trunc(r) = -2^62, one count below raw_min: decode_raw would report OutOfRange). The next double
+// up, -2^62 + 512, is above S(raw_min): r = x, truncated exactly; +2^62 clamps to raw_max.
+TEST(RawMinRoundingEdges, MinRoundedBeyondRawMinEncodesRawMinDouble) {
+  const zc::SignalSpec<double> s{"S63SYM", 0, 63, true, 1.0, 0.0, -4.611686018427387904e18, 4.611686018427387904e18,
+                                 -kP2_62 + 1, kP2_62 - 1, 0};
+  CHECK_TRUE(zc::spec_valid(s));
+  CHECK_FALSE(zc::raw_fits_int32(s));
+  CHECK(static_cast<double>(s.raw_min) == -4.611686018427387904e18);  // S(raw_min) = -2^62
+  Bytes d{};
+  CHECK(zc::encode(s, -4.611686018427387904e18, d) == Status::Ok);
+  CHECK(zc::get_raw(s, d) == -kP2_62 + 1);
+  CHECK(zc::decode_raw(s, d).ok());
+  expect_encode(s, -4.611686018427387904e18, -kP2_62 + 1, Status::Ok);
+  expect_encode(s, -4.611686018427387392e18, -kP2_62 + 512, Status::Ok);
+  expect_encode(s, 4.611686018427387904e18, kP2_62 - 1, Status::Ok);
+}
+// Float, 32-bit signed signal at bit 0 with [-2147483647, 1000] (the 64-bit path: raw_min is
+// not > -2147483647): floats in [2^30, 2^31) are 128 apart, so S(raw_min) = -2147483647 rounds to
+// -2^31. x = -2^31: x < S(raw_min) - 1/2 = -2^31 (0.5 lost) is false, r = floor(-2^31 + 0.5) =
+// -2^31 = S(raw_min) -> raw_min -2147483647 (the mutant writes trunc(r) = -2^31, which the 32 bits
+// hold, one count below raw_min). The next float up, -2^31 + 128 = -2147483520, truncates exactly;
+// the next float down, -2^31 - 256, is below S(raw_min) - 1/2: raw_min, OutOfRange.
+// (Fixed cannot tie there: Q31.32 holds every raw_min in (-2^31, 2^31) exactly, and a raw_min
+// <= -2^31 converts to -inf, raw -(2^63 - 1), which no floor() result equals.)
+TEST(RawMinRoundingEdges, MinRoundedBeyondRawMinEncodesRawMinFloat) {
+  const zc::SignalSpec<float> w{"S32F", 0, 32, true, 1.0f, 0.0f, -2147483648.0f, 1000.0f, -2147483647LL, 1000, 0};
+  CHECK_TRUE(zc::spec_valid(w));
+  CHECK_FALSE(zc::raw_fits_int32(w));
+  CHECK(static_cast<float>(w.raw_min) == -2147483648.0f);  // S(raw_min) = -2^31
+  Bytes d{};
+  CHECK(zc::encode(w, -2147483648.0f, d) == Status::Ok);
+  CHECK(zc::get_raw(w, d) == -2147483647LL);
+  CHECK(zc::decode_raw(w, d).ok());
+  expect_encode(w, -2147483648.0f, -2147483647LL, Status::Ok);
+  expect_encode(w, -2147483520.0f, -2147483520LL, Status::Ok);
+  expect_encode(w, -2147483904.0f, -2147483647LL, Status::OutOfRange);
+}
+
+// ------------------------------------------------------------------------------------------
+// Receive table (can/rx_table.hpp)
+// ------------------------------------------------------------------------------------------
+
+TEST_GROUP(RxTableEdges){};
+
+// configure() (re)arms every row: no row has been received (received false, received_us 0, the
+// documented "0 before any"), none is fresh; the decoded values are kept (values() is the last
+// value that passed, configure does not decode). Vehicle table (3 rows), timeout 50 ms: a
+// STEERING_CMD at 10 ms (active, raw 50000 = 0.5 rad, raw 1000 = 0.1 rad/s), ACCEL_CMD at 20 ms
+// (raw -1500 = -1.5 m/s^2), CONTROLLER_STATUS at 30 ms (state 2, fault 7), each the first of its
+// stream; a second configure at 30 ms clears the reception of all three rows (survivor
+// rx_table.hpp:59 `t_us_[i] = 0` -> `= 1`: received_us 1 after configure; survivor
+// rx_table.hpp:54 `i < kRows` -> `<=`: the extra iteration writes a checker, false and 0 past the
+// rows' arrays, over the receive times and the first values). The re-armed checkers accept a new
+// first frame with any counter (5) at 40 ms.
+TEST(RxTableEdges, ConfigureClearsTheReceptionOfEveryRowAndKeepsTheValues) {
+  using Table = zc::RxTable<zv::VehicleRxSpec<double>>;
+  Table t;
+  t.configure(3, 2, kTimeout);
+  for (std::size_t i = 0; i < Table::kRows; ++i) {
+    CHECK_FALSE(t.received(i));
+    LONGS_EQUAL(0, t.received_us(i));
+    CHECK_FALSE(t.fresh(i, 0));
+    LONGS_EQUAL(kTimeout, t.checker(i).config().timeout_us);
+  }
+  CHECK(t.consume(steering_frame(0, 1, 50000, 1000), kT) == zv::kRxSteeringCmd);
+  CHECK(t.consume(accel_frame(0, -1500), 2 * kT) == zv::kRxAccelCmd);
+  CHECK(t.consume(status_frame(0, 2, 7), 3 * kT) == zv::kRxControllerStatus);
+  for (std::size_t i = 0; i < Table::kRows; ++i) {
+    CHECK_TRUE(t.received(i));
+    LONGS_EQUAL(static_cast<long>(i + 1) * kT, t.received_us(i));
+    CHECK_TRUE(t.fresh(i, 3 * kT));
+  }
+  t.configure(3, 2, kTimeout);
+  for (std::size_t i = 0; i < Table::kRows; ++i) {
+    CHECK_FALSE(t.received(i));
+    LONGS_EQUAL(0, t.received_us(i));
+    CHECK_FALSE(t.fresh(i, 3 * kT));
+    CHECK_TRUE(t.checker(i).stream_valid());
+    LONGS_EQUAL(kTimeout, t.checker(i).config().timeout_us);
+  }
+  const auto& v = t.values();
+  CHECK_TRUE(v.steering.active);
+  DOUBLES_EQUAL(0.5, v.steering.angle_rad, 1e-12);
+  DOUBLES_EQUAL(0.1, v.steering.rate_rad_s, 1e-12);
+  CHECK_TRUE(v.accel.active);
+  CHECK_FALSE(v.accel.standstill);
+  DOUBLES_EQUAL(-1.5, v.accel.accel_m_s2, 1e-12);
+  LONGS_EQUAL(1, v.accel.gear);
+  LONGS_EQUAL(2, v.status.state);
+  LONGS_EQUAL(7, v.status.fault);
+  const auto& n = t.counters();
+  LONGS_EQUAL(3, n.frames);
+  LONGS_EQUAL(0, n.rejected);
+  CHECK(t.consume(steering_frame(5, 0, -20000, 0), 4 * kT) == zv::kRxSteeringCmd);
+  CHECK_TRUE(t.received(zv::kRxSteeringCmd));
+  LONGS_EQUAL(4 * kT, t.received_us(zv::kRxSteeringCmd));
+  CHECK_FALSE(t.values().steering.active);
+  DOUBLES_EQUAL(-0.2, t.values().steering.angle_rad, 1e-12);
+  CHECK_FALSE(t.received(zv::kRxAccelCmd));
 }
