@@ -982,3 +982,26 @@ TEST(EdgeEcuApp, HeadingDeviationEqualToTheLimitIsNoJumpFloat) { heading_deviati
 TEST(EdgeEcuApp, HeadingDeviationEqualToTheLimitIsNoJumpFixed) {
   heading_deviation_equal_to_the_limit_is_no_jump<ztrack::Fixed>();
 }
+
+// The "no epoch yet" values of the decoded pose frames are the documented sentinels
+// (pose_pairing.hpp): POSE_XY -1, POSE_HEADING -2, both outside the 4-bit POSE_EPOCH range 0..15
+// and different from each other, so two unset frames never pair. A heading frame refused by its
+// decoder (raw 31417 > 31416, its epoch 3 not stored) leaves the sentinel -2 in place, and a
+// pairing of that unset heading with the unset XY (-1) or any decodable XY epoch (0..15) keeps no
+// pose (mutant pose_pairing.hpp:26 `epoch{-2}` -> `{-3}`, seen only through this public default).
+TEST(EdgeInputs, UnsetEpochsAreTheDocumentedSentinels) {
+  EcuRxValues<double> v;
+  CHECK_EQUAL(-1, v.pose_xy.epoch);
+  CHECK_EQUAL(-2, v.pose_heading.epoch);
+  CHECK_EQUAL(-2, PoseHeadingValues<double>{}.epoch);
+  std::array<std::uint8_t, 8> h{};
+  zc::put_raw(PH::kPoseHeading, 31417, h);
+  zc::put_raw(PH::kPoseEpoch, 3, h);
+  CHECK_FALSE(EcuRxSpec<double>::decode_pose_heading(h, v));
+  CHECK_EQUAL(-2, v.pose_heading.epoch);
+  for (std::int64_t e = -1; e <= 15; ++e) {
+    PosePairing<double> p;
+    p.update(true, PoseXyValues<double>{1.0, 2.0, e}, kT, true, v.pose_heading, kT);
+    CHECK_FALSE(p.has_pair());
+  }
+}
