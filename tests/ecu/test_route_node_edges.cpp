@@ -871,7 +871,8 @@ TEST(RouteNodeEdges, JoinExactlyAtTheEndOfATurnBeforeAnotherTurn) {
 // (0, 20, pi) with kappa_max 200000 (0.2 1/m) and sigma_max 50000 (0.05 1/m^2) turns left twice
 // by more than kappa^2 / sigma = 0.8 rad, so both turns are full CC turns: clothoids of length
 // kappa / sigma = 4 m around an arc at exactly 0.2 1/m, and no segment is sharper (killed mutant
-// route_plan.hpp:197 10^6 -> 999999: kappa_max 0.2000002, clothoids of 4.000004 m).
+// route_plan.hpp:197 10^6 -> 999999: kappa_max 0.2000002, clothoids of 4.000004 m; and its sigma_max
+// twin route_plan.hpp:198 10^6 -> 1000001: sigma_max 0.04999995, clothoids of 4.000004 m too).
 TEST(RouteNodeEdges, PlannedTurnsReachExactlyTheRoutesKappaMax) {
   auto pl = default_planner();
   auto out = std::make_unique<Traj>();
@@ -941,4 +942,104 @@ TEST(RouteNodeEdges, UnconfiguredNodeHasAcceptedNoFreshness) {
   CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
   CHECK_EQUAL(7U, node->last_freshness());
   CHECK(node->security_available());
+}
+
+// A configure() whose store cannot be used (not provisioned: NotReady; or a value beyond 32 bits,
+// 2^32) leaves no accepted counter: last_freshness() is 0 and security_available() false, even
+// after an earlier configure() that read 7; the largest usable value, 2^32 - 1, is taken as it is
+// (killed mutant route_node.hpp:105 `: 0U` -> `: 1U`, which reports 1 without security).
+TEST(RouteNodeEdges, FreshnessIsZeroWhenTheStoreCannotBeUsed) {
+  FakeAuth auth;
+  MemStore store;
+  store.value = 7;
+  auto node = std::make_unique<Node>();
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK_EQUAL(7U, node->last_freshness());
+  CHECK(node->security_available());
+  store.provisioned = false;  // load: NotReady
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK(!node->security_available());
+  CHECK_EQUAL(0U, node->last_freshness());
+  store.provisioned = true;
+  store.value = 0x100000000ULL;  // 2^32: beyond the 32-bit freshness value
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK(!node->security_available());
+  CHECK_EQUAL(0U, node->last_freshness());
+  store.value = 0xFFFFFFFFULL;  // 2^32 - 1: usable
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK(node->security_available());
+  CHECK_EQUAL(0xFFFFFFFFU, node->last_freshness());
+}
+
+// A node never configured is inert (not only one whose configure() was refused, which the first
+// test of this file checks): a submitted message is not counted nor queued for planning and
+// transmit() writes no frame, not even the first periodic ROUTE_STATUS (killed mutant
+// route_node.hpp:407 `configured_{false}` -> `{true}`, which posts the job and sends a status).
+TEST(RouteNodeEdges, NeverConfiguredNodeIsInert) {
+  auto node = std::make_unique<Node>();
+  const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
+  node->submit(m.data(), m.size(), 0);
+  CHECK_EQUAL(0U, node->statistics().messages);
+  CHECK(!node->work_pending());
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK_EQUAL(0U, node->transmit(0, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(0U, node->transmit(200000, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(0U, node->statistics().status_frames);
+}
+
+// The default N_Cr of the route channel's ISO-TP receiver is 1 s (1000000 us), and a reception is
+// abandoned only when MORE than that has passed since its first frame (isotp_rx.hpp: now - last >
+// n_cr_us): a poll exactly 1 s after the first frame keeps it, one 1 us later answers it
+// TRANSPORT_ERROR (killed mutant route_node.hpp:65 1000000 -> 1000001, which still waits then).
+TEST(RouteNodeEdges, ReceptionTimesOutOneMicrosecondAfterTheDefaultNcr) {
+  Rig r;
+  const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
+  isotp::Sender<512> sender;
+  start_route_sender(sender, m, r.t);
+  can::Frame ff;
+  CHECK(sender.next_frame(r.t, ff));
+  CHECK(r.node->on_frame(ff, r.t));  // FF at t: a multi-frame reception starts
+  r.node->poll(r.t + 1000000);
+  CHECK_EQUAL(0U, r.node->statistics().transport_errors);
+  CHECK_EQUAL(0U, r.node->isotp_statistics().timeouts);
+  r.node->poll(r.t + 1000001);
+  CHECK_EQUAL(1U, r.node->statistics().transport_errors);
+  CHECK_EQUAL(1U, r.node->isotp_statistics().timeouts);
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK(r.node->transmit(r.t + 1000001, tx, Node::kMaxTxPerStep) >= 1U);
+  CHECK_EQUAL(rr(route::RouteResult::TransportError), rr(r.last_answer()));
+}
+
+// Progress counts along the route proper, from where it begins after an approach: the 50 m line
+// (0, 0, 0) -> (50, 0, 0) received at the pose (-10, 5, 1.0) is driven after an approach leg of
+// route_start_s_m = rs >= hypot(10, 5) m, so f = (s - rs) / (length - rs) with length - rs = 50 m.
+// At 5 m/s, TRACKING from t0: at t0 + (rs + 25) / 5 s (s = rs + 25) the progress is 0.5 x 200 = 100,
+// at t0 + length / 5 s (the end) 200 (killed mutant route_node.hpp:323 `length - rs` -> `+`: it
+// divides by 50 + 2 rs > 72 m, 25 / 72 x 200 < 70 and 50 / 72 x 200 < 139).
+TEST(RouteNodeEdges, ProgressAfterAnApproachCountsFromTheRouteStart) {
+  Rig r;
+  r.app.meas = FakeApp::Meas{-10, 5, 1.0};
+  r.period();
+  r.send(encode(make_route(3, kLine), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
+  CHECK(r.node->active_plan().approach);
+  const double rs = r.node->active_plan().route_start_s_m;
+  const double len = r.node->active()->length_m();
+  CHECK(rs >= std::hypot(10.0, 5.0));
+  DOUBLES_EQUAL(50.0, len - rs, 1e-6);
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.app.t0 = r.t;
+  r.node->end_step(r.app, r.t);
+  using Rs = can::gen::RouteStatus<double>;
+  can::Frame tx[Node::kMaxTxPerStep];
+  const std::int64_t at[2] = {r.t + std::llround((rs + 25.0) / 5.0 * 1e6), r.t + std::llround(len / 5.0 * 1e6)};
+  const int expected[2] = {100, 200};
+  for (int i = 0; i < 2; ++i) {
+    r.node->report_transport_error();  // an answer: a ROUTE_STATUS goes out, the progress is sampled
+    CHECK(r.node->transmit(at[i], tx, Node::kMaxTxPerStep) >= 1U);
+    CHECK_EQUAL(expected[i], r.node->progress_raw());
+    CHECK_EQUAL(expected[i], static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
+  }
 }
