@@ -929,3 +929,38 @@ TEST(RxTableEdges, ConfigureClearsTheReceptionOfEveryRowAndKeepsTheValues) {
   DOUBLES_EQUAL(-0.2, t.values().steering.angle_rad, 1e-12);
   CHECK_FALSE(t.received(zv::kRxAccelCmd));
 }
+
+// kNoTimestamp, the receive time of a frame that was not received, is -1 (frame.hpp:11): a default
+// Frame carries -1, and that is the stamp a platform writes for such a frame (ecu_candump.cpp
+// records a received frame's timestamp_us as it is). To the core only its sign matters:
+// receive_time_us replaces it, like any negative stamp, by the step time (mutant frame.hpp:11
+// `kNoTimestamp = -1` -> `-2`).
+TEST(ReceiveTimeEdges, NoTimestampIsMinusOne) {
+  LONGS_EQUAL(-1, zc::kNoTimestamp);
+  const zc::Frame f{};
+  LONGS_EQUAL(-1, f.timestamp_us);
+  LONGS_EQUAL(3000, zc::receive_time_us(f, 3000));
+}
+
+// Before any frame a checker has seen no wrong counter in a row: consecutive_counter_errors() is
+// 0 for a default checker and for a configured one, and stays 0 after frames refused before the
+// counter check (a 7-byte frame: BadLength; a flipped payload bit: BadCrc), which leave the
+// counter state alone; the first accepted frame (counter 5) only sets the reference: still 0, no
+// counter error (mutant rx_check.hpp:134 `consecutive_counter_errors_{0}` -> `{1}`).
+TEST(RxCheckEdges, NoConsecutiveCounterErrorsBeforeTheFirstFrame) {
+  const zc::RxChecker unconfigured;
+  LONGS_EQUAL(0, unconfigured.consecutive_counter_errors());
+  LONGS_EQUAL(0, chk.consecutive_counter_errors());
+  zc::Frame short_frame = vs_frame(0);
+  short_frame.len = 7;
+  CHECK(chk.check(short_frame, 0) == zc::RxVerdict::BadLength);
+  zc::Frame bad = vs_frame(0);
+  bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0x80);
+  CHECK(chk.check(bad, 0) == zc::RxVerdict::BadCrc);
+  LONGS_EQUAL(0, chk.consecutive_counter_errors());
+  LONGS_EQUAL(1, chk.length_errors());
+  LONGS_EQUAL(1, chk.crc_errors());
+  CHECK(chk.check(vs_frame(5), kT) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(0, chk.consecutive_counter_errors());
+  LONGS_EQUAL(0, chk.counter_errors());
+}
