@@ -1005,3 +1005,101 @@ TEST(EdgeInputs, UnsetEpochsAreTheDocumentedSentinels) {
     CHECK_FALSE(p.has_pair());
   }
 }
+
+// The tracking-error limit's only lower bound is > 0: a limit of 0.5 m, below 1 m, is accepted
+// (READY, not FAULT(INVALID_CONFIG)) and is the one the output judge applies: TRACKING at 1 m/s
+// with the fake's error 0.4 m goes on, an error of 0.6 m > 0.5 m is SAFE_STOP(TRACKER_ERROR)
+// (the default 2 m would not trip) (mutant ecu_app.hpp:145:51 `tracking_error_limit_m > S(0)` ->
+// `> S(1)`, which refuses every limit up to 1 m).
+template <class S>
+static void tracking_error_limit_below_one_metre_is_accepted() {
+  Bench<S> b(false);
+  EcuConfig<S> cfg;
+  cfg.tracking_error_limit_m = S(0.5);
+  CHECK(b.app.configure(cfg) == Status::Ok);
+  CHECK(b.app.load_trajectory(b.ref, 0) == Status::Ok);
+  b.ctl.error = S(0.4);
+  b.engage_at(1.0);
+  b.run(2);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  b.ctl.error = S(0.6);
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  CHECK(b.app.reason() == Reason::TrackerError);
+  ztrack::m::clear_arith_status<S>();
+}
+TEST(EdgeEcuApp, TrackingErrorLimitBelowOneMetreIsAcceptedDouble) {
+  tracking_error_limit_below_one_metre_is_accepted<double>();
+}
+TEST(EdgeEcuApp, TrackingErrorLimitBelowOneMetreIsAcceptedFloat) {
+  tracking_error_limit_below_one_metre_is_accepted<float>();
+}
+TEST(EdgeEcuApp, TrackingErrorLimitBelowOneMetreIsAcceptedFixed) {
+  tracking_error_limit_below_one_metre_is_accepted<ztrack::Fixed>();
+}
+
+// The pose check compares two pairs up to max_interval_us apart, the bound included. The Bench's
+// frames carry no timestamp, so each pair is received at its step time: consecutive pairs are
+// exactly kT = 10 ms apart. With max_interval_us = kT each pair is compared with the previous one,
+// and a 1 m step at v = 0 (prediction: the previous pose; 1 m > 0.5 m) is POSE_JUMP, latched at
+// once in FAULT at standstill; with max_interval_us = kT - 1 every pair only re-seeds the
+// prediction and the same step leaves TRACKING untouched (mutant ecu_app.hpp:295:47
+// `dt_us <= pc.max_interval_us` -> `<`).
+TEST(EdgeEcuApp, PosePairsExactlyTheMaxIntervalApartAreCompared) {
+  for (const std::int64_t interval : {kT, kT - 1}) {
+    Bench<double> b(false);
+    EcuConfig<double> cfg;
+    cfg.pose_check.max_interval_us = interval;
+    CHECK(b.app.configure(cfg) == Status::Ok);
+    CHECK(b.app.load_trajectory(b.ref, 0) == Status::Ok);
+    b.engage_at(0.0);
+    b.run(2);
+    CHECK(b.app.state() == SupervisorState::Tracking);
+    b.x = 1.0;
+    b.period();
+    if (interval == kT) {
+      CHECK(b.app.state() == SupervisorState::Fault);
+      CHECK(b.app.reason() == Reason::PoseJump);
+    } else {
+      CHECK(b.app.state() == SupervisorState::Tracking);
+      DOUBLES_EQUAL(1.0, b.app.measurement().x_m, 0.0);
+    }
+  }
+}
+
+// trajectory_t0_us() before the first engagement: no trajectory has started, it reads 0, also
+// with a trajectory loaded and READY (3 steps); the engaging step (the 4th, at 40 ms) sets it to
+// that step's time (mutant ecu_app.hpp:470 `t0_us_{0}` -> `{1}`).
+TEST(EdgeEcuApp, TrajectoryTimeIsZeroBeforeTheFirstEngagement) {
+  Bench<double> b;
+  CHECK_EQUAL(std::int64_t{0}, b.app.trajectory_t0_us());
+  b.run(3);
+  CHECK(b.app.state() == SupervisorState::Ready);
+  CHECK_EQUAL(std::int64_t{0}, b.app.trajectory_t0_us());
+  b.engage = g::EngageReqValue::kEngage;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  CHECK_EQUAL(4 * kT, b.app.trajectory_t0_us());
+}
+
+// An unset POSE_HEADING is no valid localisation: the default PoseHeadingValues (alone and in
+// EcuRxValues) has valid = false, and a heading frame refused by its decoder (raw 31417 > 31416,
+// POSE_VALID = 1 not stored) leaves it false. PosePairing takes the values it is given: paired
+// with an XY value carrying the same sentinel epoch -2 (built by hand; no decoded frame has it),
+// the default heading gives a pose whose localisation_valid() is false (mutant
+// pose_pairing.hpp:27 `valid{false}` -> `{true}`, seen only through this public default).
+TEST(EdgeInputs, UnsetHeadingIsNoValidLocalisation) {
+  CHECK_FALSE(PoseHeadingValues<double>{}.valid);
+  EcuRxValues<double> v;
+  CHECK_FALSE(v.pose_heading.valid);
+  std::array<std::uint8_t, 8> h{};
+  zc::put_raw(PH::kPoseHeading, 31417, h);
+  zc::put_raw(PH::kPoseEpoch, 3, h);
+  zc::put_raw(PH::kPoseValid, 1, h);
+  CHECK_FALSE(EcuRxSpec<double>::decode_pose_heading(h, v));
+  CHECK_FALSE(v.pose_heading.valid);
+  PosePairing<double> p;
+  p.update(true, PoseXyValues<double>{1.0, 2.0, -2}, kT, true, v.pose_heading, kT);
+  CHECK_TRUE(p.has_pair());
+  CHECK_FALSE(p.localisation_valid());
+}

@@ -185,7 +185,7 @@ class EcuApp {
     t0_us_ = t0_us;
     return Status::Ok;
   }
-  /// The time of the trajectory's t = 0 (the engagement, or the last join's t0_us) while TRACKING.
+  /// The time of the trajectory's t = 0 (engagement or last join) while TRACKING; 0 before the first engagement.
   std::int64_t trajectory_t0_us() const { return t0_us_; }
   /// The loaded trajectory (null before load_trajectory).
   const Ref* trajectory() const { return ref_; }
