@@ -1043,3 +1043,85 @@ TEST(RouteNodeEdges, ProgressAfterAnApproachCountsFromTheRouteStart) {
     CHECK_EQUAL(expected[i], static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
   }
 }
+
+// The answer queue is first in, first out, and each answer's frame carries its own result and
+// route id. A route (id 3) is submitted and not planned, so four more messages and a reception
+// abandoned by the platform are answered while the job is pending: BUSY 4, BUSY 5,
+// TRANSPORT_ERROR 0 (report_transport_error names no route), BUSY 7. One transmit with room for
+// all writes them in that order, then the first periodic status (the last answer again, BUSY 7),
+// alive counters 0..4. Then three more answers, BUSY 8, BUSY 9, TRANSPORT_ERROR 0, sent one per
+// transmit (room for one frame): one each, in order, and nothing more once the queue is empty
+// (the periodic status is due 100 ms after the last answer). Killed mutants route_node.hpp:223
+// `++i` -> `--i` (only the second entry moves up: 4, 5, 5, 5 and 8, 9, 9) and `i - 1` -> `i - 0`
+// (no shift: 4, 4, 4, 4 and 8, 8, 8).
+TEST(RouteNodeEdges, AnswersGoOutInTheOrderTheyWereQueued) {
+  Rig r;
+  r.send(encode(make_route(3, kLine), 1));  // the job: pending until plan_pending()
+  CHECK(r.node->work_pending());
+  r.send(encode(make_route(4, kLine), 2));
+  r.send(encode(make_route(5, kLine), 3));
+  r.node->report_transport_error();
+  r.send(encode(make_route(7, kLine), 4));
+  CHECK_EQUAL(0U, r.node->statistics().answers_dropped);
+  using Rs = can::gen::RouteStatus<double>;
+  const int busy = rr(route::RouteResult::Busy);
+  const int terr = rr(route::RouteResult::TransportError);
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK_EQUAL(5U, r.node->transmit(r.t, tx, Node::kMaxTxPerStep));
+  const int results[5] = {busy, busy, terr, busy, busy};
+  const int ids[5] = {4, 5, 0, 7, 7};
+  for (int i = 0; i < 5; ++i) {
+    CHECK_EQUAL(results[i], static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[i].data).value));
+    CHECK_EQUAL(ids[i], static_cast<int>(can::decode_raw(Rs::kRouteId, tx[i].data).value));
+    CHECK_EQUAL(i, static_cast<int>(can::alive_counter(tx[i])));
+  }
+  CHECK_EQUAL(4U, r.node->statistics().answers);
+  CHECK_EQUAL(5U, r.node->statistics().status_frames);
+  CHECK(r.node->work_pending());  // the route itself is still to be planned
+  r.send(encode(make_route(8, kLine), 5));
+  r.send(encode(make_route(9, kLine), 6));
+  r.node->report_transport_error();
+  const int results1[3] = {busy, busy, terr};
+  const int ids1[3] = {8, 9, 0};
+  for (int i = 0; i < 3; ++i) {
+    can::Frame one[1];
+    CHECK_EQUAL(1U, r.node->transmit(r.t, one, 1));
+    CHECK_EQUAL(results1[i], static_cast<int>(can::decode_raw(Rs::kRouteResult, one[0].data).value));
+    CHECK_EQUAL(ids1[i], static_cast<int>(can::decode_raw(Rs::kRouteId, one[0].data).value));
+    CHECK_EQUAL(results1[i], rr(r.last_answer()));
+    CHECK_EQUAL(ids1[i], static_cast<int>(r.node->last_route_id()));
+  }
+  CHECK_EQUAL(0U, r.node->transmit(r.t, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(7U, r.node->statistics().answers);
+}
+
+// A waypoint's heading is heading_1e4_rad / 10^4 rad: raw 15708 is 1.5708 rad and raw -7854 is
+// -0.7854 rad (waypoint_pose, to the last bit: both are the correctly rounded quotients), and a
+// route planned from (0, 0, -0.7854) to (30, 30, 1.5708) starts and ends with exactly those
+// headings (the CC-Dubins path connects the two poses; 1e-9 rad). Killed mutant route_plan.hpp:74
+// 10000 -> 9999 (headings 1.5709571 and -0.7854785 rad, off by 1.6e-4 and 7.9e-5 rad).
+TEST(RouteNodeEdges, WaypointHeadingIsTenThousandthsOfARadian) {
+  route::WaypointRaw w{};
+  w.x_mm = 30000;
+  w.y_mm = -1500;
+  w.heading_1e4_rad = 15708;
+  const Pose2<double> p = ecu::waypoint_pose<double>(w);
+  DOUBLES_EQUAL(30.0, p.x_m, 0.0);
+  DOUBLES_EQUAL(-1.5, p.y_m, 0.0);
+  DOUBLES_EQUAL(1.5708, p.psi_rad, 0.0);
+  w.heading_1e4_rad = -7854;
+  DOUBLES_EQUAL(-0.7854, ecu::waypoint_pose<double>(w).psi_rad, 0.0);
+  auto pl = default_planner();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(1, {{0, 0, -0.7854}, {30, 30, 1.5708}});
+  LONGS_EQUAL(-7854, r.waypoints[0].heading_1e4_rad);
+  LONGS_EQUAL(15708, r.waypoints[1].heading_1e4_rad);
+  CHECK(pl->plan(r, nullptr, *out, info) == route::RouteResult::Accepted);
+  CHECK(out->size() > 0U);
+  DOUBLES_EQUAL(-0.7854, out->path()[0].start.psi_rad, 1e-9);
+  const Pose2<double> end = planner::end_pose(out->path()[out->size() - 1]);
+  DOUBLES_EQUAL(30.0, end.x_m, 1e-6);
+  DOUBLES_EQUAL(30.0, end.y_m, 1e-6);
+  DOUBLES_EQUAL(1.5708, end.psi_rad, 1e-9);
+}
