@@ -1103,3 +1103,39 @@ TEST(EdgeInputs, UnsetHeadingIsNoValidLocalisation) {
   CHECK_TRUE(p.has_pair());
   CHECK_FALSE(p.localisation_valid());
 }
+
+// A judge used before configure() (OutputJudge is public) judges like the one EcuApp configures
+// from a default EcuConfig: max_outside_region_steps 100 and tracking_error_limit_m 2 m. So 100
+// OUTSIDE_PROVEN_REGION steps in a row are tolerated and the 101st is TRACKER_ERROR, and on a
+// second unconfigured judge an error of exactly 2 m is usable, the next double above it is not
+// (mutant output_judge.hpp:42 `max_outside_{100}` -> `{99}`: the 100th step would stop).
+TEST(EdgeJudge, UnconfiguredJudgeIsTheDefaultConfigOne) {
+  const EcuConfig<double> cfg;
+  CHECK_EQUAL(100, cfg.max_outside_region_steps);
+  CHECK_EQUAL(2.0, cfg.tracking_error_limit_m);
+  OutputJudge<double> j;
+  for (int k = 0; k < 100; ++k) CHECK(j.judge(Status::OutsideProvenRegion, 0.0, 0.0, 0.0, 0.1) == Reason::None);
+  CHECK(j.judge(Status::OutsideProvenRegion, 0.0, 0.0, 0.0, 0.1) == Reason::TrackerError);
+  OutputJudge<double> k;
+  CHECK(k.judge(Status::Ok, 0.0, 0.0, 0.0, 2.0) == Reason::None);
+  CHECK(k.judge(Status::Ok, 0.0, 0.0, 0.0, ztrack_test::spacing_above(2.0) + 2.0) == Reason::TrackerError);
+}
+
+// ---------------------------------------------------------------- dbc_enums.hpp
+
+TEST_GROUP(EdgeDbcEnums){};
+
+// The enum/DBC comparison covers every raw value 0..255, 255 included: the DBC table of
+// SUPERVISOR_STATE with one more entry at 255 (which SupervisorState lacks: to_string gives
+// "UNKNOWN" there) does not match, nor does one with the extra entry at 254; the table itself
+// matches (mutants dbc_enums.hpp:35 `raw <= 255` -> `raw < 255` and `255` -> `254`, which stop
+// before 255 and accept the table with the entry at 255).
+TEST(EdgeDbcEnums, TheHighestRawValueIsCompared) {
+  const auto& t = g::kSupervisorStateValueTable;
+  const std::array<zc::ValueName, 6> at255{{t[0], t[1], t[2], t[3], t[4], {255, "SATURATED"}}};
+  const std::array<zc::ValueName, 6> at254{{t[0], t[1], t[2], t[3], t[4], {254, "SATURATED"}}};
+  LONGS_EQUAL(5, t.size());
+  CHECK_TRUE(detail::enum_matches_value_table<SupervisorState>(t));
+  CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at255));
+  CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at254));
+}
