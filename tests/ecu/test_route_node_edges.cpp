@@ -1125,3 +1125,67 @@ TEST(RouteNodeEdges, WaypointHeadingIsTenThousandthsOfARadian) {
   DOUBLES_EQUAL(30.0, end.y_m, 1e-6);
   DOUBLES_EQUAL(1.5708, end.psi_rad, 1e-9);
 }
+
+// ROUTE_ID of an answer is the message's bytes 2..3 (u16 LE) whenever the message has them, "0 if
+// unreadable" (docs/protocol.md): a 4-byte message {1, 0, 0x2A, 0x01} (far below the 50-byte
+// minimum) is answered BAD_LENGTH with route id 0x012A = 298, and BUSY 298 while a job is pending;
+// a 3-byte one, whose id is cut off, BAD_LENGTH with route id 0 (killed mutant route_node.hpp:164
+// `len >= 4` -> `len > 4`, which reads no id from a 4-byte message and answers 0).
+TEST(RouteNodeEdges, FourByteMessageIsAnsweredWithItsRouteId) {
+  Rig r;
+  using Rs = can::gen::RouteStatus<double>;
+  const std::vector<std::uint8_t> four = {1, 0, 0x2A, 0x01};
+  r.send(four);
+  r.period();  // planned (checked) at the end of the period
+  r.period();  // answered at the next boundary, sent by this transmit
+  CHECK_EQUAL(rr(route::RouteResult::BadLength), rr(r.last_answer()));
+  CHECK_EQUAL(298, static_cast<int>(r.node->last_route_id()));
+  CHECK(!r.out.empty());
+  CHECK_EQUAL(rr(route::RouteResult::BadLength),
+              static_cast<int>(can::decode_raw(Rs::kRouteResult, r.out.back().data).value));
+  CHECK_EQUAL(298, static_cast<int>(can::decode_raw(Rs::kRouteId, r.out.back().data).value));
+  // while a job is pending the same message is answered BUSY, with its id
+  r.send(encode(make_route(3, kLine), 1));
+  CHECK(r.node->work_pending());
+  r.send(four);
+  r.period(false);
+  CHECK_EQUAL(rr(route::RouteResult::Busy), rr(r.last_answer()));
+  CHECK_EQUAL(298, static_cast<int>(r.node->last_route_id()));
+  (void)r.node->plan_pending();
+  r.period();  // route 3 accepted
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
+  CHECK_EQUAL(3, static_cast<int>(r.node->last_route_id()));
+  // three bytes: the id's high byte is missing, ROUTE_ID 0
+  r.send(std::vector<std::uint8_t>{1, 0, 0x2A});
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::BadLength), rr(r.last_answer()));
+  CHECK_EQUAL(0, static_cast<int>(r.node->last_route_id()));
+  CHECK_EQUAL(0, static_cast<int>(can::decode_raw(Rs::kRouteId, r.out.back().data).value));
+}
+
+// "Ahead of the join point" is any positive distance along the join heading, however small: on the
+// 50 m line (0, 0, 0) at 5 m/s cut at 1 s, the join is 5 m later at (10, 0, 0). The route
+// (10.5, 0, 0), (30, 0, 0), (45, 0, 0) has its first waypoint 0.5 m ahead (dot product 0.5 > 0): it is
+// joined there, so the join leg (the approach) is the 0.5 m line to it and the route proper begins
+// at 5 + 0.5 = 5.5 m; the new path is 5 + 35 = 40 m, all on the x axis. Killed mutant
+// route_plan.hpp:163 `> S(0)` -> `> S(1)` (a threshold of 1 m: the first waypoint is skipped, the
+// join leg goes to (30, 0, 0), route_start_s_m = 5 + 20 = 25 m).
+TEST(RouteNodeEdges, WaypointHalfAMetreAheadOfTheJoinIsJoined) {
+  planner::CcPath<double, 64> p;
+  CHECK(p.push(line_segment(Pose2<double>{0, 0, 0}, 50.0)) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(p, 5.0) == Status::Ok);
+  auto pl = default_planner();  // lead max(2 m, 5 m/s x 1 s) = 5 m
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan_join(*cur, 1.0, make_route(2, {{10.5, 0, 0}, {30, 0, 0}, {45, 0, 0}}), *out, info) ==
+        route::RouteResult::Accepted);
+  check_straight_join(info, *out, 5.0, Pose2<double>{10, 0, 0});
+  CHECK(info.approach);
+  DOUBLES_EQUAL(5.5, info.route_start_s_m, 1e-9);
+  DOUBLES_EQUAL(40.0, out->length_m(), 1e-9);
+  const Pose2<double> end = planner::end_pose(out->path()[out->size() - 1]);
+  DOUBLES_EQUAL(45.0, end.x_m, 1e-9);
+  DOUBLES_EQUAL(0.0, end.y_m, 1e-9);
+}
