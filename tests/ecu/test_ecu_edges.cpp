@@ -59,11 +59,12 @@ struct FakeOut {
   } diag;
 };
 
-/// Commands a fixed steering angle/rate and acceleration (test_ecu_app.cpp's fake), plus an
+/// Commands a fixed steering angle/rate, acceleration and gear (test_ecu_app.cpp's fake), plus an
 /// injectable fixed-point overflow inside its step (a finite command with the sticky flag raised).
 template <class S>
 struct FakeController {
   S steer{S(0.1)}, rate{S(0.2)}, accel{S(1.0)}, error{S(0.05)};
+  std::int8_t gear{1};
   Status status{Status::Ok};
   bool overflow{false};
   int starts{0};
@@ -83,6 +84,7 @@ struct FakeController {
     o.cmd.steer_rad = steer;
     o.cmd.steer_rate_rad_s = rate;
     o.cmd.accel_m_s2 = accel;
+    o.cmd.gear = gear;
     o.status = status;
     o.diag.error_m = error;
     return o;
@@ -92,10 +94,10 @@ struct FakeController {
 /// The vehicle/localisation side without a bus: builds the input frames of each period (vehicle
 /// moving on a straight line at v along psi = 0, so the pose check's prediction is exact), steps
 /// the app and decodes what it sent.
-template <class S>
+template <class S, class Ctl = FakeController<S>>
 struct Bench {
-  FakeController<S> ctl;
-  EcuApp<S, FakeController<S>, Ref, Meas<S>> app{ctl};
+  Ctl ctl;
+  EcuApp<S, Ctl, Ref, Meas<S>> app{ctl};
   Ref ref;
   std::int64_t t{0};
   double v{0}, steer{0}, x{0}, y{0};
@@ -109,6 +111,7 @@ struct Bench {
   std::size_t n_tx{0};
   int n_status{0}, state{-1}, reason{-1};
   bool pose_ok{false}, steer_active{false}, accel_active{false}, standstill_req{false};
+  int gear_req{-1};  // ACCEL_CMD.GEAR_REQ last sent (0 FORWARD, 1 REVERSE; -1 none yet)
   double steer_cmd{0}, accel_cmd{0}, tracking_error_m{-1};
 
   explicit Bench(bool configure = true) {
@@ -165,6 +168,7 @@ struct Bench {
       } else if (f.id == AC::kMsg.id) {
         accel_active = zc::decode_raw(AC::kAccelReqActive, f.data).value == 1;
         standstill_req = zc::decode_raw(AC::kStandstillReq, f.data).value == 1;
+        gear_req = static_cast<int>(zc::decode_raw(AC::kGearReq, f.data).value);
         accel_cmd = zc::decode(AC::kAccelReq, f.data).value;
       } else if (f.id == CS::kMsg.id) {
         ++n_status;
@@ -1138,4 +1142,140 @@ TEST(EdgeDbcEnums, TheHighestRawValueIsCompared) {
   CHECK_TRUE(detail::enum_matches_value_table<SupervisorState>(t));
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at255));
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at254));
+}
+
+// ---------------------------------------------------------------- verdicts of H11
+
+namespace {
+
+/// A controller output without cmd.gear and without diag.goal_reached (the older
+/// app::ControllerOutput shape that EcuApp still accepts, ecu_app.hpp:13-14).
+template <class S>
+struct GearlessOut {
+  struct {
+    S steer_rad{}, steer_rate_rad_s{}, accel_m_s2{};
+  } cmd;
+  Status status{Status::Ok};
+  struct {
+    S error_m{};
+  } diag;
+};
+
+/// FakeController's fixed command, in a GearlessOut.
+template <class S>
+struct GearlessController {
+  S steer{S(0.1)}, rate{S(0.2)}, accel{S(1.0)}, error{S(0.05)};
+  Status start(const Ref&, std::int64_t) { return Status::Ok; }
+  GearlessOut<S> step(std::int64_t, const Meas<S>&) {
+    GearlessOut<S> o;
+    o.cmd.steer_rad = steer;
+    o.cmd.steer_rate_rad_s = rate;
+    o.cmd.accel_m_s2 = accel;
+    o.diag.error_m = error;
+    return o;
+  }
+};
+
+}  // namespace
+
+// diagnostics().gear_interlocks counts one per ACCEL_CMD whose gear the interlock changed, exactly.
+// At 2 m/s forward: the 3 idle periods (gear +1) and the engaging one (the fake's gear +1) need no
+// intervention, 0. Then the fake asks REVERSE (-1) while the vehicle moves forward (2 > 1e-3 m/s):
+// each of 4 TRACKING periods keeps FORWARD (GEAR_REQ 0) and cuts the limiter's positive
+// acceleration to 0 (gear_interlock.hpp:27-30), 4 interventions; back to +1, 3 more periods add
+// none. (test_ecu_app.cpp only checks > 0 and "unchanged", which a counter decremented from 0,
+// wrapping to 2^32 - 1, passes too: mutant ecu_app.hpp:421 `++diag_.gear_interlocks` -> `--`.)
+TEST(EdgeEcuApp, GearInterlocksCountEveryChangedCommandExactly) {
+  Bench<double> b;
+  b.engage_at(2.0);
+  CHECK_EQUAL(0U, b.app.diagnostics().gear_interlocks);
+  LONGS_EQUAL(0, b.gear_req);
+  b.ctl.gear = -1;
+  b.run(4);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  CHECK_EQUAL(4U, b.app.diagnostics().gear_interlocks);
+  LONGS_EQUAL(0, b.gear_req);  // FORWARD kept
+  LONGS_EQUAL(1, b.app.diagnostics().cmd.gear);
+  DOUBLES_EQUAL(0.0, b.app.diagnostics().cmd.accel_m_s2, 0.0);
+  DOUBLES_EQUAL(0.0, b.accel_cmd, 1e-3);
+  b.ctl.gear = 1;
+  b.run(3);
+  CHECK_EQUAL(4U, b.app.diagnostics().gear_interlocks);
+  CHECK(b.accel_cmd > 0.0);
+}
+
+// gear_of()'s fallback for an output without cmd.gear is FORWARD, +1 exactly as its comment says
+// (and goal_reached_of()'s is false); an output with cmd.gear gives its own (-1 here). EcuApp
+// accepts such a controller: at 2 m/s it tracks with GEAR_REQ FORWARD, and the interlock has
+// nothing to change. (Through EcuApp the value cannot be seen: gear_interlock maps every gear
+// >= 0 to +1 first; the direct call sees it: mutant ecu_app.hpp:57 `return 1` -> `return 0`.)
+TEST(EdgeEcuApp, OutputWithoutAGearIsForward) {
+  const GearlessOut<double> o;
+  LONGS_EQUAL(1, detail::gear_of(o, 0));
+  CHECK_FALSE(detail::goal_reached_of(o, 0));
+  FakeOut<double> f;
+  f.cmd.gear = -1;
+  LONGS_EQUAL(-1, detail::gear_of(f, 0));
+  Bench<double, GearlessController<double>> b;
+  b.engage_at(2.0);
+  b.run(2);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  LONGS_EQUAL(0, b.gear_req);
+  LONGS_EQUAL(1, b.app.diagnostics().cmd.gear);
+  CHECK_EQUAL(0U, b.app.diagnostics().gear_interlocks);
+  CHECK_EQUAL(3U, b.app.diagnostics().controller_steps);
+}
+
+// reset() disarms: an ENGAGE held through a latched FAULT and the service reset does not engage
+// again; a released request (NONE) must come first. TRACKING at 20 ms (to_tracking disarms on the
+// engagement), ENGAGE held: no localisation at 30 ms (SAFE_STOP) and standstill at 40 ms, FAULT
+// (LOCALISATION_INVALID). reset(): INIT, then READY at 50 ms, and READY however long ENGAGE is
+// held; NONE arms it, the next ENGAGE engages (mutant supervisor.hpp:227 `armed_ = false` -> `true`
+// engages at 60 ms).
+TEST(EdgeSupervisor, ResetDisarmsAHeldEngageRequest) {
+  Supervisor<double> s;
+  to_tracking(s, 0.0);
+  SupervisorInputs<double> in = good();
+  in.engage_req = EngageRequest::Engage;
+  in.localisation_valid = false;
+  CHECK(s.step(3 * kT, in) == SupervisorState::SafeStop);
+  CHECK(s.step(4 * kT, in) == SupervisorState::Fault);
+  CHECK(s.reason() == Reason::LocalisationInvalid);
+  s.reset();
+  CHECK(s.state() == SupervisorState::Init);
+  CHECK(s.reason() == Reason::None);
+  in = good();
+  in.engage_req = EngageRequest::Engage;
+  CHECK(s.step(5 * kT, in) == SupervisorState::Ready);
+  for (std::int64_t k = 6; k < 10; ++k) {
+    CHECK(s.step(k * kT, in) == SupervisorState::Ready);
+    CHECK_FALSE(s.entered_tracking());
+  }
+  in.engage_req = EngageRequest::None;
+  CHECK(s.step(10 * kT, in) == SupervisorState::Ready);
+  in.engage_req = EngageRequest::Engage;
+  CHECK(s.step(11 * kT, in) == SupervisorState::Tracking);
+  CHECK_TRUE(s.entered_tracking());
+}
+
+// The range guard admits raw 255 (e.value > 255 refuses, 255 does not): SUPERVISOR_STATE's table
+// plus {255, "UNKNOWN"} matches SupervisorState, whose to_string(255) is "UNKNOWN" too (the same
+// name on both sides, so the value loop accepts it); the same for Reason. Entries at 256 and -1 are
+// refused by the guard (the value loop 0..255 would never see them). (Mutant dbc_enums.hpp:33
+// `e.value > 255` -> `>= 255` refuses the entry at 255.)
+TEST(EdgeDbcEnums, AnEntryAt255NamedLikeTheEnumMatches) {
+  const auto& t = g::kSupervisorStateValueTable;
+  STRCMP_EQUAL("UNKNOWN", to_string(static_cast<SupervisorState>(255)));
+  const std::array<zc::ValueName, 6> at255{{t[0], t[1], t[2], t[3], t[4], {255, "UNKNOWN"}}};
+  const std::array<zc::ValueName, 6> at256{{t[0], t[1], t[2], t[3], t[4], {256, "UNKNOWN"}}};
+  const std::array<zc::ValueName, 6> at_minus1{{t[0], t[1], t[2], t[3], t[4], {-1, "UNKNOWN"}}};
+  CHECK_TRUE(detail::enum_matches_value_table<SupervisorState>(at255));
+  CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at256));
+  CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at_minus1));
+  const auto& r = g::kFaultCodeValueTable;
+  std::array<zc::ValueName, g::kFaultCodeValueCount + 1> reasons{};
+  for (std::size_t i = 0; i < r.size(); ++i) reasons[i] = r[i];
+  reasons[r.size()] = {255, "UNKNOWN"};
+  CHECK_TRUE(detail::enum_matches_value_table<Reason>(r));
+  CHECK_TRUE(detail::enum_matches_value_table<Reason>(reasons));
 }
