@@ -7,6 +7,7 @@
 // progress report when the active reference has no route part or cannot be sampled.
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -1188,4 +1189,160 @@ TEST(RouteNodeEdges, WaypointHalfAMetreAheadOfTheJoinIsJoined) {
   const Pose2<double> end = planner::end_pose(out->path()[out->size() - 1]);
   DOUBLES_EQUAL(45.0, end.x_m, 1e-9);
   DOUBLES_EQUAL(0.0, end.y_m, 1e-9);
+}
+
+// A planning that is refused leaves no planning facts: plan() and plan_join() reset `info` first,
+// so after an accepted route (the 50 m line at 5 m/s: 10 s, duration_us 10^7) a refused one
+// (kappa_max 0: INFEASIBLE) reports PlannedRoute's defaults, no duration among them (0, as the
+// doc of duration_us has no path time to give); a node that has applied no route reports the same
+// defaults in active_plan() (killed mutant route_plan.hpp:68 `duration_us{0}` -> `{1}`).
+TEST(RouteNodeEdges, RefusedPlanningReportsNoDuration) {
+  const ecu::PlannedRoute<double> none{};
+  CHECK_EQUAL(0, none.duration_us);
+  auto pl = default_planner();
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *cur, info) == route::RouteResult::Accepted);
+  CHECK(std::llabs(info.duration_us - 10000000) <= 1);
+  route::RouteRaw k0 = make_route(2, {{10, 0, 0}, {80, 0, 0}});
+  k0.kappa_max_1e6_per_m = 0;
+  CHECK(pl->plan(k0, nullptr, *out, info) == route::RouteResult::Infeasible);
+  CHECK_EQUAL(0, info.duration_us);
+  CHECK(!info.approach);
+  CHECK(!info.joined);
+  DOUBLES_EQUAL(0.0, info.route_start_s_m, 0.0);
+  CHECK(pl->plan_join(*cur, 1.0, make_route(2, {{10, 0, 0}, {80, 0, 0}}), *out, info) == route::RouteResult::Accepted);
+  CHECK(info.duration_us > 0);
+  CHECK(pl->plan_join(*cur, 1.0, k0, *out, info) == route::RouteResult::Infeasible);
+  CHECK_EQUAL(0, info.duration_us);
+  CHECK(!info.joined);
+  DOUBLES_EQUAL(0.0, info.join_s_m, 0.0);
+  Rig r;
+  CHECK_EQUAL(0, r.node->active_plan().duration_us);
+  CHECK(!r.node->active_plan().approach);
+  CHECK(!r.node->active_plan().joined);
+}
+
+// "Ahead of the join point" is a strictly positive distance along the join heading: on the 50 m
+// line (0, 0, 0) at 5 m/s cut at 1 s, the join is 5 m later at exactly (10, 0, 0) heading 0
+// (s = 5 x 1.0 and 5 + 5 are exact), so the first waypoint (10, 3, 0), abeam, has a dot product of
+// exactly (10 - 10) x 1 + (3 - 0) x 0 = 0: not ahead, it is skipped and the join leg is the 30 m
+// line to (40, 0, 0): route_start_s_m = 5 + 30 = 35 m, the path 5 + 30 + 10 = 45 m on the x axis
+// (killed mutant route_plan.hpp:163 `> S(0)` -> `>= S(0)`, which joins the abeam waypoint: a
+// CC-Dubins detour 3 m to the side, route_start_s_m and the length metres longer).
+TEST(RouteNodeEdges, WaypointAbeamOfTheJoinIsSkipped) {
+  planner::CcPath<double, 64> p;
+  CHECK(p.push(line_segment(Pose2<double>{0, 0, 0}, 50.0)) == Status::Ok);
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(p, 5.0) == Status::Ok);
+  auto pl = default_planner();  // lead max(2 m, 5 m/s x 1 s) = 5 m
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const route::RouteRaw r = make_route(2, {{10, 3, 0}, {40, 0, 0}, {50, 0, 0}});
+  const Pose2<double> w0 = ecu::waypoint_pose<double>(r.waypoints[0]);
+  DOUBLES_EQUAL(10.0, w0.x_m, 0.0);
+  DOUBLES_EQUAL(3.0, w0.y_m, 0.0);
+  CHECK(pl->plan_join(*cur, 1.0, r, *out, info) == route::RouteResult::Accepted);
+  DOUBLES_EQUAL(10.0, info.join_pose.x_m, 0.0);  // exactly: the dot product is exactly 0
+  DOUBLES_EQUAL(0.0, info.join_pose.y_m, 0.0);
+  DOUBLES_EQUAL(0.0, info.join_pose.psi_rad, 0.0);
+  check_straight_join(info, *out, 5.0, Pose2<double>{10, 0, 0});
+  DOUBLES_EQUAL(35.0, info.route_start_s_m, 1e-9);
+  DOUBLES_EQUAL(45.0, out->length_m(), 1e-9);
+  for (std::size_t i = 0; i < out->size(); ++i) DOUBLES_EQUAL(0.0, out->path()[i].start.y_m, 1e-9);
+  const Pose2<double> end = planner::end_pose(out->path()[out->size() - 1]);
+  DOUBLES_EQUAL(50.0, end.x_m, 1e-9);
+  DOUBLES_EQUAL(0.0, end.y_m, 1e-9);
+}
+
+// The swap deadline of a join is the time the vehicle reaches the join point, t_cut + join_s / v,
+// and a swap at that very microsecond is too late. The 50 m line (route 3) is loaded, TRACKING
+// from t0; a route submitted at t0 + 1 s is cut at s = 5 x 1.0 = 5 m and joined at 5 + 5 = 10 m:
+// join_s = 5 m exactly (checked on a planner of its own), 5 / 5 m/s = 1 s, deadline t_cut + 10^6 us.
+// Planned at once but swapped only at t_cut + 10^6 us (a planning context slower than the
+// travel to the join): BUSY, nothing joined. The next route, cut at t0 + 2 s (join_s 15 - 10 = 5 m
+// again), swapped 1 us before its deadline: ACCEPTED and joined (killed mutants route_node.hpp:349
+// `now < t_join` -> `<=`, which joins at the deadline, and 348 `join_s / v` -> `*`, deadline 25 s
+// after the cut).
+TEST(RouteNodeEdges, JoinSwappedAtItsDeadlineIsTooLate) {
+  {
+    auto pl = default_planner();
+    auto line = std::make_unique<Traj>();
+    auto out = std::make_unique<Traj>();
+    ecu::PlannedRoute<double> info;
+    CHECK(pl->plan(make_route(3, kLine), nullptr, *line, info) == route::RouteResult::Accepted);
+    CHECK(pl->plan_join(*line, 1.0, make_route(5, {{20, 0, 0}, {80, 0, 0}}), *out, info) ==
+          route::RouteResult::Accepted);
+    DOUBLES_EQUAL(5.0, info.join_s_m, 0.0);
+    DOUBLES_EQUAL(5.0, out->speed_m_s(), 0.0);
+    CHECK(pl->plan_join(*line, 2.0, make_route(6, {{20, 0, 0}, {80, 0, 0}}), *out, info) ==
+          route::RouteResult::Accepted);
+    DOUBLES_EQUAL(5.0, info.join_s_m, 0.0);
+  }
+  Rig r;
+  r.send(encode(make_route(3, kLine), 1));
+  r.period();
+  r.period();
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
+  r.app.st = ecu::SupervisorState::Tracking;
+  const std::int64_t t0 = r.t;
+  r.app.t0 = t0;
+  r.node->end_step(r.app, t0);
+  can::Frame tx[Node::kMaxTxPerStep];
+  const std::vector<std::uint8_t> m5 = encode(make_route(5, {{20, 0, 0}, {80, 0, 0}}), 2);
+  const std::int64_t cut5 = t0 + 1000000;
+  r.node->submit(m5.data(), m5.size(), cut5);
+  CHECK(r.node->plan_pending());
+  r.node->begin_step(r.app, cut5 + 1000000);  // at the deadline
+  (void)r.node->transmit(cut5 + 1000000, tx, Node::kMaxTxPerStep);
+  CHECK_EQUAL(rr(route::RouteResult::Busy), rr(r.last_answer()));
+  CHECK_EQUAL(5, static_cast<int>(r.node->last_route_id()));
+  CHECK_EQUAL(0, r.app.joins);
+  CHECK_EQUAL(3, static_cast<int>(r.node->active_route_id()));
+  r.node->end_step(r.app, cut5 + 1000000);
+  const std::vector<std::uint8_t> m6 = encode(make_route(6, {{20, 0, 0}, {80, 0, 0}}), 3);
+  const std::int64_t cut6 = t0 + 2000000;
+  r.node->submit(m6.data(), m6.size(), cut6);
+  CHECK(r.node->plan_pending());
+  r.node->begin_step(r.app, cut6 + 999999);  // 1 us before the deadline
+  (void)r.node->transmit(cut6 + 999999, tx, Node::kMaxTxPerStep);
+  CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
+  CHECK_EQUAL(6, static_cast<int>(r.node->last_route_id()));
+  CHECK_EQUAL(1, r.app.joins);
+  CHECK_EQUAL(6, static_cast<int>(r.node->active_route_id()));
+  CHECK(r.node->active_plan().joined);
+  DOUBLES_EQUAL(5.0, r.node->active_plan().join_s_m, 0.0);
+}
+
+// The progress is sampled only for a step that sends a ROUTE_STATUS (progress_raw(): "last
+// reported"): 50 m line adopted at 5 m/s, TRACKING from 1 s, so the progress is 20 (t - 1 s)
+// counts. An answer at 6 s with room for one frame goes out with 100 (its periodic status is due
+// 100 ms later); at 6.05 s the first periodic status goes out (none was sent yet), sampled then:
+// 101; at 6.1 s nothing is due (no frame) and progress_raw() stays 101; at 6.15 s the next periodic
+// status: 103 (killed mutant route_node.hpp:212 `!have_periodic_` -> `have_periodic_`, which sends
+// the first periodic status with the stale 100 and samples 102 at 6.1 s without sending it).
+TEST(RouteNodeEdges, ProgressIsSampledOnlyWhenAStatusGoesOut) {
+  Rig r;
+  auto line = std::make_unique<Traj>();
+  auto pl = default_planner();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(1, kLine), nullptr, *line, info) == route::RouteResult::Accepted);
+  r.node->adopt(line.get());
+  r.app.st = ecu::SupervisorState::Tracking;
+  r.app.t0 = 1000000;
+  r.node->end_step(r.app, 1000000);
+  using Rs = can::gen::RouteStatus<double>;
+  can::Frame tx[Node::kMaxTxPerStep];
+  r.node->report_transport_error();
+  CHECK_EQUAL(1U, r.node->transmit(6000000, tx, 1));  // the answer only
+  CHECK_EQUAL(100, static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
+  CHECK_EQUAL(1U, r.node->transmit(6050000, tx, Node::kMaxTxPerStep));  // the first periodic
+  CHECK_EQUAL(101, r.node->progress_raw());
+  CHECK_EQUAL(101, static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
+  CHECK_EQUAL(0U, r.node->transmit(6100000, tx, Node::kMaxTxPerStep));  // next periodic at 6.15 s
+  CHECK_EQUAL(101, r.node->progress_raw());
+  CHECK_EQUAL(1U, r.node->transmit(6150000, tx, Node::kMaxTxPerStep));
+  CHECK_EQUAL(103, r.node->progress_raw());
+  CHECK_EQUAL(103, static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
 }
