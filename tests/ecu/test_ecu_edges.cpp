@@ -1279,3 +1279,31 @@ TEST(EdgeDbcEnums, AnEntryAt255NamedLikeTheEnumMatches) {
   CHECK_TRUE(detail::enum_matches_value_table<Reason>(r));
   CHECK_TRUE(detail::enum_matches_value_table<Reason>(reasons));
 }
+
+// ---------------------------------------------------------------- verdicts of H13
+
+// POSE_VALID before any pair is false, as documented ("false before any", pose_pairing.hpp): a new
+// PosePairing reports localisation_valid() false, and so does one whose updates formed no pair, a
+// heading with POSE_VALID = 1 but epoch 4 against XY epoch 3 and a stale heading (hd_fresh false)
+// with the matching epoch 3: update() returns before it assigns valid_ (line 38). A matched, fresh
+// pair (epoch 3 on both) then reports the heading's true, so the accessor is not constant. (Mutant
+// pose_pairing.hpp:65 `valid_{false}` -> `{true}`; EcuApp reads it only with a fresh pair, so only
+// this public accessor shows it.)
+template <class S>
+static void no_pair_is_no_valid_localisation() {
+  PosePairing<S> p;
+  CHECK_FALSE(p.has_pair());
+  CHECK_FALSE(p.localisation_valid());
+  p.update(true, PoseXyValues<S>{S(1), S(2), 3}, kT, true, PoseHeadingValues<S>{S(0.5), 4, true}, kT);
+  CHECK_FALSE(p.has_pair());
+  CHECK_FALSE(p.localisation_valid());
+  p.update(true, PoseXyValues<S>{S(1), S(2), 3}, 2 * kT, false, PoseHeadingValues<S>{S(0.5), 3, true}, 2 * kT);
+  CHECK_FALSE(p.has_pair());
+  CHECK_FALSE(p.localisation_valid());
+  p.update(true, PoseXyValues<S>{S(1), S(2), 3}, 3 * kT, true, PoseHeadingValues<S>{S(0.5), 3, true}, 3 * kT);
+  CHECK_TRUE(p.has_pair());
+  CHECK_TRUE(p.localisation_valid());
+}
+TEST(EdgeInputs, NoPairIsNoValidLocalisationDouble) { no_pair_is_no_valid_localisation<double>(); }
+TEST(EdgeInputs, NoPairIsNoValidLocalisationFloat) { no_pair_is_no_valid_localisation<float>(); }
+TEST(EdgeInputs, NoPairIsNoValidLocalisationFixed) { no_pair_is_no_valid_localisation<ztrack::Fixed>(); }
