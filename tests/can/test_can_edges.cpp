@@ -964,3 +964,26 @@ TEST(RxCheckEdges, NoConsecutiveCounterErrorsBeforeTheFirstFrame) {
   LONGS_EQUAL(0, chk.consecutive_counter_errors());
   LONGS_EQUAL(0, chk.counter_errors());
 }
+
+// Before any accepted frame last_accept_us() is 0, for a default checker and for a configured
+// one, and stays 0 after frames refused before the counter check (WrongId: an extended frame;
+// BadLength: a 7-byte frame; BadCrc: a flipped payload bit), none of which is accepted; the first
+// accepted frame, at kT, sets it to kT (mutant rx_check.hpp:139 `last_accept_us_{0}` -> `{1}`).
+TEST(RxCheckEdges, NoAcceptTimeBeforeTheFirstAcceptedFrame) {
+  const zc::RxChecker unconfigured;
+  LONGS_EQUAL(0, unconfigured.last_accept_us());
+  LONGS_EQUAL(0, chk.last_accept_us());
+  zc::Frame ext = vs_frame(0);
+  ext.extended = true;
+  CHECK(chk.check(ext, kT / 2) == zc::RxVerdict::WrongId);
+  zc::Frame short_frame = vs_frame(0);
+  short_frame.len = 7;
+  CHECK(chk.check(short_frame, kT / 2) == zc::RxVerdict::BadLength);
+  zc::Frame bad = vs_frame(0);
+  bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0x80);
+  CHECK(chk.check(bad, kT / 2) == zc::RxVerdict::BadCrc);
+  LONGS_EQUAL(0, chk.last_accept_us());
+  CHECK(chk.status(kT / 2) == Status::StaleInput);
+  CHECK(chk.check(vs_frame(5), kT) == zc::RxVerdict::Accepted);
+  LONGS_EQUAL(kT, chk.last_accept_us());
+}
