@@ -1346,3 +1346,100 @@ TEST(RouteNodeEdges, ProgressIsSampledOnlyWhenAStatusGoesOut) {
   CHECK_EQUAL(103, r.node->progress_raw());
   CHECK_EQUAL(103, static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
 }
+
+// The route channel's flow control is padded (RouteNodeConfig's RxConfig: pad_flow_control true,
+// padding 0xCC): the FC.CTS answering a first frame has DLC 8, BS 0 and STmin 0 (the defaults
+// asked of the sender) and 0xCC in bytes 3..7, on the 11-bit id 0x6A8 (killed mutant
+// route_node.hpp:65 `true` -> `false`: DLC 3 and zeros in bytes 3..7, isotp_rx.hpp emit_fc).
+TEST(RouteNodeEdges, FlowControlIsPaddedToEightBytesWith0xCC) {
+  Rig r;  // configured with the default RouteNodeConfig
+  const std::vector<std::uint8_t> m = encode(make_route(3, kLine), 1);
+  isotp::Sender<512> sender;
+  start_route_sender(sender, m, r.t);
+  can::Frame ff;
+  CHECK(sender.next_frame(r.t, ff));
+  CHECK(r.node->on_frame(ff, r.t));  // FF: a flow control is due
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK(r.node->transmit(r.t, tx, Node::kMaxTxPerStep) >= 1U);
+  CHECK_EQUAL(ecu::kRouteFlowControlId, tx[0].id);
+  CHECK(!tx[0].extended);
+  CHECK_EQUAL(8U, static_cast<unsigned>(tx[0].len));
+  CHECK_EQUAL(0x30, tx[0].data[0]);  // FC.CTS
+  CHECK_EQUAL(0, tx[0].data[1]);     // BS 0: one flow control for the whole message
+  CHECK_EQUAL(0, tx[0].data[2]);     // STmin 0
+  for (std::size_t i = 3; i < 8; ++i) CHECK_EQUAL(0xCC, tx[0].data[i]);
+  CHECK(sender.on_frame(tx[0], r.t));
+}
+
+// The approach length of an engage-from-anywhere plan sums the approach leg's segments only, also
+// when the planner has planned before: a U-turn route (0, 0, 0) -> (0, 20, pi) -> (0, 40, 0)
+// planned first leaves its legs (clothoids and arcs of non-zero length) in the planner's leg
+// buffer; then the 50 m line (0, 0, 0) -> (50, 0, 0) from the pose (-10, 5, 1.0): the route
+// proper is that one 50 m line, so route_start_s_m = length - 50 m, the same as from a fresh
+// planner (killed mutant route_plan.hpp:212 `j < o.size()` -> `<=`, which also adds the stale
+// segment just past the approach leg and starts the route later).
+TEST(RouteNodeEdges, ApproachLengthIgnoresAnEarlierPlanningsSegments) {
+  auto fresh = default_planner();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const Pose2<double> pose{-10, 5, 1.0};
+  CHECK(fresh->plan(make_route(1, kLine), &pose, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.approach);
+  const double rs = info.route_start_s_m;
+  DOUBLES_EQUAL(out->length_m() - 50.0, rs, 1e-9);
+  CHECK(rs >= std::hypot(10.0, 5.0));
+  auto pl = default_planner();
+  CHECK(pl->plan(make_route(2, {{0, 0, 0}, {0, 20, 3.1416}, {0, 40, 0}}), nullptr, *out, info) ==
+        route::RouteResult::Accepted);
+  CHECK(out->size() > 10U);  // more segments than the approach leg below has
+  CHECK(pl->plan(make_route(1, kLine), &pose, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.approach);
+  DOUBLES_EQUAL(out->length_m() - 50.0, info.route_start_s_m, 1e-9);
+  DOUBLES_EQUAL(rs, info.route_start_s_m, 1e-12);
+}
+
+// A join less than 1 m into the path, on a line that a turn follows: the 10 m line then two left
+// arcs (kappa 0.1, 5 m each) at 1 m/s, default lead max(2 m, 1 m/s x 1 s) = 2 m. Cut at -1.5 s
+// (s = -1.5 m, on the lead-in line): s_min = 0.5 m lies on the first line, so the join is there,
+// 2 m after the cut at (0.5, 0, 0), the kept part the 1.5 m lead-in and 0.5 m of the line. With a
+// lead of 0.25 m (join_lead_min_m 0.25, join_lead_s 0) and a cut at 0.5 s (s = 0.5 m on the line),
+// s_min = 0.75 m: joined 0.25 m after the cut at (0.75, 0, 0), one 0.25 m piece of the line
+// (killed mutant route_plan.hpp:260 `join >= 0` -> `>= 1`, which takes a join below 1 m for none
+// and goes on past it: the kept part gets the arcs too, after a gap from the piece's end to the
+// line's end at (10, 0, 0), which the trajectory build refuses: INFEASIBLE).
+TEST(RouteNodeEdges, JoinLessThanOneMetreIntoThePath) {
+  planner::CcPath<double, 64> p;
+  CHECK(p.push(line_segment(Pose2<double>{0, 0, 0}, 10.0)) == Status::Ok);
+  const planner::CcPath<double, 64> bend = arcs<64>(0.1, {5.0, 5.0});
+  for (std::size_t i = 0; i < bend.size(); ++i) {
+    planner::Segment<double> a = bend[i];
+    a.start.x_m += 10.0;  // the arcs start at the line's end (10, 0, 0)
+    CHECK(p.push(a) == Status::Ok);
+  }
+  auto cur = std::make_unique<Traj>();
+  CHECK(cur->build(p, 1.0) == Status::Ok);
+  const route::RouteRaw r = make_route(2, {{30, 0, 0}, {60, 0, 0}}, 1.0);
+  auto pl = default_planner();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan_join(*cur, -1.5, r, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  DOUBLES_EQUAL(2.0, info.join_s_m, 1e-12);
+  DOUBLES_EQUAL(0.5, info.join_pose.x_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.y_m, 1e-12);
+  DOUBLES_EQUAL(0.0, info.join_pose.psi_rad, 1e-12);
+  CHECK(out->path()[0].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(-1.5, out->path()[0].start.x_m, 1e-12);
+  DOUBLES_EQUAL(1.5, out->path()[0].length_m, 1e-12);
+  CHECK(out->path()[1].type == planner::SegmentType::Line);
+  DOUBLES_EQUAL(0.0, out->path()[1].start.x_m, 1e-12);
+  DOUBLES_EQUAL(0.5, out->path()[1].length_m, 1e-12);
+  DOUBLES_EQUAL(61.5, out->length_m(), 1e-9);  // 2 m kept + the 29.5 m join leg + the route's 30 m
+  ecu::RoutePlanConfig<double> shortlead;
+  shortlead.join_lead_min_m = 0.25;
+  shortlead.join_lead_s = 0.0;
+  CHECK(pl->configure(shortlead) == Status::Ok);
+  CHECK(pl->plan_join(*cur, 0.5, r, *out, info) == route::RouteResult::Accepted);
+  check_straight_join(info, *out, 0.25, Pose2<double>{0.75, 0, 0});
+  DOUBLES_EQUAL(59.5, out->length_m(), 1e-9);  // 0.25 m kept + the 29.25 m join leg + 30 m
+}
