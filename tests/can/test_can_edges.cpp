@@ -5,8 +5,8 @@
 // range ends, non-finite counts of a finite input, the 64-bit paths (63-bit signals, ranges
 // beyond int32), the length bounds and extended ids of the checker, the saturated counter of
 // wrong counters, the counter-continuity window at exactly the timeout, and the vehicle node's
-// configuration and decode refusals, the saturation at a raw_min that S rounds beyond. Expected
-// values are derived by hand in the comments.
+// configuration and decode refusals, the saturation at a raw_min that S rounds beyond, a float
+// maximum of 2^31 kept off the int32 path. Expected values are derived by hand in the comments.
 #include "scalar_testing.hpp"
 
 #include <cmath>
@@ -297,6 +297,42 @@ TEST(SignalEdges, DecodeRawBeyondInt32OfAnInt32Range) {
   CHECK(p.status == Status::OutOfRange);
   DOUBLES_EQUAL(4294967295.0 * 0.5 + 1.0, p.value, 0.0);
   CHECK(zc::decode_raw(u, d).value == 4294967295LL);
+}
+
+// A float signal whose raw_max is 2147483646 leaves the int32 rounding path (raw_fits_int32:
+// raw_max < 2147483646 is false; survivor signal.hpp:102:48 `<` -> `<=` keeps it there), and it
+// must: floats in [2^30, 2^31) are 128 apart, so S(raw_max) = float(2147483646) = 2^31 (2 away,
+// 2^31 - 128 is 126 away). The DBC max as float, 2^31, gives x = 2^31, not above S(raw_max) + 1/2
+// = 2^31 (the 0.5 is lost): in range, and y = x + 1/2 = 2^31, which int32 cannot hold (on the
+// int32 path trunc_to<int32_t>(2^31) is undefined; x86 gives INT32_MIN, clamped to raw_min 0).
+// The 64-bit path: r = floor(2^31) = 2^31 >= S(raw_max) -> raw_max, Ok. The next float down,
+// 2^31 - 128 = 2147483520, is exact on either path; the next float up, 2^31 + 256, is above
+// S(raw_max) + 1/2: raw_max, OutOfRange.
+TEST(SignalEdges, FloatMaxAtTwoToThe31EncodesRawMaxOnThe64BitPath) {
+  const zc::SignalSpec<float> u{"U32F", 0, 32, false, 1.0f, 0.0f, 0.0f, 2147483648.0f, 0, 2147483646LL, 0};
+  CHECK_TRUE(zc::spec_valid(u));
+  CHECK_FALSE(zc::raw_fits_int32(u));
+  CHECK(static_cast<float>(u.raw_max) == 2147483648.0f);  // S(raw_max) = 2^31
+  expect_encode(u, 2147483648.0f, 2147483646LL, Status::Ok);
+  expect_encode(u, 2147483520.0f, 2147483520LL, Status::Ok);
+  expect_encode(u, 2147483904.0f, 2147483646LL, Status::OutOfRange);
+}
+
+// raw_max = 2147483600 fits int32 (raw_fits_int32 is true), but float(2147483600) = 2^31 (floats
+// in [2^30, 2^31) are 128 apart: 2^31 - 128 = 2147483520 is 80 away, 2^31 is 48 away). The DBC
+// max as float, 2^31, is then in range, and y = 2^31 + 1/2 = 2^31 would be converted to int32:
+// undefined (UBSan: float-cast-overflow; x86 gives INT32_MIN, clamped to raw_min 0, status Ok).
+// encode() takes the 64-bit path when y is not below 2^31: raw_max, Ok. 2147483520 stays on the
+// int32 path and is exact. A bug found by a mutation helper (2026-12-17), fixed in signal.hpp.
+TEST(SignalEdges, FloatMaxRoundedToTwoToThe31IsNotConvertedThroughInt32) {
+  const zc::SignalSpec<float> u{"U32F", 0, 32, false, 1.0f, 0.0f, 0.0f, 2147483648.0f, 0, 2147483600LL, 0};
+  CHECK_TRUE(zc::spec_valid(u));
+  CHECK_TRUE(zc::raw_fits_int32(u));
+  CHECK(static_cast<float>(u.raw_max) == 2147483648.0f);
+  expect_encode(u, 2147483648.0f, 2147483600LL, Status::Ok);
+  expect_encode(u, 2147483520.0f, 2147483520LL, Status::Ok);
+  expect_encode(u, 2147483904.0f, 2147483600LL, Status::OutOfRange);
+  expect_encode(u, 0.0f, 0, Status::Ok);
 }
 
 // 63-bit signals: signed at bit 0 (raw -2^62 .. 2^62 - 1) and unsigned at bit 1 (0 .. 2^63 - 1,

@@ -902,7 +902,9 @@ TEST(RouteNodeEdges, PlannedTurnsReachExactlyTheRoutesKappaMax) {
 // Progress at the route's half and end (the 50 m line at 5 m/s adopted, TRACKING from 1 s):
 // f = 25 / 50 at 6 s gives 0.5 x 200 = 100, f = 1 at 11 s and (clamped) at 31 s gives 200, the
 // top of the 0.5 % scale, in ROUTE_PROGRESS as in progress_raw() (killed mutant
-// route_node.hpp:325 200 -> 201: 101 and 201).
+// route_node.hpp:325 200 -> 201: 101 and 201). At 31 s the constant-speed trajectory is in its
+// run-out, s = 50 + 5 x 20 = 150 m, f = 3 before the clamp (killed mutant route_node.hpp:323
+// clamp to [0, 2]: 400 counts, 144 in the uint8).
 TEST(RouteNodeEdges, ProgressIsHalfTheScaleAtHalfAndTheTopAtTheEnd) {
   Rig r;
   auto line = std::make_unique<Traj>();

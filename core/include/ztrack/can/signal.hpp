@@ -135,10 +135,10 @@ Status encode(const SignalSpec<S>& s, S phys, std::array<std::uint8_t, 8>& data)
     raw = s.raw_max;
     st = Status::OutOfRange;
   } else {
-    if (raw_fits_int32(s)) {
-      // floor(x + 1/2) through int32: y lies in [raw_min, raw_max + 1] here, so the cast is defined,
-      // and trunc(y) - 1 for a negative non-integer y is the floor (float(i) is exact: below 2^24
-      // i is representable, above it y is an integer and i == y).
+    if (raw_fits_int32(s) && x + half < static_cast<S>(2147483647LL)) {
+      // floor(x + 1/2) through int32: y lies in [raw_min, raw_max + 1] and below 2^31 (float rounds a
+      // raw_max within 64 of 2^31 to 2^31: the 64-bit path), so the cast is defined; trunc(y) - 1 for
+      // a negative non-integer y is the floor (float(i) is exact below 2^24; above, y is an integer).
       const S y = x + half;
       std::int32_t i = m::trunc_to<std::int32_t>(y);
       if (static_cast<S>(i) > y) --i;
