@@ -1445,3 +1445,67 @@ TEST(RouteNodeEdges, JoinLessThanOneMetreIntoThePath) {
   check_straight_join(info, *out, 0.25, Pose2<double>{0.75, 0, 0});
   DOUBLES_EQUAL(59.5, out->length_m(), 1e-9);  // 0.25 m kept + the 29.25 m join leg + 30 m
 }
+
+// The two trajectory buffers alternate: each accepted route is planned into the buffer that is
+// not driven and swapped in, so three routes loaded in READY (the 50 m line id 3, then the 60 m
+// and 70 m lines ids 4 and 5 from the same start (0, 0, 0), the pose on it: no approach) are
+// driven from buffer A, B, then A again, and the third planning leaves B (route 4's 60 m line,
+// driven until the swap) as it was (killed mutant route_node.hpp:357 `1 - spare_` -> `1 + spare_`:
+// after the second swap the spare index is 2, past the two buffers).
+TEST(RouteNodeEdges, ThreeSuccessiveRoutesAlternateTheTwoBuffers) {
+  Rig r;
+  const std::uint16_t ids[3] = {3, 4, 5};
+  const double lengths[3] = {50.0, 60.0, 70.0};
+  const Traj* driven[3] = {nullptr, nullptr, nullptr};
+  for (int i = 0; i < 3; ++i) {
+    r.send(encode(make_route(ids[i], {{0, 0, 0}, {lengths[i], 0, 0}}), static_cast<std::uint32_t>(i + 1)));
+    r.period();  // planned
+    r.period();  // swapped at the boundary, answered
+    CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
+    CHECK_EQUAL(static_cast<int>(ids[i]), static_cast<int>(r.node->active_route_id()));
+    CHECK_EQUAL(i + 1, r.app.loads);
+    driven[i] = r.node->active();
+    CHECK(driven[i] != nullptr);
+    CHECK(r.app.loaded == driven[i]);
+    CHECK(!r.node->active_plan().approach);
+    DOUBLES_EQUAL(lengths[i], driven[i]->length_m(), 1e-9);
+  }
+  CHECK(driven[1] != driven[0]);
+  CHECK(driven[2] == driven[0]);
+  DOUBLES_EQUAL(60.0, driven[1]->length_m(), 1e-9);  // route 4's buffer untouched by route 5's planning
+  CHECK_EQUAL(3U, r.node->statistics().accepted);
+}
+
+// "On the route's start" includes a heading difference equal to on_start_max_rad. With the
+// tolerance 0.5 rad (exact in binary) and the first waypoint (0, 0, 0.25) (raw 2500 / 10^4 =
+// 0.25, exact), the poses (0, 0, 0.75) and (0, 0, -0.25) differ from it by exactly +-0.5 (exact
+// differences; wrap_pi adds and removes the double pi, and 0.5 + pi is exact, as pi and 0.5 are
+// both multiples of 2^-51 below 4): on the start; the pose (0, 0, 0.7501) (0.5001 off, the next
+// heading of the wire grid) is not. So plan() from (0, 0, 0.75) plans the route as received (no
+// approach, the path starts on the waypoint) and from (0, 0, 0.7501) an approach (killed mutant
+// route_plan.hpp:179 `<= on_start_max_rad` -> `<`, for which the tie is off the start).
+TEST(RouteNodeEdges, HeadingExactlyAtTheOnStartToleranceIsOnTheStart) {
+  ecu::RoutePlanConfig<double> c;
+  c.on_start_max_rad = 0.5;
+  auto pl = std::make_unique<ecu::RoutePlanner<double, Traj>>();
+  CHECK(pl->configure(c) == Status::Ok);
+  const route::RouteRaw route = make_route(2, {{0, 0, 0.25}, {50, 0, 0.25}});
+  const Pose2<double> w = ecu::waypoint_pose<double>(route.waypoints[0]);
+  DOUBLES_EQUAL(0.25, w.psi_rad, 0.0);
+  CHECK(pl->on_pose(Pose2<double>{0, 0, 0.75}, w));
+  CHECK(pl->on_pose(Pose2<double>{0, 0, -0.25}, w));
+  CHECK(!pl->on_pose(Pose2<double>{0, 0, 0.7501}, w));
+  CHECK(!pl->on_pose(Pose2<double>{0, 0, -0.2501}, w));
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  const Pose2<double> at_tie{0, 0, 0.75};
+  CHECK(pl->plan(route, &at_tie, *out, info) == route::RouteResult::Accepted);
+  CHECK(!info.approach);
+  DOUBLES_EQUAL(0.0, info.route_start_s_m, 0.0);
+  DOUBLES_EQUAL(0.0, out->path()[0].start.x_m, 0.0);
+  DOUBLES_EQUAL(0.25, out->path()[0].start.psi_rad, 0.0);
+  const Pose2<double> past{0, 0, 0.7501};
+  CHECK(pl->plan(route, &past, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.approach);
+  DOUBLES_EQUAL(0.7501, out->path()[0].start.psi_rad, 0.0);
+}
