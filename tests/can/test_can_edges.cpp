@@ -1023,3 +1023,41 @@ TEST(RxCheckEdges, NoAcceptTimeBeforeTheFirstAcceptedFrame) {
   CHECK(chk.check(vs_frame(5), kT) == zc::RxVerdict::Accepted);
   LONGS_EQUAL(kT, chk.last_accept_us());
 }
+
+// ------------------------------------------------------------------------------------------
+// The 32-bit window of get_raw ending in the last payload byte (verdicts of H17)
+// ------------------------------------------------------------------------------------------
+
+namespace {
+// Signals on the 32-bit path of get_raw (start bit % 8 + length <= 32) whose last byte is byte 7:
+// unsigned 32 bits at bit 32 (bytes 4..7, start bit % 8 = 0) and signed 7 bits at bit 57 (bits
+// 57..63, byte 7 only, start bit % 8 = 1).
+constexpr zc::SignalSpec<double> kU32At32{"U32AT32", 32, 32, false, 1.0, 0.0, 0.0, 4294967295.0, 0, 4294967295LL, 0};
+constexpr zc::SignalSpec<double> kS7At57{"S7AT57", 57, 7, true, 1.0, 0.0, -64.0, 63.0, -64, 63, 0};
+}  // namespace
+
+// Compile-time pins of the 32-bit read loop's bounds: in a constant expression a read of data[8]
+// (one byte past the payload) is rejected, so these fail to build if get_raw's 32-bit path reads
+// beyond the signal's last byte (mutant signal.hpp:55 `last + 1U` -> `last + 2U`; at run time the
+// extra byte is masked off, and past the payload only a sanitizer sees it).
+// U32AT32 over FF FF FF FF 78 56 34 12: bytes 4..7 little-endian = 0x12345678.
+static_assert(zc::get_raw(kU32At32, Bytes{0xFF, 0xFF, 0xFF, 0xFF, 0x78, 0x56, 0x34, 0x12}) == 0x12345678LL,
+              "get_raw of a 32-bit window ending in byte 7 reads bytes 4..7 only");
+// S7AT57: byte 7 = 0xFE -> bits 57..63 all set = -1; byte 7 = 0x81 -> 0x81 >> 1 = 0x40, only the
+// sign bit = -64 (bit 56, byte 7's bit 0, is not the signal's).
+static_assert(zc::get_raw(kS7At57, Bytes{0, 0, 0, 0, 0, 0, 0, 0xFE}) == -1 &&
+                  zc::get_raw(kS7At57, Bytes{0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x81}) == -64,
+              "get_raw of a signal in byte 7 on the 32-bit path reads byte 7 only");
+
+// The same reads at run time (a read past the payload is a stack-buffer-overflow in the host-asan
+// build), with decode_raw's range check: both in range.
+TEST(SignalWindowEdges, ThirtyTwoBitWindowEndingInByteSevenReadsOnlyItsBytes) {
+  Bytes d{0xFF, 0xFF, 0xFF, 0xFF, 0x78, 0x56, 0x34, 0x12};
+  CHECK(zc::get_raw(kU32At32, d) == 0x12345678LL);
+  CHECK(zc::decode_raw(kU32At32, d).ok());
+  d = Bytes{0, 0, 0, 0, 0, 0, 0, 0xFE};
+  CHECK(zc::get_raw(kS7At57, d) == -1);
+  d = Bytes{0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x81};
+  CHECK(zc::get_raw(kS7At57, d) == -64);
+  CHECK(zc::decode_raw(kS7At57, d).ok());
+}

@@ -14,6 +14,7 @@
 #include "scalar_testing.hpp"
 #include "ztrack/can/messages.hpp"
 #include "ztrack/ecu/actuator_limiter.hpp"
+#include "ztrack/ecu/command_encoder.hpp"
 #include "ztrack/ecu/ecu_app.hpp"
 #include "ztrack/ecu/ecu_inputs.hpp"
 #include "ztrack/ecu/output_judge.hpp"
@@ -1307,3 +1308,79 @@ static void no_pair_is_no_valid_localisation() {
 TEST(EdgeInputs, NoPairIsNoValidLocalisationDouble) { no_pair_is_no_valid_localisation<double>(); }
 TEST(EdgeInputs, NoPairIsNoValidLocalisationFloat) { no_pair_is_no_valid_localisation<float>(); }
 TEST(EdgeInputs, NoPairIsNoValidLocalisationFixed) { no_pair_is_no_valid_localisation<ztrack::Fixed>(); }
+
+// ---------------------------------------------------------------- verdicts of H17
+
+// step() consumes exactly rx[0..n_rx), even from an array with room for more. Each Bench period
+// passes its 4 input frames (VEHICLE_STATE, POSE_XY, POSE_HEADING, ENGAGE_REQUEST) in an array
+// of 8 whose rx[4] is a default frame (id 0, unknown): 4 frames, none unknown. Then the next
+// period's 4 frames with n_rx = 3 (ENGAGE_REQUEST, rx[3], not given): 4 + 3 = 7 frames; then
+// n_rx = 0 with the same array: still 7. (Mutant ecu_app.hpp:317 `i < n_rx` -> `<=` consumes
+// rx[n_rx] too: 5 frames and 1 unknown, then 9, then 10.)
+TEST(EdgeEcuApp, OnlyTheGivenFramesAreConsumed) {
+  Bench<double> b;
+  b.period();
+  CHECK_EQUAL(4U, b.app.diagnostics().rx_frames);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_unknown);
+  zc::Frame rx[4];
+  const std::size_t n = b.inputs(rx);
+  CHECK_EQUAL(4U, n);
+  zc::Frame tx[8];
+  b.t += kT;
+  CHECK_EQUAL(3U, b.app.step(b.t, rx, n - 1U, tx, 8));
+  CHECK_EQUAL(7U, b.app.diagnostics().rx_frames);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_unknown);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_rejected);
+  b.t += kT;
+  CHECK_EQUAL(3U, b.app.step(b.t, rx, 0, tx, 8));
+  CHECK_EQUAL(7U, b.app.diagnostics().rx_frames);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_unknown);
+}
+
+// Out of control the acceleration request is 0 (ACCEL_REQ raw 0, factor 0.001, offset 0: exactly
+// 0.0), inactive, in the diagnostics too: in FAULT(INVALID_CONFIG) of an unconfigured app, in
+// READY, and in INIT after a SAFE_STOP that braked (DISENGAGE at 1 m/s, then v = 0: standstill
+// -> INIT), whose braking request is not held. (Mutant ecu_app.hpp:417 `accel_m_s2 = S(0)` ->
+// `S(1)` requests 1 m/s^2; the gear interlock passes it at v = 0, gear forward.)
+TEST(EdgeEcuApp, IdleAccelerationRequestIsZero) {
+  Bench<double> u(false);
+  u.period();
+  CHECK(u.app.state() == SupervisorState::Fault);
+  CHECK_FALSE(u.accel_active);
+  DOUBLES_EQUAL(0.0, u.accel_cmd, 0.0);
+  DOUBLES_EQUAL(0.0, u.app.diagnostics().cmd.accel_m_s2, 0.0);
+  Bench<double> b;
+  b.run(3);
+  CHECK(b.app.state() == SupervisorState::Ready);
+  CHECK_FALSE(b.accel_active);
+  DOUBLES_EQUAL(0.0, b.accel_cmd, 0.0);
+  DOUBLES_EQUAL(0.0, b.app.diagnostics().cmd.accel_m_s2, 0.0);
+  b.engage_at(1.0);
+  b.engage = g::EngageReqValue::kDisengage;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::SafeStop);
+  b.period();
+  CHECK_TRUE(b.accel_active);
+  CHECK(b.accel_cmd < 0.0);  // braking: 0.1 -> 0.0 -> -0.1 (jerk limit, as NoStandstillRequestWhileBraking)
+  b.v = 0.0;
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Init);
+  CHECK_FALSE(b.accel_active);
+  DOUBLES_EQUAL(0.0, b.accel_cmd, 0.0);
+  DOUBLES_EQUAL(0.0, b.app.diagnostics().cmd.accel_m_s2, 0.0);
+  CHECK_EQUAL(0, b.gear_req);  // FORWARD
+}
+
+// CONTROLLER_STATUS's alive counter starts at 0 like STEERING_CMD's and ACCEL_CMD's
+// (CommandEncoder.FramesCarryCountersCrcsAndTheCommand) and counts mod 16: frames 0..19 carry
+// i % 16, each with a valid CRC. (Mutant command_encoder.hpp:91 `ctr_status_{0}` -> `{1}`: the
+// first status frame carries 1.)
+TEST(EdgeEcuApp, StatusFrameCounterStartsAtZero) {
+  CommandEncoder<double> e;
+  StatusReport<double> r;
+  for (int i = 0; i < 20; ++i) {
+    const zc::Frame f = e.status(r);
+    CHECK_TRUE(zc::crc_ok(f));
+    LONGS_EQUAL(i % 16, zc::alive_counter(f));
+  }
+}
