@@ -1384,3 +1384,62 @@ TEST(EdgeEcuApp, StatusFrameCounterStartsAtZero) {
     LONGS_EQUAL(i % 16, zc::alive_counter(f));
   }
 }
+
+// ---------------------------------------------------------------- verdicts of H19
+
+// A trajectory duration of 1 us, the smallest positive one, is a duration, not open-ended: the
+// engaging step (the 4th, at 40 ms) sets t0 = 40 ms; the next step, at 50 ms, is 10000 us >= 1 us
+// after it: SAFE_STOP(TRAJECTORY_COMPLETE) (at 1 m/s, so it stays there, no fault). With
+// duration 0 (open-ended) the same steps stay TRACKING. (Mutant ecu_app.hpp:364 `duration_us_ > 0`
+// -> `> 1` treats a duration of 1 us as open-ended: TRACKING goes on.)
+TEST(EdgeEcuApp, OneMicrosecondTrajectoryEndsAtTheFirstTrackingStep) {
+  for (const std::int64_t duration : {std::int64_t{1}, std::int64_t{0}}) {
+    Bench<double> b;
+    CHECK(b.app.load_trajectory(b.ref, duration) == Status::Ok);
+    b.engage_at(1.0);
+    CHECK_EQUAL(4 * kT, b.app.trajectory_t0_us());
+    b.period();
+    if (duration == 1) {
+      CHECK(b.app.state() == SupervisorState::SafeStop);
+      CHECK(b.app.reason() == Reason::TrajectoryComplete);
+    } else {
+      b.run(3);
+      CHECK(b.app.state() == SupervisorState::Tracking);
+      CHECK(b.app.reason() == Reason::None);
+    }
+  }
+}
+
+// A POSE_XY frame that repeats the epoch of the last pair while POSE_HEADING is not resent pairs
+// with the heading frame of the previous step: the pair is as old as its older frame, that
+// heading, so its time is the previous pair's time and the check does not run on it again ("no
+// further pair"), even with a new position. TRACKING at v = 0, such an XY at x = 1 m (heading
+// 10 ms old, fresh) moves the measurement to 1 m and TRACKING goes on; the next full pair (new
+// epoch, both frames at the step time, x = 1 m) is compared with the last checked pair (x = 0,
+// 20 ms before, within max_interval_us = 100 ms; prediction at v = 0: x = 0): 1 m > 0.5 m:
+// POSE_JUMP, latched at once in FAULT at standstill. (Mutant ecu_app.hpp:291 `||` -> `&&`
+// re-runs the check on the same pair time: dt 0, prediction the previous pose x = 0, 1 m away:
+// POSE_JUMP one step early.)
+TEST(EdgeEcuApp, PoseXyResentInTheSameEpochIsCheckedWithTheNextPair) {
+  Bench<double> b;
+  b.engage_at(0.0);
+  b.run(2);
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  const std::uint8_t hd_sent = b.sent_hd;
+  b.epoch = static_cast<std::uint8_t>((b.epoch + 15) % 16);  // the last pair's epoch again
+  b.x = 1.0;
+  zc::Frame rx[4];
+  CHECK_EQUAL(4U, b.inputs(rx));
+  b.sent_hd = hd_sent;  // POSE_HEADING (rx[2]) is not sent: its counter stays unused
+  rx[2] = rx[3];        // ENGAGE_REQUEST in its place
+  zc::Frame tx[8];
+  b.t += kT;
+  b.decode(tx, b.app.step(b.t, rx, 3, tx, 8));
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  CHECK_TRUE(b.pose_ok);
+  DOUBLES_EQUAL(1.0, b.app.measurement().x_m, 1e-12);
+  CHECK_EQUAL(0U, b.app.diagnostics().rx_rejected);
+  b.period();
+  CHECK(b.app.state() == SupervisorState::Fault);
+  CHECK(b.app.reason() == Reason::PoseJump);
+}
