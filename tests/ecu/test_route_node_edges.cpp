@@ -1509,3 +1509,99 @@ TEST(RouteNodeEdges, HeadingExactlyAtTheOnStartToleranceIsOnTheStart) {
   CHECK(info.approach);
   DOUBLES_EQUAL(0.7501, out->path()[0].start.psi_rad, 0.0);
 }
+
+// The route channel's default receive buffer (kRouteRxCapacity, RouteNode's default RxCapacity)
+// is 512 bytes. The largest route (16 waypoints) is 258 bytes and 512 is no route size (50 + 13 n),
+// so the bound shows only with messages longer than any route: a 512-byte message (version 1,
+// route id 0x1234) over ISO-TP (first frame length 0x200, FC.CTS, then 73 CFs: 6 + 72 x 7 + 2
+// bytes) arrives whole and is checked (BAD_LENGTH 0x1234), a first frame announcing 513 bytes is
+// refused (FC.OVFLW 0x32, an ISO-TP overflow answered TRANSPORT_ERROR 0); a whole message from
+// the platform's stack (submit): 512 bytes become a job (BAD_LENGTH 0x1234), 513 bytes are
+// TRANSPORT_ERROR 0x1234 at once, no job. Killed mutants route_node.hpp:59 512 -> 511 (the
+// 512-byte first frame gets FC.OVFLW) and 512 -> 513 (the 513-byte first frame gets FC.CTS).
+TEST(RouteNodeEdges, DefaultReceiveBufferTakesExactly512Bytes) {
+  using BigNode = ecu::RouteNode<double, Traj, FakeAuth, MemStore>;
+  using Rs = can::gen::RouteStatus<double>;
+  const int bad_length = rr(route::RouteResult::BadLength);
+  const int terr = rr(route::RouteResult::TransportError);
+  FakeAuth auth;
+  MemStore store;
+  FakeApp app;  // READY
+  auto node = std::make_unique<BigNode>();
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  node->adopt(nullptr);
+  std::int64_t t = 10000;
+  node->end_step(app, t);
+  std::vector<std::uint8_t> m(513, 0);
+  m[route::offset::kVersion] = 1;
+  m[route::offset::kRouteId] = 0x34;
+  m[route::offset::kRouteId + 1] = 0x12;
+  const std::vector<std::uint8_t> m512(m.begin(), m.begin() + 512);
+  can::Frame tx[BigNode::kMaxTxPerStep];
+  // 512 bytes over ISO-TP: accepted and delivered whole
+  isotp::Sender<512> sender;
+  start_route_sender(sender, m512, t);
+  can::Frame f;
+  CHECK(sender.next_frame(t, f));
+  CHECK_EQUAL(0x12, f.data[0]);  // FF, length 0x200 = 512
+  CHECK_EQUAL(0x00, f.data[1]);
+  CHECK(node->on_frame(f, t));
+  CHECK(node->transmit(t, tx, BigNode::kMaxTxPerStep) >= 1U);
+  CHECK_EQUAL(ecu::kRouteFlowControlId, tx[0].id);
+  CHECK_EQUAL(0x30, tx[0].data[0]);  // FC.CTS
+  CHECK(sender.on_frame(tx[0], t));
+  int cfs = 0;
+  while (sender.next_frame(t, f)) {
+    CHECK(node->on_frame(f, t));
+    ++cfs;
+  }
+  CHECK_EQUAL(73, cfs);
+  CHECK_EQUAL(1U, node->isotp_statistics().messages);
+  CHECK_EQUAL(0U, node->isotp_statistics().overflows);
+  CHECK_EQUAL(0U, node->statistics().transport_errors);
+  CHECK(node->work_pending());
+  CHECK(node->plan_pending());
+  t += 10000;
+  node->begin_step(app, t);
+  node->end_step(app, t);
+  CHECK(node->transmit(t, tx, BigNode::kMaxTxPerStep) >= 1U);
+  CHECK_EQUAL(bad_length, static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[0].data).value));
+  CHECK_EQUAL(0x1234, static_cast<int>(can::decode_raw(Rs::kRouteId, tx[0].data).value));
+  // a first frame announcing 513 bytes: overflow
+  can::Frame ff{};
+  ff.id = ecu::kRouteRequestId;
+  ff.len = 8;
+  ff.data[0] = 0x12;  // FF, length 0x201 = 513
+  ff.data[1] = 0x01;
+  for (std::size_t i = 2; i < 8; ++i) ff.data[i] = m[i - 2];
+  t += 10000;
+  CHECK(node->on_frame(ff, t));
+  CHECK_EQUAL(1U, node->isotp_statistics().overflows);
+  CHECK_EQUAL(1U, node->statistics().transport_errors);
+  CHECK(!node->work_pending());
+  CHECK(node->transmit(t, tx, BigNode::kMaxTxPerStep) >= 2U);
+  CHECK_EQUAL(ecu::kRouteFlowControlId, tx[0].id);
+  CHECK_EQUAL(0x32, tx[0].data[0]);  // FC.OVFLW
+  CHECK_EQUAL(terr, static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[1].data).value));
+  CHECK_EQUAL(0, static_cast<int>(can::decode_raw(Rs::kRouteId, tx[1].data).value));
+  // whole messages from the platform's stack: 512 bytes are checked, 513 refused at once
+  t += 10000;
+  node->submit(m512.data(), m512.size(), t);
+  CHECK(node->work_pending());
+  CHECK(node->plan_pending());
+  t += 10000;
+  node->begin_step(app, t);
+  node->end_step(app, t);
+  CHECK(node->transmit(t, tx, BigNode::kMaxTxPerStep) >= 1U);
+  CHECK_EQUAL(bad_length, static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[0].data).value));
+  CHECK_EQUAL(0x1234, static_cast<int>(can::decode_raw(Rs::kRouteId, tx[0].data).value));
+  t += 10000;
+  node->submit(m.data(), m.size(), t);
+  CHECK(!node->work_pending());
+  CHECK(node->transmit(t, tx, BigNode::kMaxTxPerStep) >= 1U);
+  CHECK_EQUAL(terr, static_cast<int>(can::decode_raw(Rs::kRouteResult, tx[0].data).value));
+  CHECK_EQUAL(0x1234, static_cast<int>(can::decode_raw(Rs::kRouteId, tx[0].data).value));
+  CHECK_EQUAL(3U, node->statistics().messages);
+  CHECK_EQUAL(4U, node->statistics().rejected);
+  CHECK_EQUAL(0U, node->statistics().accepted);
+}
