@@ -323,7 +323,7 @@ TEST(SignalEdges, FloatMaxAtTwoToThe31EncodesRawMaxOnThe64BitPath) {
 // max as float, 2^31, is then in range, and y = 2^31 + 1/2 = 2^31 would be converted to int32:
 // undefined (UBSan: float-cast-overflow; x86 gives INT32_MIN, clamped to raw_min 0, status Ok).
 // encode() takes the 64-bit path when y is not below 2^31: raw_max, Ok. 2147483520 stays on the
-// int32 path and is exact. A bug found by a mutation helper (2026-12-17), fixed in signal.hpp.
+// int32 path and is exact. A bug found through mutation survivor signal.hpp:102:48 (2026-12-17), fixed in signal.hpp.
 TEST(SignalEdges, FloatMaxRoundedToTwoToThe31IsNotConvertedThroughInt32) {
   const zc::SignalSpec<float> u{"U32F", 0, 32, false, 1.0f, 0.0f, 0.0f, 2147483648.0f, 0, 2147483600LL, 0};
   CHECK_TRUE(zc::spec_valid(u));
@@ -1025,7 +1025,7 @@ TEST(RxCheckEdges, NoAcceptTimeBeforeTheFirstAcceptedFrame) {
 }
 
 // ------------------------------------------------------------------------------------------
-// The 32-bit window of get_raw ending in the last payload byte (verdicts of H17)
+// The 32-bit window of get_raw ending in the last payload byte (mutation survivor signal.hpp:55:29)
 // ------------------------------------------------------------------------------------------
 
 namespace {

@@ -1145,7 +1145,7 @@ TEST(EdgeDbcEnums, TheHighestRawValueIsCompared) {
   CHECK_FALSE(detail::enum_matches_value_table<SupervisorState>(at254));
 }
 
-// ---------------------------------------------------------------- verdicts of H11
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 namespace {
 
@@ -1281,7 +1281,7 @@ TEST(EdgeDbcEnums, AnEntryAt255NamedLikeTheEnumMatches) {
   CHECK_TRUE(detail::enum_matches_value_table<Reason>(reasons));
 }
 
-// ---------------------------------------------------------------- verdicts of H13
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // POSE_VALID before any pair is false, as documented ("false before any", pose_pairing.hpp): a new
 // PosePairing reports localisation_valid() false, and so does one whose updates formed no pair, a
@@ -1309,7 +1309,7 @@ TEST(EdgeInputs, NoPairIsNoValidLocalisationDouble) { no_pair_is_no_valid_locali
 TEST(EdgeInputs, NoPairIsNoValidLocalisationFloat) { no_pair_is_no_valid_localisation<float>(); }
 TEST(EdgeInputs, NoPairIsNoValidLocalisationFixed) { no_pair_is_no_valid_localisation<ztrack::Fixed>(); }
 
-// ---------------------------------------------------------------- verdicts of H17
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // step() consumes exactly rx[0..n_rx), even from an array with room for more. Each Bench period
 // passes its 4 input frames (VEHICLE_STATE, POSE_XY, POSE_HEADING, ENGAGE_REQUEST) in an array
@@ -1385,7 +1385,7 @@ TEST(EdgeEcuApp, StatusFrameCounterStartsAtZero) {
   }
 }
 
-// ---------------------------------------------------------------- verdicts of H19
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // A trajectory duration of 1 us, the smallest positive one, is a duration, not open-ended: the
 // engaging step (the 4th, at 40 ms) sets t0 = 40 ms; the next step, at 50 ms, is 10000 us >= 1 us
