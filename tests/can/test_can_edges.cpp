@@ -1061,3 +1061,31 @@ TEST(SignalWindowEdges, ThirtyTwoBitWindowEndingInByteSevenReadsOnlyItsBytes) {
   CHECK(zc::get_raw(kS7At57, d) == -64);
   CHECK(zc::decode_raw(kS7At57, d).ok());
 }
+
+// ------------------------------------------------------------------------------------------
+// docs/mutation-survivors.txt (H21): the 64-bit path of put_raw from a byte other than byte 0
+// ------------------------------------------------------------------------------------------
+
+namespace {
+// Unsigned 33 bits at bit 8 (bits 8..40, bytes 1..5): start % 8 + length = 33 > 32, so put_raw
+// takes its 64-bit path with first = 1 (every other 64-bit test signal starts in byte 0).
+constexpr zc::SignalSpec<double> kU33At8{"U33AT8", 8, 33, false, 1.0, 0.0, 0.0, 8589934591.0, 0, 8589934591LL, 0};
+}  // namespace
+
+// put_raw's byte loop shifts the mask and value by 8 (i - first) for byte i (signal.hpp:92): byte
+// first gets bits 0..7 of the raw value. raw 0x1_0403_0201 into 5A bytes: bytes 1..4 = 01 02 03 04,
+// bit 0 of byte 5 set (5A -> 5B, its bits 1..7 are not the signal's), bytes 0, 6, 7 untouched
+// (5A); raw 0 into ones clears bits 8..40: FF 00 00 00 00 FE FF FF.
+// Both read back. (Mutant `i - first` -> `i + first` shifts by 8 (i + 1): byte 1 gets bits 16..23,
+// 03, byte 3 bit 32 only, bytes 4 and 5 nothing.)
+TEST(SignalWindowEdges, WidePathWritesFromTheSignalsFirstByte) {
+  Bytes d{};
+  d.fill(0x5A);
+  CHECK(zc::encode_raw(kU33At8, 0x104030201LL, d) == Status::Ok);
+  CHECK(d == (Bytes{0x5A, 0x01, 0x02, 0x03, 0x04, 0x5B, 0x5A, 0x5A}));
+  CHECK(zc::get_raw(kU33At8, d) == 0x104030201LL);
+  d.fill(0xFF);
+  zc::put_raw(kU33At8, 0, d);
+  CHECK(d == (Bytes{0xFF, 0x00, 0x00, 0x00, 0x00, 0xFE, 0xFF, 0xFF}));
+  CHECK(zc::get_raw(kU33At8, d) == 0);
+}

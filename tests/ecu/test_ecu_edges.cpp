@@ -1443,3 +1443,69 @@ TEST(EdgeEcuApp, PoseXyResentInTheSameEpochIsCheckedWithTheNextPair) {
   CHECK(b.app.state() == SupervisorState::Fault);
   CHECK(b.app.reason() == Reason::PoseJump);
 }
+
+// ---------------------------------------------------------------- docs/mutation-survivors.txt (H21)
+
+// The SAFE_STOP brake command of a reversing vehicle asks REVERSE itself (ecu_app.hpp:409: gear
+// -1), so the output-stage interlock has nothing to change. Fake gear -1, accel 0, at -1 m/s
+// (psi = 0, x decreasing by 1 cm a period: the pose check's prediction is exact). The 3 idle
+// periods command gear +1 against the reverse motion (-1 < -1e-3 m/s): gear_interlock.hpp:32-35
+// turns each to -1, 3 interventions; the engaging TRACKING period (fake gear -1) none. DISENGAGE:
+// SAFE_STOP for 3 periods, braking against the motion: a > 0 slewed from the tracking 0 by the
+// jerk limit 10 m/s^3 * 10 ms = 0.1 a period (0.1, 0.2, 0.3), GEAR_REQ 1 (REVERSE), cmd.gear -1,
+// still 3 interventions and no saturated encode (GEAR_REQ raw 1 is in [0, 1]). (Mutant 409:44
+// `-1` -> `-0`: gear 0, which the interlock maps to +1 and then back to -1, one intervention per
+// SAFE_STOP period: 6.)
+TEST(EdgeEcuApp, SafeStopOfAReversingVehicleAsksReverseItself) {
+  Bench<double> b;
+  b.ctl.gear = -1;
+  b.ctl.accel = 0.0;
+  b.engage_at(-1.0);
+  CHECK_EQUAL(3U, b.app.diagnostics().gear_interlocks);
+  LONGS_EQUAL(1, b.gear_req);
+  b.engage = g::EngageReqValue::kDisengage;
+  for (int i = 1; i <= 3; ++i) {
+    b.period();
+    CHECK(b.app.state() == SupervisorState::SafeStop);
+    CHECK_TRUE(b.accel_active);
+    LONGS_EQUAL(1, b.gear_req);
+    LONGS_EQUAL(-1, b.app.diagnostics().cmd.gear);
+    DOUBLES_EQUAL(0.1 * i, b.accel_cmd, 1e-3);
+  }
+  CHECK_EQUAL(3U, b.app.diagnostics().gear_interlocks);
+  CHECK_EQUAL(0U, b.app.diagnostics().encode_saturations);
+}
+
+// ACCEL_CMD's GEAR_REQ is 0 (FORWARD) for gear +1 and 1 (REVERSE) for gear -1, both inside the
+// signal's range [0, 1], so neither encode saturates: saturations() stays 0 (command_encoder.hpp:56;
+// mutant `1` -> `2` writes raw 2, which encode_raw saturates to 1 and reports OutOfRange: the frame
+// is the same but saturations() counts 1).
+TEST(EdgeEcuApp, ReverseGearRequestIsEncodedWithoutSaturation) {
+  CommandEncoder<double> e;
+  LimitedCommand<double> c;
+  c.gear = -1;
+  zc::Frame f = e.accel(c, true, false);
+  CHECK(zc::decode_raw(AC::kGearReq, f.data).ok());
+  LONGS_EQUAL(1, zc::decode_raw(AC::kGearReq, f.data).value);
+  LONGS_EQUAL(0, e.saturations());
+  c.gear = 1;
+  f = e.accel(c, true, false);
+  LONGS_EQUAL(0, zc::decode_raw(AC::kGearReq, f.data).value);
+  LONGS_EQUAL(0, e.saturations());
+}
+
+// PosePairing::paired_us() before any pair is 0, like x_m()/y_m()/psi_rad() ("zero before any"):
+// t_us_ is assigned only when a pair forms (pose_pairing.hpp:43), and fresh() reads it only behind
+// have_ (within_timeout), so the public accessor is the only reader of the default. A new pairing,
+// and one whose update formed no pair (epochs 3 and 4), report 0; the first pair (XY at 12 ms,
+// heading at 9 ms) reports the older, 9000. (Mutant pose_pairing.hpp:67 `t_us_{0}` -> `{1}`.)
+TEST(EdgeInputs, NoPairTimeBeforeTheFirstPair) {
+  PosePairing<double> p;
+  LONGS_EQUAL(0, p.paired_us());
+  p.update(true, PoseXyValues<double>{1.0, 2.0, 3}, 5000, true, PoseHeadingValues<double>{0.5, 4, true}, 5000);
+  CHECK_FALSE(p.has_pair());
+  LONGS_EQUAL(0, p.paired_us());
+  p.update(true, PoseXyValues<double>{1.0, 2.0, 4}, 12000, true, PoseHeadingValues<double>{0.5, 4, true}, 9000);
+  CHECK_TRUE(p.has_pair());
+  LONGS_EQUAL(9000, p.paired_us());
+}
