@@ -1605,3 +1605,77 @@ TEST(RouteNodeEdges, DefaultReceiveBufferTakesExactly512Bytes) {
   CHECK_EQUAL(4U, node->statistics().rejected);
   CHECK_EQUAL(0U, node->statistics().accepted);
 }
+
+// has_reverse scans from waypoint 0: a route whose only REVERSE flag is on its first waypoint is
+// a reversing route, and plan_join refuses it (a join is forward only: INFEASIBLE, not joined),
+// while the same route without the flag joins the 50 m line cut at 1 s (join at 10 m, the first
+// waypoint (20, 0, 0) ahead of it). Pins route_plan.hpp:91 (docs/mutation-survivors.txt): a scan
+// from waypoint 1 misses the flag and joins.
+TEST(RouteNodeEdges, ReverseFlagOnTheFirstWaypointMakesAReversingRoute) {
+  route::RouteRaw rv = make_route(5, {{20, 0, 0}, {80, 0, 0}});
+  CHECK(!ecu::has_reverse(rv));
+  rv.waypoints[0].flags = route::kWaypointReverse;
+  CHECK(ecu::has_reverse(rv));
+  auto pl = default_planner();
+  auto cur = std::make_unique<Traj>();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  CHECK(pl->plan(make_route(3, kLine), nullptr, *cur, info) == route::RouteResult::Accepted);
+  CHECK(pl->plan_join(*cur, 1.0, make_route(5, {{20, 0, 0}, {80, 0, 0}}), *out, info) == route::RouteResult::Accepted);
+  CHECK(info.joined);
+  CHECK(pl->plan_join(*cur, 1.0, rv, *out, info) == route::RouteResult::Infeasible);
+  CHECK(!info.joined);
+  CHECK(!out->ready());
+}
+
+// A node configured but never given a start-up route (adopt() not called) has no active route,
+// as after adopt(nullptr): active_route_id() 0, no trajectory, the periodic ROUTE_STATUS sends
+// ACTIVE_ROUTE_ID 0, and in READY with a fresh pose (5, 5, 1) off the origin end_step posts no
+// engage-from-anywhere re-plan (it needs a route from the bus: active id != 0). Pins
+// route_node.hpp:415 (docs/mutation-survivors.txt): active_id_ starting at 1 reports route 1 and
+// posts an approach for the empty route.
+TEST(RouteNodeEdges, NeverAdoptedNodeHasNoActiveRoute) {
+  using Rs = can::gen::RouteStatus<double>;
+  FakeAuth auth;
+  MemStore store;
+  FakeApp app;
+  app.meas.x_m = 5.0;
+  app.meas.y_m = 5.0;
+  app.meas.psi_rad = 1.0;
+  auto node = std::make_unique<Node>();
+  CHECK(node->configure(ecu::RouteNodeConfig<double>{}, auth, store) == Status::Ok);
+  CHECK_EQUAL(0, static_cast<int>(node->active_route_id()));
+  CHECK(node->active() == nullptr);
+  node->begin_step(app, 10000);
+  node->end_step(app, 10000);
+  CHECK(!node->work_pending());
+  CHECK(!node->plan_pending());
+  can::Frame tx[Node::kMaxTxPerStep];
+  CHECK_EQUAL(1U, node->transmit(10000, tx, Node::kMaxTxPerStep));  // the first periodic status
+  CHECK_EQUAL(0, static_cast<int>(can::decode_raw(Rs::kActiveRouteId, tx[0].data).value));
+  CHECK_EQUAL(0, static_cast<int>(node->active_route_id()));
+}
+
+// plan() holds the approach start and all 16 waypoints (17 poses): from the pose (-10, 5, 1) off
+// the first waypoint, the 16 waypoints (0, 0, 0) .. (150, 0, 0) on the x axis are planned with an
+// approach; the route proper is the 150 m of lines after it (length - route_start_s_m = 150 m),
+// ending at (150, 0, 0). Pins the bound of route_plan.hpp:121 in the host-asan build (a smaller
+// array is a stack overflow there; see docs/mutation-survivors.txt).
+TEST(RouteNodeEdges, PlanHoldsAnApproachAndSixteenWaypoints) {
+  auto pl = default_planner();
+  auto out = std::make_unique<Traj>();
+  ecu::PlannedRoute<double> info;
+  std::vector<Pose2<double>> wps;
+  for (int i = 0; i < 16; ++i) wps.push_back(Pose2<double>{10.0 * i, 0, 0});
+  const route::RouteRaw r = make_route(4, wps);
+  LONGS_EQUAL(16, r.n_waypoints);
+  const Pose2<double> pose{-10, 5, 1.0};
+  CHECK(pl->plan(r, &pose, *out, info) == route::RouteResult::Accepted);
+  CHECK(info.approach);
+  DOUBLES_EQUAL(-10.0, out->path()[0].start.x_m, 1e-12);
+  DOUBLES_EQUAL(5.0, out->path()[0].start.y_m, 1e-12);
+  DOUBLES_EQUAL(150.0, out->length_m() - info.route_start_s_m, 1e-6);
+  const Pose2<double> end = planner::end_pose(out->path()[out->size() - 1]);
+  DOUBLES_EQUAL(150.0, end.x_m, 1e-6);
+  DOUBLES_EQUAL(0.0, end.y_m, 1e-6);
+}
