@@ -1679,3 +1679,39 @@ TEST(RouteNodeEdges, PlanHoldsAnApproachAndSixteenWaypoints) {
   DOUBLES_EQUAL(150.0, end.x_m, 1e-6);
   DOUBLES_EQUAL(0.0, end.y_m, 1e-6);
 }
+
+// The zero-curvature threshold of a join point is |kappa| <= 1e-9 1/m (route_plan.hpp:238, 247),
+// boundary included. Two nearly straight paths of two left arcs, 10 m each, at 5 m/s, cut at
+// 0.2 s (s = 1 m) with the default lead max(2 m, 5 m/s x 1 s) = 5 m: s_min = 6 m. With arcs of
+// exactly 1e-9 1/m the first arc's end (s = 10 m >= 6 m) counts as zero curvature: joined there,
+// 9 m after the cut, one kept piece of 9 m. With 2e-9 1/m no arc end is below the threshold:
+// joined at the path's end (s = 20 m, the run-out), 19 m after the cut, kept pieces 9 and 10 m.
+// The join poses lie on the circle. The route (30, 0, 0) -> (60, 0, 0) lies ahead of both.
+// (Killed mutant route_plan.hpp:238 `1e-9` -> `1e-8`, which joins the 2e-9 path at 10 m too;
+// also `1e-10` and 247 `<=` -> `<`, which do not join the 1e-9 path at 10 m.)
+TEST(RouteNodeEdges, ZeroCurvatureThresholdOfAJoinPointIsOneNanoPerMetre) {
+  auto pl = default_planner();
+  const route::RouteRaw r = make_route(2, {{30, 0, 0}, {60, 0, 0}});
+  const double kappas[2] = {1e-9, 2e-9};
+  const double join_s[2] = {9.0, 19.0};
+  const double join_at[2] = {10.0, 20.0};
+  const std::size_t pieces[2] = {1, 2};
+  for (int i = 0; i < 2; ++i) {
+    auto cur = std::make_unique<Traj>();
+    CHECK(cur->build(arcs<64>(kappas[i], {10.0, 10.0}), 5.0) == Status::Ok);
+    auto out = std::make_unique<Traj>();
+    ecu::PlannedRoute<double> info;
+    CHECK(pl->plan_join(*cur, 0.2, r, *out, info) == route::RouteResult::Accepted);
+    CHECK(info.joined);
+    DOUBLES_EQUAL(join_s[i], info.join_s_m, 1e-9);
+    // on the circle at s: x = sin(k s) / k = s, y = k s^2 / 2 and psi = k s up to O(k^2 s^3) (< 1e-15)
+    const double s = join_at[i];
+    DOUBLES_EQUAL(s, info.join_pose.x_m, 1e-9);
+    DOUBLES_EQUAL(kappas[i] * s * s / 2.0, info.join_pose.y_m, 1e-13);
+    DOUBLES_EQUAL(kappas[i] * s, info.join_pose.psi_rad, 1e-15);
+    CHECK(out->path()[0].type == planner::SegmentType::Arc);
+    DOUBLES_EQUAL(9.0, out->path()[0].length_m, 1e-9);
+    if (pieces[i] == 2) DOUBLES_EQUAL(10.0, out->path()[1].length_m, 1e-9);
+    CHECK(info.route_start_s_m > info.join_s_m);
+  }
+}
