@@ -1089,3 +1089,28 @@ TEST(SignalWindowEdges, WidePathWritesFromTheSignalsFirstByte) {
   CHECK(d == (Bytes{0xFF, 0x00, 0x00, 0x00, 0x00, 0xFE, 0xFF, 0xFF}));
   CHECK(zc::get_raw(kU33At8, d) == 0);
 }
+
+// ------------------------------------------------------------------------------------------
+// docs/mutation-survivors.txt (H23): decode of raw 2^31 of an int32 range
+// ------------------------------------------------------------------------------------------
+
+// An unsigned 32-bit signal whose range fits int32 (raw_max 2147483645 < 2147483646) can still
+// carry raw 2^31 = 2147483648 in its bits (80 00 00 00 little-endian in bytes 0..3): decode takes
+// the int32 conversion only for raws up to 2147483647 (signal.hpp:167), so 2^31 converts through
+// int64 and decodes to 2^31 * 0.5 + 1 = 1073741825 (exact in double), OutOfRange, unclamped; raw
+// 2147483647 just below it takes the int32 path: 1073741824.5. (Mutant `raw <= 2147483647LL` ->
+// `<= 2147483648LL` sends 2^31 through static_cast<int32_t>, which wraps to -2^31: -1073741823.)
+TEST(SignalEdges, DecodeRawTwoToThe31OfAnInt32RangeIsPositive) {
+  const zc::SignalSpec<double> u{"U32", 0, 32, false, 0.5, 1.0, 1.0, 1073741823.5, 0, 2147483645LL, 0};
+  CHECK_TRUE(zc::raw_fits_int32(u));
+  Bytes d{};
+  d[3] = 0x80;
+  CHECK(zc::decode_raw(u, d).value == 2147483648LL);
+  auto p = zc::decode(u, d);
+  CHECK(p.status == Status::OutOfRange);
+  DOUBLES_EQUAL(1073741825.0, p.value, 0.0);
+  zc::put_raw(u, 2147483647LL, d);
+  p = zc::decode(u, d);
+  CHECK(p.status == Status::OutOfRange);
+  DOUBLES_EQUAL(1073741824.5, p.value, 0.0);
+}

@@ -1509,3 +1509,59 @@ TEST(EdgeInputs, NoPairTimeBeforeTheFirstPair) {
   CHECK_TRUE(p.has_pair());
   LONGS_EQUAL(9000, p.paired_us());
 }
+
+// ---------------------------------------------------------------- docs/mutation-survivors.txt (H23)
+
+// ACCEL_CMD's GEAR_REQ is REVERSE (1) only for a negative gear: a gear of 0, which is not -1, is
+// FORWARD (0), the convention of app::gear_interlock ("a gear other than -1 is +1"), so
+// CommandEncoder used directly agrees with the output stage; gear 0, +1 and 5 encode 0, -1 and -2
+// encode 1, none saturated (raw 0 and 1 lie in [0, 1]). (Mutant command_encoder.hpp:56
+// `c.gear < 0` -> `<= 0` sends REVERSE for gear 0; EcuApp's interlock maps gear to +-1 before the
+// encoder, so only the encoder's own interface shows it.)
+TEST(EdgeEcuApp, GearZeroIsEncodedForward) {
+  CommandEncoder<double> e;
+  LimitedCommand<double> c;
+  const std::int8_t gears[] = {0, 1, 5, -1, -2};
+  const std::int64_t reqs[] = {0, 0, 0, 1, 1};
+  for (std::size_t i = 0; i < 5; ++i) {
+    c.gear = gears[i];
+    const zc::Frame f = e.accel(c, true, false);
+    CHECK(zc::decode_raw(AC::kGearReq, f.data).ok());
+    LONGS_EQUAL(reqs[i], zc::decode_raw(AC::kGearReq, f.data).value);
+  }
+  LONGS_EQUAL(0, e.saturations());
+}
+
+// The pose check's position prediction advances along the mid-interval heading
+// psi_mid = psi + yaw_rate dt / 2, i.e. a left turn (steer > 0) bends the path to +y. TRACKING
+// straight at v = 20 m/s (steer 0: the prediction is x + v dt, the Bench's own motion, dev ~0),
+// max_position_dev_m = 4 mm; then one period with STEER_ANGLE 0.5 rad (raw 50000):
+// yaw_rate = 20 tan(0.5) / 2.5 = 4.37042 rad/s, dt = 0.01 s, psi_mid = 0.0218521 rad, predicted
+// advance (0.2 cos psi_mid, 0.2 sin psi_mid) = (0.2 - 4.8e-5, +0.0043701) m; the heading sent stays
+// 0: |dpsi| = 0.0437 rad < 0.1. A pose 4 mm to the left (y = +0.004) deviates by
+// hypot(4.8e-5, 0.00037) = 0.00037 m: TRACKING; one 4 mm to the right (y = -0.004) by
+// hypot(4.8e-5, 0.0083701) = 0.00837 m > 4 mm: POSE_JUMP (SAFE_STOP: the vehicle moves). (Mutant
+// ecu_app.hpp:299 `psi + 0.5 yaw_rate dt` -> `psi - ...` predicts y = -0.0043701: the right pose
+// passes (0.00037 m) and the left one jumps (0.00837 m).)
+TEST(EdgeEcuApp, PosePredictionTurnsTowardsTheSteering) {
+  for (const double y : {0.004, -0.004}) {
+    Bench<double> b(false);
+    EcuConfig<double> cfg;
+    cfg.pose_check.max_position_dev_m = 0.004;
+    CHECK(b.app.configure(cfg) == Status::Ok);
+    CHECK(b.app.load_trajectory(b.ref, 0) == Status::Ok);
+    b.engage_at(20.0);
+    b.run(2);
+    CHECK(b.app.state() == SupervisorState::Tracking);
+    b.steer = 0.5;
+    b.y = y;
+    b.period();
+    DOUBLES_EQUAL(y, b.app.measurement().y_m, 1e-12);
+    if (y > 0) {
+      CHECK(b.app.state() == SupervisorState::Tracking);
+    } else {
+      CHECK(b.app.state() == SupervisorState::SafeStop);
+      CHECK(b.app.reason() == Reason::PoseJump);
+    }
+  }
+}
