@@ -1565,3 +1565,43 @@ TEST(EdgeEcuApp, PosePredictionTurnsTowardsTheSteering) {
     }
   }
 }
+
+// ---------------------------------------------------------------- docs/mutation-survivors.txt (H25)
+
+// The first pose pair seeds the pose check even when it is received at step time 0: the check has
+// no previous pair then, so nothing is compared with the default (0, 0, 0). The Bench starts one
+// period early (first step at t = 0) with the vehicle standing at x = 1 m: the pair at 0 (epoch 0)
+// with ENGAGE_REQUEST NONE makes READY (armed); at 10 ms only VEHICLE_STATE and ENGAGE gives
+// TRACKING on the pose pair 10 ms old (fresh: rx timeout 50 ms; the pose counters and epoch
+// restored as unsent); at 20 ms the next pair (epoch 1, still x = 1 m) is compared with the pair at
+// 0 (dt 20 ms <= max_interval_us 100 ms, v = 0: prediction x = 1 m, deviation 0): TRACKING goes
+// on. (Mutant ecu_app.hpp:479 `have_prev_pose_{false}` -> `{true}`: the pair at 0 has the default
+// prev_pose_us_ 0 as its "previous pair time" and is skipped unseeded, so the pair at 20 ms is
+// compared with (0, 0, 0) at 0: 1 m > 0.5 m, POSE_JUMP, latched in FAULT at standstill.)
+TEST(EdgeEcuApp, FirstPosePairAtTimeZeroSeedsThePoseCheck) {
+  Bench<double> b;
+  b.t = -kT;
+  b.x = 1.0;
+  b.period();  // t = 0: the first pair
+  CHECK_EQUAL(std::int64_t{0}, b.t);
+  CHECK(b.app.state() == SupervisorState::Ready);
+  DOUBLES_EQUAL(1.0, b.app.measurement().x_m, 0.0);
+  b.engage = g::EngageReqValue::kEngage;
+  const std::uint8_t xy_sent = b.sent_xy;
+  const std::uint8_t hd_sent = b.sent_hd;
+  const std::uint8_t epoch = b.epoch;
+  zc::Frame rx[4];
+  CHECK_EQUAL(4U, b.inputs(rx));
+  b.sent_xy = xy_sent;  // POSE_XY and POSE_HEADING (rx[1], rx[2]) are not sent
+  b.sent_hd = hd_sent;
+  b.epoch = epoch;
+  rx[1] = rx[3];  // ENGAGE_REQUEST after VEHICLE_STATE
+  zc::Frame tx[8];
+  b.t += kT;
+  b.decode(tx, b.app.step(b.t, rx, 2, tx, 8));
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  b.period();  // t = 20 ms: the second pair
+  CHECK(b.app.state() == SupervisorState::Tracking);
+  CHECK(b.app.reason() == Reason::None);
+  DOUBLES_EQUAL(1.0, b.app.measurement().x_m, 0.0);
+}

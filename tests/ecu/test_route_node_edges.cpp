@@ -1715,3 +1715,50 @@ TEST(RouteNodeEdges, ZeroCurvatureThresholdOfAJoinPointIsOneNanoPerMetre) {
     CHECK(info.route_start_s_m > info.join_s_m);
   }
 }
+
+// ---------------------------------------------------------------- docs/mutation-survivors.txt (H25)
+
+// The status period must be positive, and 1 us is: configure() takes status_period_us = 1 (0 is
+// refused: UnconfiguredNodeHasAcceptedNoFreshness), and the periodic ROUTE_STATUS then goes out
+// at every transmit at least 1 us after the previous one: at t, t + 1 and t + 2 us, one frame each
+// (no answer is queued) and none at a second transmit at the same time, 3 status frames (mutant route_node.hpp:97 `status_period_us <= 0` ->
+// `<= 1`: InvalidArgument, an inert node that sends nothing).
+TEST(RouteNodeEdges, StatusPeriodOfOneMicrosecondIsAccepted) {
+  FakeAuth auth;
+  MemStore store;
+  auto node = std::make_unique<Node>();
+  ecu::RouteNodeConfig<double> c;
+  c.status_period_us = 1;
+  CHECK(node->configure(c, auth, store) == Status::Ok);
+  can::Frame tx[Node::kMaxTxPerStep];
+  const std::int64_t t = 5000000;
+  for (std::int64_t k = 0; k < 3; ++k) {
+    CHECK_EQUAL(1U, node->transmit(t + k, tx, Node::kMaxTxPerStep));
+    CHECK_EQUAL(can::gen::RouteStatus<double>::kMsg.id, tx[0].id);
+    CHECK_EQUAL(0U, node->transmit(t + k, tx, Node::kMaxTxPerStep));  // next one due 1 us later
+  }
+  CHECK_EQUAL(3U, node->statistics().status_frames);
+}
+
+// The first planning after adopt() goes into the first of the two trajectory buffers, the second
+// into the other one: loading routes 3 (50 m line) and 4 (60 m line) in READY from the start
+// (0, 0, 0) drives &bufs_[0] and then &bufs_[1], so the first driven trajectory lies before the
+// second in the node's buffer array (pointer order within one array). (Mutant route_node.hpp:118
+// adopt()'s `spare_ = 0` -> `1`: route 3 is planned into bufs_[1], route 4 into bufs_[0]: the
+// order is reversed; the trajectories themselves are the same.)
+TEST(RouteNodeEdges, FirstRouteAfterAdoptionUsesTheFirstBuffer) {
+  Rig r;
+  const std::uint16_t ids[2] = {3, 4};
+  const double lengths[2] = {50.0, 60.0};
+  const Traj* driven[2] = {nullptr, nullptr};
+  for (int i = 0; i < 2; ++i) {
+    r.send(encode(make_route(ids[i], {{0, 0, 0}, {lengths[i], 0, 0}}), static_cast<std::uint32_t>(i + 1)));
+    r.period();  // planned
+    r.period();  // swapped at the boundary, answered
+    CHECK_EQUAL(rr(route::RouteResult::Accepted), rr(r.last_answer()));
+    driven[i] = r.node->active();
+    CHECK(driven[i] != nullptr);
+    DOUBLES_EQUAL(lengths[i], driven[i]->length_m(), 1e-9);
+  }
+  CHECK(driven[1] - driven[0] == 1);  // both point into the node's two-element buffer array
+}
