@@ -113,6 +113,7 @@ struct Bench {
   int n_status{0}, state{-1}, reason{-1};
   bool pose_ok{false}, steer_active{false}, accel_active{false}, standstill_req{false};
   int gear_req{-1};  // ACCEL_CMD.GEAR_REQ last sent (0 FORWARD, 1 REVERSE; -1 none yet)
+  long overruns{-1};  // CONTROLLER_STATUS.OVERRUN_COUNT last sent (-1 none yet)
   double steer_cmd{0}, accel_cmd{0}, tracking_error_m{-1};
 
   explicit Bench(bool configure = true) {
@@ -177,6 +178,7 @@ struct Bench {
         reason = static_cast<int>(zc::decode_raw(CS::kFaultCode, f.data).value);
         pose_ok = zc::decode_raw(CS::kPoseOk, f.data).value == 1;
         tracking_error_m = zc::decode(CS::kTrackingError, f.data).value;
+        overruns = static_cast<long>(zc::decode_raw(CS::kOverrunCount, f.data).value);
       } else {
         FAIL("unexpected frame id");
       }
@@ -1604,4 +1606,28 @@ TEST(EdgeEcuApp, FirstPosePairAtTimeZeroSeedsThePoseCheck) {
   CHECK(b.app.state() == SupervisorState::Tracking);
   CHECK(b.app.reason() == Reason::None);
   DOUBLES_EQUAL(1.0, b.app.measurement().x_m, 0.0);
+}
+
+// ---------------------------------------------------------------- docs/mutation-survivors.txt (H26)
+
+// CONTROLLER_STATUS.OVERRUN_COUNT is 0 until the platform reports a missed deadline: the app's
+// count starts at 0, so the first status frames (one per step, status_every_n_steps 1) carry 0;
+// after set_overrun_count(1) the next one carries 1, and 0 again after set_overrun_count(0).
+// (Mutant ecu_app.hpp:475 `overruns_{0}` -> `{1}`: the status frames before any
+// set_overrun_count() report 1 overrun.)
+TEST(EdgeEcuApp, OverrunCountIsZeroUntilThePlatformReportsOne) {
+  Bench<double> b;
+  b.period();
+  CHECK_EQUAL(1, b.n_status);
+  CHECK_EQUAL(0L, b.overruns);
+  b.period();
+  CHECK_EQUAL(2, b.n_status);
+  CHECK_EQUAL(0L, b.overruns);
+  b.app.set_overrun_count(1);
+  b.period();
+  CHECK_EQUAL(3, b.n_status);
+  CHECK_EQUAL(1L, b.overruns);
+  b.app.set_overrun_count(0);
+  b.period();
+  CHECK_EQUAL(0L, b.overruns);
 }
