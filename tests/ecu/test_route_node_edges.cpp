@@ -899,6 +899,19 @@ TEST(RouteNodeEdges, PlannedTurnsReachExactlyTheRoutesKappaMax) {
   DOUBLES_EQUAL(0.2, sharpest, 1e-12);
 }
 
+/// At each time at_us[i], an answer (report_transport_error) makes a ROUTE_STATUS go out and the
+/// progress be sampled: checks progress_raw() and the frame's ROUTE_PROGRESS against expected[i].
+static void expect_progress_at(Rig& r, const std::int64_t* at_us, const int* expected, int n) {
+  using Rs = can::gen::RouteStatus<double>;
+  can::Frame tx[Node::kMaxTxPerStep];
+  for (int i = 0; i < n; ++i) {
+    r.node->report_transport_error();
+    CHECK(r.node->transmit(at_us[i], tx, Node::kMaxTxPerStep) >= 1U);
+    CHECK_EQUAL(expected[i], r.node->progress_raw());
+    CHECK_EQUAL(expected[i], static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
+  }
+}
+
 // Progress at the route's half and end (the 50 m line at 5 m/s adopted, TRACKING from 1 s):
 // f = 25 / 50 at 6 s gives 0.5 x 200 = 100, f = 1 at 11 s and (clamped) at 31 s gives 200, the
 // top of the 0.5 % scale, in ROUTE_PROGRESS as in progress_raw() (killed mutant
@@ -915,16 +928,9 @@ TEST(RouteNodeEdges, ProgressIsHalfTheScaleAtHalfAndTheTopAtTheEnd) {
   r.app.st = ecu::SupervisorState::Tracking;
   r.app.t0 = 1000000;
   r.node->end_step(r.app, 1000000);
-  using Rs = can::gen::RouteStatus<double>;
-  can::Frame tx[Node::kMaxTxPerStep];
   const std::int64_t at[3] = {6000000, 11000000, 31000000};
   const int expected[3] = {100, 200, 200};
-  for (int i = 0; i < 3; ++i) {
-    r.node->report_transport_error();  // an answer: a ROUTE_STATUS goes out, the progress is sampled
-    CHECK(r.node->transmit(at[i], tx, Node::kMaxTxPerStep) >= 1U);
-    CHECK_EQUAL(expected[i], r.node->progress_raw());
-    CHECK_EQUAL(expected[i], static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
-  }
+  expect_progress_at(r, at, expected, 3);
 }
 
 // A node that was never configured, or whose configure() was refused, has accepted no route
@@ -1035,16 +1041,9 @@ TEST(RouteNodeEdges, ProgressAfterAnApproachCountsFromTheRouteStart) {
   r.app.st = ecu::SupervisorState::Tracking;
   r.app.t0 = r.t;
   r.node->end_step(r.app, r.t);
-  using Rs = can::gen::RouteStatus<double>;
-  can::Frame tx[Node::kMaxTxPerStep];
   const std::int64_t at[2] = {r.t + std::llround((rs + 25.0) / 5.0 * 1e6), r.t + std::llround(len / 5.0 * 1e6)};
   const int expected[2] = {100, 200};
-  for (int i = 0; i < 2; ++i) {
-    r.node->report_transport_error();  // an answer: a ROUTE_STATUS goes out, the progress is sampled
-    CHECK(r.node->transmit(at[i], tx, Node::kMaxTxPerStep) >= 1U);
-    CHECK_EQUAL(expected[i], r.node->progress_raw());
-    CHECK_EQUAL(expected[i], static_cast<int>(can::decode_raw(Rs::kRouteProgress, tx[0].data).value));
-  }
+  expect_progress_at(r, at, expected, 2);
 }
 
 // The answer queue is first in, first out, and each answer's frame carries its own result and
@@ -1716,7 +1715,7 @@ TEST(RouteNodeEdges, ZeroCurvatureThresholdOfAJoinPointIsOneNanoPerMetre) {
   }
 }
 
-// ---------------------------------------------------------------- docs/mutation-survivors.txt (H25)
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // The status period must be positive, and 1 us is: configure() takes status_period_us = 1 (0 is
 // refused: UnconfiguredNodeHasAcceptedNoFreshness), and the periodic ROUTE_STATUS then goes out
