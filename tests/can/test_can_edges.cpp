@@ -774,6 +774,15 @@ constexpr zc::SignalSpec<double> kS26At7{"S26AT7", 7, 26, true, 1.0, 0.0, -33554
 constexpr zc::SignalSpec<double> kU63At1{"U63AT1", 1, 63, false, 1.0, 0.0, 0.0, 9.223372036854775807e18, 0,
                                          std::numeric_limits<std::int64_t>::max(), 0};
 
+/// put_raw of raw into a payload filled with `fill`: the payload becomes `want` and reads back raw.
+void expect_put_raw(const zc::SignalSpec<double>& s, std::uint8_t fill, std::int64_t raw, const Bytes& want) {
+  Bytes d{};
+  d.fill(fill);
+  zc::put_raw(s, raw, d);
+  CHECK(d == want);
+  CHECK(zc::get_raw(s, d) == raw);
+}
+
 /// put_raw of raw into an all-zero payload (usable in constant expressions).
 constexpr Bytes put_raw_into_zeros(const zc::SignalSpec<double>& s, std::int64_t raw) {
   Bytes d{};
@@ -834,22 +843,13 @@ TEST(SignalWindowEdges, ThirtyThreeWindowBitsAreWrittenOnTheWidePath) {
   CHECK(zc::encode_raw(kU32At1, 4294967295LL, d) == Status::Ok);
   CHECK(d == (Bytes{0xFE, 0xFF, 0xFF, 0xFF, 0x01, 0, 0, 0}));
   CHECK(zc::get_raw(kU32At1, d) == 4294967295LL);
-  d.fill(0x00);
-  zc::put_raw(kU32At1, 2147483648LL, d);
-  CHECK(d == (Bytes{0, 0, 0, 0, 0x01, 0, 0, 0}));
-  CHECK(zc::get_raw(kU32At1, d) == 2147483648LL);
-  d.fill(0xFF);
-  zc::put_raw(kU32At1, 0, d);
-  CHECK(d == (Bytes{0x01, 0, 0, 0, 0xFE, 0xFF, 0xFF, 0xFF}));
-  CHECK(zc::get_raw(kU32At1, d) == 0);
+  expect_put_raw(kU32At1, 0x00, 2147483648LL, Bytes{0, 0, 0, 0, 0x01, 0, 0, 0});
+  expect_put_raw(kU32At1, 0xFF, 0, Bytes{0x01, 0, 0, 0, 0xFE, 0xFF, 0xFF, 0xFF});
   d.fill(0x00);
   CHECK(zc::encode_raw(kS26At7, -33554432LL, d) == Status::Ok);
   CHECK(d == (Bytes{0, 0, 0, 0, 0x01, 0, 0, 0}));
   CHECK(zc::get_raw(kS26At7, d) == -33554432LL);
-  d.fill(0x00);
-  zc::put_raw(kS26At7, -1, d);
-  CHECK(d == (Bytes{0x80, 0xFF, 0xFF, 0xFF, 0x01, 0, 0, 0}));
-  CHECK(zc::get_raw(kS26At7, d) == -1);
+  expect_put_raw(kS26At7, 0x00, -1, Bytes{0x80, 0xFF, 0xFF, 0xFF, 0x01, 0, 0, 0});
 }
 
 // ------------------------------------------------------------------------------------------
@@ -1063,7 +1063,7 @@ TEST(SignalWindowEdges, ThirtyTwoBitWindowEndingInByteSevenReadsOnlyItsBytes) {
 }
 
 // ------------------------------------------------------------------------------------------
-// docs/mutation-survivors.txt (H21): the 64-bit path of put_raw from a byte other than byte 0
+// mutation survivors: the 64-bit path of put_raw from a byte other than byte 0
 // ------------------------------------------------------------------------------------------
 
 namespace {
@@ -1084,14 +1084,11 @@ TEST(SignalWindowEdges, WidePathWritesFromTheSignalsFirstByte) {
   CHECK(zc::encode_raw(kU33At8, 0x104030201LL, d) == Status::Ok);
   CHECK(d == (Bytes{0x5A, 0x01, 0x02, 0x03, 0x04, 0x5B, 0x5A, 0x5A}));
   CHECK(zc::get_raw(kU33At8, d) == 0x104030201LL);
-  d.fill(0xFF);
-  zc::put_raw(kU33At8, 0, d);
-  CHECK(d == (Bytes{0xFF, 0x00, 0x00, 0x00, 0x00, 0xFE, 0xFF, 0xFF}));
-  CHECK(zc::get_raw(kU33At8, d) == 0);
+  expect_put_raw(kU33At8, 0xFF, 0, Bytes{0xFF, 0x00, 0x00, 0x00, 0x00, 0xFE, 0xFF, 0xFF});
 }
 
 // ------------------------------------------------------------------------------------------
-// docs/mutation-survivors.txt (H23): decode of raw 2^31 of an int32 range
+// mutation survivors: decode of raw 2^31 of an int32 range
 // ------------------------------------------------------------------------------------------
 
 // An unsigned 32-bit signal whose range fits int32 (raw_max 2147483645 < 2147483646) can still

@@ -1446,7 +1446,7 @@ TEST(EdgeEcuApp, PoseXyResentInTheSameEpochIsCheckedWithTheNextPair) {
   CHECK(b.app.reason() == Reason::PoseJump);
 }
 
-// ---------------------------------------------------------------- docs/mutation-survivors.txt (H21)
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // The SAFE_STOP brake command of a reversing vehicle asks REVERSE itself (ecu_app.hpp:409: gear
 // -1), so the output-stage interlock has nothing to change. Fake gear -1, accel 0, at -1 m/s
@@ -1512,7 +1512,7 @@ TEST(EdgeInputs, NoPairTimeBeforeTheFirstPair) {
   LONGS_EQUAL(9000, p.paired_us());
 }
 
-// ---------------------------------------------------------------- docs/mutation-survivors.txt (H23)
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // ACCEL_CMD's GEAR_REQ is REVERSE (1) only for a negative gear: a gear of 0, which is not -1, is
 // FORWARD (0), the convention of app::gear_interlock ("a gear other than -1 is +1"), so
@@ -1568,7 +1568,7 @@ TEST(EdgeEcuApp, PosePredictionTurnsTowardsTheSteering) {
   }
 }
 
-// ---------------------------------------------------------------- docs/mutation-survivors.txt (H25)
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // The first pose pair seeds the pose check even when it is received at step time 0: the check has
 // no previous pair then, so nothing is compared with the default (0, 0, 0). The Bench starts one
@@ -1608,7 +1608,7 @@ TEST(EdgeEcuApp, FirstPosePairAtTimeZeroSeedsThePoseCheck) {
   DOUBLES_EQUAL(1.0, b.app.measurement().x_m, 0.0);
 }
 
-// ---------------------------------------------------------------- docs/mutation-survivors.txt (H26)
+// ---------------------------------------------------------------- mutation survivors (docs/mutation-survivors.txt)
 
 // CONTROLLER_STATUS.OVERRUN_COUNT is 0 until the platform reports a missed deadline: the app's
 // count starts at 0, so the first status frames (one per step, status_every_n_steps 1) carry 0;
